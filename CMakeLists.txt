@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(reflect VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(OpenImageIO 2.4 CONFIG REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(GTest REQUIRED)
+
+# Debian's OpenImageIO config names /usr/include/opencv4, which exists only
+# when libopencv-dev is installed: drop include paths that are not there.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(_oiio_existing)
+foreach(_dir IN LISTS _oiio_includes)
+  if(EXISTS "${_dir}")
+    list(APPEND _oiio_existing "${_dir}")
+  endif()
+endforeach()
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
+
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+
+add_subdirectory(shaders)
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,47 @@
+#pragma once
+// Command recording helpers: one-shot submission and image barriers that
+// name their real stages and accesses (synchronization2).
+
+#include <functional>
+
+#include <vulkan/vulkan.h>
+
+#include "engine/resources.h"
+
+namespace engine {
+
+class Context;
+
+// Records commands with `record`, submits them and waits for completion.
+class OneShotCommands {
+public:
+    explicit OneShotCommands(const Context& context);
+    void run(const std::function<void(VkCommandBuffer)>& record);
+
+private:
+    const Context& context_;
+    CommandPool pool_;
+    Fence fence_;
+};
+
+struct ImageBarrier {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageLayout oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImageLayout newLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkPipelineStageFlags2 srcStage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 srcAccess = VK_ACCESS_2_NONE;
+    VkPipelineStageFlags2 dstStage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 dstAccess = VK_ACCESS_2_NONE;
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, VK_REMAINING_MIP_LEVELS, 0,
+                                  VK_REMAINING_ARRAY_LAYERS};
+};
+
+void imageBarrier(VkCommandBuffer cmd, const ImageBarrier& barrier);
+
+// Copies level 0 down the mip chain with linear blits, leaving every level in
+// SHADER_READ_ONLY_OPTIMAL for fragment shaders. Level 0 must be in
+// TRANSFER_DST_OPTIMAL after a transfer write.
+void generateMipmaps(VkCommandBuffer cmd, VkImage image, uint32_t width, uint32_t height, uint32_t levels,
+                     uint32_t layers = 1);
+
+}  // namespace engine

@@ -1,0 +1,71 @@
+#pragma once
+// The Vulkan instance, the chosen physical device, the logical device and its
+// one graphics queue. Everything else the engine creates is made from it and
+// must be destroyed before it.
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace engine {
+
+struct ContextOptions {
+    bool validation = false;                   // VK_LAYER_KHRONOS_validation + messenger
+    bool synchronizationValidation = true;     // with validation: sync validation too
+    bool printValidationMessages = true;       // to stderr, as they arrive
+    std::vector<const char*> instanceExtensions;  // e.g. what GLFW needs for a surface
+    bool swapchain = false;                    // enable VK_KHR_swapchain on the device
+    int deviceIndex = -1;                      // -1: the best device (discrete > integrated > CPU)
+};
+
+class Context {
+public:
+    explicit Context(const ContextOptions& options = {});
+    ~Context();
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
+
+    VkInstance instance() const { return instance_; }
+    VkPhysicalDevice physicalDevice() const { return physicalDevice_; }
+    VkDevice device() const { return device_; }
+    VkQueue queue() const { return queue_; }
+    uint32_t queueFamily() const { return queueFamily_; }
+    const VkPhysicalDeviceProperties& properties() const { return properties_; }
+    bool anisotropySupported() const { return anisotropy_; }
+    std::string deviceName() const { return properties_.deviceName; }
+
+    // Validation warnings and errors seen so far (best-practices advice and
+    // info messages are not counted).
+    uint32_t validationMessageCount() const { return validationMessages_.load(); }
+    const std::vector<std::string>& validationMessages() const { return messages_; }
+
+    uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
+
+private:
+    static VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                         VkDebugUtilsMessageTypeFlagsEXT types,
+                                                         const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                         void* self);
+    void createInstance(const ContextOptions& options);
+    void pickPhysicalDevice(const ContextOptions& options);
+    void createDevice(const ContextOptions& options);
+    void destroy();
+
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;
+    VkPhysicalDeviceProperties properties_{};
+    VkPhysicalDeviceMemoryProperties memoryProperties_{};
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    uint32_t queueFamily_ = 0;
+    bool anisotropy_ = false;
+    bool printMessages_ = true;
+    std::atomic<uint32_t> validationMessages_{0};
+    std::vector<std::string> messages_;
+};
+
+}  // namespace engine

@@ -1,0 +1,55 @@
+#pragma once
+// A Scene's data on the GPU: one vertex and one index buffer, its textures
+// with full mip chains, samplers, and a descriptor set per material.
+
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "engine/resources.h"
+#include "engine/scene.h"
+
+namespace engine {
+
+class Context;
+
+struct GpuSceneOptions {
+    float maxAnisotropy = 1.0f;  // 1: trilinear only
+};
+
+class GpuScene {
+public:
+    // materialLayout: the renderer's layout for descriptor set 1.
+    GpuScene(const Context& context, const Scene& scene, VkDescriptorSetLayout materialLayout,
+             const GpuSceneOptions& options = {});
+
+    VkBuffer vertexBuffer() const { return vertices_.handle(); }
+    VkBuffer indexBuffer() const { return indices_.handle(); }
+    // material -1 is the glTF default material.
+    VkDescriptorSet materialSet(int material) const;
+
+    const Scene& scene() const { return scene_; }
+
+private:
+    struct ImageKey {
+        int image;
+        bool srgb;
+        bool operator==(const ImageKey&) const = default;
+    };
+    void uploadBuffersAndImages(const Context& context);
+    void createSamplers(const Context& context, const GpuSceneOptions& options);
+    void createMaterials(const Context& context, VkDescriptorSetLayout materialLayout);
+    int gpuImageFor(int image, bool srgb) const;
+
+    const Scene& scene_;
+    Buffer vertices_;
+    Buffer indices_;
+    std::vector<ImageKey> imageKeys_;   // what each of images_ holds
+    std::vector<GpuImage> images_;          // the last one is a 1x1 white fallback
+    std::vector<GpuSampler> samplers_;      // scene samplers, then the glTF default sampler
+    Buffer materialUniforms_;
+    DescriptorPool descriptorPool_;
+    std::vector<VkDescriptorSet> materialSets_;  // scene materials, then the default material
+};
+
+}  // namespace engine

@@ -1,0 +1,19 @@
+#pragma once
+// Rendering one frame offscreen and reading it back: what the CLI and the
+// tests do.
+
+#include "engine/camera.h"
+#include "engine/image_io.h"
+#include "engine/render_settings.h"
+
+namespace engine {
+
+class Context;
+class GpuScene;
+class Renderer;
+class RenderTarget;
+
+Pixels renderToPixels(const Context& context, Renderer& renderer, const GpuScene& scene, const RenderTarget& target,
+                      const View& view, const RenderSettings& settings);
+
+}  // namespace engine

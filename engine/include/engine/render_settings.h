@@ -1,0 +1,40 @@
+#pragma once
+// What a user can change about how a frame is drawn.
+
+#include <glm/glm.hpp>
+
+namespace engine {
+
+enum class Tonemap { None = 0, Neutral = 1, Aces = 2 };
+
+enum class DebugView {
+    None = 0,
+    BaseColor,
+    Normal,           // the shading (normal-mapped) normal, world space
+    GeometricNormal,  // the interpolated vertex normal, world space
+    MetallicRoughness,
+    Occlusion,
+    Emissive,
+    Uv,
+};
+
+// The environment until panoramas arrive: a vertical gradient, in linear
+// radiance, that is both the background and the ambient light.
+struct SkyGradient {
+    glm::vec3 zenith{0.16f, 0.30f, 0.62f};
+    glm::vec3 horizon{0.62f, 0.68f, 0.76f};
+    glm::vec3 ground{0.16f, 0.15f, 0.14f};
+    float intensity = 1.0f;
+
+    bool operator==(const SkyGradient&) const = default;
+};
+
+struct RenderSettings {
+    Tonemap tonemap = Tonemap::Neutral;
+    float exposure = 0.0f;  // in stops (EV): radiance is scaled by 2^exposure
+    DebugView debugView = DebugView::None;
+    bool normalMaps = true;
+    SkyGradient sky;
+};
+
+}  // namespace engine

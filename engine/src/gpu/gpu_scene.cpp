@@ -1,0 +1,255 @@
+#include "engine/gpu_scene.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstring>
+
+#include "engine/commands.h"
+#include "engine/context.h"
+#include "gpu/gpu_types.h"
+#include "gpu/vk_check.h"
+
+namespace engine {
+namespace {
+
+uint32_t mipLevelCount(uint32_t width, uint32_t height) {
+    return uint32_t(std::bit_width(std::max(width, height)));
+}
+
+bool canBlitLinear(const Context& context, VkFormat format) {
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &props);
+    VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
+                                  VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+    return (props.optimalTilingFeatures & needed) == needed;
+}
+
+VkFilter toVk(Filter f) { return f == Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
+
+VkSamplerAddressMode toVk(Wrap w) {
+    switch (w) {
+        case Wrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        case Wrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+        default: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    }
+}
+
+GpuSampler createSampler(const Context& context, const engine::Sampler& s, float maxAnisotropy) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = toVk(s.magFilter);
+    info.minFilter = toVk(s.minFilter);
+    info.mipmapMode = s.mipmapMode == MipmapMode::Linear ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    info.addressModeU = toVk(s.wrapS);
+    info.addressModeV = toVk(s.wrapT);
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    // Without mipmapping, glTF samples level 0 only.
+    info.maxLod = s.mipmapMode == MipmapMode::None ? 0.0f : VK_LOD_CLAMP_NONE;
+    bool anisotropic = maxAnisotropy > 1.0f && context.anisotropySupported() && s.mipmapMode != MipmapMode::None;
+    info.anisotropyEnable = anisotropic;
+    info.maxAnisotropy = anisotropic ? std::min(maxAnisotropy, context.properties().limits.maxSamplerAnisotropy) : 1.0f;
+    VkSampler sampler;
+    VK_CHECK(vkCreateSampler(context.device(), &info, nullptr, &sampler));
+    return GpuSampler(context.device(), sampler);
+}
+
+gpu::MaterialUniforms packMaterial(const Material& m) {
+    gpu::MaterialUniforms u{};
+    u.baseColorFactor = m.baseColorFactor;
+    u.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, m.alphaCutoff);
+    u.factors = {m.metallicFactor, m.roughnessFactor, m.normalScale, m.occlusionStrength};
+    const std::array<const TextureRef*, gpu::kTextureSlots> refs = {
+        &m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.occlusionTexture, &m.emissiveTexture};
+    int mask = 0;
+    for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
+        if (refs[slot]->present()) mask |= 1 << slot;
+        const glm::mat3& t = refs[slot]->transform;  // column-major: t[column][row]
+        u.uvTransform[2 * slot] = {t[0][0], t[1][0], t[2][0], 0.0f};
+        u.uvTransform[2 * slot + 1] = {t[0][1], t[1][1], t[2][1], 0.0f};
+    }
+    u.modes = {int(m.alphaMode), m.doubleSided ? 1 : 0, mask, 0};
+    u.texCoords = {m.baseColorTexture.texCoord, m.metallicRoughnessTexture.texCoord, m.normalTexture.texCoord,
+                   m.occlusionTexture.texCoord};
+    u.texCoords2 = {m.emissiveTexture.texCoord, 0, 0, 0};
+    return u;
+}
+
+}  // namespace
+
+GpuScene::GpuScene(const Context& context, const Scene& scene, VkDescriptorSetLayout materialLayout,
+                   const GpuSceneOptions& options)
+    : scene_(scene) {
+    // Which decoded images are needed, and in which colour space.
+    auto want = [&](const TextureRef& ref, bool srgb) {
+        if (!ref.present()) return;
+        ImageKey key{scene.textures[ref.texture].image, srgb};
+        if (std::find(imageKeys_.begin(), imageKeys_.end(), key) == imageKeys_.end()) imageKeys_.push_back(key);
+    };
+    for (const Material& m : scene.materials) {
+        want(m.baseColorTexture, true);
+        want(m.emissiveTexture, true);
+        want(m.metallicRoughnessTexture, false);
+        want(m.normalTexture, false);
+        want(m.occlusionTexture, false);
+    }
+    uploadBuffersAndImages(context);
+    createSamplers(context, options);
+    createMaterials(context, materialLayout);
+}
+
+int GpuScene::gpuImageFor(int image, bool srgb) const {
+    auto it = std::find(imageKeys_.begin(), imageKeys_.end(), ImageKey{image, srgb});
+    return int(it - imageKeys_.begin());
+}
+
+void GpuScene::uploadBuffersAndImages(const Context& context) {
+    const VkDeviceSize vertexBytes = std::max<VkDeviceSize>(scene_.vertices.size() * sizeof(Vertex), 4);
+    const VkDeviceSize indexBytes = std::max<VkDeviceSize>(scene_.indices.size() * sizeof(uint32_t), 4);
+    vertices_ = Buffer(context, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    indices_ = Buffer(context, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+
+    static const engine::Image white{"white", 1, 1, {255, 255, 255, 255}};
+    std::vector<const engine::Image*> sources;
+    for (const ImageKey& key : imageKeys_) sources.push_back(&scene_.images[key.image]);
+    sources.push_back(&white);
+
+    // One staging buffer holds everything; offsets keep 16-byte alignment.
+    auto align = [](VkDeviceSize v) { return (v + 15) & ~VkDeviceSize(15); };
+    VkDeviceSize total = align(vertexBytes) + align(indexBytes);
+    std::vector<VkDeviceSize> imageOffsets;
+    for (const engine::Image* img : sources) {
+        imageOffsets.push_back(total);
+        total += align(img->rgba8.size());
+    }
+    Buffer staging(context, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    auto* bytes = static_cast<uint8_t*>(staging.mapped());
+    std::memcpy(bytes, scene_.vertices.data(), scene_.vertices.size() * sizeof(Vertex));
+    std::memcpy(bytes + align(vertexBytes), scene_.indices.data(), scene_.indices.size() * sizeof(uint32_t));
+    for (size_t i = 0; i < sources.size(); ++i)
+        std::memcpy(bytes + imageOffsets[i], sources[i]->rgba8.data(), sources[i]->rgba8.size());
+
+    std::vector<uint32_t> levels;
+    for (size_t i = 0; i < sources.size(); ++i) {
+        bool srgb = i < imageKeys_.size() ? imageKeys_[i].srgb : false;
+        ImageDesc desc;
+        desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+        desc.width = sources[i]->width;
+        desc.height = sources[i]->height;
+        desc.mipLevels = canBlitLinear(context, desc.format) ? mipLevelCount(desc.width, desc.height) : 1;
+        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        images_.emplace_back(context, desc);
+    }
+
+    OneShotCommands commands(context);
+    commands.run([&](VkCommandBuffer cmd) {
+        VkBufferCopy vertexCopy{0, 0, scene_.vertices.size() * sizeof(Vertex)};
+        if (vertexCopy.size) vkCmdCopyBuffer(cmd, staging.handle(), vertices_.handle(), 1, &vertexCopy);
+        VkBufferCopy indexCopy{align(vertexBytes), 0, scene_.indices.size() * sizeof(uint32_t)};
+        if (indexCopy.size) vkCmdCopyBuffer(cmd, staging.handle(), indices_.handle(), 1, &indexCopy);
+
+        for (size_t i = 0; i < images_.size(); ++i) {
+            const ImageDesc& desc = images_[i].desc();
+            imageBarrier(cmd, {images_[i].handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                               VK_ACCESS_2_TRANSFER_WRITE_BIT});
+            VkBufferImageCopy region{};
+            region.bufferOffset = imageOffsets[i];
+            region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+            region.imageExtent = {desc.width, desc.height, 1};
+            vkCmdCopyBufferToImage(cmd, staging.handle(), images_[i].handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                                   &region);
+            generateMipmaps(cmd, images_[i].handle(), desc.width, desc.height, desc.mipLevels);
+        }
+
+        // Vertex and index data become visible to the vertex input stage.
+        VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT;
+        barrier.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
+        VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dependency.memoryBarrierCount = 1;
+        dependency.pMemoryBarriers = &barrier;
+        vkCmdPipelineBarrier2(cmd, &dependency);
+    });
+}
+
+void GpuScene::createSamplers(const Context& context, const GpuSceneOptions& options) {
+    for (const engine::Sampler& s : scene_.samplers) samplers_.push_back(createSampler(context, s, options.maxAnisotropy));
+    samplers_.push_back(createSampler(context, engine::Sampler{}, options.maxAnisotropy));
+}
+
+void GpuScene::createMaterials(const Context& context, VkDescriptorSetLayout materialLayout) {
+    VkDevice device = context.device();
+    std::vector<const Material*> materials;
+    for (const Material& m : scene_.materials) materials.push_back(&m);
+    materials.push_back(&scene_.defaultMaterial);
+
+    const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
+    const VkDeviceSize stride = (sizeof(gpu::MaterialUniforms) + alignment - 1) / alignment * alignment;
+    materialUniforms_ = Buffer(context, stride * materials.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    for (size_t i = 0; i < materials.size(); ++i) {
+        gpu::MaterialUniforms u = packMaterial(*materials[i]);
+        std::memcpy(static_cast<uint8_t*>(materialUniforms_.mapped()) + i * stride, &u, sizeof(u));
+    }
+
+    const uint32_t count = uint32_t(materials.size());
+    std::array<VkDescriptorPoolSize, 2> sizes = {{{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
+                                                  {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * gpu::kTextureSlots}}};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = count;
+    poolInfo.poolSizeCount = uint32_t(sizes.size());
+    poolInfo.pPoolSizes = sizes.data();
+    VkDescriptorPool pool;
+    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
+    descriptorPool_ = DescriptorPool(device, pool);
+
+    std::vector<VkDescriptorSetLayout> layouts(count, materialLayout);
+    VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    allocInfo.descriptorPool = pool;
+    allocInfo.descriptorSetCount = count;
+    allocInfo.pSetLayouts = layouts.data();
+    materialSets_.resize(count);
+    VK_CHECK(vkAllocateDescriptorSets(device, &allocInfo, materialSets_.data()));
+
+    const VkSampler defaultSampler = samplers_.back().get();
+    const VkImageView whiteView = images_.back().view();
+    for (uint32_t i = 0; i < count; ++i) {
+        const Material& m = *materials[i];
+        VkDescriptorBufferInfo bufferInfo{materialUniforms_.handle(), i * stride, sizeof(gpu::MaterialUniforms)};
+        const std::array<std::pair<const TextureRef*, bool>, gpu::kTextureSlots> refs = {{{&m.baseColorTexture, true},
+                                                                                          {&m.metallicRoughnessTexture, false},
+                                                                                          {&m.normalTexture, false},
+                                                                                          {&m.occlusionTexture, false},
+                                                                                          {&m.emissiveTexture, true}}};
+        std::array<VkDescriptorImageInfo, gpu::kTextureSlots> imageInfos;
+        for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
+            const TextureRef& ref = *refs[slot].first;
+            imageInfos[slot] = {defaultSampler, whiteView, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            if (!ref.present()) continue;
+            const Texture& texture = scene_.textures[ref.texture];
+            imageInfos[slot].imageView = images_[gpuImageFor(texture.image, refs[slot].second)].view();
+            if (texture.sampler >= 0) imageInfos[slot].sampler = samplers_[texture.sampler].get();
+        }
+        std::array<VkWriteDescriptorSet, 2> writes{};
+        writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[0].dstSet = materialSets_[i];
+        writes[0].dstBinding = 0;
+        writes[0].descriptorCount = 1;
+        writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        writes[0].pBufferInfo = &bufferInfo;
+        writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[1].dstSet = materialSets_[i];
+        writes[1].dstBinding = 1;
+        writes[1].descriptorCount = gpu::kTextureSlots;  // bindings 1..5 are consecutive, so one write fills them
+        writes[1].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        writes[1].pImageInfo = imageInfos.data();
+        vkUpdateDescriptorSets(device, uint32_t(writes.size()), writes.data(), 0, nullptr);
+    }
+}
+
+VkDescriptorSet GpuScene::materialSet(int material) const {
+    return material >= 0 && material < int(scene_.materials.size()) ? materialSets_[material] : materialSets_.back();
+}
+
+}  // namespace engine

@@ -1,0 +1,21 @@
+#include "engine/headless.h"
+
+#include "engine/commands.h"
+#include "engine/readback.h"
+#include "engine/render_target.h"
+#include "engine/renderer.h"
+
+namespace engine {
+
+Pixels renderToPixels(const Context& context, Renderer& renderer, const GpuScene& scene, const RenderTarget& target,
+                      const View& view, const RenderSettings& settings) {
+    Readback readback(context, target.width(), target.height());
+    OneShotCommands commands(context);
+    commands.run([&](VkCommandBuffer cmd) {
+        renderer.record(cmd, 0, target, scene, view, settings);
+        readback.record(cmd, target.color().handle());
+    });
+    return readback.pixels();
+}
+
+}  // namespace engine

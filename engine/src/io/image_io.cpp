@@ -1,0 +1,73 @@
+#include "engine/image_io.h"
+
+#include <atomic>
+#include <system_error>
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "engine/error.h"
+
+namespace engine {
+
+bool canWriteImage(const std::filesystem::path& path) {
+    return !path.extension().empty() && OIIO::ImageOutput::create(path.string()) != nullptr;
+}
+
+void writeImage(const std::filesystem::path& path, const Pixels& pixels, bool keepAlpha) {
+    namespace fs = std::filesystem;
+    auto output = OIIO::ImageOutput::create(path.string());
+    if (!output) throw Error(path.string() + ": cannot write this image format (" + OIIO::geterror() + ")");
+
+    // A name unique to this process and call, in the target's own directory so
+    // that the rename is atomic.
+    static std::atomic<int> counter{0};
+    fs::path temporary = path;
+    temporary.replace_filename("." + path.filename().string() + ".tmp" + std::to_string(getpid()) + "-" +
+                               std::to_string(counter++) + path.extension().string());
+
+    const int channels = keepAlpha ? 4 : 3;
+    OIIO::ImageSpec spec(int(pixels.width), int(pixels.height), channels, OIIO::TypeDesc::UINT8);
+    spec.attribute("png:compressionLevel", 3);  // much faster than the default, barely larger
+    if (!output->open(temporary.string(), spec))
+        throw Error(path.string() + ": cannot write: " + output->geterror());
+    // Strides skip the alpha byte when it is dropped.
+    bool written = output->write_image(OIIO::TypeDesc::UINT8, pixels.rgba.data(), 4, OIIO::AutoStride, OIIO::AutoStride);
+    bool closed = output->close();
+    if (!written || !closed) {
+        std::string message = output->geterror();
+        std::error_code ignored;
+        fs::remove(temporary, ignored);
+        throw Error(path.string() + ": cannot write: " + message);
+    }
+    std::error_code error;
+    fs::rename(temporary, path, error);
+    if (error) {
+        std::error_code ignored;
+        fs::remove(temporary, ignored);
+        throw Error(path.string() + ": cannot write: " + error.message());
+    }
+}
+
+Pixels readImage(const std::filesystem::path& path) {
+    auto input = OIIO::ImageInput::open(path.string());
+    if (!input) throw Error(path.string() + ": cannot read image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = input->spec();
+    Pixels pixels;
+    pixels.width = uint32_t(spec.width);
+    pixels.height = uint32_t(spec.height);
+    pixels.rgba.assign(size_t(spec.width) * spec.height * 4, 255);
+    const int channels = std::min(spec.nchannels, 4);
+    // Read the channels there are into the RGBA layout; grey fills RGB.
+    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.rgba.data(), 4))
+        throw Error(path.string() + ": cannot read image: " + input->geterror());
+    if (channels <= 2)
+        for (size_t i = 0; i < pixels.rgba.size(); i += 4) {
+            if (channels == 2) pixels.rgba[i + 3] = pixels.rgba[i + 1];
+            pixels.rgba[i + 1] = pixels.rgba[i + 2] = pixels.rgba[i];
+        }
+    return pixels;
+}
+
+}  // namespace engine

@@ -1,0 +1,48 @@
+#pragma once
+// Decodes a set of images on worker threads (one per core) while the caller
+// goes on building the rest of the scene.
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/scene.h"
+#include "scene/diagnostics.h"
+#include "scene/image_decode.h"
+
+namespace engine::gltf {
+
+struct ImageJob {
+    EncodedImage encoded;  // the bytes must stay alive until wait() returns
+    std::string label;     // "image 2 ('wood.png')", for messages
+    std::string name;      // Image::name
+};
+
+class ImageBatch {
+public:
+    ImageBatch(std::vector<ImageJob> jobs, uint32_t maxDimension);
+    ~ImageBatch();  // stops the workers without waiting for the remaining jobs
+    ImageBatch(const ImageBatch&) = delete;
+    ImageBatch& operator=(const ImageBatch&) = delete;
+
+    // The decoded images in job order; the first failure (in job order) fails
+    // through diag.
+    std::vector<Image> wait(const Diagnostics& diag);
+
+private:
+    void work();
+    void join();
+
+    std::vector<ImageJob> jobs_;
+    std::vector<size_t> order_;  // largest first, so the last job to start is short
+    uint32_t maxDimension_;
+    std::vector<Image> images_;
+    std::vector<std::string> errors_;
+    std::atomic<size_t> next_{0};
+    std::atomic<bool> cancelled_{false};
+    std::vector<std::thread> workers_;
+};
+
+}  // namespace engine::gltf

@@ -1,0 +1,16 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "frame.glsl"
+#include "environment.glsl"
+#include "tonemap.glsl"
+
+layout(location = 0) in vec2 inNdc;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+    // Two points on this pixel's ray (reverse-Z: depth 1 is the near plane).
+    vec4 nearPoint = frame.inverseViewProjection * vec4(inNdc, 1.0, 1.0);
+    vec4 midPoint = frame.inverseViewProjection * vec4(inNdc, 0.5, 1.0);
+    vec3 direction = normalize(midPoint.xyz / midPoint.w - nearPoint.xyz / nearPoint.w);
+    outColor = vec4(displayTransform(skyRadiance(direction), frame.params.x, frame.modes.y), 1.0);
+}

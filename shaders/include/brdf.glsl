@@ -1,0 +1,58 @@
+// The glTF 2.0 metallic-roughness BRDF (the specification's Appendix B):
+// GGX distribution, height-correlated Smith visibility, Schlick Fresnel,
+// Lambertian diffuse.
+#ifndef BRDF_GLSL
+#define BRDF_GLSL
+
+const float PI = 3.14159265358979;
+
+float distributionGgx(float nDotH, float alpha) {
+    float a2 = alpha * alpha;
+    float d = nDotH * nDotH * (a2 - 1.0) + 1.0;
+    return a2 / (PI * d * d);
+}
+
+float visibilitySmithGgx(float nDotL, float nDotV, float alpha) {
+    float a2 = alpha * alpha;
+    float v = nDotL * sqrt(nDotV * nDotV * (1.0 - a2) + a2);
+    float l = nDotV * sqrt(nDotL * nDotL * (1.0 - a2) + a2);
+    float sum = v + l;
+    return sum > 0.0 ? 0.5 / sum : 0.0;
+}
+
+vec3 fresnelSchlick(vec3 f0, float vDotH) {
+    return f0 + (1.0 - f0) * pow(clamp(1.0 - vDotH, 0.0, 1.0), 5.0);
+}
+
+struct SurfacePoint {
+    vec3 diffuseColor;  // base colour * (1 - metallic)
+    vec3 f0;            // mix(0.04, base colour, metallic)
+    float alpha;        // roughness squared
+    float roughness;
+};
+
+// Outgoing radiance toward v for light of radiance `radiance` arriving along l.
+vec3 shadePunctual(SurfacePoint s, vec3 n, vec3 v, vec3 l, vec3 radiance) {
+    float nDotL = dot(n, l);
+    if (nDotL <= 0.0) return vec3(0.0);
+    float nDotV = max(dot(n, v), 1e-4);
+    vec3 h = normalize(l + v);
+    float nDotH = max(dot(n, h), 0.0);
+    float vDotH = max(dot(v, h), 0.0);
+    vec3 f = fresnelSchlick(s.f0, vDotH);
+    vec3 diffuse = (1.0 - f) * s.diffuseColor / PI;
+    vec3 specular = f * distributionGgx(nDotH, s.alpha) * visibilitySmithGgx(nDotL, nDotV, s.alpha);
+    return (diffuse + specular) * radiance * nDotL;
+}
+
+// Lazarov's analytic fit of the split-sum environment BRDF: the scale and
+// bias applied to f0 for image-based specular light.
+vec2 environmentBrdf(float nDotV, float roughness) {
+    const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
+    const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
+    vec4 r = roughness * c0 + c1;
+    float a004 = min(r.x * r.x, exp2(-9.28 * nDotV)) * r.x + r.y;
+    return vec2(-1.04, 1.04) * a004 + r.zw;
+}
+
+#endif

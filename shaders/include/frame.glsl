@@ -1,0 +1,39 @@
+// Per-frame data shared by every pass; mirrored by engine/src/gpu/gpu_types.h.
+#ifndef FRAME_GLSL
+#define FRAME_GLSL
+
+#define MAX_LIGHTS 16
+#define LIGHT_DIRECTIONAL 0
+#define LIGHT_POINT 1
+#define LIGHT_SPOT 2
+
+#define TONEMAP_NONE 0
+#define TONEMAP_NEUTRAL 1
+#define TONEMAP_ACES 2
+
+#define FLAG_NORMAL_MAPS 1
+
+struct Light {
+    vec4 position;   // xyz world position, w type
+    vec4 direction;  // xyz direction the light travels (unit), w range (0: infinite)
+    vec4 color;      // rgb colour * intensity
+    vec4 spot;       // x angle scale, y angle offset (KHR_lights_punctual's smooth cone)
+};
+
+layout(set = 0, binding = 0, std140) uniform FrameUniforms {
+    mat4 view;
+    mat4 projection;
+    mat4 viewProjection;
+    mat4 inverseViewProjection;
+    vec4 cameraPosition;  // xyz eye; w 1 for perspective, 0 for orthographic
+    vec4 cameraForward;   // xyz direction the orthographic camera looks along
+    vec4 skyZenith;       // the environment gradient, linear radiance
+    vec4 skyHorizon;
+    vec4 skyGround;
+    vec4 irradianceSH[9]; // L2 spherical harmonics of that environment's irradiance / pi
+    vec4 params;          // x exposure multiplier, y environment intensity
+    ivec4 modes;          // x light count, y tone mapping, z debug view, w flags
+    Light lights[MAX_LIGHTS];
+} frame;
+
+#endif

@@ -1,0 +1,125 @@
+// The render tool as a user meets it: exit codes, messages, files written.
+
+#include <algorithm>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "engine/image_io.h"
+#include "run_tool.h"
+#include "test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string renderTool() { return test::envOr("REFLECT_RENDER_TOOL", "render"); }
+
+test::ToolResult render(const std::string& arguments) { return test::runTool(renderTool(), arguments); }
+
+size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
+
+// A valid one-triangle scene, for tests that need one.
+const char* kTriangleGltf = R"({"asset":{"version":"2.0"},
+  "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+  "bufferViews":[{"buffer":0,"byteLength":36}],
+  "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
+  "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+  "nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})";
+
+TEST(RenderCli, HelpAndVersionExitZero) {
+    auto help = render("--help");
+    EXPECT_EQ(help.exitCode, 0);
+    EXPECT_NE(help.out.find("usage: render"), std::string::npos);
+    auto version = render("--version");
+    EXPECT_EQ(version.exitCode, 0);
+    EXPECT_NE(version.out.find("render (reflect)"), std::string::npos);
+}
+
+TEST(RenderCli, DefaultSceneRendersWithTimingLineAndSilentValidation) {
+    fs::path dir = test::outputDir("cli_default");
+    fs::path out = dir / "default.png";
+    auto result = render("-o '" + out.string() + "' --width 320 --height 180 --validate");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(result.err.empty()) << result.err;
+    for (const char* phase : {"load", "upload", "pipelines", "render", "encode", "total"})
+        EXPECT_NE(result.out.find(phase), std::string::npos) << "timing line lacks " << phase << ": " << result.out;
+    engine::Pixels pixels = engine::readImage(out);
+    EXPECT_EQ(pixels.width, 320u);
+    EXPECT_EQ(pixels.height, 180u);
+    // No temporary file is left beside the output.
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+TEST(RenderCli, UsageErrorsExitTwoWithOneLine) {
+    for (const char* args : {"--bogus", "--width", "--width abc", "--width 100000", "--height 0", "--samples 3",
+                             "--tonemap sepia", "--eye 1,2", "--target 1,2,3", "--fov 200 --eye 0,0,1", "a.gltf b.gltf"}) {
+        auto result = render(args);
+        EXPECT_EQ(result.exitCode, 2) << args;
+        EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;
+        EXPECT_EQ(result.err.rfind("render: ", 0), 0u) << args << ": " << result.err;
+    }
+}
+
+struct BadInput {
+    const char* name;
+    const char* fileName;
+    std::string contents;
+    const char* mentions;  // a word the message must contain
+};
+
+class RenderCliBadInput : public testing::TestWithParam<BadInput> {};
+
+TEST_P(RenderCliBadInput, ExitsOneWithOneLineAndWritesNothing) {
+    const BadInput& input = GetParam();
+    fs::path dir = test::outputDir(std::string("cli_bad_") + input.name);
+    fs::path scene = dir / input.fileName;
+    if (!input.contents.empty()) std::ofstream(scene, std::ios::binary) << input.contents;
+    fs::path out = dir / "out.png";
+    // An earlier result must survive a failed run untouched.
+    std::ofstream(out) << "earlier";
+    auto result = render("'" + scene.string() + "' -o '" + out.string() + "'");
+    EXPECT_EQ(result.exitCode, 1) << result.err;
+    EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+    EXPECT_NE(result.err.find(input.mentions), std::string::npos) << result.err;
+    std::ifstream in(out);
+    std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(kept, "earlier");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Inputs, RenderCliBadInput,
+    testing::Values(BadInput{"missing", "nothing-here.gltf", "", "nothing-here.gltf"},
+                    BadInput{"truncated", "truncated.gltf", std::string(kTriangleGltf).substr(0, 120), "truncated.gltf"},
+                    BadInput{"not_gltf", "garbage.glb", "this is not a glb file at all", "garbage.glb"},
+                    BadInput{"required_extension", "ext.gltf",
+                             std::string(R"({"asset":{"version":"2.0"},"extensionsRequired":["KHR_draco_mesh_compression"],)"
+                                         R"("extensionsUsed":["KHR_draco_mesh_compression"]})"),
+                             "KHR_draco_mesh_compression"}),
+    [](const testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+
+TEST(RenderCli, UnwritableOutputIsAnError) {
+    fs::path dir = test::outputDir("cli_unwritable");
+    fs::path scene = dir / "triangle.gltf";
+    std::ofstream(scene) << kTriangleGltf;
+    auto result = render("'" + scene.string() + "' -o /nonexistent-directory/out.png --width 16 --height 16");
+    EXPECT_EQ(result.exitCode, 1);
+    EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+    EXPECT_NE(result.err.find("/nonexistent-directory/out.png"), std::string::npos) << result.err;
+
+    auto unknown = render("'" + scene.string() + "' -o '" + (dir / "out.unknownformat").string() + "'");
+    EXPECT_EQ(unknown.exitCode, 1);
+    EXPECT_NE(unknown.err.find("format"), std::string::npos) << unknown.err;
+}
+
+TEST(RenderCli, CameraIndexOutOfRangeIsAnError) {
+    fs::path dir = test::outputDir("cli_camera");
+    fs::path scene = dir / "triangle.gltf";
+    std::ofstream(scene) << kTriangleGltf;
+    auto result = render("'" + scene.string() + "' -o '" + (dir / "out.png").string() + "' --camera 3");
+    EXPECT_EQ(result.exitCode, 1);
+    EXPECT_NE(result.err.find("camera"), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+}  // namespace

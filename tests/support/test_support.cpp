@@ -1,0 +1,97 @@
+#include "test_support.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include "engine/gpu_scene.h"
+#include "engine/headless.h"
+#include "engine/render_target.h"
+#include "engine/renderer.h"
+
+namespace test {
+
+std::string envOr(const char* name, const std::string& fallback) {
+    const char* value = std::getenv(name);
+    return value && *value ? value : fallback;
+}
+
+std::filesystem::path sourceDir() { return envOr("REFLECT_SOURCE_DIR", "."); }
+
+std::filesystem::path sharedAssetsDir() {
+    return envOr("REFLECT_SHARED_ASSETS", (sourceDir() / ".." / "shared" / "assets").string());
+}
+
+std::filesystem::path outputDir(const std::string& name) {
+    std::filesystem::path dir =
+        std::filesystem::path(envOr("REFLECT_TEST_OUTPUT", (std::filesystem::temp_directory_path() / "reflect-tests").string())) / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+std::unique_ptr<engine::Context> makeValidatedContext() {
+    engine::ContextOptions options;
+    options.validation = true;
+    options.synchronizationValidation = true;
+    return std::make_unique<engine::Context>(options);
+}
+
+engine::Pixels render(const engine::Scene& scene, const engine::View& view, const RenderRequest& request) {
+    // One context for the whole test program: creating one with validation
+    // costs far more than a small render.
+    static std::unique_ptr<engine::Context> context = makeValidatedContext();
+    const uint32_t before = context->validationMessageCount();
+    engine::Pixels pixels;
+    {
+        VkSampleCountFlagBits samples = engine::supportedSampleCount(*context, request.samples);
+        engine::Renderer renderer(*context, samples);
+        engine::GpuScene gpuScene(*context, scene, renderer.materialSetLayout());
+        renderer.warmUp(gpuScene);
+        engine::RenderTarget target(*context, request.width, request.height, samples);
+        pixels = engine::renderToPixels(*context, renderer, gpuScene, target, view, request.settings);
+        vkDeviceWaitIdle(context->device());
+    }
+    EXPECT_EQ(context->validationMessageCount(), before) << "validation reported problems (see stderr)";
+    return pixels;
+}
+
+std::filesystem::path writeGltf(const std::filesystem::path& dir, const std::string& name, const std::string& json) {
+    std::filesystem::path path = dir / (name + ".gltf");
+    std::ofstream(path, std::ios::binary) << json;
+    return path;
+}
+
+std::string base64(const void* data, size_t size) {
+    static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const auto* bytes = static_cast<const uint8_t*>(data);
+    std::string out;
+    for (size_t i = 0; i < size; i += 3) {
+        uint32_t chunk = uint32_t(bytes[i]) << 16;
+        if (i + 1 < size) chunk |= uint32_t(bytes[i + 1]) << 8;
+        if (i + 2 < size) chunk |= bytes[i + 2];
+        out += alphabet[(chunk >> 18) & 63];
+        out += alphabet[(chunk >> 12) & 63];
+        out += i + 1 < size ? alphabet[(chunk >> 6) & 63] : '=';
+        out += i + 2 < size ? alphabet[chunk & 63] : '=';
+    }
+    return out;
+}
+
+float srgbToLinear(float byteValue) {
+    float c = byteValue / 255.0f;
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+glm::vec3 pixelBytes(const engine::Pixels& p, uint32_t x, uint32_t y) {
+    const uint8_t* px = p.at(x, y);
+    return {float(px[0]), float(px[1]), float(px[2])};
+}
+
+glm::vec3 pixelLinear(const engine::Pixels& p, uint32_t x, uint32_t y) {
+    glm::vec3 b = pixelBytes(p, x, y);
+    return {srgbToLinear(b.x), srgbToLinear(b.y), srgbToLinear(b.z)};
+}
+
+}  // namespace test

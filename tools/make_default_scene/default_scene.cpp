@@ -1,0 +1,258 @@
+#include "default_scene.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "mesh_builders.h"
+#include "scene_materials.h"
+
+namespace scenegen {
+namespace {
+
+// glTF sampler enums.
+constexpr int kLinear = 9729;
+constexpr int kLinearMipmapLinear = 9987;
+constexpr int kRepeat = 10497;
+constexpr int kClampToEdge = 33071;
+
+constexpr float kRoomSize = 12.0f;    // floor edge length, metres
+constexpr float kWallHeight = 4.0f;
+
+glm::quat yaw(float degrees) { return glm::angleAxis(glm::radians(degrees), glm::vec3(0.0f, 1.0f, 0.0f)); }
+
+// The rotation that turns a node's -Z (where cameras and lights point)
+// toward `direction`, keeping its +Y as close to world up as possible.
+glm::quat facing(const glm::vec3& direction) {
+    return glm::quatLookAtRH(glm::normalize(direction), glm::vec3(0.0f, 1.0f, 0.0f));
+}
+
+int addImageTexture(GltfBuilder& builder, const TextureImage& image, int sampler) {
+    std::string name = image.fileName.substr(0, image.fileName.rfind('.'));
+    return builder.addTexture(name, builder.addImage(name, image.fileName), sampler);
+}
+
+MaterialTextures addTextures(GltfBuilder& builder, const DefaultSceneImages& images) {
+    const int repeat = builder.addSampler("repeat_trilinear", kLinearMipmapLinear, kLinear, kRepeat, kRepeat);
+    const int clamp = builder.addSampler("clamp_trilinear", kLinearMipmapLinear, kLinear, kClampToEdge, kClampToEdge);
+    MaterialTextures t;
+    t.floorBaseColor = addImageTexture(builder, images.floorBaseColor, repeat);
+    t.brickBaseColor = addImageTexture(builder, images.brick.baseColor, repeat);
+    t.brickNormal = addImageTexture(builder, images.brick.normal, repeat);
+    t.crateBaseColor = addImageTexture(builder, images.crate.baseColor, clamp);
+    t.crateMetalRoughness = addImageTexture(builder, images.crate.metalRoughness, clamp);
+    t.crateOcclusion = addImageTexture(builder, images.crate.occlusion, clamp);
+    t.crateNormal = addImageTexture(builder, images.crate.normal, clamp);
+    t.latticeBaseColor = addImageTexture(builder, images.latticeBaseColor, clamp);
+    return t;
+}
+
+MeshData makeRoomWalls() {
+    // Back, left and right walls, all facing into the room; the front stays
+    // open for the camera. Tangents are up x normal so the bricks stand upright.
+    MeshData walls;
+    const float half = kRoomSize * 0.5f;
+    const float midHeight = kWallHeight * 0.5f;
+    appendFace(walls, {{0.0f, midHeight, -half}, {0.0f, 0.0f, 1.0f}, {1.0f, 0.0f, 0.0f}, kRoomSize, kWallHeight});
+    appendFace(walls, {{-half, midHeight, 0.0f}, {1.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -1.0f}, kRoomSize, kWallHeight});
+    appendFace(walls, {{half, midHeight, 0.0f}, {-1.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, kRoomSize, kWallHeight});
+    return walls;
+}
+
+int addMeshNode(GltfBuilder& builder, const std::string& name, const Transform& transform, int mesh) {
+    const int node = builder.addNode(name, transform);
+    builder.setMesh(node, mesh);
+    return node;
+}
+
+// Two rows of five spheres on a two-step slate stand: red plastic on the
+// low front step, gold on the high back step, so that both rows stay in view
+// over the mirror sphere. Each row is a group scaled to the sphere radius
+// holding unit spheres.
+int addSphereShowcase(GltfBuilder& builder, const Geometry& unitSphere, const DefaultMaterials& materials) {
+    constexpr float kRadius = 0.4f;
+    constexpr float kSpacing = 2.5f;  // in sphere radii: 1 m centre to centre
+    constexpr float kStepWidth = 5.0f;
+    constexpr float kStepDepth = 1.0f;
+    constexpr float kFrontStepHeight = 0.3f;
+    constexpr float kBackStepHeight = 0.8f;
+    constexpr float kFrontZ = 0.5f;   // relative to the showcase
+    constexpr float kBackZ = -0.5f;
+    const glm::quat none(1.0f, 0.0f, 0.0f, 0.0f);
+
+    const int showcase = builder.addNode("sphere_showcase", {{0.0f, 0.0f, -2.9f}});
+    const auto addStep = [&](const std::string& name, float height, float z) {
+        const int mesh = builder.addMesh(
+            name, builder.addGeometry(name, makeBox({kStepWidth, height, kStepDepth})), materials.plinth);
+        builder.addChild(showcase, addMeshNode(builder, name, {{0.0f, height * 0.5f, z}}, mesh));
+    };
+    addStep("plastic_step", kFrontStepHeight, kFrontZ);
+    addStep("gold_step", kBackStepHeight, kBackZ);
+
+    const int plasticRow =
+        builder.addNode("plastic_row", {{0.0f, kFrontStepHeight + kRadius, kFrontZ}, none, glm::vec3(kRadius)});
+    const int goldRow =
+        builder.addNode("gold_row", {{0.0f, kBackStepHeight + kRadius, kBackZ}, none, glm::vec3(kRadius)});
+    builder.addChild(showcase, plasticRow);
+    builder.addChild(showcase, goldRow);
+
+    for (size_t i = 0; i < kRowRoughness.size(); ++i) {
+        const std::string label = roughnessLabel(kRowRoughness[i]);
+        const glm::vec3 offset{(static_cast<float>(i) - 2.0f) * kSpacing, 0.0f, 0.0f};
+        const int plasticMesh = builder.addMesh("sphere_red_plastic_rough_" + label, unitSphere, materials.plastic[i]);
+        const int goldMesh = builder.addMesh("sphere_gold_rough_" + label, unitSphere, materials.gold[i]);
+        builder.addChild(plasticRow, addMeshNode(builder, "plastic_sphere_rough_" + label, {offset}, plasticMesh));
+        builder.addChild(goldRow, addMeshNode(builder, "gold_sphere_rough_" + label, {offset}, goldMesh));
+    }
+    return showcase;
+}
+
+void addLights(GltfBuilder& builder) {
+    {
+        // Key light from the front left, 30 degrees above the horizon: low
+        // enough to rake across the bricks and the tiles.
+        tinygltf::Light sun;
+        sun.name = "key_sun";
+        sun.type = "directional";
+        sun.color = rounded(glm::vec3(1.0f, 0.96f, 0.9f));
+        sun.intensity = 3.0;  // lux
+        const float elevation = glm::radians(30.0f);
+        const float azimuth = glm::radians(-40.0f);  // from +Z toward -X
+        const glm::vec3 towardSun{std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
+                                  std::cos(azimuth) * std::cos(elevation)};
+        const int node = builder.addNode("key_sun", {glm::vec3(0.0f, 6.0f, 0.0f), facing(-towardSun)});
+        builder.setLight(node, builder.addLight(std::move(sun)));
+        builder.addRootNode(node);
+    }
+    {
+        // Warm fill above the crate and the glowing ring, on the left.
+        tinygltf::Light point;
+        point.name = "warm_point";
+        point.type = "point";
+        point.color = rounded(glm::vec3(1.0f, 0.62f, 0.3f));
+        point.intensity = 30.0;  // candela
+        point.range = 9.0;
+        const int node = builder.addNode("warm_point_light", {{-2.2f, 2.4f, 1.6f}});
+        builder.setLight(node, builder.addLight(std::move(point)));
+        builder.addRootNode(node);
+    }
+    {
+        // Cool spot from high front right onto the glass sphere and the
+        // painted block, leaving a visible pool of light on the floor.
+        tinygltf::Light spot;
+        spot.name = "cool_spot";
+        spot.type = "spot";
+        spot.color = rounded(glm::vec3(0.75f, 0.85f, 1.0f));
+        spot.intensity = 80.0;  // candela
+        spot.range = 14.0;
+        spot.spot.innerConeAngle = 0.2;
+        spot.spot.outerConeAngle = 0.4;
+        const glm::vec3 position{3.0f, 3.6f, 3.0f};
+        const glm::vec3 target{2.5f, 0.0f, 0.5f};
+        const int node = builder.addNode("cool_spot_light", {position, facing(target - position)});
+        builder.setLight(node, builder.addLight(std::move(spot)));
+        builder.addRootNode(node);
+    }
+}
+
+void addCamera(GltfBuilder& builder) {
+    tinygltf::Camera camera;
+    camera.name = "main_camera";
+    camera.type = "perspective";
+    camera.perspective.yfov = 0.7;
+    camera.perspective.aspectRatio = round6(16.0 / 9.0);
+    camera.perspective.znear = 0.1;
+    camera.perspective.zfar = 100.0;
+    const glm::vec3 eye{0.0f, 2.9f, 6.0f};
+    const glm::vec3 target{0.0f, 0.75f, -0.6f};
+    const int node = builder.addNode("main_camera", {eye, facing(target - eye)});
+    builder.setCamera(node, builder.addCamera(std::move(camera)));
+    builder.addRootNode(node);
+}
+
+}  // namespace
+
+std::vector<const TextureImage*> DefaultSceneImages::all() const {
+    return {&floorBaseColor, &brick.baseColor, &brick.normal,        &crate.baseColor, &crate.metalRoughness,
+            &crate.occlusion, &crate.normal,   &latticeBaseColor};
+}
+
+DefaultSceneImages makeDefaultSceneImages() {
+    DefaultSceneImages images;
+    images.floorBaseColor = makeFloorBaseColor(256);
+    images.brick = makeBrickTextures(256);
+    images.crate = makeCrateTextures(256);
+    images.latticeBaseColor = makeLatticeBaseColor(256);
+    return images;
+}
+
+void buildDefaultScene(GltfBuilder& builder, const DefaultSceneImages& images) {
+    const DefaultMaterials materials = addDefaultMaterials(builder, addTextures(builder, images));
+    const Geometry unitSphere = builder.addGeometry("unit_sphere", makeSphere(1.0f, 64, 32));
+
+    builder.addRootNode(addMeshNode(
+        builder, "floor", {},
+        builder.addMesh("floor_plane", builder.addGeometry("floor_plane", makeGroundPlane(kRoomSize, kRoomSize)),
+                        materials.floorTiles)));
+    builder.addRootNode(addMeshNode(
+        builder, "room_walls", {},
+        builder.addMesh("room_walls", builder.addGeometry("room_walls", makeRoomWalls()), materials.brickWall)));
+
+    // Centre stage; reflective materials will get a live probe here.
+    builder.addRootNode(addMeshNode(builder, "mirror_sphere",
+                                    {{0.0f, 0.7f, 0.9f}, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), glm::vec3(0.7f)},
+                                    builder.addMesh("sphere_mirror", unitSphere, materials.mirror)));
+
+    builder.addRootNode(addSphereShowcase(builder, unitSphere, materials));
+
+    {
+        // The crate is the one node given as a matrix.
+        const glm::mat4 placement = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(-2.5f, 0.5f, 0.7f)),
+                                                glm::radians(32.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+        const int node = builder.addMatrixNode("riveted_crate", placement);
+        builder.setMesh(node, builder.addMesh("crate_box", builder.addGeometry("crate_box", makeBox(glm::vec3(1.0f))),
+                                              materials.crate));
+        builder.addRootNode(node);
+    }
+
+    builder.addRootNode(addMeshNode(builder, "glass_sphere",
+                                    {{2.1f, 0.5f, 1.5f}, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), glm::vec3(0.5f)},
+                                    builder.addMesh("sphere_glass", unitSphere, materials.glass)));
+
+    builder.addRootNode(addMeshNode(
+        builder, "lattice_screen", {{-3.6f, 0.9f, -2.3f}, yaw(40.0f)},
+        builder.addMesh("lattice_quad", builder.addGeometry("lattice_quad", makeQuad(1.8f, 1.8f)), materials.lattice)));
+
+    {
+        // Stood on edge (ring axis turned from +Y to +Z), then turned a little
+        // so the camera sees the tube's curvature.
+        const glm::quat upright = glm::angleAxis(glm::radians(90.0f), glm::vec3(1.0f, 0.0f, 0.0f));
+        constexpr float kRing = 0.3f, kTube = 0.08f;
+        builder.addRootNode(addMeshNode(
+            builder, "ember_ring", {{-1.25f, kRing + kTube, 1.9f}, yaw(25.0f) * upright},
+            builder.addMesh("ember_torus", builder.addGeometry("ember_torus", makeTorus(kRing, kTube, 64, 24)),
+                            materials.ember)));
+    }
+
+    {
+        // Linear face colours: +X, -X, +Y, -Y, +Z, -Z.
+        const std::array<glm::vec4, 6> faceColors = {{{0.9f, 0.35f, 0.05f, 1.0f},
+                                                      {0.1f, 0.55f, 0.15f, 1.0f},
+                                                      {0.95f, 0.8f, 0.1f, 1.0f},
+                                                      {0.3f, 0.3f, 0.3f, 1.0f},
+                                                      {0.1f, 0.3f, 0.85f, 1.0f},
+                                                      {0.7f, 0.1f, 0.5f, 1.0f}}};
+        builder.addRootNode(addMeshNode(
+            builder, "painted_block", {{3.0f, 0.4f, -0.2f}, yaw(35.0f)},
+            builder.addMesh("painted_block",
+                            builder.addGeometry("painted_block", makeColoredBox(glm::vec3(0.8f), faceColors)),
+                            materials.paintedBlock)));
+    }
+
+    addLights(builder);
+    addCamera(builder);
+}
+
+}  // namespace scenegen

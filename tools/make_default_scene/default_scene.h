@@ -1,0 +1,28 @@
+#pragma once
+// The project's default scene: a small tiled room with a row of plastic and
+// a row of gold spheres of increasing roughness, a mirror sphere in the
+// middle, a textured crate, tinted glass, a cut-out lattice, a glowing ring, a
+// vertex-coloured block, three punctual lights and a 16:9 camera.
+
+#include <vector>
+
+#include "gltf_builder.h"
+#include "procedural_textures.h"
+
+namespace scenegen {
+
+struct DefaultSceneImages {
+    TextureImage floorBaseColor;
+    BrickTextures brick;
+    CrateTextures crate;
+    TextureImage latticeBaseColor;
+
+    std::vector<const TextureImage*> all() const;
+};
+
+DefaultSceneImages makeDefaultSceneImages();
+
+// Adds everything to `builder`; the images are referenced by file name.
+void buildDefaultScene(GltfBuilder& builder, const DefaultSceneImages& images);
+
+}  // namespace scenegen

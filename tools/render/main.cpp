@@ -1,0 +1,115 @@
+// render: a glTF scene in, an image out, no window.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "engine/camera.h"
+#include "engine/context.h"
+#include "engine/error.h"
+#include "engine/gpu_scene.h"
+#include "engine/headless.h"
+#include "engine/image_io.h"
+#include "engine/render_target.h"
+#include "engine/renderer.h"
+#include "engine/scene_loader.h"
+#include "options.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point& start) {
+    auto now = Clock::now();
+    double ms = std::chrono::duration<double, std::milli>(now - start).count();
+    start = now;
+    return ms;
+}
+
+engine::View chooseView(const RenderOptions& options, const engine::Scene& scene) {
+    const float aspect = float(options.width) / float(options.height);
+    if (options.explicitCamera) {
+        const ExplicitCamera& c = *options.explicitCamera;
+        if (glm::length(c.target - c.eye) <= 0.0f) throw engine::Error("--eye and --target are the same point");
+        return engine::viewLookAt(c.eye, c.target, c.up, glm::radians(c.fovDegrees), aspect);
+    }
+    if (options.camera) {
+        if (*options.camera >= int(scene.cameraInstances.size()))
+            throw engine::Error("--camera " + std::to_string(*options.camera) + ": the scene has " +
+                                std::to_string(scene.cameraInstances.size()) + " camera(s)");
+        return engine::viewFromSceneCamera(scene, scene.cameraInstances[*options.camera], aspect);
+    }
+    if (!scene.cameraInstances.empty()) return engine::viewFromSceneCamera(scene, scene.cameraInstances[0], aspect);
+    return engine::viewFramingBounds(scene.bounds, glm::radians(45.0f), aspect);
+}
+
+int run(const RenderOptions& options) {
+    namespace fs = std::filesystem;
+    const fs::path scenePath = options.scene.empty() ? fs::path(REFLECT_DEFAULT_SCENE) : fs::path(options.scene);
+    const fs::path output = options.output.empty() ? fs::path(scenePath.stem().string() + ".png") : fs::path(options.output);
+    if (!engine::canWriteImage(output)) throw engine::Error(output.string() + ": unknown image format (use .png, .jpg, ...)");
+
+    const auto start = Clock::now();
+    auto t = start;
+    engine::Scene scene = engine::loadScene(scenePath);
+    const double loadMs = millisecondsSince(t);
+    for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    const engine::View view = chooseView(options, scene);
+
+    engine::ContextOptions contextOptions;
+    contextOptions.validation = options.validate;
+    contextOptions.deviceIndex = options.device;
+    engine::Context context(contextOptions);
+    const VkSampleCountFlagBits samples = engine::supportedSampleCount(context, options.samples);
+    engine::RenderTarget target(context, options.width, options.height, samples);
+    const double deviceMs = millisecondsSince(t);
+
+    engine::Renderer renderer(context, samples);
+    engine::GpuScene gpuScene(context, scene, renderer.materialSetLayout(), {options.anisotropy});
+    const double uploadMs = millisecondsSince(t);
+    renderer.warmUp(gpuScene);
+    const double pipelinesMs = millisecondsSince(t);
+
+    engine::Pixels pixels = engine::renderToPixels(context, renderer, gpuScene, target, view, options.settings);
+    const double renderMs = millisecondsSince(t);
+    engine::writeImage(output, pixels);
+    const double encodeMs = millisecondsSince(t);
+
+    std::printf("%s: %ux%u on %s | load %.0f ms, device %.0f ms, upload %.0f ms, pipelines %.0f ms, render %.0f ms, "
+                "encode %.0f ms, total %.0f ms\n",
+                output.string().c_str(), options.width, options.height, context.deviceName().c_str(), loadMs, deviceMs,
+                uploadMs, pipelinesMs, renderMs, encodeMs,
+                std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    if (options.validate && context.validationMessageCount() > 0) {
+        std::fprintf(stderr, "render: validation reported %u warning(s) or error(s)\n", context.validationMessageCount());
+        return 3;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    RenderOptions options;
+    try {
+        options = parseOptions(argc, argv);
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "render: %s\n", e.what());
+        return 2;
+    }
+    if (options.help) {
+        std::fputs(usageText(), stdout);
+        return 0;
+    }
+    if (options.version) {
+        std::printf("render (reflect) %s\n", REFLECT_VERSION);
+        return 0;
+    }
+    try {
+        return run(options);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "render: %s\n", e.what());
+        return 1;
+    }
+}
