@@ -19,11 +19,9 @@ target_include_directories(test_support PUBLIC support)
 target_link_libraries(test_support PUBLIC engine GTest::gtest OpenImageIO::OpenImageIO)
 
 file(GLOB loader_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loader/*.cpp)
-if(loader_sources)
 add_executable(loader_tests ${loader_sources})
 target_link_libraries(loader_tests PRIVATE engine_scene GTest::gtest_main)
 gtest_discover_tests(loader_tests PROPERTIES ENVIRONMENT "${TEST_ENVIRONMENT}" TIMEOUT 120)
-endif()
 
 foreach(suite render cli)
   file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)

@@ -1,0 +1,10 @@
+#!/bin/sh
+# Installs what building and testing need, from Debian 12's packages. Run as root.
+set -eu
+export DEBIAN_FRONTEND=noninteractive
+apt-get update
+apt-get install -y --no-install-recommends \
+  build-essential cmake ninja-build pkg-config \
+  libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers glslang-tools \
+  libglfw3-dev libglm-dev libtinygltf-dev libopenimageio-dev libgtest-dev \
+  xvfb xauth
