@@ -151,7 +151,12 @@ std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, int channels, co
     return png;
 }
 
-std::vector<uint8_t> pngHeaderOnly(uint32_t width, uint32_t height) { return pngStart(width, height, 4); }
+std::vector<uint8_t> pngClaimingSize(uint32_t width, uint32_t height) {
+    std::vector<uint8_t> png = pngStart(width, height, 4);
+    putPngChunk(png, "IDAT", zlibStored(std::vector<uint8_t>(64, 0)));
+    putPngChunk(png, "IEND", {});
+    return png;
+}
 
 std::vector<uint8_t> encodeGlb(const std::string& json, const std::vector<uint8_t>& bin) {
     std::string paddedJson = json;
@@ -257,6 +262,12 @@ std::string loadError(const std::filesystem::path& path, const engine::LoadOptio
 
 std::string loadTextError(const TempDir& dir, const std::string& json, const engine::LoadOptions& options) {
     return loadError(dir.write("scene.gltf", json), options);
+}
+
+void expectTextError(const TempDir& dir, const std::string& json, const std::string& expected,
+                     const engine::LoadOptions& options) {
+    const std::string message = loadTextError(dir, json, options);
+    EXPECT_NE(message.find(expected), std::string::npos) << "expected \"" << expected << "\" in: " << message;
 }
 
 }  // namespace loader_test

@@ -61,8 +61,9 @@ private:
 // 8-bit PNG (stored, uncompressed deflate) of `channels` 1 (grey), 2 (grey +
 // alpha), 3 (RGB) or 4 (RGBA); pixels row by row, top first.
 std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, int channels, const std::vector<uint8_t>& pixels);
-// A PNG signature and a valid IHDR chunk claiming width x height, no pixels.
-std::vector<uint8_t> pngHeaderOnly(uint32_t width, uint32_t height);
+// A well-formed PNG header claiming width x height, followed by the pixel
+// data of a far smaller image.
+std::vector<uint8_t> pngClaimingSize(uint32_t width, uint32_t height);
 
 // A GLB with the JSON chunk and, when `bin` is not empty, a BIN chunk.
 std::vector<uint8_t> encodeGlb(const std::string& json, const std::vector<uint8_t>& bin);
@@ -112,6 +113,9 @@ engine::Scene loadText(const TempDir& dir, const std::string& json, const std::s
 // failure when it throws nothing or something else.
 std::string loadError(const std::filesystem::path& path, const engine::LoadOptions& options = {});
 std::string loadTextError(const TempDir& dir, const std::string& json, const engine::LoadOptions& options = {});
+// Loading `json` fails with a message containing `expected`.
+void expectTextError(const TempDir& dir, const std::string& json, const std::string& expected,
+                     const engine::LoadOptions& options = {});
 
 // A unit right triangle in the z = 0 plane (counter-clockwise seen from +Z).
 inline const std::vector<float> kTriangle = {0, 0, 0, 1, 0, 0, 0, 1, 0};

@@ -1,8 +1,9 @@
 #include "default_scene.h"
 
+#include <array>
 #include <cmath>
-#include <numbers>
 #include <string>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -30,7 +31,7 @@ glm::quat facing(const glm::vec3& direction) {
 }
 
 int addImageTexture(GltfBuilder& builder, const TextureImage& image, int sampler) {
-    std::string name = image.fileName.substr(0, image.fileName.rfind('.'));
+    const std::string name = image.fileName.substr(0, image.fileName.rfind('.'));
     return builder.addTexture(name, builder.addImage(name, image.fileName), sampler);
 }
 
@@ -175,8 +176,8 @@ void addCamera(GltfBuilder& builder) {
 }  // namespace
 
 std::vector<const TextureImage*> DefaultSceneImages::all() const {
-    return {&floorBaseColor, &brick.baseColor, &brick.normal,        &crate.baseColor, &crate.metalRoughness,
-            &crate.occlusion, &crate.normal,   &latticeBaseColor};
+    return {&floorBaseColor, &brick.baseColor, &brick.normal,   &crate.baseColor,
+            &crate.metalRoughness, &crate.occlusion, &crate.normal, &latticeBaseColor};
 }
 
 DefaultSceneImages makeDefaultSceneImages() {
@@ -200,7 +201,8 @@ void buildDefaultScene(GltfBuilder& builder, const DefaultSceneImages& images) {
         builder, "room_walls", {},
         builder.addMesh("room_walls", builder.addGeometry("room_walls", makeRoomWalls()), materials.brickWall)));
 
-    // Centre stage; reflective materials will get a live probe here.
+    // Centre stage, where the live reflection probe of a reflective material
+    // sees the whole room.
     builder.addRootNode(addMeshNode(builder, "mirror_sphere",
                                     {{0.0f, 0.7f, 0.9f}, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), glm::vec3(0.7f)},
                                     builder.addMesh("sphere_mirror", unitSphere, materials.mirror)));

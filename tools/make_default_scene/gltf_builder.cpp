@@ -1,7 +1,6 @@
 #include "gltf_builder.h"
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <utility>

@@ -2,6 +2,7 @@
 // The default scene's materials.
 
 #include <array>
+#include <string>
 
 #include "gltf_builder.h"
 

@@ -12,16 +12,21 @@ namespace engine {
 
 class Context;
 
-// Records commands with `record`, submits them and waits for completion.
+// Records commands with `record`, submits them and waits for completion;
+// or, split in two, submits and lets the caller wait later, so that the CPU
+// can prepare the next batch meanwhile.
 class OneShotCommands {
 public:
     explicit OneShotCommands(const Context& context);
     void run(const std::function<void(VkCommandBuffer)>& record);
+    void submit(const std::function<void(VkCommandBuffer)>& record);
+    void wait();  // for the last submit(); returns at once when none is pending
 
 private:
     const Context& context_;
     CommandPool pool_;
     Fence fence_;
+    VkCommandBuffer pending_ = VK_NULL_HANDLE;
 };
 
 struct ImageBarrier {

@@ -23,6 +23,12 @@ OneShotCommands::OneShotCommands(const Context& context) : context_(context) {
 }
 
 void OneShotCommands::run(const std::function<void(VkCommandBuffer)>& record) {
+    submit(record);
+    wait();
+}
+
+void OneShotCommands::submit(const std::function<void(VkCommandBuffer)>& record) {
+    wait();
     VkDevice device = context_.device();
     VK_CHECK(vkResetCommandPool(device, pool_.get(), 0));
     VkCommandBufferAllocateInfo allocInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -40,14 +46,21 @@ void OneShotCommands::run(const std::function<void(VkCommandBuffer)>& record) {
 
     VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     cmdInfo.commandBuffer = cmd;
-    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &cmdInfo;
+    VkSubmitInfo2 submitInfo{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submitInfo.commandBufferInfoCount = 1;
+    submitInfo.pCommandBufferInfos = &cmdInfo;
     VkFence fence = fence_.get();
     VK_CHECK(vkResetFences(device, 1, &fence));
-    VK_CHECK(vkQueueSubmit2(context_.queue(), 1, &submit, fence));
-    VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
-    vkFreeCommandBuffers(device, pool_.get(), 1, &cmd);
+    VK_CHECK(vkQueueSubmit2(context_.queue(), 1, &submitInfo, fence));
+    pending_ = cmd;
+}
+
+void OneShotCommands::wait() {
+    if (!pending_) return;
+    VkFence fence = fence_.get();
+    VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+    vkFreeCommandBuffers(context_.device(), pool_.get(), 1, &pending_);
+    pending_ = VK_NULL_HANDLE;
 }
 
 void imageBarrier(VkCommandBuffer cmd, const ImageBarrier& b) {

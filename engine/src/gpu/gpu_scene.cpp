@@ -103,34 +103,19 @@ int GpuScene::gpuImageFor(int image, bool srgb) const {
 }
 
 void GpuScene::uploadBuffersAndImages(const Context& context) {
-    const VkDeviceSize vertexBytes = std::max<VkDeviceSize>(scene_.vertices.size() * sizeof(Vertex), 4);
-    const VkDeviceSize indexBytes = std::max<VkDeviceSize>(scene_.indices.size() * sizeof(uint32_t), 4);
-    vertices_ = Buffer(context, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-    indices_ = Buffer(context, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    const VkDeviceSize vertexBytes = scene_.vertices.size() * sizeof(Vertex);
+    const VkDeviceSize indexBytes = scene_.indices.size() * sizeof(uint32_t);
+    vertices_ = Buffer(context, std::max<VkDeviceSize>(vertexBytes, 4),
+                       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    indices_ = Buffer(context, std::max<VkDeviceSize>(indexBytes, 4),
+                      VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
 
     static const engine::Image white{"white", 1, 1, {255, 255, 255, 255}};
     std::vector<const engine::Image*> sources;
     for (const ImageKey& key : imageKeys_) sources.push_back(&scene_.images[key.image]);
     sources.push_back(&white);
-
-    // One staging buffer holds everything; offsets keep 16-byte alignment.
-    auto align = [](VkDeviceSize v) { return (v + 15) & ~VkDeviceSize(15); };
-    VkDeviceSize total = align(vertexBytes) + align(indexBytes);
-    std::vector<VkDeviceSize> imageOffsets;
-    for (const engine::Image* img : sources) {
-        imageOffsets.push_back(total);
-        total += align(img->rgba8.size());
-    }
-    Buffer staging(context, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
-    auto* bytes = static_cast<uint8_t*>(staging.mapped());
-    std::memcpy(bytes, scene_.vertices.data(), scene_.vertices.size() * sizeof(Vertex));
-    std::memcpy(bytes + align(vertexBytes), scene_.indices.data(), scene_.indices.size() * sizeof(uint32_t));
-    for (size_t i = 0; i < sources.size(); ++i)
-        std::memcpy(bytes + imageOffsets[i], sources[i]->rgba8.data(), sources[i]->rgba8.size());
-
-    std::vector<uint32_t> levels;
     for (size_t i = 0; i < sources.size(); ++i) {
-        bool srgb = i < imageKeys_.size() ? imageKeys_[i].srgb : false;
+        bool srgb = i < imageKeys_.size() && imageKeys_[i].srgb;
         ImageDesc desc;
         desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
         desc.width = sources[i]->width;
@@ -140,38 +125,58 @@ void GpuScene::uploadBuffersAndImages(const Context& context) {
         images_.emplace_back(context, desc);
     }
 
-    OneShotCommands commands(context);
-    commands.run([&](VkCommandBuffer cmd) {
-        VkBufferCopy vertexCopy{0, 0, scene_.vertices.size() * sizeof(Vertex)};
-        if (vertexCopy.size) vkCmdCopyBuffer(cmd, staging.handle(), vertices_.handle(), 1, &vertexCopy);
-        VkBufferCopy indexCopy{align(vertexBytes), 0, scene_.indices.size() * sizeof(uint32_t)};
-        if (indexCopy.size) vkCmdCopyBuffer(cmd, staging.handle(), indices_.handle(), 1, &indexCopy);
+    // Two staging buffers, each as large as the largest single upload, take
+    // turns: the CPU fills one while the device copies from the other. Fresh
+    // memory is expensive to touch the first time (page faults), so reusing
+    // two small buffers beats one that holds everything.
+    VkDeviceSize largest = vertexBytes + indexBytes;
+    for (const engine::Image* image : sources) largest = std::max<VkDeviceSize>(largest, image->rgba8.size());
+    std::array<Buffer, 2> staging;
+    std::array<OneShotCommands, 2> commands{OneShotCommands(context), OneShotCommands(context)};
+    for (int i = 0; i < 2; ++i) staging[i] = Buffer(context, largest, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
 
-        for (size_t i = 0; i < images_.size(); ++i) {
-            const ImageDesc& desc = images_[i].desc();
-            imageBarrier(cmd, {images_[i].handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
-                               VK_ACCESS_2_TRANSFER_WRITE_BIT});
-            VkBufferImageCopy region{};
-            region.bufferOffset = imageOffsets[i];
-            region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-            region.imageExtent = {desc.width, desc.height, 1};
-            vkCmdCopyBufferToImage(cmd, staging.handle(), images_[i].handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                                   &region);
-            generateMipmaps(cmd, images_[i].handle(), desc.width, desc.height, desc.mipLevels);
-        }
-
+    // Geometry first, in one batch.
+    auto* bytes = static_cast<uint8_t*>(staging[0].mapped());
+    std::memcpy(bytes, scene_.vertices.data(), vertexBytes);
+    std::memcpy(bytes + vertexBytes, scene_.indices.data(), indexBytes);
+    commands[0].submit([&](VkCommandBuffer cmd) {
+        VkBufferCopy vertexCopy{0, 0, vertexBytes};
+        if (vertexBytes) vkCmdCopyBuffer(cmd, staging[0].handle(), vertices_.handle(), 1, &vertexCopy);
+        VkBufferCopy indexCopy{vertexBytes, 0, indexBytes};
+        if (indexBytes) vkCmdCopyBuffer(cmd, staging[0].handle(), indices_.handle(), 1, &indexCopy);
         // Vertex and index data become visible to the vertex input stage.
         VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
         barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
         barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT;
+        barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
         barrier.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
         VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
         dependency.memoryBarrierCount = 1;
         dependency.pMemoryBarriers = &barrier;
         vkCmdPipelineBarrier2(cmd, &dependency);
     });
+
+    // Then one image per batch, with its mip chain made on the device.
+    for (size_t i = 0; i < images_.size(); ++i) {
+        const size_t slot = (i + 1) % 2;
+        commands[slot].wait();
+        std::memcpy(staging[slot].mapped(), sources[i]->rgba8.data(), sources[i]->rgba8.size());
+        const GpuImage& image = images_[i];
+        commands[slot].submit([&](VkCommandBuffer cmd) {
+            const ImageDesc& desc = image.desc();
+            imageBarrier(cmd, {image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                               VK_ACCESS_2_TRANSFER_WRITE_BIT});
+            VkBufferImageCopy region{};
+            region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+            region.imageExtent = {desc.width, desc.height, 1};
+            vkCmdCopyBufferToImage(cmd, staging[slot].handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                   1, &region);
+            generateMipmaps(cmd, image.handle(), desc.width, desc.height, desc.mipLevels);
+        });
+    }
+    commands[0].wait();
+    commands[1].wait();
 }
 
 void GpuScene::createSamplers(const Context& context, const GpuSceneOptions& options) {

@@ -1,0 +1,266 @@
+// Materials, texture references with KHR_texture_transform, samplers.
+
+#include <glm/gtc/constants.hpp>
+
+#include "loader_test_support.h"
+
+using namespace loader_test;
+
+namespace {
+
+std::string pngImage() {
+    return R"({"uri":")" + dataUri(encodePng(1, 1, 4, {255, 255, 255, 255}), "image/png") + "\"}";
+}
+
+// One image, one texture (with `textureExtra` members), and `materials`.
+GltfBuilder withMaterials(const std::vector<std::string>& materials, const std::string& textureExtra = "") {
+    GltfBuilder g;
+    g.images.push_back(pngImage());
+    g.textures.push_back(R"({"source":0)" + (textureExtra.empty() ? "" : "," + textureExtra) + "}");
+    g.materials = materials;
+    return g;
+}
+
+glm::vec2 transformUv(const engine::TextureRef& ref, glm::vec2 uv) { return glm::vec2(ref.transform * glm::vec3(uv, 1)); }
+
+void expectNear(glm::vec2 actual, glm::vec2 expected) {
+    EXPECT_NEAR(actual.x, expected.x, 1e-6f);
+    EXPECT_NEAR(actual.y, expected.y, 1e-6f);
+}
+
+}  // namespace
+
+TEST(Materials, EveryFactorAndTexture) {
+    TempDir dir;
+    GltfBuilder g = withMaterials({R"({
+        "name": "painted",
+        "pbrMetallicRoughness": {
+            "baseColorFactor": [0.5, 0.25, 0.125, 0.75],
+            "baseColorTexture": {"index": 0, "texCoord": 1},
+            "metallicFactor": 0.3,
+            "roughnessFactor": 0.6,
+            "metallicRoughnessTexture": {"index": 0}
+        },
+        "normalTexture": {"index": 0, "scale": 0.8},
+        "occlusionTexture": {"index": 0, "strength": 0.4},
+        "emissiveTexture": {"index": 0},
+        "emissiveFactor": [1, 0.5, 0.25],
+        "alphaMode": "MASK",
+        "alphaCutoff": 0.3,
+        "doubleSided": true
+    })"});
+    const engine::Scene scene = loadText(dir, g.json());
+    ASSERT_EQ(scene.materials.size(), 1u);
+    const engine::Material& m = scene.materials[0];
+    EXPECT_EQ(m.name, "painted");
+    EXPECT_EQ(m.baseColorFactor, glm::vec4(0.5f, 0.25f, 0.125f, 0.75f));
+    EXPECT_EQ(m.baseColorTexture.texture, 0);
+    EXPECT_EQ(m.baseColorTexture.texCoord, 1);
+    EXPECT_FLOAT_EQ(m.metallicFactor, 0.3f);
+    EXPECT_FLOAT_EQ(m.roughnessFactor, 0.6f);
+    EXPECT_TRUE(m.metallicRoughnessTexture.present());
+    EXPECT_TRUE(m.normalTexture.present());
+    EXPECT_FLOAT_EQ(m.normalScale, 0.8f);
+    EXPECT_TRUE(m.occlusionTexture.present());
+    EXPECT_FLOAT_EQ(m.occlusionStrength, 0.4f);
+    EXPECT_TRUE(m.emissiveTexture.present());
+    EXPECT_EQ(m.emissiveFactor, glm::vec3(1, 0.5f, 0.25f));
+    EXPECT_FLOAT_EQ(m.emissiveStrength, 1.0f);
+    EXPECT_EQ(m.alphaMode, engine::AlphaMode::Mask);
+    EXPECT_FLOAT_EQ(m.alphaCutoff, 0.3f);
+    EXPECT_TRUE(m.doubleSided);
+    EXPECT_EQ(m.baseColorTexture.transform, glm::mat3(1.0f));
+}
+
+TEST(Materials, DefaultsOfAnEmptyMaterial) {
+    TempDir dir;
+    GltfBuilder g;
+    g.materials = {"{}", R"({"alphaMode":"BLEND"})"};
+    const engine::Scene scene = loadText(dir, g.json());
+    const engine::Material& m = scene.materials[0];
+    EXPECT_EQ(m.baseColorFactor, glm::vec4(1));
+    EXPECT_FLOAT_EQ(m.metallicFactor, 1.0f);
+    EXPECT_FLOAT_EQ(m.roughnessFactor, 1.0f);
+    EXPECT_FALSE(m.baseColorTexture.present());
+    EXPECT_EQ(m.emissiveFactor, glm::vec3(0));
+    EXPECT_EQ(m.alphaMode, engine::AlphaMode::Opaque);
+    EXPECT_FLOAT_EQ(m.alphaCutoff, 0.5f);
+    EXPECT_FALSE(m.doubleSided);
+    EXPECT_EQ(scene.materials[1].alphaMode, engine::AlphaMode::Blend);
+}
+
+TEST(Materials, PrimitiveMaterialIndex) {
+    TempDir dir;
+    GltfBuilder g;
+    g.materials = {"{}", "{}"};
+    g.addPositions(kTriangle);
+    g.meshes.push_back(R"({"primitives":[{"attributes":{"POSITION":0},"material":1},{"attributes":{"POSITION":0}}]})");
+    const engine::Scene scene = loadText(dir, g.json());
+    EXPECT_EQ(scene.meshes[0].primitives[0].material, 1);
+    EXPECT_EQ(scene.meshes[0].primitives[1].material, -1);
+}
+
+TEST(Materials, EmissiveStrength) {
+    TempDir dir;
+    GltfBuilder g;
+    g.materials = {R"({"emissiveFactor":[1,1,1],"extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":6.5}}})"};
+    g.extraMembers = R"("extensionsUsed":["KHR_materials_emissive_strength"])";
+    const engine::Scene scene = loadText(dir, g.json());
+    EXPECT_FLOAT_EQ(scene.materials[0].emissiveStrength, 6.5f);
+    EXPECT_TRUE(scene.warnings.empty());
+}
+
+TEST(Materials, TextureTransformFollowsTheSpecExample) {
+    TempDir dir;
+    // KHR_texture_transform's example: the lower left quadrant of the image,
+    // rotated clockwise by 90 degrees.
+    GltfBuilder g = withMaterials({R"({"emissiveTexture":{"index":0,"extensions":{"KHR_texture_transform":
+                                      {"offset":[0,1],"rotation":1.57079632679,"scale":[0.5,0.5]}}}})"});
+    const engine::Scene scene = loadText(dir, g.json());
+    const engine::TextureRef& ref = scene.materials[0].emissiveTexture;
+    expectNear(transformUv(ref, {0, 0}), {0, 1});
+    expectNear(transformUv(ref, {1, 0}), {0, 0.5f});
+    expectNear(transformUv(ref, {0, 1}), {0.5f, 1});
+    expectNear(transformUv(ref, {1, 1}), {0.5f, 0.5f});
+}
+
+TEST(Materials, TextureTransformOrderIsTranslateRotateScale) {
+    TempDir dir;
+    GltfBuilder g = withMaterials({R"({"normalTexture":{"index":0,"texCoord":0,"extensions":{"KHR_texture_transform":
+                                      {"offset":[0.25,0.5],"rotation":0.5,"scale":[2,3],"texCoord":1}}}})"});
+    const engine::Scene scene = loadText(dir, g.json());
+    const engine::TextureRef& ref = scene.materials[0].normalTexture;
+    EXPECT_EQ(ref.texCoord, 1);  // the extension overrides the textureInfo
+    // uv (1, 1): scaled (2, 3); rotated u' = cos 2 + sin 3, v' = -sin 2 + cos 3; then offset.
+    const float c = std::cos(0.5f), s = std::sin(0.5f);
+    expectNear(transformUv(ref, {1, 1}), {0.25f + 2 * c + 3 * s, 0.5f - 2 * s + 3 * c});
+}
+
+TEST(Materials, UnsupportedTexCoordFallsBackWithAWarning) {
+    TempDir dir;
+    GltfBuilder g = withMaterials({R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":0,"texCoord":2}}})"});
+    const engine::Scene scene = loadText(dir, g.json());
+    EXPECT_EQ(scene.materials[0].baseColorTexture.texCoord, 0);
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("uses TEXCOORD_2"), std::string::npos) << scene.warnings[0];
+}
+
+TEST(Samplers, FiltersAndWrapModesMapToEngineEnums) {
+    TempDir dir;
+    GltfBuilder g;
+    g.samplers = {
+        "{}",
+        R"({"magFilter":9728,"minFilter":9728,"wrapS":33071,"wrapT":33648})",
+        R"({"magFilter":9729,"minFilter":9729})",
+        R"({"minFilter":9984})",
+        R"({"minFilter":9985})",
+        R"({"minFilter":9986})",
+        R"({"minFilter":9987})",
+    };
+    g.images.push_back(pngImage());
+    g.textures = {R"({"source":0,"sampler":1})", R"({"source":0})"};
+    const engine::Scene scene = loadText(dir, g.json());
+    ASSERT_EQ(scene.samplers.size(), 7u);
+    using engine::Filter;
+    using engine::MipmapMode;
+    using engine::Wrap;
+    const auto expect = [&](size_t i, Filter mag, Filter min, MipmapMode mip) {
+        EXPECT_EQ(scene.samplers[i].magFilter, mag) << "sampler " << i;
+        EXPECT_EQ(scene.samplers[i].minFilter, min) << "sampler " << i;
+        EXPECT_EQ(scene.samplers[i].mipmapMode, mip) << "sampler " << i;
+    };
+    expect(0, Filter::Linear, Filter::Linear, MipmapMode::Linear);
+    expect(1, Filter::Nearest, Filter::Nearest, MipmapMode::None);
+    expect(2, Filter::Linear, Filter::Linear, MipmapMode::None);
+    expect(3, Filter::Linear, Filter::Nearest, MipmapMode::Nearest);
+    expect(4, Filter::Linear, Filter::Linear, MipmapMode::Nearest);
+    expect(5, Filter::Linear, Filter::Nearest, MipmapMode::Linear);
+    expect(6, Filter::Linear, Filter::Linear, MipmapMode::Linear);
+    EXPECT_EQ(scene.samplers[0].wrapS, Wrap::Repeat);
+    EXPECT_EQ(scene.samplers[0].wrapT, Wrap::Repeat);
+    EXPECT_EQ(scene.samplers[1].wrapS, Wrap::ClampToEdge);
+    EXPECT_EQ(scene.samplers[1].wrapT, Wrap::MirroredRepeat);
+    EXPECT_EQ(scene.textures[0].sampler, 1);
+    EXPECT_EQ(scene.textures[1].sampler, -1);
+    EXPECT_EQ(scene.textures[0].image, 0);
+    EXPECT_EQ(scene.images.size(), 1u);  // shared by both textures
+}
+
+TEST(MaterialErrors, MaterialIndexOutOfRange) {
+    TempDir dir;
+    GltfBuilder g;
+    g.materials = {"{}"};
+    g.addPositions(kTriangle);
+    g.meshes.push_back(R"({"name":"rock","primitives":[{"attributes":{"POSITION":0},"material":4}]})");
+    const std::string message = loadTextError(dir, g.json());
+    EXPECT_NE(message.find("mesh 0 ('rock') primitive 0: material 4 is out of range (the file has 1)"),
+              std::string::npos)
+        << message;
+}
+
+TEST(MaterialErrors, TextureIndexOutOfRange) {
+    TempDir dir;
+    GltfBuilder g = withMaterials({R"({"name":"m","occlusionTexture":{"index":3}})"});
+    const std::string message = loadTextError(dir, g.json());
+    EXPECT_NE(message.find("material 0 ('m') occlusionTexture: texture 3 is out of range (the file has 1)"),
+              std::string::npos)
+        << message;
+}
+
+TEST(MaterialErrors, InvalidValues) {
+    TempDir dir;
+    expectTextError(dir, withMaterials({R"({"alphaMode":"SOMETIMES"})"}).json(),
+                    "material 0 has an invalid alphaMode 'SOMETIMES'");
+    expectTextError(dir, withMaterials({R"({"pbrMetallicRoughness":{"baseColorFactor":[1,1,1]}})"}).json(),
+                    "`baseColorFactor` parameter in pbrMetallicRoughness must be 4");
+    expectTextError(dir,
+                    withMaterials({R"({"emissiveTexture":{"index":0,"extensions":
+                                      {"KHR_texture_transform":{"offset":[1]}}}})"}).json(),
+                    "'offset' is not an array of 2 numbers");
+    expectTextError(dir,
+                    withMaterials({R"({"extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":-1}}})"})
+                        .json(),
+                    "KHR_materials_emissive_strength is negative");
+}
+
+TEST(TextureErrors, TextureWithoutSource) {
+    TempDir dir;
+    GltfBuilder g;
+    g.textures = {R"({"name":"t"})"};
+    EXPECT_NE(loadTextError(dir, g.json()).find("texture 0 ('t') has no source image"), std::string::npos);
+}
+
+TEST(TextureErrors, TextureWithOnlyAnExtensionSource) {
+    TempDir dir;
+    GltfBuilder g;
+    g.images.push_back(R"({"uri":"a.ktx2"})");
+    g.textures = {R"({"extensions":{"KHR_texture_basisu":{"source":0}}})"};
+    const std::string message = loadTextError(dir, g.json());
+    EXPECT_NE(message.find("texture 0 has no PNG or JPEG source, only one from unsupported extension "
+                           "KHR_texture_basisu"),
+              std::string::npos)
+        << message;
+}
+
+TEST(TextureErrors, ImageAndSamplerIndicesOutOfRange) {
+    TempDir dir;
+    GltfBuilder g;
+    g.images.push_back(pngImage());
+    g.textures = {R"({"source":1})"};
+    EXPECT_NE(loadTextError(dir, g.json()).find("texture 0: image 1 is out of range (the file has 1)"),
+              std::string::npos);
+    g.textures = {R"({"source":0,"sampler":0})"};
+    EXPECT_NE(loadTextError(dir, g.json()).find("texture 0: sampler 0 is out of range (the file has 0)"),
+              std::string::npos);
+}
+
+TEST(TextureErrors, InvalidSamplerEnums) {
+    TempDir dir;
+    GltfBuilder g;
+    g.samplers = {R"({"wrapS":1234})"};
+    EXPECT_NE(loadTextError(dir, g.json()).find("sampler 0 has an invalid wrap mode 1234"), std::string::npos);
+    g.samplers = {R"({"magFilter":9984})"};
+    EXPECT_NE(loadTextError(dir, g.json()).find("sampler 0 has an invalid magFilter 9984"), std::string::npos);
+    g.samplers = {R"({"minFilter":1})"};
+    EXPECT_NE(loadTextError(dir, g.json()).find("sampler 0 has an invalid minFilter 1"), std::string::npos);
+}
