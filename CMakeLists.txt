@@ -26,7 +26,9 @@ foreach(_dir IN LISTS _oiio_includes)
 endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
 
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+# -Wmissing-field-initializers fires on every `VkFoo info{sType}`; GCC 12's
+# -Wrestrict reports std::string concatenation falsely (GCC bug 105329).
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Wno-restrict)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)

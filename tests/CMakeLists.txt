@@ -1,34 +1,31 @@
 include(GoogleTest)
 
-# Every test runs on lavapipe with nothing else probed, so results do not
-# depend on the machine's GPU. Mesa's shader cache stays in the build tree.
-set(LAVAPIPE_ICD /usr/share/vulkan/icd.d/lvp_icd.x86_64.json)
-set(TEST_ENVIRONMENT
-  VK_DRIVER_FILES=${LAVAPIPE_ICD}
-  VK_ICD_FILENAMES=${LAVAPIPE_ICD}
-  MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache
-  REFLECT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-  REFLECT_SHARED_ASSETS=${PROJECT_SOURCE_DIR}/../shared/assets
-  REFLECT_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output
-  REFLECT_RENDER_TOOL=$<TARGET_FILE:render>
-  REFLECT_MAKE_SCENE_TOOL=$<TARGET_FILE:make_default_scene>)
+# What the tests need to find, compiled in. The test support library also
+# points the Vulkan loader at lavapipe (unless the environment already names
+# a driver), so results do not depend on the machine's GPU.
+set(TEST_DEFINITIONS
+  REFLECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  REFLECT_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
+  REFLECT_MESA_SHADER_CACHE="${CMAKE_BINARY_DIR}/mesa-shader-cache"
+  REFLECT_RENDER_TOOL="$<TARGET_FILE:render>"
+  REFLECT_MAKE_SCENE_TOOL="$<TARGET_FILE:make_default_scene>")
 
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(test_support PUBLIC support)
 target_link_libraries(test_support PUBLIC engine GTest::gtest OpenImageIO::OpenImageIO)
+target_compile_definitions(test_support PUBLIC ${TEST_DEFINITIONS})
 
 file(GLOB loader_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loader/*.cpp)
 add_executable(loader_tests ${loader_sources})
 target_link_libraries(loader_tests PRIVATE engine_scene GTest::gtest_main)
-gtest_discover_tests(loader_tests PROPERTIES ENVIRONMENT "${TEST_ENVIRONMENT}" TIMEOUT 120)
+target_compile_definitions(loader_tests PRIVATE ${TEST_DEFINITIONS})
+gtest_discover_tests(loader_tests PROPERTIES TIMEOUT 120)
 
 foreach(suite render cli)
   file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
   add_executable(${suite}_tests ${suite_sources})
   target_link_libraries(${suite}_tests PRIVATE test_support GTest::gtest_main TinyGLTF::TinyGLTF)
-  gtest_discover_tests(${suite}_tests
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "${TEST_ENVIRONMENT}" TIMEOUT 600)
+  gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 add_dependencies(cli_tests render make_default_scene)

@@ -19,7 +19,7 @@ std::string readFile(const fs::path& path) {
 
 TEST(DefaultSceneGenerator, ReproducesTheCommittedSceneByteForByte) {
     const fs::path dir = test::outputDir("generated_default_scene");
-    auto result = test::runTool(test::envOr("REFLECT_MAKE_SCENE_TOOL", "make_default_scene"), "'" + dir.string() + "'");
+    auto result = test::runTool(REFLECT_MAKE_SCENE_TOOL, "'" + dir.string() + "'");
     ASSERT_EQ(result.exitCode, 0) << result.err;
 
     const fs::path committed = test::sourceDir() / "scenes" / "default";

@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string renderTool() { return test::envOr("REFLECT_RENDER_TOOL", "render"); }
+std::string renderTool() { return REFLECT_RENDER_TOOL; }
 
 test::ToolResult render(const std::string& arguments) { return test::runTool(renderTool(), arguments); }
 
@@ -67,6 +67,8 @@ struct BadInput {
     std::string contents;
     const char* mentions;  // a word the message must contain
 };
+
+void PrintTo(const BadInput& input, std::ostream* out) { *out << input.name; }
 
 class RenderCliBadInput : public testing::TestWithParam<BadInput> {};
 

@@ -24,10 +24,14 @@ void expectNear(const glm::vec3& actual, const glm::vec3& expected) {
 }
 
 std::string chain(int length) {
-    std::string nodes;
-    for (int i = 0; i < length; ++i)
-        nodes += (i ? "," : "") + (i + 1 < length ? R"({"children":[)" + std::to_string(i + 1) + "]}" : "{}");
-    return R"({"asset":{"version":"2.0"},"nodes":[)" + nodes + "]}";
+    std::string json = R"({"asset":{"version":"2.0"},"nodes":[)";
+    for (int i = 0; i + 1 < length; ++i) {
+        json += R"({"children":[)";
+        json += std::to_string(i + 1);
+        json += "]},";
+    }
+    json += "{}]}";
+    return json;
 }
 
 }  // namespace

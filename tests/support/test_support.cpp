@@ -11,13 +11,27 @@
 #include "engine/renderer.h"
 
 namespace test {
+namespace {
+
+// Before any Vulkan call: lavapipe only, and Mesa's shader cache in the build tree.
+const bool kEnvironmentReady = [] {
+    const char* lavapipe = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json";
+    if (!std::getenv("VK_DRIVER_FILES") && !std::getenv("VK_ICD_FILENAMES")) {
+        setenv("VK_DRIVER_FILES", lavapipe, 1);
+        setenv("VK_ICD_FILENAMES", lavapipe, 1);  // older loaders read this name
+    }
+    setenv("MESA_SHADER_CACHE_DIR", REFLECT_MESA_SHADER_CACHE, 0);
+    return true;
+}();
+
+}  // namespace
 
 std::string envOr(const char* name, const std::string& fallback) {
     const char* value = std::getenv(name);
     return value && *value ? value : fallback;
 }
 
-std::filesystem::path sourceDir() { return envOr("REFLECT_SOURCE_DIR", "."); }
+std::filesystem::path sourceDir() { return envOr("REFLECT_SOURCE_DIR", REFLECT_SOURCE_DIR); }
 
 std::filesystem::path sharedAssetsDir() {
     return envOr("REFLECT_SHARED_ASSETS", (sourceDir() / ".." / "shared" / "assets").string());
@@ -25,7 +39,7 @@ std::filesystem::path sharedAssetsDir() {
 
 std::filesystem::path outputDir(const std::string& name) {
     std::filesystem::path dir =
-        std::filesystem::path(envOr("REFLECT_TEST_OUTPUT", (std::filesystem::temp_directory_path() / "reflect-tests").string())) / name;
+        std::filesystem::path(envOr("REFLECT_TEST_OUTPUT", REFLECT_TEST_OUTPUT)) / name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

@@ -48,7 +48,11 @@ int run(const RenderOptions& options) {
     namespace fs = std::filesystem;
     const fs::path scenePath = options.scene.empty() ? fs::path(REFLECT_DEFAULT_SCENE) : fs::path(options.scene);
     const fs::path output = options.output.empty() ? fs::path(scenePath.stem().string() + ".png") : fs::path(options.output);
+    // Output problems are found before the work, not after it.
     if (!engine::canWriteImage(output)) throw engine::Error(output.string() + ": unknown image format (use .png, .jpg, ...)");
+    const fs::path outputDirectory = output.parent_path().empty() ? fs::path(".") : output.parent_path();
+    if (!fs::is_directory(outputDirectory))
+        throw engine::Error(output.string() + ": cannot write: directory " + outputDirectory.string() + " does not exist");
 
     const auto start = Clock::now();
     auto t = start;

@@ -17,6 +17,8 @@ bool canWriteImage(const std::filesystem::path& path) {
 
 void writeImage(const std::filesystem::path& path, const Pixels& pixels, bool keepAlpha) {
     namespace fs = std::filesystem;
+    const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    if (!fs::is_directory(directory)) throw Error(path.string() + ": cannot write: directory " + directory.string() + " does not exist");
     auto output = OIIO::ImageOutput::create(path.string());
     if (!output) throw Error(path.string() + ": cannot write this image format (" + OIIO::geterror() + ")");
 
@@ -31,7 +33,7 @@ void writeImage(const std::filesystem::path& path, const Pixels& pixels, bool ke
     OIIO::ImageSpec spec(int(pixels.width), int(pixels.height), channels, OIIO::TypeDesc::UINT8);
     spec.attribute("png:compressionLevel", 3);  // much faster than the default, barely larger
     if (!output->open(temporary.string(), spec))
-        throw Error(path.string() + ": cannot write: " + output->geterror());
+        throw Error(path.string() + ": cannot write: cannot create a file in " + directory.string());
     // Strides skip the alpha byte when it is dropped.
     bool written = output->write_image(OIIO::TypeDesc::UINT8, pixels.rgba.data(), 4, OIIO::AutoStride, OIIO::AutoStride);
     bool closed = output->close();

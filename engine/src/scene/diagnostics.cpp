@@ -1,5 +1,6 @@
 #include "scene/diagnostics.h"
 
+#include <cctype>
 #include <sstream>
 
 #include "engine/error.h"
@@ -9,6 +10,12 @@ namespace engine::gltf {
 namespace {
 
 constexpr size_t kMaxQuotedLength = 64;
+constexpr size_t kMaxMessageLength = 480;
+constexpr size_t kKeptBase64 = 8;
+
+bool isBase64(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/' || c == '=';
+}
 
 }  // namespace
 
@@ -44,6 +51,26 @@ std::string oneLine(std::string_view text) {
     return out;
 }
 
+std::string clip(std::string_view message) {
+    const std::string line = oneLine(message);
+    std::string out;
+    for (size_t i = 0; i < line.size() && out.size() < kMaxMessageLength; ++i) {
+        const auto u = static_cast<unsigned char>(line[i]);
+        out += (u < 0x20 || u == 0x7f) ? '?' : line[i];
+        if (out.size() >= 7 && out.compare(out.size() - 7, 7, "base64,") == 0) {
+            size_t end = i + 1;
+            while (end < line.size() && isBase64(line[end])) ++end;
+            if (end - (i + 1) > kKeptBase64) {
+                out.append(line, i + 1, kKeptBase64);
+                out += "...";
+                i = end - 1;
+            }
+        }
+    }
+    if (out.size() >= kMaxMessageLength) out += "...";
+    return out;
+}
+
 std::string formatNumber(double value) {
     std::ostringstream out;
     out << value;
@@ -57,11 +84,11 @@ std::string describe(std::string_view kind, size_t index, std::string_view name)
 }
 
 void Diagnostics::fail(const std::string& what) const {
-    throw Error(file_ + ": " + oneLine(what));
+    throw Error(file_ + ": " + clip(what));
 }
 
 void Diagnostics::warn(const std::string& what) {
-    warnings_.push_back(file_ + ": " + oneLine(what));
+    warnings_.push_back(file_ + ": " + clip(what));
 }
 
 }  // namespace engine::gltf

@@ -16,6 +16,10 @@ std::string quoted(std::string_view text);
 // "; " and drops surrounding blanks.
 std::string oneLine(std::string_view text);
 
+// A message fit for a terminal: one line, no control characters, base64
+// payloads of data URIs cut short, at most a few hundred characters.
+std::string clip(std::string_view message);
+
 // A number as a person would write it: 0.5, 1e+30.
 std::string formatNumber(double value);
 

@@ -146,9 +146,9 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
     if (jsonNesting(jsonText(bytes, binary), kMaxJsonNesting) > kMaxJsonNesting)
         diag.fail("JSON nesting is deeper than " + std::to_string(kMaxJsonNesting) + " levels");
 
-    std::string baseDir = path.parent_path().string();
-    if (baseDir.empty()) baseDir = ".";
-    FileAccess access{baseDir.back() == '/' ? baseDir : baseDir + "/"};
+    const std::string baseDir = path.has_parent_path() ? path.parent_path().string() : std::string(".");
+    FileAccess access{baseDir};
+    if (access.baseDirPrefix.back() != '/') access.baseDirPrefix += '/';
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(keepEncodedImage, nullptr);

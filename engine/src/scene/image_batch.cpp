@@ -4,6 +4,8 @@
 #include <exception>
 #include <numeric>
 #include <system_error>
+#include <chrono>
+#include <cstdio>
 
 namespace engine::gltf {
 
@@ -13,7 +15,10 @@ ImageBatch::ImageBatch(std::vector<ImageJob> jobs, uint32_t maxDimension)
     std::iota(order_.begin(), order_.end(), size_t{0});
     std::stable_sort(order_.begin(), order_.end(),
                      [&](size_t a, size_t b) { return jobs_[a].encoded.size > jobs_[b].encoded.size; });
-    const size_t threads = std::min<size_t>(jobs_.size(), std::max(1u, std::thread::hardware_concurrency()));
+    // One thread per core, counting the caller's: it joins in once wait() is
+    // called. More threads than cores make OpenImageIO's decoders much slower.
+    const size_t cores = std::max(1u, std::thread::hardware_concurrency());
+    const size_t threads = std::min(jobs_.size(), cores - 1);
     try {
         for (size_t i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
     } catch (const std::system_error&) {
@@ -30,7 +35,9 @@ void ImageBatch::work() {
     for (size_t k = next_++; k < order_.size() && !cancelled_; k = next_++) {
         const size_t job = order_[k];
         try {
+            auto t0 = std::chrono::steady_clock::now();
             images_[job] = decodeImage(jobs_[job].encoded, maxDimension_);
+            fprintf(stderr, "  decode %zu %.1f ms\n", job, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
             images_[job].name = jobs_[job].name;
         } catch (const std::exception& e) {
             errors_[job] = e.what();

@@ -1,6 +1,6 @@
 #pragma once
-// Decodes a set of images on worker threads (one per core) while the caller
-// goes on building the rest of the scene.
+// Decodes a set of images on worker threads while the caller goes on building
+// the rest of the scene, then helps with what is left.
 
 #include <atomic>
 #include <cstdint>

@@ -101,8 +101,11 @@ public:
                 if (nodes_[i].parent == -1) roots.push_back(static_cast<int>(i));
             return roots;
         }
-        const size_t index = requireIndex(model_.defaultScene == -1 ? 0 : model_.defaultScene,
-                                          model_.scenes.size(), diag_, "the default scene", "scene");
+        const int chosenIndex = model_.defaultScene == -1 ? 0 : model_.defaultScene;
+        if (chosenIndex < 0 || static_cast<size_t>(chosenIndex) >= model_.scenes.size())
+            diag_.fail("the default scene " + std::to_string(chosenIndex) + " is out of range (the file has " +
+                       std::to_string(model_.scenes.size()) + ")");
+        const auto index = static_cast<size_t>(chosenIndex);
         const tinygltf::Scene& chosen = model_.scenes[index];
         const std::string what = describe("scene", index, chosen.name);
         std::vector<bool> listed(nodes_.size(), false);

@@ -4,6 +4,8 @@
 #include <array>
 #include <exception>
 #include <string_view>
+#include <chrono>
+#include <cstdio>
 
 #include "engine/error.h"
 #include "scene/cameras_lights.h"
@@ -34,7 +36,10 @@ void checkExtensions(const tinygltf::Model& model, gltf::Diagnostics& diag) {
 }
 
 Scene load(const std::filesystem::path& path, const LoadOptions& options, gltf::Diagnostics& diag) {
+    auto t0 = std::chrono::steady_clock::now();
+    auto lap = [&](const char* what) { auto t = std::chrono::steady_clock::now(); fprintf(stderr, "%s %.1f ms\n", what, std::chrono::duration<double, std::milli>(t - t0).count()); };
     const tinygltf::Model model = gltf::parseDocument(path, diag);
+    lap("parse");
     checkExtensions(model, diag);
 
     Scene scene;
@@ -45,7 +50,9 @@ Scene load(const std::filesystem::path& path, const LoadOptions& options, gltf::
     gltf::buildCameras(model, diag, scene);
     gltf::buildLights(model, diag, scene);
     gltf::buildNodes(model, options, diag, scene);
+    lap("built");
     scene.images = images.wait(diag);
+    lap("images");
     scene.warnings = diag.takeWarnings();
     return scene;
 }

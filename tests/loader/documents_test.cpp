@@ -1,0 +1,161 @@
+// Whole files: .gltf with external or embedded buffers, .glb, broken JSON,
+// broken GLB chunks, missing files, required extensions.
+
+#include "loader_test_support.h"
+
+using namespace loader_test;
+
+namespace {
+
+GltfBuilder triangleModel() {
+    GltfBuilder g;
+    g.addPositions(kTriangle);
+    g.addMesh(R"("POSITION":0)");
+    g.nodes.push_back(R"({"mesh":0})");
+    return g;
+}
+
+void putLittleEndian32(std::vector<uint8_t>& bytes, size_t offset, uint32_t value) {
+    for (int i = 0; i < 4; ++i) bytes[offset + static_cast<size_t>(i)] = static_cast<uint8_t>(value >> (8 * i));
+}
+
+void expectFileError(const std::filesystem::path& path, const std::string& expected) {
+    const std::string message = loadError(path);
+    EXPECT_NE(message.find(expected), std::string::npos) << "expected \"" << expected << "\" in: " << message;
+}
+
+}  // namespace
+
+TEST(Documents, ExternalBufferFile) {
+    TempDir dir;
+    const GltfBuilder g = triangleModel();
+    dir.write("triangle.bin", g.bin.bytes());
+    const engine::Scene scene = loadText(dir, g.json("triangle.bin"));
+    EXPECT_EQ(scene.vertices.size(), 3u);
+    EXPECT_EQ(scene.vertices[1].position, glm::vec3(1, 0, 0));
+    EXPECT_TRUE(scene.warnings.empty());
+}
+
+TEST(Documents, GlbWithBinChunk) {
+    TempDir dir;
+    const GltfBuilder g = triangleModel();
+    const engine::Scene scene = engine::loadScene(dir.write("triangle.glb", encodeGlb(g.glbJson(), g.bin.bytes())));
+    ASSERT_EQ(scene.vertices.size(), 3u);
+    EXPECT_EQ(scene.vertices[2].position, glm::vec3(0, 1, 0));
+    ASSERT_EQ(scene.meshInstances.size(), 1u);
+}
+
+TEST(Documents, GlbIsRecognisedByItsMagic) {
+    TempDir dir;
+    const GltfBuilder g = triangleModel();
+    EXPECT_EQ(engine::loadScene(dir.write("named.gltf", encodeGlb(g.glbJson(), g.bin.bytes()))).vertices.size(), 3u);
+}
+
+TEST(Documents, UnknownExtensionsUsedAreOnlyWarnedAbout) {
+    TempDir dir;
+    GltfBuilder g = triangleModel();
+    g.extraMembers = R"("extensionsUsed":["KHR_texture_transform","EXT_fancy"],
+                        "extensionsRequired":["KHR_texture_transform","KHR_lights_punctual"])";
+    const engine::Scene scene = loadText(dir, g.json());
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("uses extension 'EXT_fancy', which is ignored"), std::string::npos);
+}
+
+TEST(DocumentErrors, UnsupportedRequiredExtension) {
+    TempDir dir;
+    GltfBuilder g = triangleModel();
+    g.extraMembers = R"("extensionsUsed":["KHR_draco_mesh_compression"],
+                        "extensionsRequired":["KHR_draco_mesh_compression"])";
+    expectTextError(dir, g.json(), "requires unsupported extension 'KHR_draco_mesh_compression'");
+}
+
+TEST(DocumentErrors, TruncatedJson) {
+    TempDir dir;
+    const std::string json = triangleModel().json();
+    expectTextError(dir, json.substr(0, json.size() / 2), "invalid glTF: ");
+    expectTextError(dir, json.substr(0, json.size() / 2), "parse error");
+}
+
+TEST(DocumentErrors, NotJsonAtAll) {
+    TempDir dir;
+    expectTextError(dir, "", "invalid glTF: JSON string too short");
+    expectTextError(dir, "[1, 2, 3]", "Root element is not a JSON object");
+}
+
+TEST(DocumentErrors, DeeplyNestedJsonIsRejectedBeforeParsing) {
+    TempDir dir;
+    // tinygltf would recurse once per level and overflow the stack.
+    const std::string json = R"({"asset":{"version":"2.0"},"extras":)" + std::string(100000, '[') +
+                             std::string(100000, ']') + "}";
+    expectTextError(dir, json, "JSON nesting is deeper than 128 levels");
+}
+
+TEST(DocumentErrors, MissingFiles) {
+    TempDir dir;
+    expectFileError(dir.path() / "nothing.gltf", "cannot read file: no such file");
+    expectFileError(dir.path(), "cannot read file: not a regular file");
+    const GltfBuilder g = triangleModel();
+    expectTextError(dir, g.json("missing.bin"), "missing.bin");
+}
+
+TEST(DocumentErrors, BufferShorterThanItsByteLength) {
+    TempDir dir;
+    const GltfBuilder g = triangleModel();
+    std::vector<uint8_t> shortBin = g.bin.bytes();
+    shortBin.resize(20);
+    dir.write("short.bin", shortBin);
+    expectTextError(dir, g.json("short.bin"), "File size mismatch");
+}
+
+TEST(DocumentErrors, DataUriOfTheWrongLengthGivesAShortMessage) {
+    TempDir dir;
+    GltfBuilder g = triangleModel();
+    g.bin.append(std::vector<uint8_t>(100000, 7));
+    std::string json = g.json();
+    const std::string length = R"("byteLength":)" + std::to_string(g.bin.bytes().size());
+    json.replace(json.find(length), length.size(), R"("byteLength":40)");
+    const std::string message = loadTextError(dir, json);
+    EXPECT_NE(message.find("Failed to decode 'uri' : data:application/octet-stream;base64,AAAAAAAA..."),
+              std::string::npos)
+        << message;
+    EXPECT_LT(message.size(), 600u);
+}
+
+TEST(DocumentErrors, BadGlbChunks) {
+    TempDir dir;
+    const GltfBuilder g = triangleModel();
+    const std::vector<uint8_t> good = encodeGlb(g.glbJson(), g.bin.bytes());
+    const size_t binHeader = 20 + (g.glbJson().size() + 3) / 4 * 4;
+
+    std::vector<uint8_t> badMagic = good;
+    badMagic[0] = 'x';
+    expectFileError(dir.write("magic.glb", badMagic), "invalid GLB: Invalid magic");
+
+    std::vector<uint8_t> jsonType = good;
+    putLittleEndian32(jsonType, 16, 0x12345678);
+    expectFileError(dir.write("json-type.glb", jsonType), "invalid GLB: ");
+
+    std::vector<uint8_t> jsonLength = good;
+    putLittleEndian32(jsonLength, 12, 0x7ffffff0);
+    expectFileError(dir.write("json-length.glb", jsonLength), "invalid GLB: ");
+
+    std::vector<uint8_t> binType = good;
+    putLittleEndian32(binType, binHeader + 4, 0x12345678);
+    expectFileError(dir.write("bin-type.glb", binType), "Invalid type for chunk1 data");
+
+    std::vector<uint8_t> binLength = good;
+    putLittleEndian32(binLength, binHeader, 4000);
+    expectFileError(dir.write("bin-length.glb", binLength), "BIN Chunk data length exceeds the GLB size");
+
+    std::vector<uint8_t> totalLength = good;
+    putLittleEndian32(totalLength, 8, static_cast<uint32_t>(good.size() + 100));
+    expectFileError(dir.write("total-length.glb", totalLength), "invalid GLB: ");
+
+    std::vector<uint8_t> truncated = good;
+    truncated.resize(good.size() - 8);
+    expectFileError(dir.write("truncated.glb", truncated), "invalid GLB: ");
+
+    expectFileError(dir.write("tiny.glb", std::vector<uint8_t>{'g', 'l', 'T', 'F', 2, 0}), "invalid GLB: ");
+
+    expectFileError(dir.write("no-bin.glb", encodeGlb(g.glbJson(), {})), "invalid GLB: ");
+}
