@@ -8,7 +8,8 @@ set(TEST_DEFINITIONS
   REFLECT_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
   REFLECT_MESA_SHADER_CACHE="${CMAKE_BINARY_DIR}/mesa-shader-cache"
   REFLECT_RENDER_TOOL="$<TARGET_FILE:render>"
-  REFLECT_MAKE_SCENE_TOOL="$<TARGET_FILE:make_default_scene>")
+  REFLECT_MAKE_SCENE_TOOL="$<TARGET_FILE:make_default_scene>"
+  REFLECT_NORMALMAP_TOOL="$<TARGET_FILE:normalmap>")
 
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(test_support STATIC ${SUPPORT_SOURCES})
@@ -28,4 +29,4 @@ foreach(suite render cli)
   target_link_libraries(${suite}_tests PRIVATE test_support GTest::gtest_main TinyGLTF::TinyGLTF)
   gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
-add_dependencies(cli_tests render make_default_scene)
+add_dependencies(cli_tests render make_default_scene normalmap)

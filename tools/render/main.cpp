@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include <malloc.h>
+
 #include "engine/camera.h"
 #include "engine/context.h"
 #include "engine/error.h"
@@ -70,7 +72,7 @@ int run(const RenderOptions& options) {
     const double deviceMs = millisecondsSince(t);
 
     engine::Renderer renderer(context, samples);
-    engine::GpuScene gpuScene(context, scene, renderer.materialSetLayout(), {options.anisotropy});
+    engine::GpuScene gpuScene(context, std::move(scene), renderer.materialSetLayout(), {options.anisotropy});
     const double uploadMs = millisecondsSince(t);
     renderer.warmUp(gpuScene);
     const double pipelinesMs = millisecondsSince(t);
@@ -94,7 +96,18 @@ int run(const RenderOptions& options) {
 
 }  // namespace
 
+// Touching fresh memory costs a page fault per 4 KiB, which on virtual
+// machines is expensive: with megabyte-sized images and (on lavapipe)
+// device memory coming from malloc, keeping freed blocks in the process for
+// reuse cuts the render's page faults by about a sixth.
+void keepFreedMemoryForReuse() {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest: blocks up to 32 MiB come from the heap
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);   // and stay there once freed
+    mallopt(M_ARENA_MAX, 1);              // one heap, so that all threads share what is freed
+}
+
 int main(int argc, char** argv) {
+    keepFreedMemoryForReuse();
     RenderOptions options;
     try {
         options = parseOptions(argc, argv);

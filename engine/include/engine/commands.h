@@ -43,10 +43,4 @@ struct ImageBarrier {
 
 void imageBarrier(VkCommandBuffer cmd, const ImageBarrier& barrier);
 
-// Copies level 0 down the mip chain with linear blits, leaving every level in
-// SHADER_READ_ONLY_OPTIMAL for fragment shaders. Level 0 must be in
-// TRANSFER_DST_OPTIMAL after a transfer write.
-void generateMipmaps(VkCommandBuffer cmd, VkImage image, uint32_t width, uint32_t height, uint32_t levels,
-                     uint32_t layers = 1);
-
 }  // namespace engine

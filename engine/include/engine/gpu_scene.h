@@ -1,6 +1,8 @@
 #pragma once
 // A Scene's data on the GPU: one vertex and one index buffer, its textures
-// with full mip chains, samplers, and a descriptor set per material.
+// with full mip chains, samplers, and a descriptor set per material. It owns
+// the Scene; the decoded pixels of its images are released once uploaded
+// (their sizes stay).
 
 #include <vector>
 
@@ -20,7 +22,7 @@ struct GpuSceneOptions {
 class GpuScene {
 public:
     // materialLayout: the renderer's layout for descriptor set 1.
-    GpuScene(const Context& context, const Scene& scene, VkDescriptorSetLayout materialLayout,
+    GpuScene(const Context& context, Scene scene, VkDescriptorSetLayout materialLayout,
              const GpuSceneOptions& options = {});
 
     VkBuffer vertexBuffer() const { return vertices_.handle(); }
@@ -41,7 +43,7 @@ private:
     void createMaterials(const Context& context, VkDescriptorSetLayout materialLayout);
     int gpuImageFor(int image, bool srgb) const;
 
-    const Scene& scene_;
+    Scene scene_;
     Buffer vertices_;
     Buffer indices_;
     std::vector<ImageKey> imageKeys_;   // what each of images_ holds

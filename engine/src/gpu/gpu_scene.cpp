@@ -2,28 +2,16 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstring>
 
 #include "engine/commands.h"
 #include "engine/context.h"
+#include "engine/mip_chain.h"
 #include "gpu/gpu_types.h"
 #include "gpu/vk_check.h"
 
 namespace engine {
 namespace {
-
-uint32_t mipLevelCount(uint32_t width, uint32_t height) {
-    return uint32_t(std::bit_width(std::max(width, height)));
-}
-
-bool canBlitLinear(const Context& context, VkFormat format) {
-    VkFormatProperties props;
-    vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &props);
-    VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
-                                  VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
-    return (props.optimalTilingFeatures & needed) == needed;
-}
 
 VkFilter toVk(Filter f) { return f == Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
 
@@ -76,16 +64,16 @@ gpu::MaterialUniforms packMaterial(const Material& m) {
 
 }  // namespace
 
-GpuScene::GpuScene(const Context& context, const Scene& scene, VkDescriptorSetLayout materialLayout,
+GpuScene::GpuScene(const Context& context, Scene scene, VkDescriptorSetLayout materialLayout,
                    const GpuSceneOptions& options)
-    : scene_(scene) {
+    : scene_(std::move(scene)) {
     // Which decoded images are needed, and in which colour space.
     auto want = [&](const TextureRef& ref, bool srgb) {
         if (!ref.present()) return;
-        ImageKey key{scene.textures[ref.texture].image, srgb};
+        ImageKey key{scene_.textures[ref.texture].image, srgb};
         if (std::find(imageKeys_.begin(), imageKeys_.end(), key) == imageKeys_.end()) imageKeys_.push_back(key);
     };
-    for (const Material& m : scene.materials) {
+    for (const Material& m : scene_.materials) {
         want(m.baseColorTexture, true);
         want(m.emissiveTexture, true);
         want(m.metallicRoughnessTexture, false);
@@ -110,32 +98,25 @@ void GpuScene::uploadBuffersAndImages(const Context& context) {
     indices_ = Buffer(context, std::max<VkDeviceSize>(indexBytes, 4),
                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
 
+    // The images to upload: each scene image in each colour space it is used
+    // in, then a white texel that stands in for absent textures.
     static const engine::Image white{"white", 1, 1, {255, 255, 255, 255}};
     std::vector<const engine::Image*> sources;
     for (const ImageKey& key : imageKeys_) sources.push_back(&scene_.images[key.image]);
     sources.push_back(&white);
-    for (size_t i = 0; i < sources.size(); ++i) {
-        bool srgb = i < imageKeys_.size() && imageKeys_[i].srgb;
-        ImageDesc desc;
-        desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
-        desc.width = sources[i]->width;
-        desc.height = sources[i]->height;
-        desc.mipLevels = canBlitLinear(context, desc.format) ? mipLevelCount(desc.width, desc.height) : 1;
-        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-        images_.emplace_back(context, desc);
-    }
+    std::vector<std::vector<MipLevel>> layouts;
+    for (const engine::Image* image : sources) layouts.push_back(mipLayout(image->width, image->height));
 
     // Two staging buffers, each as large as the largest single upload, take
-    // turns: the CPU fills one while the device copies from the other. Fresh
-    // memory is expensive to touch the first time (page faults), so reusing
-    // two small buffers beats one that holds everything.
+    // turns: the CPU builds one image's mip chain while the device copies
+    // the previous one. First touches of fresh memory are expensive (page
+    // faults), so two reused buffers beat one that holds everything.
     VkDeviceSize largest = vertexBytes + indexBytes;
-    for (const engine::Image* image : sources) largest = std::max<VkDeviceSize>(largest, image->rgba8.size());
+    for (const auto& layout : layouts) largest = std::max<VkDeviceSize>(largest, mipChainBytes(layout));
     std::array<Buffer, 2> staging;
     std::array<OneShotCommands, 2> commands{OneShotCommands(context), OneShotCommands(context)};
-    for (int i = 0; i < 2; ++i) staging[i] = Buffer(context, largest, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    for (Buffer& buffer : staging) buffer = Buffer(context, largest, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
 
-    // Geometry first, in one batch.
     auto* bytes = static_cast<uint8_t*>(staging[0].mapped());
     std::memcpy(bytes, scene_.vertices.data(), vertexBytes);
     std::memcpy(bytes + vertexBytes, scene_.indices.data(), indexBytes);
@@ -144,11 +125,10 @@ void GpuScene::uploadBuffersAndImages(const Context& context) {
         if (vertexBytes) vkCmdCopyBuffer(cmd, staging[0].handle(), vertices_.handle(), 1, &vertexCopy);
         VkBufferCopy indexCopy{vertexBytes, 0, indexBytes};
         if (indexBytes) vkCmdCopyBuffer(cmd, staging[0].handle(), indices_.handle(), 1, &indexCopy);
-        // Vertex and index data become visible to the vertex input stage.
         VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
         barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
         barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
+        barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
         barrier.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
         VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
         dependency.memoryBarrierCount = 1;
@@ -156,23 +136,48 @@ void GpuScene::uploadBuffersAndImages(const Context& context) {
         vkCmdPipelineBarrier2(cmd, &dependency);
     });
 
-    // Then one image per batch, with its mip chain made on the device.
-    for (size_t i = 0; i < images_.size(); ++i) {
+    for (size_t i = 0; i < sources.size(); ++i) {
         const size_t slot = (i + 1) % 2;
         commands[slot].wait();
-        std::memcpy(staging[slot].mapped(), sources[i]->rgba8.data(), sources[i]->rgba8.size());
-        const GpuImage& image = images_[i];
+        const bool srgb = i < imageKeys_.size() && imageKeys_[i].srgb;
+        writeMipChain(sources[i]->rgba8.data(), srgb, layouts[i], static_cast<uint8_t*>(staging[slot].mapped()));
+        // Decoded pixels are not needed once staged: freeing them now lets
+        // the allocator hand their pages to the next images.
+        if (i < imageKeys_.size()) {
+            const int sceneImage = imageKeys_[i].image;
+            bool usedLater = std::any_of(imageKeys_.begin() + long(i) + 1, imageKeys_.end(),
+                                         [&](const ImageKey& k) { return k.image == sceneImage; });
+            if (!usedLater) std::vector<uint8_t>().swap(scene_.images[sceneImage].rgba8);
+        }
+
+        ImageDesc desc;
+        desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+        desc.width = layouts[i][0].width;
+        desc.height = layouts[i][0].height;
+        desc.mipLevels = uint32_t(layouts[i].size());
+        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        images_.emplace_back(context, desc);
+        const GpuImage& image = images_.back();
+
         commands[slot].submit([&](VkCommandBuffer cmd) {
-            const ImageDesc& desc = image.desc();
             imageBarrier(cmd, {image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
                                VK_ACCESS_2_TRANSFER_WRITE_BIT});
-            VkBufferImageCopy region{};
-            region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-            region.imageExtent = {desc.width, desc.height, 1};
+            std::vector<VkBufferImageCopy> regions;
+            for (uint32_t level = 0; level < desc.mipLevels; ++level) {
+                const MipLevel& m = layouts[i][level];
+                VkBufferImageCopy region{};
+                region.bufferOffset = m.offset;
+                region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+                region.imageExtent = {m.width, m.height, 1};
+                regions.push_back(region);
+            }
             vkCmdCopyBufferToImage(cmd, staging[slot].handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                   1, &region);
-            generateMipmaps(cmd, image.handle(), desc.width, desc.height, desc.mipLevels);
+                                   uint32_t(regions.size()), regions.data());
+            imageBarrier(cmd, {image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                               VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
         });
     }
     commands[0].wait();

@@ -70,8 +70,8 @@ View viewFramingBounds(const Bounds& bounds, float yfov, float aspect) {
     float radius = bounds.empty() ? 1.0f : std::max(glm::length(bounds.extent()) * 0.5f, 1e-4f);
     // The narrower of the two fields of view decides the distance.
     float halfFov = std::min(yfov, 2.0f * std::atan(std::tan(yfov * 0.5f) * aspect)) * 0.5f;
-    float distance = radius / std::sin(halfFov) * 1.05f;
-    glm::vec3 direction = glm::normalize(glm::vec3(0.35f, 0.3f, 1.0f));
+    float distance = radius / std::sin(halfFov);
+    glm::vec3 direction = glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f));
     return viewLookAt(center + direction * distance, center, {0, 1, 0}, yfov, aspect,
                       std::max(distance - radius * 1.5f, distance * 1e-3f), 0.0f);
 }
