@@ -42,7 +42,7 @@ TEST(RenderCli, DefaultSceneRendersWithTimingLineAndSilentValidation) {
     auto result = render("-o '" + out.string() + "' --width 320 --height 180 --validate");
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_TRUE(result.err.empty()) << result.err;
-    for (const char* phase : {"load", "upload", "pipelines", "render", "encode", "total"})
+    for (const char* phase : {"load", "device", "upload", "warm", "render", "encode", "total"})
         EXPECT_NE(result.out.find(phase), std::string::npos) << "timing line lacks " << phase << ": " << result.out;
     engine::Pixels pixels = engine::readImage(out);
     EXPECT_EQ(pixels.width, 320u);

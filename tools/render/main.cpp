@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <future>
+#include <memory>
 #include <string>
 
 #include <malloc.h>
@@ -57,35 +59,54 @@ int run(const RenderOptions& options) {
         throw engine::Error(output.string() + ": cannot write: directory " + outputDirectory.string() + " does not exist");
 
     const auto start = Clock::now();
+
+    // The device and its pipelines need nothing from the scene: they are made
+    // on a second thread while this one loads and decodes.
+    struct Device {
+        std::unique_ptr<engine::Context> context;
+        VkSampleCountFlagBits samples;
+        std::unique_ptr<engine::Renderer> renderer;
+        std::unique_ptr<engine::RenderTarget> target;
+        double ms;
+    };
+    std::future<Device> deviceReady = std::async(std::launch::async, [&] {
+        auto t = Clock::now();
+        engine::ContextOptions contextOptions;
+        contextOptions.validation = options.validate;
+        contextOptions.deviceIndex = options.device;
+        Device d;
+        d.context = std::make_unique<engine::Context>(contextOptions);
+        d.samples = engine::supportedSampleCount(*d.context, options.samples);
+        d.target = std::make_unique<engine::RenderTarget>(*d.context, options.width, options.height, d.samples);
+        d.renderer = std::make_unique<engine::Renderer>(*d.context, d.samples);
+        d.ms = millisecondsSince(t);
+        return d;
+    });
+
     auto t = start;
     engine::Scene scene = engine::loadScene(scenePath);
     const double loadMs = millisecondsSince(t);
     for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     const engine::View view = chooseView(options, scene);
 
-    engine::ContextOptions contextOptions;
-    contextOptions.validation = options.validate;
-    contextOptions.deviceIndex = options.device;
-    engine::Context context(contextOptions);
-    const VkSampleCountFlagBits samples = engine::supportedSampleCount(context, options.samples);
-    engine::RenderTarget target(context, options.width, options.height, samples);
-    const double deviceMs = millisecondsSince(t);
-
-    engine::Renderer renderer(context, samples);
-    engine::GpuScene gpuScene(context, std::move(scene), renderer.materialSetLayout(), {options.anisotropy});
+    Device device = deviceReady.get();
+    const engine::Context& context = *device.context;
+    const double waitMs = millisecondsSince(t);
+    engine::GpuScene gpuScene(context, std::move(scene), device.renderer->materialSetLayout(), {options.anisotropy});
     const double uploadMs = millisecondsSince(t);
-    renderer.warmUp(gpuScene);
-    const double pipelinesMs = millisecondsSince(t);
+    device.renderer->warmUp(gpuScene);
+    const double warmMs = millisecondsSince(t);
 
-    engine::Pixels pixels = engine::renderToPixels(context, renderer, gpuScene, target, view, options.settings);
+    engine::Pixels pixels =
+        engine::renderToPixels(context, *device.renderer, gpuScene, *device.target, view, options.settings);
     const double renderMs = millisecondsSince(t);
     engine::writeImage(output, pixels);
     const double encodeMs = millisecondsSince(t);
 
-    std::printf("%s: %ux%u on %s | load %.0f ms, device %.0f ms, upload %.0f ms, pipelines %.0f ms, render %.0f ms, "
-                "encode %.0f ms, total %.0f ms\n",
-                output.string().c_str(), options.width, options.height, context.deviceName().c_str(), loadMs, deviceMs,
-                uploadMs, pipelinesMs, renderMs, encodeMs,
+    std::printf("%s: %ux%u on %s | load %.0f ms, device %.0f ms (alongside load, then waited %.0f ms), upload %.0f ms, "
+                "warm %.0f ms, render %.0f ms, encode %.0f ms, total %.0f ms\n",
+                output.string().c_str(), options.width, options.height, context.deviceName().c_str(), loadMs, device.ms,
+                waitMs, uploadMs, warmMs, renderMs, encodeMs,
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     if (options.validate && context.validationMessageCount() > 0) {
         std::fprintf(stderr, "render: validation reported %u warning(s) or error(s)\n", context.validationMessageCount());
