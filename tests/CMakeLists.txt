@@ -20,6 +20,8 @@ target_compile_definitions(test_support PUBLIC ${TEST_DEFINITIONS})
 file(GLOB loader_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loader/*.cpp)
 add_executable(loader_tests ${loader_sources})
 target_link_libraries(loader_tests PRIVATE engine_scene GTest::gtest_main)
+# Unit tests of the loader's internal pieces (tangent generation) see its sources.
+target_include_directories(loader_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(loader_tests PRIVATE ${TEST_DEFINITIONS})
 gtest_discover_tests(loader_tests PROPERTIES TIMEOUT 120)
 
