@@ -7,27 +7,20 @@
 #include "environment.glsl"
 #include "tonemap.glsl"
 #include "surface.glsl"
+#include "mesh_varyings.glsl"
 #include "debug_views.glsl"
-
-layout(location = 0) in vec3 inWorldPosition;
-layout(location = 1) in vec3 inNormal;
-layout(location = 2) in vec4 inTangent;
-layout(location = 3) in vec2 inUv0;
-layout(location = 4) in vec2 inUv1;
-layout(location = 5) in vec4 inColor;
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
-    Surface s = evaluateSurface(inWorldPosition, inNormal, inTangent, inUv0, inUv1, inColor, gl_FrontFacing);
+    // Interpolation shortens unit vectors: renormalise the frame.
+    mat3 worldFrame = mat3(normalize(vWorldTangent), normalize(vWorldBitangent), normalize(vWorldNormal));
+    bool backFace = material.modes.y != 0 && !gl_FrontFacing;
+    Surface s = evaluateSurface(vUv0, vUv1, vColor, worldFrame, backFace);
 
     int alphaMode = material.modes.x;
     if (alphaMode == ALPHA_MASK && s.baseColor.a < material.emissive.w) discard;
     float alpha = alphaMode == ALPHA_BLEND ? clamp(s.baseColor.a, 0.0, 1.0) : 1.0;
-
-    vec3 v = frame.cameraPosition.w > 0.5 ? normalize(frame.cameraPosition.xyz - inWorldPosition)
-                                          : -frame.cameraForward.xyz;
-    vec3 n = s.normal;
 
     SurfacePoint sp;
     sp.diffuseColor = s.baseColor.rgb * (1.0 - s.metallic);
@@ -35,27 +28,35 @@ void main() {
     sp.roughness = s.roughness;
     sp.alpha = s.roughness * s.roughness;
 
+    // Punctual lights, in the tangent frame.
+    vec3 n = s.tangentNormal;
+    vec3 v = normalize(vViewTangentSpace);
     vec3 color = vec3(0.0);
+    vec3 lambert = vec3(0.0);  // the diffuse term alone, for its debug view
     for (int i = 0; i < frame.modes.x; ++i) {
-        vec3 l;
-        vec3 radiance = incidentLight(frame.lights[i], inWorldPosition, l);
+        vec3 l = normalize(vLightTangentSpace[i]);
+        vec3 radiance = incidentRadiance(frame.lights[i], vWorldPosition);
         color += shadePunctual(sp, n, v, l, radiance);
+        lambert += sp.diffuseColor / PI * radiance * max(dot(n, l), 0.0);
     }
 
-    // Ambient light from the environment: its irradiance for diffuse; for
-    // specular, the sky along the reflected ray, blurred toward the
-    // irradiance as roughness grows.
+    // Environment light, looked up in world space: its irradiance for
+    // diffuse; for specular, the sky along the reflected ray, blurred toward
+    // the irradiance as roughness grows.
+    vec3 nWorld = s.normal;
+    vec3 vWorld = normalize(worldFrame * v);  // v is in the front frame's coordinates
     float nDotV = clamp(dot(n, v), 1e-4, 1.0);
-    vec3 r = reflect(-v, n);
+    vec3 r = reflect(-vWorld, nWorld);
     vec3 specularLight = mix(skyRadiance(r), irradiance(r), s.roughness);
     vec2 brdf = environmentBrdf(nDotV, s.roughness);
-    vec3 ambient = sp.diffuseColor * irradiance(n) + specularLight * (sp.f0 * brdf.x + brdf.y);
+    vec3 ambient = sp.diffuseColor * irradiance(nWorld) + specularLight * (sp.f0 * brdf.x + brdf.y);
     color += ambient * s.occlusion;
     color += s.emissive;
 
     int debugView = frame.modes.z;
     if (debugView != 0) {
-        outColor = vec4(debugColor(debugView, s, inUv0), 1.0);
+        vec3 firstLight = frame.modes.x > 0 ? normalize(vLightTangentSpace[0]) : vec3(0.0);
+        outColor = vec4(debugColor(debugView, s, vUv0, firstLight, lambert), 1.0);
         return;
     }
     outColor = vec4(displayTransform(color, frame.params.x, frame.modes.y), alpha);

@@ -1,7 +1,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#define VERTEX_SHADER
 #include "frame.glsl"
 #include "draw.glsl"
+#include "mesh_varyings.glsl"
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -10,22 +12,42 @@ layout(location = 3) in vec2 inUv0;
 layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
 
-layout(location = 0) out vec3 outWorldPosition;
-layout(location = 1) out vec3 outNormal;
-layout(location = 2) out vec4 outTangent;
-layout(location = 3) out vec2 outUv0;
-layout(location = 4) out vec2 outUv1;
-layout(location = 5) out vec4 outColor;
+// Any unit vector perpendicular to n, for surfaces without a tangent.
+vec3 perpendicular(vec3 n) {
+    vec3 axis = abs(n.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 1, 0);
+    return normalize(cross(axis, n));
+}
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
-    outWorldPosition = world.xyz;
-    outNormal = mat3(draw.normalMatrix) * inNormal;
-    // Tangents transform with the model matrix; w (handedness, or 0 for "none")
-    // passes through, and a mirroring transform flips the handedness.
-    outTangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w * draw.normalMatrix[3][3]);
-    outUv0 = inUv0;
-    outUv1 = inUv1;
-    outColor = inColor;
+    vWorldPosition = world.xyz;
+
+    // An orthonormal frame (so that vectors keep their lengths in it):
+    // glTF's bitangent is w * cross(N, T); a mirroring model matrix
+    // (normalMatrix[3][3] = -1) flips the handedness.
+    vec3 n = mat3(draw.normalMatrix) * inNormal;
+    n = dot(n, n) > 1e-20 ? normalize(n) : vec3(0, 0, 1);
+    vec3 t = mat3(draw.model) * inTangent.xyz;
+    t -= n * dot(n, t);
+    t = inTangent.w != 0.0 && dot(t, t) > 1e-20 ? normalize(t) : perpendicular(n);
+    float handedness = (inTangent.w < 0.0 ? -1.0 : 1.0) * draw.normalMatrix[3][3];
+    vec3 b = cross(n, t) * handedness;
+    vWorldNormal = n;
+    vWorldTangent = t;
+    vWorldBitangent = b;
+
+    // The inverse of an orthonormal frame is its transpose.
+    mat3 toTangent = transpose(mat3(t, b, n));
+    vec3 toEye = frame.cameraPosition.w > 0.5 ? frame.cameraPosition.xyz - world.xyz : -frame.cameraForward.xyz;
+    vViewTangentSpace = toTangent * toEye;
+    for (int i = 0; i < MAX_LIGHTS; ++i) {
+        Light light = frame.lights[i];
+        vec3 toLight = int(light.position.w) == LIGHT_DIRECTIONAL ? -light.direction.xyz : light.position.xyz - world.xyz;
+        vLightTangentSpace[i] = i < frame.modes.x ? toTangent * toLight : vec3(0.0);
+    }
+
+    vUv0 = inUv0;
+    vUv1 = inUv1;
+    vColor = inColor;
     gl_Position = frame.viewProjection * world;
 }

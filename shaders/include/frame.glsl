@@ -2,7 +2,7 @@
 #ifndef FRAME_GLSL
 #define FRAME_GLSL
 
-#define MAX_LIGHTS 16
+#define MAX_LIGHTS 8  // each carries a tangent-space vector from vertex to fragment shader
 #define LIGHT_DIRECTIONAL 0
 #define LIGHT_POINT 1
 #define LIGHT_SPOT 2

@@ -68,8 +68,11 @@ the project's default scene.
   --anisotropy N         anisotropic texture filtering, 1 to 16 (default 1)
   --tonemap MODE         neutral (default), aces or none
   --exposure EV          exposure in stops (default 0)
-  --debug VIEW           show one input: basecolor, normal, geometric-normal,
-                         metallic-roughness, occlusion, emissive, uv
+  --debug VIEW           show one shading input: basecolor, normal (shading
+                         normal), geometric-normal, tangent, bitangent, uv,
+                         normal-texel, tangent-light (the first light in the
+                         tangent frame), diffuse (Lambert term of the lights),
+                         metallic-roughness, occlusion, emissive
   --no-normal-maps       ignore normal textures
   --validate             run with the Vulkan validation layer; exit 3 if it
                          reports any warning or error
@@ -117,10 +120,12 @@ RenderOptions parseOptions(int argc, char** argv) {
             o.settings.debugView = parseChoice<engine::DebugView>(
                 arg, value(),
                 {{"basecolor", engine::DebugView::BaseColor}, {"normal", engine::DebugView::Normal},
-                 {"geometric-normal", engine::DebugView::GeometricNormal},
+                 {"geometric-normal", engine::DebugView::GeometricNormal}, {"tangent", engine::DebugView::Tangent},
+                 {"bitangent", engine::DebugView::Bitangent}, {"uv", engine::DebugView::Uv},
+                 {"normal-texel", engine::DebugView::NormalTexel},
+                 {"tangent-light", engine::DebugView::TangentSpaceLight}, {"diffuse", engine::DebugView::Diffuse},
                  {"metallic-roughness", engine::DebugView::MetallicRoughness},
-                 {"occlusion", engine::DebugView::Occlusion}, {"emissive", engine::DebugView::Emissive},
-                 {"uv", engine::DebugView::Uv}});
+                 {"occlusion", engine::DebugView::Occlusion}, {"emissive", engine::DebugView::Emissive}});
         else if (arg == "--no-normal-maps") o.settings.normalMaps = false;
         else if (arg == "--validate") o.validate = true;
         else if (arg == "--device") o.device = int(parseInt(arg, value(), 0, 64));

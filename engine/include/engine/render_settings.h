@@ -7,15 +7,21 @@ namespace engine {
 
 enum class Tonemap { None = 0, Neutral = 1, Aces = 2 };
 
+// Keep in step with shaders/include/debug_views.glsl.
 enum class DebugView {
     None = 0,
     BaseColor,
-    Normal,           // the shading (normal-mapped) normal, world space
-    GeometricNormal,  // the interpolated vertex normal, world space
+    Normal,             // the shading (normal-mapped) normal, world space
+    GeometricNormal,    // the interpolated vertex normal, world space
+    Tangent,            // world space
+    Bitangent,          // world space, w * cross(normal, tangent)
+    Uv,                 // fract(uv0) in red and green
+    NormalTexel,        // the normal map's texel as stored
+    TangentSpaceLight,  // the first light's direction in the tangent frame
+    Diffuse,            // the Lambert term of the punctual lights alone
     MetallicRoughness,
     Occlusion,
     Emissive,
-    Uv,
 };
 
 // The environment until panoramas arrive: a vertical gradient, in linear

@@ -9,7 +9,7 @@
 
 namespace engine::gpu {
 
-constexpr uint32_t kMaxLights = 16;
+constexpr uint32_t kMaxLights = 8;  // MAX_LIGHTS in shaders/include/frame.glsl
 
 enum LightType : int32_t { kLightDirectional = 0, kLightPoint = 1, kLightSpot = 2 };
 enum FrameFlags : int32_t { kFlagNormalMaps = 1 };
