@@ -13,26 +13,35 @@ int SceneBuilder::addQuad(const glm::vec3& center, float size, const glm::vec3& 
                           int material, const glm::mat4& world) {
     const glm::vec3 n = glm::normalize(normal), t = glm::normalize(tangent), b = glm::cross(n, t);
     const float h = size * 0.5f;
-    const uint32_t base = uint32_t(scene_.vertices.size());
-    engine::Primitive primitive;
-    primitive.firstIndex = uint32_t(scene_.indices.size());
-    primitive.indexCount = 6;
-    primitive.material = material;
     // uv u runs along t, v runs along -b (glTF: v grows down the image).
     const glm::vec2 corners[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    std::vector<engine::Vertex> vertices;
     for (const glm::vec2& c : corners) {
         engine::Vertex v;
         v.position = center + t * (c.x * h) + b * (c.y * h);
         v.normal = n;
         v.tangent = glm::vec4(t, 1.0f);
         v.uv0 = v.uv1 = glm::vec2((c.x + 1) * 0.5f, (1 - c.y) * 0.5f);
+        vertices.push_back(v);
+    }
+    return addMesh(vertices, {0, 1, 2, 0, 2, 3}, material, world);
+}
+
+int SceneBuilder::addMesh(const std::vector<engine::Vertex>& vertices, const std::vector<uint32_t>& indices,
+                          int material, const glm::mat4& world) {
+    const uint32_t base = uint32_t(scene_.vertices.size());
+    engine::Primitive primitive;
+    primitive.firstIndex = uint32_t(scene_.indices.size());
+    primitive.indexCount = uint32_t(indices.size());
+    primitive.material = material;
+    for (const engine::Vertex& v : vertices) {
         scene_.vertices.push_back(v);
         primitive.bounds.extend(v.position);
     }
-    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) scene_.indices.push_back(base + i);
+    for (uint32_t i : indices) scene_.indices.push_back(base + i);
 
     engine::Mesh mesh;
-    mesh.name = "quad" + std::to_string(scene_.meshes.size());
+    mesh.name = "mesh" + std::to_string(scene_.meshes.size());
     mesh.primitives.push_back(primitive);
     scene_.meshes.push_back(mesh);
 
@@ -44,6 +53,12 @@ int SceneBuilder::addQuad(const glm::vec3& center, float size, const glm::vec3& 
     scene_.meshInstances.push_back({int(scene_.nodes.size()) - 1, node.mesh, world});
     scene_.bounds.extend(primitive.bounds.transformed(world));
     return node.mesh;
+}
+
+int SceneBuilder::addTexture(const engine::Image& image) {
+    scene_.images.push_back(image);
+    scene_.textures.push_back({int(scene_.images.size()) - 1, -1});
+    return int(scene_.textures.size()) - 1;
 }
 
 void SceneBuilder::addDirectionalLight(const glm::vec3& direction, float intensity, const glm::vec3& color) {

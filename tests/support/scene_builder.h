@@ -2,6 +2,8 @@
 // Builds small scenes in code for render tests whose expected pixels follow
 // from geometry alone.
 
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "engine/scene.h"
@@ -15,6 +17,10 @@ public:
     // tangent along `tangent`), uv (0,0) at the -tangent,+bitangent corner.
     int addQuad(const glm::vec3& center, float size, const glm::vec3& normal, const glm::vec3& tangent, int material,
                 const glm::mat4& world = glm::mat4(1.0f));
+    // Any triangle list; indices count from the mesh's first vertex.
+    int addMesh(const std::vector<engine::Vertex>& vertices, const std::vector<uint32_t>& indices, int material,
+                const glm::mat4& world = glm::mat4(1.0f));
+    int addTexture(const engine::Image& image);  // with the glTF default sampler
     void addDirectionalLight(const glm::vec3& direction, float intensity, const glm::vec3& color = glm::vec3(1.0f));
     void addPointLight(const glm::vec3& position, float intensity, float range = 0.0f);
     // A light that adds nothing, so that the renderer's default light stays off.
