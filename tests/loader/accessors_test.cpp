@@ -83,6 +83,8 @@ TEST(Accessors, UnnormalizedIntegersKeepTheirValue) {
               {0, 65535, 3, 4, 5, 6});
     expectUvs(loadTexcoords(dir, std::vector<int16_t>{-32768, 32767, 3, 4, 5, 6}, kShort, false),
               {-32768, 32767, 3, 4, 5, 6});
+    expectUvs(loadTexcoords(dir, std::vector<uint32_t>{0, 70000, 3, 4, 5, 6}, kUnsignedInt, false),
+              {0, 70000, 3, 4, 5, 6});
 }
 
 TEST(Accessors, QuantizedPositionsWithPaddedStride) {

@@ -68,14 +68,16 @@ TEST(CameraErrors, NonsenseValuesAreRejected) {
                     "camera 0 ('c') has znear 0, expected more than 0");
     expectTextError(dir, withCameras(R"({"type":"perspective","perspective":{"yfov":1,"znear":1,"zfar":0.5}})"),
                     "camera 0 has zfar 0.5, not more than znear 1");
-    expectTextError(dir,
-                    withCameras(R"({"type":"perspective","perspective":{"yfov":1,"znear":1,"aspectRatio":-2}})"),
+    expectTextError(dir, withCameras(R"({"type":"perspective","perspective":{"yfov":1,"znear":1,"aspectRatio":-2}})"),
                     "camera 0 has a negative aspectRatio");
-    expectTextError(dir, withCameras(R"({"type":"orthographic","orthographic":{"xmag":0,"ymag":1,"znear":0,"zfar":1}})"),
+    expectTextError(dir,
+                    withCameras(R"({"type":"orthographic","orthographic":{"xmag":0,"ymag":1,"znear":0,"zfar":1}})"),
                     "camera 0 has a zero xmag or ymag");
-    expectTextError(dir, withCameras(R"({"type":"orthographic","orthographic":{"xmag":1,"ymag":1,"znear":2,"zfar":2}})"),
+    expectTextError(dir,
+                    withCameras(R"({"type":"orthographic","orthographic":{"xmag":1,"ymag":1,"znear":2,"zfar":2}})"),
                     "camera 0 has zfar 2, not more than znear 2");
-    expectTextError(dir, withCameras(R"({"type":"perspective","perspective":{"yfov":1,"znear":0.1}})", R"({"camera":1})"),
+    expectTextError(dir,
+                    withCameras(R"({"type":"perspective","perspective":{"yfov":1,"znear":0.1}})", R"({"camera":1})"),
                     "node 0: camera 1 is out of range (the file has 1)");
 }
 
@@ -102,9 +104,9 @@ TEST(Lights, DirectionalPointAndSpot) {
 
 TEST(Lights, NodesPlaceLights) {
     TempDir dir;
-    const engine::Scene scene = loadText(
-        dir, withLights(R"({"type":"point"},{"type":"directional"})",
-                        R"({"translation":[0,3,0],"extensions":{"KHR_lights_punctual":{"light":1}}},{},
+    const engine::Scene scene =
+        loadText(dir, withLights(R"({"type":"point"},{"type":"directional"})",
+                                 R"({"translation":[0,3,0],"extensions":{"KHR_lights_punctual":{"light":1}}},{},
                            {"extensions":{"KHR_lights_punctual":{"light":0}}})"));
     EXPECT_EQ(scene.nodes[0].light, 1);
     EXPECT_EQ(scene.nodes[1].light, -1);

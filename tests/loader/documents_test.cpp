@@ -85,8 +85,8 @@ TEST(DocumentErrors, NotJsonAtAll) {
 TEST(DocumentErrors, DeeplyNestedJsonIsRejectedBeforeParsing) {
     TempDir dir;
     // tinygltf would recurse once per level and overflow the stack.
-    const std::string json = R"({"asset":{"version":"2.0"},"extras":)" + std::string(100000, '[') +
-                             std::string(100000, ']') + "}";
+    const std::string json =
+        R"({"asset":{"version":"2.0"},"extras":)" + std::string(100000, '[') + std::string(100000, ']') + "}";
     expectTextError(dir, json, "JSON nesting is deeper than 128 levels");
 }
 

@@ -40,8 +40,7 @@ TEST(Hierarchy, TrsScalesThenRotatesThenTranslates) {
     TempDir dir;
     GltfBuilder g = triangleModel();
     // 90 degrees about +Z: xyzw = (0, 0, sin 45, cos 45).
-    g.nodes.push_back(
-        R"({"mesh":0,"translation":[1,2,3],"rotation":[0,0,0.70710678,0.70710678],"scale":[2,2,2]})");
+    g.nodes.push_back(R"({"mesh":0,"translation":[1,2,3],"rotation":[0,0,0.70710678,0.70710678],"scale":[2,2,2]})");
     const engine::Scene scene = loadText(dir, g.json());
     ASSERT_EQ(scene.nodes.size(), 1u);
     // (1,0,0) -> scale (2,0,0) -> rotate (0,2,0) -> translate (1,4,3).
@@ -160,8 +159,8 @@ TEST(HierarchyErrors, NodeThatIsItsOwnChildIsRejected) {
 
 TEST(HierarchyErrors, NodeWithTwoParentsIsRejected) {
     TempDir dir;
-    const std::string message = loadTextError(
-        dir, R"({"asset":{"version":"2.0"},"nodes":[{"children":[2]},{"children":[2]},{"name":"kid"}]})");
+    const std::string message =
+        loadTextError(dir, R"({"asset":{"version":"2.0"},"nodes":[{"children":[2]},{"children":[2]},{"name":"kid"}]})");
     EXPECT_NE(message.find("node 2 ('kid') has two parents, node 0 and node 1"), std::string::npos) << message;
 }
 
@@ -188,8 +187,8 @@ TEST(HierarchyErrors, VeryDeepChainFailsWithoutRecursing) {
 
 TEST(HierarchyErrors, SceneMustListRootNodes) {
     TempDir dir;
-    const std::string message = loadTextError(
-        dir, R"({"asset":{"version":"2.0"},"nodes":[{"children":[1]},{}],"scenes":[{"nodes":[1]}]})");
+    const std::string message =
+        loadTextError(dir, R"({"asset":{"version":"2.0"},"nodes":[{"children":[1]},{}],"scenes":[{"nodes":[1]}]})");
     EXPECT_NE(message.find("scene 0 lists node 1, which is not a root node"), std::string::npos) << message;
 }
 
@@ -225,6 +224,7 @@ TEST(HierarchyErrors, MalformedTransformsAreRejected) {
 TEST(HierarchyErrors, OverflowingWorldTransformIsRejected) {
     TempDir dir;
     const std::string message = loadTextError(
-        dir, R"({"asset":{"version":"2.0"},"nodes":[{"children":[1],"scale":[1e30,1e30,1e30]},{"scale":[1e30,1e30,1e30]}]})");
+        dir,
+        R"({"asset":{"version":"2.0"},"nodes":[{"children":[1],"scale":[1e30,1e30,1e30]},{"scale":[1e30,1e30,1e30]}]})");
     EXPECT_NE(message.find("node 1 has a world transform that is not finite"), std::string::npos) << message;
 }

@@ -1,6 +1,7 @@
 // Image decoding: channel layouts, where the bytes come from, and images
 // that are missing, corrupt, too large or of a format glTF does not allow.
 
+#include "jpeg_fixture.h"
 #include "loader_test_support.h"
 
 using namespace loader_test;
@@ -54,6 +55,29 @@ TEST(Images, EveryPngChannelLayoutBecomesRgba) {
     EXPECT_EQ(scene.images[3].rgba8, (std::vector<uint8_t>{200, 100, 50, 0, 1, 2, 3, 128}));
 }
 
+TEST(Images, DecodesJpeg) {
+    TempDir dir;
+    const engine::Scene scene =
+        loadText(dir, withImages({R"({"uri":")" + dataUri(kRedBlueJpeg, "image/jpeg") + "\"}"}).json());
+    ASSERT_EQ(scene.images.size(), 1u);
+    const engine::Image& image = scene.images[0];
+    ASSERT_EQ(image.width, 16u);
+    ASSERT_EQ(image.height, 8u);
+    const auto pixel = [&](size_t x, size_t y) { return &image.rgba8[(y * image.width + x) * 4]; };
+    for (size_t y : {size_t{0}, size_t{7}}) {
+        const uint8_t* red = pixel(1, y);
+        EXPECT_GT(red[0], 230);
+        EXPECT_LT(red[1], 25);
+        EXPECT_LT(red[2], 25);
+        EXPECT_EQ(red[3], 255);
+        const uint8_t* blue = pixel(14, y);
+        EXPECT_LT(blue[0], 25);
+        EXPECT_LT(blue[1], 25);
+        EXPECT_GT(blue[2], 230);
+        EXPECT_EQ(blue[3], 255);
+    }
+}
+
 TEST(Images, ExternalFileBufferViewAndGlb) {
     TempDir dir;
     dir.write("red green.png", kRedGreen);
@@ -82,6 +106,7 @@ TEST(Images, BytesDecideTheFormatOverTheMimeType) {
     const engine::Scene scene = loadText(dir, g.json());
     ASSERT_EQ(scene.images.size(), 1u);
     expectRedGreen(scene.images[0]);
+    EXPECT_EQ(scene.images[0].name, "image 0");  // neither a name nor a URI
 }
 
 TEST(Images, OnlyImagesUsedByTexturesAreDecoded) {
@@ -100,7 +125,8 @@ TEST(Images, ManyImagesKeepTheirOrder) {
     GltfBuilder g;
     for (int i = 0; i < 12; ++i) {
         const auto v = static_cast<uint8_t>(i * 10);
-        g.images.push_back(embedded(encodePng(3 + static_cast<uint32_t>(i), 2, 1, std::vector<uint8_t>(size_t(6 + 2 * i), v))));
+        g.images.push_back(
+            embedded(encodePng(3 + static_cast<uint32_t>(i), 2, 1, std::vector<uint8_t>(size_t(6 + 2 * i), v))));
     }
     // Textures use the images backwards: Scene::images follows first use.
     for (int i = 11; i >= 0; --i) g.textures.push_back(R"({"source":)" + std::to_string(i) + "}");
@@ -127,7 +153,14 @@ TEST(ImageErrors, PngSignatureFollowedByGarbage) {
     TempDir dir;
     std::vector<uint8_t> bytes = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
     for (int i = 0; i < 200; ++i) bytes.push_back(static_cast<uint8_t>(i * 37 + 11));
-    expectTextError(dir, withImages({embedded(bytes)}).json(), "image 0 cannot be decoded");
+    expectTextError(dir, withImages({embedded(bytes)}).json(), "image 0 cannot be decoded: no PNG header");
+}
+
+TEST(ImageErrors, PngWithAValidHeaderAndGarbagePixels) {
+    TempDir dir;
+    std::vector<uint8_t> png = encodePng(8, 8, 3, std::vector<uint8_t>(8 * 8 * 3, 9));
+    for (size_t i = 41; i < png.size() - 12; ++i) png[i] = static_cast<uint8_t>(i * 37 + 11);  // inside IDAT
+    expectTextError(dir, withImages({embedded(png)}).json(), "image 0 cannot be decoded: ");
 }
 
 TEST(ImageErrors, TruncatedPng) {
@@ -157,7 +190,42 @@ TEST(ImageErrors, ImageFileOutsideTheFolderIsNotFoundInTheWorkingDirectory) {
 TEST(ImageErrors, OversizedHeaderIsRejectedBeforeDecoding) {
     TempDir dir;
     const std::string message = loadTextError(dir, withImages({embedded(pngClaimingSize(100000, 100000))}).json());
-    EXPECT_NE(message.find("image 0 is 100000x100000 pixels, more than the 16384 allowed per side"),
+    EXPECT_NE(message.find("image 0 is 100000x100000 pixels, more than the 16384 allowed per side"), std::string::npos)
+        << message;
+}
+
+TEST(ImageErrors, JpegFrameHeaderClaimingAHugeImage) {
+    TempDir dir;
+    std::vector<uint8_t> jpeg = kRedBlueJpeg;
+    // SOF0: FF C0, length (2), precision (1), height (2), width (2).
+    size_t sof = 2;
+    while (!(jpeg[sof] == 0xff && jpeg[sof + 1] == 0xc0)) ++sof;
+    jpeg[sof + 5] = jpeg[sof + 7] = 60000 >> 8;
+    jpeg[sof + 6] = jpeg[sof + 8] = 60000 & 0xff;
+    expectTextError(dir, withImages({R"({"uri":")" + dataUri(jpeg, "image/jpeg") + "\"}"}).json(),
+                    "image 0 is 60000x60000 pixels, more than the 16384 allowed per side");
+}
+
+TEST(ImageErrors, JpegWithoutFrameHeader) {
+    TempDir dir;
+    // SOI, the JFIF segment, then a scan before any frame.
+    std::vector<uint8_t> jpeg = {0xff, 0xd8, 0xff, 0xe0, 0x00, 0x06, 'J', 'F', 'I', 'F',
+                                 0xff, 0xda, 0x00, 0x08, 1,    2,    3,   4,   5,   6};
+    expectTextError(dir, withImages({R"({"uri":")" + dataUri(jpeg, "image/jpeg") + "\"}"}).json(),
+                    "image 0 cannot be decoded: no JPEG frame header");
+    jpeg.resize(3);
+    expectTextError(dir, withImages({R"({"uri":")" + dataUri(jpeg, "image/jpeg") + "\"}"}).json(),
+                    "image 0 cannot be decoded: no JPEG frame header");
+}
+
+TEST(ImageErrors, DecodedImagesShareAMemoryBudget) {
+    TempDir dir;
+    // Four claim 1 GiB each, the fifth passes the 4 GiB budget; checked from
+    // the headers, before any pixel memory is taken.
+    const std::string bomb = embedded(pngClaimingSize(16384, 16384));
+    const std::string message = loadTextError(dir, withImages({bomb, bomb, bomb, bomb, bomb}).json());
+    EXPECT_NE(message.find("image 4 is 16384x16384 pixels, which takes the file's decoded images past the 4096 MiB "
+                           "allowed"),
               std::string::npos)
         << message;
 }

@@ -89,9 +89,8 @@ std::string join(const std::vector<std::string>& items) {
 TempDir::TempDir() {
     static std::atomic<int> counter{0};
     std::random_device random;
-    path_ = std::filesystem::temp_directory_path() /
-            ("reflect-loader-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
-             std::to_string(random()));
+    path_ = std::filesystem::temp_directory_path() / ("reflect-loader-" + std::to_string(::getpid()) + "-" +
+                                                      std::to_string(counter++) + "-" + std::to_string(random()));
     std::filesystem::create_directories(path_);
 }
 
@@ -179,15 +178,15 @@ std::vector<uint8_t> encodeGlb(const std::string& json, const std::vector<uint8_
 }
 
 int GltfBuilder::addView(size_t byteOffset, size_t byteLength, size_t byteStride) {
-    std::string view = R"({"buffer":0,"byteOffset":)" + std::to_string(byteOffset) +
-                       R"(,"byteLength":)" + std::to_string(byteLength);
+    std::string view =
+        R"({"buffer":0,"byteOffset":)" + std::to_string(byteOffset) + R"(,"byteLength":)" + std::to_string(byteLength);
     if (byteStride != 0) view += R"(,"byteStride":)" + std::to_string(byteStride);
     bufferViews.push_back(view + "}");
     return static_cast<int>(bufferViews.size()) - 1;
 }
 
-int GltfBuilder::addAccessorJson(int view, int componentType, size_t count, const std::string& type,
-                                 bool normalized, const std::string& extra) {
+int GltfBuilder::addAccessorJson(int view, int componentType, size_t count, const std::string& type, bool normalized,
+                                 const std::string& extra) {
     std::string accessor = "{";
     if (view >= 0) accessor += R"("bufferView":)" + std::to_string(view) + ",";
     accessor += R"("componentType":)" + std::to_string(componentType) + R"(,"count":)" + std::to_string(count) +
@@ -229,10 +228,9 @@ std::string GltfBuilder::document(const std::string* bufferUri) const {
         out += "}]";
     }
     const std::pair<const char*, const std::vector<std::string>*> arrays[] = {
-        {"bufferViews", &bufferViews}, {"accessors", &accessors}, {"meshes", &meshes},
-        {"materials", &materials},     {"textures", &textures},   {"images", &images},
-        {"samplers", &samplers},       {"nodes", &nodes},         {"scenes", &scenes},
-        {"cameras", &cameras}};
+        {"bufferViews", &bufferViews}, {"accessors", &accessors}, {"meshes", &meshes},     {"materials", &materials},
+        {"textures", &textures},       {"images", &images},       {"samplers", &samplers}, {"nodes", &nodes},
+        {"scenes", &scenes},           {"cameras", &cameras}};
     for (const auto& [name, items] : arrays)
         if (!items->empty()) out += ",\"" + std::string(name) + "\":[" + join(*items) + "]";
     if (!extraMembers.empty()) out += "," + extraMembers;

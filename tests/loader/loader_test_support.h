@@ -80,8 +80,7 @@ struct GltfBuilder {
     // Appends `values` to the buffer with a bufferView and an accessor of
     // `type` ("SCALAR", "VEC3", ...) and `componentType`; returns the accessor.
     template <typename T>
-    int addAccessor(const std::vector<T>& values, const std::string& type, int componentType,
-                    bool normalized = false) {
+    int addAccessor(const std::vector<T>& values, const std::string& type, int componentType, bool normalized = false) {
         const size_t offset = bin.append(values);
         const int view = addView(offset, values.size() * sizeof(T));
         return addAccessorJson(view, componentType, values.size() / components(type), type, normalized);

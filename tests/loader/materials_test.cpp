@@ -21,7 +21,9 @@ GltfBuilder withMaterials(const std::vector<std::string>& materials, const std::
     return g;
 }
 
-glm::vec2 transformUv(const engine::TextureRef& ref, glm::vec2 uv) { return glm::vec2(ref.transform * glm::vec3(uv, 1)); }
+glm::vec2 transformUv(const engine::TextureRef& ref, glm::vec2 uv) {
+    return glm::vec2(ref.transform * glm::vec3(uv, 1));
+}
 
 void expectNear(glm::vec2 actual, glm::vec2 expected) {
     EXPECT_NEAR(actual.x, expected.x, 1e-6f);
@@ -103,7 +105,8 @@ TEST(Materials, PrimitiveMaterialIndex) {
 TEST(Materials, EmissiveStrength) {
     TempDir dir;
     GltfBuilder g;
-    g.materials = {R"({"emissiveFactor":[1,1,1],"extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":6.5}}})"};
+    g.materials = {
+        R"({"emissiveFactor":[1,1,1],"extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":6.5}}})"};
     g.extraMembers = R"("extensionsUsed":["KHR_materials_emissive_strength"])";
     const engine::Scene scene = loadText(dir, g.json());
     EXPECT_FLOAT_EQ(scene.materials[0].emissiveStrength, 6.5f);
@@ -215,12 +218,12 @@ TEST(MaterialErrors, InvalidValues) {
                     "`baseColorFactor` parameter in pbrMetallicRoughness must be 4");
     expectTextError(dir,
                     withMaterials({R"({"emissiveTexture":{"index":0,"extensions":
-                                      {"KHR_texture_transform":{"offset":[1]}}}})"}).json(),
-                    "'offset' is not an array of 2 numbers");
-    expectTextError(dir,
-                    withMaterials({R"({"extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":-1}}})"})
+                                      {"KHR_texture_transform":{"offset":[1]}}}})"})
                         .json(),
-                    "KHR_materials_emissive_strength is negative");
+                    "'offset' is not an array of 2 numbers");
+    expectTextError(
+        dir, withMaterials({R"({"extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":-1}}})"}).json(),
+        "KHR_materials_emissive_strength is negative");
 }
 
 TEST(TextureErrors, TextureWithoutSource) {
@@ -237,7 +240,7 @@ TEST(TextureErrors, TextureWithOnlyAnExtensionSource) {
     g.textures = {R"({"extensions":{"KHR_texture_basisu":{"source":0}}})"};
     const std::string message = loadTextError(dir, g.json());
     EXPECT_NE(message.find("texture 0 has no PNG or JPEG source, only one from unsupported extension "
-                           "KHR_texture_basisu"),
+                           "'KHR_texture_basisu'"),
               std::string::npos)
         << message;
 }

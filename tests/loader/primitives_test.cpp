@@ -213,6 +213,5 @@ TEST(PrimitiveErrors, ControlCharactersInNamesStayOnOneLine) {
     TempDir dir;
     const std::string message = loadTextError(
         dir, R"({"asset":{"version":"2.0"},"meshes":[{"name":"evil\nname","primitives":[{"attributes":{}}]}]})");
-    EXPECT_NE(message.find("mesh 0 ('evil?name') primitive 0 has no POSITION attribute"), std::string::npos)
-        << message;
+    EXPECT_NE(message.find("mesh 0 ('evil?name') primitive 0 has no POSITION attribute"), std::string::npos) << message;
 }

@@ -10,13 +10,11 @@
 
 namespace {
 
+// REFLECT_SHARED_ASSETS from the environment, else ../shared/assets beside
+// the repository (REFLECT_SOURCE_DIR comes from tests/CMakeLists.txt).
 std::filesystem::path sharedAssets() {
-    if (const char* assets = std::getenv("REFLECT_SHARED_ASSETS"); assets != nullptr && *assets != '\0')
-        return assets;
-    if (const char* source = std::getenv("REFLECT_SOURCE_DIR"); source != nullptr && *source != '\0')
-        return std::filesystem::path(source) / ".." / "shared" / "assets";
-    // tests/loader/<this file> -> the repository root.
-    return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / ".." / "shared" / "assets";
+    if (const char* assets = std::getenv("REFLECT_SHARED_ASSETS"); assets != nullptr && *assets != '\0') return assets;
+    return std::filesystem::path(REFLECT_SOURCE_DIR) / ".." / "shared" / "assets";
 }
 
 void expectSaneGeometry(const engine::Scene& scene) {

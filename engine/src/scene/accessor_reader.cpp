@@ -10,7 +10,7 @@ namespace {
 
 // An accessor without a bufferView is all zeros, so its count costs nothing in
 // the file; cap what such an accessor may make us allocate.
-constexpr uint64_t kMaxElementsWithoutData = uint64_t{1} << 24;
+constexpr uint64_t kMaxElementsWithoutData = uint64_t{1} << 20;
 
 uint64_t componentSize(int componentType) {
     switch (componentType) {
@@ -157,14 +157,13 @@ public:
         if (components == 0 || size == 0) fail("has an unsupported type or componentType");
         if (accessor_->normalized && (accessor_->componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
                                       accessor_->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
-            fail(std::string("is normalized, which componentType ") +
-                 componentTypeName(accessor_->componentType) + " does not allow");
+            fail(std::string("is normalized, which componentType ") + componentTypeName(accessor_->componentType) +
+                 " does not allow");
 
         const uint64_t count = accessor_->count;
         const uint64_t elementSize = size * static_cast<uint64_t>(components);
-        Source src{nullptr, 0, static_cast<size_t>(count), accessor_->componentType, components,
-                   accessor_->normalized};
-        if (accessor_->bufferView >= 0) {
+        Source src{nullptr, 0, static_cast<size_t>(count), accessor_->componentType, components, accessor_->normalized};
+        if (accessor_->bufferView != -1) {
             const ByteRange view = viewBytes(accessor_->bufferView);
             const uint64_t declaredStride = model_.bufferViews[static_cast<size_t>(accessor_->bufferView)].byteStride;
             src.stride = declaredStride != 0 ? declaredStride : elementSize;
@@ -208,7 +207,8 @@ private:
         const ByteRange indexView = viewBytes(sparse.indices.bufferView);
         const auto indexOffset = static_cast<uint64_t>(sparse.indices.byteOffset);
         if (!elementsFit(indexOffset, indexSize, sparseCount, indexSize, indexView.size))
-            fail("has sparse indices that read past the end of bufferView " + std::to_string(sparse.indices.bufferView));
+            fail("has sparse indices that read past the end of bufferView " +
+                 std::to_string(sparse.indices.bufferView));
         std::vector<uint32_t> indices(sparseCount);
         convert(Source{indexView.data + indexOffset, indexSize, sparseCount, indexType, 1, false}, indices.data());
 
@@ -224,8 +224,8 @@ private:
 
         for (size_t k = 0; k < sparseCount; ++k) {
             if (indices[k] >= count)
-                fail("has sparse index " + std::to_string(indices[k]) + " out of range (count " + std::to_string(count) +
-                     ")");
+                fail("has sparse index " + std::to_string(indices[k]) + " out of range (count " +
+                     std::to_string(count) + ")");
             std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(k * comps), comps,
                         out.begin() + static_cast<std::ptrdiff_t>(indices[k] * comps));
         }
@@ -239,8 +239,7 @@ private:
 
 }  // namespace
 
-ByteRange bufferViewBytes(const tinygltf::Model& model, int index, const Diagnostics& diag,
-                          const std::string& what) {
+ByteRange bufferViewBytes(const tinygltf::Model& model, int index, const Diagnostics& diag, const std::string& what) {
     if (index < 0 || static_cast<size_t>(index) >= model.bufferViews.size())
         diag.fail(what + ": bufferView " + std::to_string(index) + " is out of range (the file has " +
                   std::to_string(model.bufferViews.size()) + ")");

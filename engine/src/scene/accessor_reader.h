@@ -21,8 +21,7 @@ struct ByteRange {
 };
 
 // Bytes of bufferView `index`, checked to lie within its buffer.
-ByteRange bufferViewBytes(const tinygltf::Model& model, int index, const Diagnostics& diag,
-                          const std::string& what);
+ByteRange bufferViewBytes(const tinygltf::Model& model, int index, const Diagnostics& diag, const std::string& what);
 
 // Accessor elements as floats, `components` per element, tightly packed.
 struct FloatElements {

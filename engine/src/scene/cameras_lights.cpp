@@ -45,10 +45,14 @@ Camera convertCamera(const tinygltf::Camera& in, const Diagnostics& diag, const 
 Light convertLight(const tinygltf::Light& in, const Diagnostics& diag, const std::string& what) {
     Light out;
     out.name = in.name;
-    if (in.type == "directional") out.type = Light::Type::Directional;
-    else if (in.type == "point") out.type = Light::Type::Point;
-    else if (in.type == "spot") out.type = Light::Type::Spot;
-    else diag.fail(what + " has an unknown type " + quoted(in.type));
+    if (in.type == "directional")
+        out.type = Light::Type::Directional;
+    else if (in.type == "point")
+        out.type = Light::Type::Point;
+    else if (in.type == "spot")
+        out.type = Light::Type::Spot;
+    else
+        diag.fail(what + " has an unknown type " + quoted(in.type));
 
     out.color = toVec3(in.color, glm::vec3(1.0f), diag, what + " color");
     out.intensity = toFloat(in.intensity, diag, what + " intensity");

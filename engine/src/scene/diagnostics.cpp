@@ -13,9 +13,7 @@ constexpr size_t kMaxQuotedLength = 64;
 constexpr size_t kMaxMessageLength = 480;
 constexpr size_t kKeptBase64 = 8;
 
-bool isBase64(char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/' || c == '=';
-}
+bool isBase64(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/' || c == '='; }
 
 }  // namespace
 
@@ -54,7 +52,8 @@ std::string oneLine(std::string_view text) {
 std::string clip(std::string_view message) {
     const std::string line = oneLine(message);
     std::string out;
-    for (size_t i = 0; i < line.size() && out.size() < kMaxMessageLength; ++i) {
+    size_t i = 0;
+    for (; i < line.size() && out.size() < kMaxMessageLength; ++i) {
         const auto u = static_cast<unsigned char>(line[i]);
         out += (u < 0x20 || u == 0x7f) ? '?' : line[i];
         if (out.size() >= 7 && out.compare(out.size() - 7, 7, "base64,") == 0) {
@@ -67,7 +66,7 @@ std::string clip(std::string_view message) {
             }
         }
     }
-    if (out.size() >= kMaxMessageLength) out += "...";
+    if (i < line.size()) out += "...";
     return out;
 }
 
@@ -83,12 +82,8 @@ std::string describe(std::string_view kind, size_t index, std::string_view name)
     return out;
 }
 
-void Diagnostics::fail(const std::string& what) const {
-    throw Error(file_ + ": " + clip(what));
-}
+void Diagnostics::fail(const std::string& what) const { throw Error(file_ + ": " + clip(what)); }
 
-void Diagnostics::warn(const std::string& what) {
-    warnings_.push_back(file_ + ": " + clip(what));
-}
+void Diagnostics::warn(const std::string& what) { warnings_.push_back(file_ + ": " + clip(what)); }
 
 }  // namespace engine::gltf

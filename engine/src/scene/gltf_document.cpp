@@ -1,5 +1,7 @@
 #include "scene/gltf_document.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <exception>
 #include <fstream>
@@ -11,8 +13,8 @@ namespace engine::gltf {
 
 namespace {
 
-// tinygltf recurses once per JSON nesting level and overflows the stack on a
-// few ten thousand; real glTF files stay below ten.
+// tinygltf recurses once per JSON nesting level and overflows the stack at a
+// few tens of thousands; real glTF files stay below ten.
 constexpr int kMaxJsonNesting = 128;
 
 // tinygltf takes buffer lengths as unsigned int.
@@ -71,8 +73,7 @@ bool fileExists(const std::string& path, void* user) {
 
 std::string expandFilePath(const std::string& path, void*) { return path; }
 
-bool readFileForTinygltf(std::vector<unsigned char>* out, std::string* err, const std::string& path,
-                         void*) {
+bool readFileForTinygltf(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
     std::string reason;
     if (readWholeFile(path, *out, reason)) return true;
     if (err) *err += reason;
@@ -100,9 +101,12 @@ int jsonNesting(std::string_view json, int limit) {
     bool escaped = false;
     for (char c : json) {
         if (inString) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') inString = false;
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                inString = false;
             continue;
         }
         if (c == '"') {
@@ -161,8 +165,7 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
     try {
         const auto size = static_cast<unsigned int>(bytes.size());
         ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), size, baseDir)
-                    : loader.LoadASCIIFromString(&model, &err, &warn,
-                                                 reinterpret_cast<const char*>(bytes.data()), size,
+                    : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()), size,
                                                  baseDir);
     } catch (const std::exception& e) {
         diag.fail(std::string("glTF parser failed: ") + e.what());
@@ -176,8 +179,10 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
         start = end + 1;
     }
     if (!ok || !err.empty()) {
-        const std::string& reason = !err.empty() ? err : !warn.empty() ? warn : std::string("unknown error");
-        diag.fail(std::string(binary ? "invalid GLB: " : "invalid glTF: ") + reason);
+        // tinygltf sometimes fails with only a warning to say why.
+        const std::string reason = !err.empty() ? err : warn;
+        diag.fail(std::string(binary ? "invalid GLB: " : "invalid glTF: ") +
+                  (reason.empty() ? "unknown error" : reason));
     }
     return model;
 }

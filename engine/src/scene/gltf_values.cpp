@@ -8,12 +8,11 @@ namespace engine::gltf {
 namespace {
 
 template <int N>
-glm::vec<N, float> toVec(const std::vector<double>& values, glm::vec<N, float> fallback,
-                         const Diagnostics& diag, const std::string& what) {
+glm::vec<N, float> toVec(const std::vector<double>& values, glm::vec<N, float> fallback, const Diagnostics& diag,
+                         const std::string& what) {
     if (values.empty()) return fallback;
     if (values.size() != N)
-        diag.fail(what + " has " + std::to_string(values.size()) + " numbers, expected " +
-                  std::to_string(N));
+        diag.fail(what + " has " + std::to_string(values.size()) + " numbers, expected " + std::to_string(N));
     glm::vec<N, float> out;
     for (int i = 0; i < N; ++i) out[i] = toFloat(values[static_cast<size_t>(i)], diag, what);
     return out;
@@ -45,16 +44,16 @@ const tinygltf::Value* findExtension(const tinygltf::ExtensionMap& extensions, c
     return &it->second;
 }
 
-std::optional<double> numberMember(const tinygltf::Value& object, const std::string& key,
-                                   const Diagnostics& diag, const std::string& what) {
+std::optional<double> numberMember(const tinygltf::Value& object, const std::string& key, const Diagnostics& diag,
+                                   const std::string& what) {
     if (!object.Has(key)) return std::nullopt;
     const tinygltf::Value& value = object.Get(key);
     if (!value.IsNumber()) diag.fail(what + ": '" + key + "' is not a number");
     return value.GetNumberAsDouble();
 }
 
-std::optional<int> intMember(const tinygltf::Value& object, const std::string& key,
-                             const Diagnostics& diag, const std::string& what) {
+std::optional<int> intMember(const tinygltf::Value& object, const std::string& key, const Diagnostics& diag,
+                             const std::string& what) {
     if (!object.Has(key)) return std::nullopt;
     const tinygltf::Value& value = object.Get(key);
     if (value.IsInt()) return value.Get<int>();
@@ -67,12 +66,11 @@ std::optional<int> intMember(const tinygltf::Value& object, const std::string& k
     diag.fail(what + ": '" + key + "' is not an integer");
 }
 
-std::optional<glm::vec2> vec2Member(const tinygltf::Value& object, const std::string& key,
-                                    const Diagnostics& diag, const std::string& what) {
+std::optional<glm::vec2> vec2Member(const tinygltf::Value& object, const std::string& key, const Diagnostics& diag,
+                                    const std::string& what) {
     if (!object.Has(key)) return std::nullopt;
     const tinygltf::Value& value = object.Get(key);
-    if (!value.IsArray() || value.ArrayLen() != 2)
-        diag.fail(what + ": '" + key + "' is not an array of 2 numbers");
+    if (!value.IsArray() || value.ArrayLen() != 2) diag.fail(what + ": '" + key + "' is not an array of 2 numbers");
     glm::vec2 out;
     for (int i = 0; i < 2; ++i) {
         const tinygltf::Value& element = value.Get(i);

@@ -30,12 +30,12 @@ const tinygltf::Value* findExtension(const tinygltf::ExtensionMap& extensions, c
                                      const Diagnostics& diag, const std::string& what);
 
 // Members of a JSON object: nullopt when absent, an error when of the wrong type.
-std::optional<double> numberMember(const tinygltf::Value& object, const std::string& key,
-                                   const Diagnostics& diag, const std::string& what);
-std::optional<int> intMember(const tinygltf::Value& object, const std::string& key,
-                             const Diagnostics& diag, const std::string& what);
-std::optional<glm::vec2> vec2Member(const tinygltf::Value& object, const std::string& key,
-                                    const Diagnostics& diag, const std::string& what);
+std::optional<double> numberMember(const tinygltf::Value& object, const std::string& key, const Diagnostics& diag,
+                                   const std::string& what);
+std::optional<int> intMember(const tinygltf::Value& object, const std::string& key, const Diagnostics& diag,
+                             const std::string& what);
+std::optional<glm::vec2> vec2Member(const tinygltf::Value& object, const std::string& key, const Diagnostics& diag,
+                                    const std::string& what);
 
 // An index into a glTF array of `count` `targetKind`s that must be in range.
 size_t requireIndex(int index, size_t count, const Diagnostics& diag, const std::string& what,

@@ -1,6 +1,7 @@
 #pragma once
 // Decodes a set of images on worker threads while the caller goes on building
-// the rest of the scene, then helps with what is left.
+// the rest of the scene, then helps with what is left. Every image's header is
+// checked first, so oversized images fail before any pixel memory is taken.
 
 #include <atomic>
 #include <cstdint>
@@ -22,7 +23,13 @@ struct ImageJob {
 
 class ImageBatch {
 public:
-    ImageBatch(std::vector<ImageJob> jobs, uint32_t maxDimension);
+    // All images decoded together: a few kilobytes of PNG can claim gigabytes.
+    static constexpr uint64_t kMaxDecodedBytes = uint64_t{4} << 30;
+
+    // Fails through diag when an image's header cannot be read, when a side
+    // is longer than maxDimension, or when all images decoded would take
+    // more than kMaxDecodedBytes; then starts decoding.
+    ImageBatch(std::vector<ImageJob> jobs, uint32_t maxDimension, const Diagnostics& diag);
     ~ImageBatch();  // stops the workers without waiting for the remaining jobs
     ImageBatch(const ImageBatch&) = delete;
     ImageBatch& operator=(const ImageBatch&) = delete;
@@ -32,12 +39,13 @@ public:
     std::vector<Image> wait(const Diagnostics& diag);
 
 private:
+    void readHeaders(uint32_t maxDimension, const Diagnostics& diag);
     void work();
     void join();
 
     std::vector<ImageJob> jobs_;
+    std::vector<ImageHeader> headers_;
     std::vector<size_t> order_;  // largest first, so the last job to start is short
-    uint32_t maxDimension_;
     std::vector<Image> images_;
     std::vector<std::string> errors_;
     std::atomic<size_t> next_{0};

@@ -31,8 +31,8 @@ TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& ext
     if (const tinygltf::Value* transform = findExtension(extensions, "KHR_texture_transform", diag, what)) {
         const std::string where = what + " KHR_texture_transform";
         const glm::vec2 offset = vec2Member(*transform, "offset", diag, where).value_or(glm::vec2(0.0f));
-        const float rotation = toFloat(numberMember(*transform, "rotation", diag, where).value_or(0.0), diag,
-                                       where + " rotation");
+        const float rotation =
+            toFloat(numberMember(*transform, "rotation", diag, where).value_or(0.0), diag, where + " rotation");
         const glm::vec2 scale = vec2Member(*transform, "scale", diag, where).value_or(glm::vec2(1.0f));
         ref.transform = textureTransform(offset, rotation, scale);
         texCoord = intMember(*transform, "texCoord", diag, where).value_or(texCoord);
@@ -78,8 +78,7 @@ Material convertMaterial(const tinygltf::Material& in, size_t textureCount, Diag
                                      in.emissiveTexture.extensions, textureCount, diag, what + " emissiveTexture");
     out.emissiveFactor = toVec3(in.emissiveFactor, glm::vec3(0.0f), diag, what + " emissiveFactor");
 
-    if (const tinygltf::Value* strength =
-            findExtension(in.extensions, "KHR_materials_emissive_strength", diag, what)) {
+    if (const tinygltf::Value* strength = findExtension(in.extensions, "KHR_materials_emissive_strength", diag, what)) {
         const std::string where = what + " KHR_materials_emissive_strength";
         out.emissiveStrength =
             toFloat(numberMember(*strength, "emissiveStrength", diag, where).value_or(1.0), diag, where);

@@ -1,7 +1,6 @@
 #include "scene/meshes.h"
 
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include "scene/accessor_reader.h"
@@ -12,7 +11,10 @@ namespace engine::gltf {
 
 namespace {
 
-constexpr size_t kMaxIndex = std::numeric_limits<uint32_t>::max();
+// Far more than any real scene, far less than the 32-bit index limit: primitives
+// reusing one accessor many times could otherwise ask for any amount of memory.
+constexpr size_t kMaxSceneVertices = size_t{1} << 26;
+constexpr size_t kMaxSceneIndices = size_t{1} << 28;
 
 struct Attributes {
     FloatElements position;
@@ -45,12 +47,15 @@ public:
 
         const size_t base = scene.vertices.size();
         const size_t added = attributes_.normal ? vertexCount : triangles.size();
-        if (added > kMaxIndex - base || triangles.size() > kMaxIndex - scene.indices.size())
-            diag_.fail(what_ + " makes the scene too large for 32-bit indices");
+        if (added > kMaxSceneVertices - base || triangles.size() > kMaxSceneIndices - scene.indices.size())
+            diag_.fail(what_ + " takes the scene past " + std::to_string(kMaxSceneVertices) + " vertices or " +
+                       std::to_string(kMaxSceneIndices) + " indices, the most the loader accepts");
         out.firstIndex = static_cast<uint32_t>(scene.indices.size());
         out.indexCount = static_cast<uint32_t>(triangles.size());
-        if (attributes_.normal) appendIndexed(triangles, scene);
-        else appendUnwelded(triangles, scene);
+        if (attributes_.normal)
+            appendIndexed(triangles, scene);
+        else
+            appendUnwelded(triangles, scene);
         for (size_t i = base; i < scene.vertices.size(); ++i) out.bounds.extend(scene.vertices[i].position);
         mesh.primitives.push_back(out);
     }
@@ -117,8 +122,8 @@ private:
         for (size_t i = 0; i < sequence.size(); ++i)
             if (sequence[i] >= vertexCount)
                 diag_.fail("accessor " + std::to_string(primitive_.indices) + " (" + role + ") has index " +
-                           std::to_string(sequence[i]) + " at position " + std::to_string(i) +
-                           ", out of range for " + std::to_string(vertexCount) + " vertices");
+                           std::to_string(sequence[i]) + " at position " + std::to_string(i) + ", out of range for " +
+                           std::to_string(vertexCount) + " vertices");
         return sequence;
     }
 
@@ -153,8 +158,10 @@ private:
             const float* n = (*attributes_.normal)[i];
             const glm::vec3 normal(n[0], n[1], n[2]);
             const float length = glm::length(normal);
-            if (std::isfinite(length) && length > 0.0f) v.normal = normal / length;
-            else needsNormal[i] = true;
+            if (std::isfinite(length) && length > 0.0f)
+                v.normal = normal / length;
+            else
+                needsNormal[i] = true;
             scene.vertices.push_back(v);
         }
         // A normal that cannot be normalized takes the normal of the first

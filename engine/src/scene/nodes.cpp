@@ -80,8 +80,9 @@ public:
             const auto [i, depth] = stack.back();
             stack.pop_back();
             if (depth > maxDepth)
-                diag_.fail(name(i) + " is " + std::to_string(depth) + " levels deep in the node hierarchy, more than the " +
-                           std::to_string(maxDepth) + " allowed");
+                diag_.fail(name(i) + " is " + std::to_string(depth) +
+                           " levels deep in the node hierarchy, more than the " + std::to_string(maxDepth) +
+                           " allowed");
             Node& node = nodes_[i];
             node.world = node.parent == -1 ? node.local : nodes_[static_cast<size_t>(node.parent)].world * node.local;
             if (!isFinite(node.world)) diag_.fail(name(i) + " has a world transform that is not finite");
@@ -121,7 +122,7 @@ public:
         return roots;
     }
 
-    // Nodes under `roots`, in node order.
+    // Marks the nodes under `roots`, the roots included.
     std::vector<bool> reachableFrom(const std::vector<int>& roots) const {
         std::vector<bool> reachable(nodes_.size(), false);
         std::vector<int> stack(roots);

@@ -4,8 +4,6 @@
 #include <array>
 #include <exception>
 #include <string_view>
-#include <chrono>
-#include <cstdio>
 
 #include "engine/error.h"
 #include "scene/cameras_lights.h"
@@ -36,23 +34,18 @@ void checkExtensions(const tinygltf::Model& model, gltf::Diagnostics& diag) {
 }
 
 Scene load(const std::filesystem::path& path, const LoadOptions& options, gltf::Diagnostics& diag) {
-    auto t0 = std::chrono::steady_clock::now();
-    auto lap = [&](const char* what) { auto t = std::chrono::steady_clock::now(); fprintf(stderr, "%s %.1f ms\n", what, std::chrono::duration<double, std::milli>(t - t0).count()); };
     const tinygltf::Model model = gltf::parseDocument(path, diag);
-    lap("parse");
     checkExtensions(model, diag);
 
     Scene scene;
     // The images decode on worker threads while the rest is built here.
-    gltf::ImageBatch images(gltf::buildTextures(model, diag, scene), options.maxImageDimension);
+    gltf::ImageBatch images(gltf::buildTextures(model, diag, scene), options.maxImageDimension, diag);
     gltf::buildMaterials(model, diag, scene);
     gltf::buildMeshes(model, diag, scene);
     gltf::buildCameras(model, diag, scene);
     gltf::buildLights(model, diag, scene);
     gltf::buildNodes(model, options, diag, scene);
-    lap("built");
     scene.images = images.wait(diag);
-    lap("images");
     scene.warnings = diag.takeWarnings();
     return scene;
 }

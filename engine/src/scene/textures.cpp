@@ -16,19 +16,20 @@ Filter magFilter(int value, const Diagnostics& diag, const std::string& what) {
     }
 }
 
-void applyMinFilter(int value, Sampler& sampler, const Diagnostics& diag, const std::string& what) {
+struct MinFilter {
+    Filter filter;
+    MipmapMode mipmapMode;
+};
+
+MinFilter minFilter(int value, const Diagnostics& diag, const std::string& what) {
     switch (value) {
-        case -1: sampler.minFilter = Filter::Linear; sampler.mipmapMode = MipmapMode::Linear; break;
-        case TINYGLTF_TEXTURE_FILTER_NEAREST: sampler.minFilter = Filter::Nearest; sampler.mipmapMode = MipmapMode::None; break;
-        case TINYGLTF_TEXTURE_FILTER_LINEAR: sampler.minFilter = Filter::Linear; sampler.mipmapMode = MipmapMode::None; break;
-        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
-            sampler.minFilter = Filter::Nearest; sampler.mipmapMode = MipmapMode::Nearest; break;
-        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
-            sampler.minFilter = Filter::Linear; sampler.mipmapMode = MipmapMode::Nearest; break;
-        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
-            sampler.minFilter = Filter::Nearest; sampler.mipmapMode = MipmapMode::Linear; break;
-        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR:
-            sampler.minFilter = Filter::Linear; sampler.mipmapMode = MipmapMode::Linear; break;
+        case -1: return {Filter::Linear, MipmapMode::Linear};  // undefined: the renderer's choice
+        case TINYGLTF_TEXTURE_FILTER_NEAREST: return {Filter::Nearest, MipmapMode::None};
+        case TINYGLTF_TEXTURE_FILTER_LINEAR: return {Filter::Linear, MipmapMode::None};
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST: return {Filter::Nearest, MipmapMode::Nearest};
+        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: return {Filter::Linear, MipmapMode::Nearest};
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: return {Filter::Nearest, MipmapMode::Linear};
+        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR: return {Filter::Linear, MipmapMode::Linear};
         default: diag.fail(what + " has an invalid minFilter " + std::to_string(value));
     }
 }
@@ -45,7 +46,9 @@ Wrap wrapMode(int value, const Diagnostics& diag, const std::string& what) {
 Sampler convertSampler(const tinygltf::Sampler& in, const Diagnostics& diag, const std::string& what) {
     Sampler out;
     out.magFilter = magFilter(in.magFilter, diag, what);
-    applyMinFilter(in.minFilter, out, diag, what);
+    const MinFilter min = minFilter(in.minFilter, diag, what);
+    out.minFilter = min.filter;
+    out.mipmapMode = min.mipmapMode;
     out.wrapS = wrapMode(in.wrapS, diag, what);
     out.wrapT = wrapMode(in.wrapT, diag, what);
     return out;
@@ -53,8 +56,10 @@ Sampler convertSampler(const tinygltf::Sampler& in, const Diagnostics& diag, con
 
 std::string imageLabel(const tinygltf::Image& image, size_t index) {
     std::string label = "image " + std::to_string(index);
-    if (!image.uri.empty()) label += " (" + quoted(image.uri) + ")";
-    else if (!image.name.empty()) label += " (" + quoted(image.name) + ")";
+    if (!image.uri.empty())
+        label += " (" + quoted(image.uri) + ")";
+    else if (!image.name.empty())
+        label += " (" + quoted(image.name) + ")";
     return label;
 }
 
@@ -62,7 +67,7 @@ ImageJob makeJob(const tinygltf::Model& model, size_t index, const Diagnostics& 
     const tinygltf::Image& image = model.images[index];
     ImageJob job;
     job.label = imageLabel(image, index);
-    job.name = !image.name.empty() ? image.name : image.uri;
+    job.name = !image.name.empty() ? image.name : !image.uri.empty() ? image.uri : "image " + std::to_string(index);
     job.encoded.mimeType = image.mimeType;
     job.encoded.uri = image.uri;
     if (image.bufferView >= 0) {
@@ -83,8 +88,10 @@ ImageJob makeJob(const tinygltf::Model& model, size_t index, const Diagnostics& 
 
 std::vector<ImageJob> buildTextures(const tinygltf::Model& model, const Diagnostics& diag, Scene& scene) {
     scene.samplers.reserve(model.samplers.size());
-    for (size_t i = 0; i < model.samplers.size(); ++i)
-        scene.samplers.push_back(convertSampler(model.samplers[i], diag, describe("sampler", i, model.samplers[i].name)));
+    for (size_t i = 0; i < model.samplers.size(); ++i) {
+        const tinygltf::Sampler& sampler = model.samplers[i];
+        scene.samplers.push_back(convertSampler(sampler, diag, describe("sampler", i, sampler.name)));
+    }
 
     std::vector<ImageJob> jobs;
     std::vector<int> jobOfImage(model.images.size(), -1);
@@ -98,12 +105,12 @@ std::vector<ImageJob> buildTextures(const tinygltf::Model& model, const Diagnost
             // nothing this loader can decode.
             if (!in.extensions.empty())
                 diag.fail(what + " has no PNG or JPEG source, only one from unsupported extension " +
-                          in.extensions.begin()->first);
+                          quoted(in.extensions.begin()->first));
             diag.fail(what + " has no source image");
         }
         Texture out;
         out.sampler = checkIndex(in.sampler, model.samplers.size(), diag, what, "sampler");
-        const auto image = static_cast<size_t>(checkIndex(in.source, model.images.size(), diag, what, "image"));
+        const size_t image = requireIndex(in.source, model.images.size(), diag, what, "image");
         if (jobOfImage[image] < 0) {
             jobOfImage[image] = static_cast<int>(jobs.size());
             jobs.push_back(makeJob(model, image, diag));
