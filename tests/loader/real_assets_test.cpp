@@ -43,7 +43,11 @@ TEST(RealAssets, DamagedHelmet) {
     RecordProperty("load_ms", std::to_string(ms));
 
     EXPECT_EQ(scene.indices.size(), 46356u);
-    EXPECT_EQ(scene.vertices.size(), 14556u);
+    // The file's 14556 vertices, rewelded once MikkTSpace has given each its
+    // tangent (the file has none): identical vertices merge, seams split.
+    EXPECT_GT(scene.vertices.size(), 14000u);
+    EXPECT_LT(scene.vertices.size(), 2u * 14556u);
+    for (const engine::Vertex& v : scene.vertices) ASSERT_TRUE(v.tangent.w == 1.0f || v.tangent.w == -1.0f);
     expectSaneGeometry(scene);
     ASSERT_EQ(scene.meshes.size(), 1u);
     ASSERT_EQ(scene.meshes[0].primitives.size(), 1u);

@@ -2,6 +2,7 @@
 // cosine law for a tilted normal, which side of a bump faces the light (on
 // mirrored UVs too), and a diffuse term that ignores the camera.
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -9,6 +10,8 @@
 
 #include "engine/camera.h"
 #include "engine/height_to_normal.h"
+#include "engine/scene_loader.h"
+#include "gltf_writer.h"
 #include "scene_builder.h"
 #include "test_support.h"
 
@@ -127,22 +130,21 @@ std::vector<engine::Vertex> mirroredQuadVertices(bool tangents) {
     return vertices;
 }
 
+const std::vector<uint32_t> kMirroredQuadIndices = {0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7};
+
+engine::Image bumpNormalMap() { return engine::heightToNormalMap(bumpHeightMap(64), 8.0f, engine::HeightBorder::Clamp); }
+
 // Lambert brightness either side of each half's bump (centres x = -0.5 and
-// +0.5), `offset` world units along `axis` from the centre.
+// +0.5), 0.15 world units toward and away from the light.
 struct BumpSides {
     float towardLight[2];
     float awayFromLight[2];
 };
 
-BumpSides renderBumpSides(const glm::vec3& toLight, bool tangents, const std::string& imageName) {
-    test::SceneBuilder b;
-    int texture = b.addTexture(engine::heightToNormalMap(bumpHeightMap(64), 8.0f, engine::HeightBorder::Clamp));
-    int material = b.addMaterial(normalMapped(texture));
-    // Each half is drawn as two triangles; winding is counter-clockwise seen from +Z.
-    b.addMesh(mirroredQuadVertices(tangents), {0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7}, material);
-    b.addDirectionalLight(-toLight, 3.0f);
+BumpSides renderBumpSides(engine::Scene scene, const glm::vec3& toLight, const std::string& imageName) {
+    test::addDirectionalLight(scene, -toLight, 3.0f);
     const uint32_t w = 128, h = 64;  // 64 pixels per world unit
-    engine::Pixels p = test::render(b.build(), orthographicFront(1.0f, 2.0f), diffuseRequest(w, h));
+    engine::Pixels p = test::render(scene, orthographicFront(1.0f, 2.0f), diffuseRequest(w, h));
     engine::writeImage(test::outputDir("normal_mapping_" + imageName) / (imageName + ".png"), p);
     glm::vec2 side = glm::normalize(glm::vec2(toLight.x, toLight.y)) * 0.15f;
     auto sample = [&](float x, float y) {
@@ -158,17 +160,76 @@ BumpSides renderBumpSides(const glm::vec3& toLight, bool tangents, const std::st
     return s;
 }
 
-TEST(NormalMapping, BumpsFaceTheLightOnBothHalvesOfMirroredUvs) {
-    // A grazing light from +X, then from +Y: on each half, the bump's flank
-    // that faces the light is the brighter one. A wrong tangent sign or
-    // handedness on the mirrored half lights its bump from the wrong side.
+// A grazing light from +X, from +Y, then from -X: on each half, the bump's
+// flank that faces the light is the brighter one. A wrong tangent sign or
+// handedness on the mirrored half lights its bump from the wrong side.
+void expectBumpsFaceTheLight(const engine::Scene& scene, const std::string& name) {
     int image = 0;
     for (glm::vec3 toLight : {glm::vec3(0.8f, 0.0f, 0.6f), glm::vec3(0.0f, 0.8f, 0.6f), glm::vec3(-0.8f, 0.0f, 0.6f)}) {
-        BumpSides s = renderBumpSides(toLight, true, "mirrored_bumps_supplied_" + std::to_string(image++));
+        BumpSides s = renderBumpSides(scene, toLight, name + "_" + std::to_string(image++));
         for (int half = 0; half < 2; ++half)
             EXPECT_GT(s.towardLight[half], s.awayFromLight[half] * 1.5f)
-                << (half ? "mirrored" : "plain") << " half, light toward " << toLight.x << "," << toLight.y;
+                << name << ": " << (half ? "mirrored" : "plain") << " half, light toward " << toLight.x << ","
+                << toLight.y;
     }
+}
+
+TEST(NormalMapping, BumpsFaceTheLightOnBothHalvesOfMirroredUvsWithSuppliedTangents) {
+    test::SceneBuilder b;
+    int material = b.addMaterial(normalMapped(b.addTexture(bumpNormalMap())));
+    b.addMesh(mirroredQuadVertices(true), kMirroredQuadIndices, material);
+    expectBumpsFaceTheLight(b.build(), "mirrored_bumps_supplied");
+}
+
+TEST(NormalMapping, BumpsFaceTheLightOnBothHalvesOfMirroredUvsWithGeneratedTangents) {
+    // The same quad from a glTF file without TANGENT: the loader generates
+    // MikkTSpace tangents, which must find the mirrored half's handedness.
+    const std::filesystem::path dir = test::outputDir("normal_mapping_generated_tangents_files");
+    engine::Image normals = bumpNormalMap();
+    engine::writeImage(dir / "bumps.png", {normals.width, normals.height, normals.rgba8});
+    test::MeshGltf mesh;
+    mesh.vertices = mirroredQuadVertices(false);
+    mesh.indices.assign(kMirroredQuadIndices.begin(), kMirroredQuadIndices.end());
+    mesh.materialJson = R"({"pbrMetallicRoughness":{"metallicFactor":0},"normalTexture":{"index":0}})";
+    mesh.imageUris = {"bumps.png"};
+    engine::Scene scene = engine::loadScene(test::writeMeshGltf(dir, "mirrored", mesh));
+    for (const engine::Vertex& v : scene.vertices) ASSERT_NE(v.tangent.w, 0.0f) << "tangents were not generated";
+    expectBumpsFaceTheLight(scene, "mirrored_bumps_generated");
+}
+
+TEST(NormalMapping, HeightMapMaterialRendersAsTheToolsNormalMap) {
+    // extras.heightTexture makes the loader derive the normal map itself; the
+    // normalmap tool (engine::heightToNormalMap) gives the same map offline,
+    // so both scenes must render identically. The default sampler repeats,
+    // so the borders wrap.
+    const std::filesystem::path dir = test::outputDir("normal_mapping_height_map_files");
+    engine::Image height = bumpHeightMap(64);
+    engine::writeImage(dir / "height.png", {height.width, height.height, height.rgba8});
+    engine::Image normals = engine::heightToNormalMap(height, 5.0f, engine::HeightBorder::Wrap);
+    engine::writeImage(dir / "normals.png", {normals.width, normals.height, normals.rgba8});
+
+    test::MeshGltf mesh;
+    mesh.vertices = mirroredQuadVertices(false);
+    mesh.indices.assign(kMirroredQuadIndices.begin(), kMirroredQuadIndices.end());
+    mesh.materialJson = R"({"pbrMetallicRoughness":{"metallicFactor":0},"extras":{"heightTexture":{"index":0,"strength":5}}})";
+    mesh.imageUris = {"height.png"};
+    engine::Scene fromHeight = engine::loadScene(test::writeMeshGltf(dir, "from_height", mesh));
+    mesh.materialJson = R"({"pbrMetallicRoughness":{"metallicFactor":0},"normalTexture":{"index":0}})";
+    mesh.imageUris = {"normals.png"};
+    engine::Scene fromTool = engine::loadScene(test::writeMeshGltf(dir, "from_tool", mesh));
+
+    test::RenderRequest request = diffuseRequest(128, 64);
+    request.settings = engine::RenderSettings{};  // fully shaded, as a user sees it
+    request.settings.sky.intensity = 0.3f;
+    test::addDirectionalLight(fromHeight, {-0.6f, -0.3f, -0.7f}, 1.5f);
+    test::addDirectionalLight(fromTool, {-0.6f, -0.3f, -0.7f}, 1.5f);
+    engine::Pixels a = test::render(fromHeight, orthographicFront(1.0f, 2.0f), request);
+    engine::Pixels b = test::render(fromTool, orthographicFront(1.0f, 2.0f), request);
+    engine::writeImage(dir / "rendered_from_height.png", a);
+    EXPECT_TRUE(a.rgba == b.rgba) << "the runtime height-map path differs from the tool's normal map";
+    // And the bumps are there: the image is not flat.
+    auto [lo, hi] = std::minmax_element(a.rgba.begin(), a.rgba.end());
+    EXPECT_GT(int(*hi) - int(*lo), 60);
 }
 
 TEST(NormalMapping, DiffuseTermDoesNotDependOnTheCamera) {

@@ -1,6 +1,8 @@
 // Whole scenes from files: the project's default scene against its reference
 // image, and a real third-party model.
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -55,6 +57,56 @@ TEST(SceneRender, DamagedHelmetRendersWithItsTextures) {
         }
     EXPECT_GT(covered, 256u * 256u / 5) << "the helmet should fill a good part of the frame";
     EXPECT_GT(emissive, 30u) << "the emissive texture should show";
+}
+
+TEST(SceneRender, DamagedHelmetNormalMapShowsWhereTheMapHasDetail) {
+    // The helmet has no TANGENT: the loader generates them. Shading with and
+    // without its normal map must differ clearly, and most where the map's
+    // texels lean away from flat (seams, rivets, panel edges).
+    const fs::path helmet = test::sharedAssetsDir() / "models" / "DamagedHelmet" / "DamagedHelmet.gltf";
+    if (!fs::exists(helmet)) GTEST_SKIP() << "shared assets not found at " << helmet << ": skipping the helmet";
+    const engine::Scene scene = engine::loadScene(helmet);
+    const engine::View view =
+        engine::viewLookAt({1.2f, 0.4f, 1.6f}, {0.2f, 0.1f, 0.3f}, {0, 1, 0}, glm::radians(30.0f), 1.0f);
+    test::RenderRequest request;
+    request.width = request.height = 256;
+    const engine::Pixels mapped = test::render(scene, view, request);
+    request.settings.normalMaps = false;
+    const engine::Pixels flat = test::render(scene, view, request);
+    request.settings.normalMaps = true;
+    request.settings.debugView = engine::DebugView::NormalTexel;
+    const engine::Pixels texels = test::render(scene, view, request);
+    const engine::Pixels background = test::render(engine::Scene{}, view, request);
+    const fs::path out = test::outputDir("helmet_normal_map");
+    engine::writeImage(out / "with_normal_map.png", mapped);
+    engine::writeImage(out / "without_normal_map.png", flat);
+    engine::writeImage(out / "normal_texels.png", texels);
+
+    double detailSum = 0, flatSum = 0;
+    size_t detailCount = 0, flatCount = 0;
+    for (uint32_t y = 0; y < 256; ++y)
+        for (uint32_t x = 0; x < 256; ++x) {
+            glm::vec3 texel = test::pixelBytes(texels, x, y);
+            if (texel == test::pixelBytes(background, x, y)) continue;  // not the helmet
+            glm::vec3 d = glm::abs(test::pixelBytes(mapped, x, y) - test::pixelBytes(flat, x, y));
+            float difference = std::max({d.r, d.g, d.b});
+            // The texel's lean away from (0, 0, 1), as stored: 128 is zero.
+            float lean = std::max(std::abs(texel.r - 128.0f), std::abs(texel.g - 128.0f));
+            if (lean > 20.0f) {
+                detailSum += difference;
+                ++detailCount;
+            } else if (lean < 6.0f) {
+                flatSum += difference;
+                ++flatCount;
+            }
+        }
+    ASSERT_GT(detailCount, 500u);
+    ASSERT_GT(flatCount, 500u);
+    const double detail = detailSum / double(detailCount), flatMean = flatSum / double(flatCount);
+    std::printf("shading difference from the normal map: %.1f where it has detail (%zu pixels), %.1f where flat (%zu)\n",
+                detail, detailCount, flatMean, flatCount);
+    EXPECT_GT(detail, 12.0) << "the normal map barely changes the shading where it has detail";
+    EXPECT_GT(detail, 3.0 * flatMean) << "the shading changes as much where the map is flat";
 }
 
 }  // namespace

@@ -62,16 +62,20 @@ int SceneBuilder::addTexture(const engine::Image& image) {
 }
 
 void SceneBuilder::addDirectionalLight(const glm::vec3& direction, float intensity, const glm::vec3& color) {
+    test::addDirectionalLight(scene_, direction, intensity, color);
+}
+
+void addDirectionalLight(engine::Scene& scene, const glm::vec3& direction, float intensity, const glm::vec3& color) {
     engine::Light light;
     light.type = engine::Light::Type::Directional;
     light.intensity = intensity;
     light.color = color;
-    scene_.lights.push_back(light);
+    scene.lights.push_back(light);
     // The light shines down its local -Z.
     glm::vec3 d = glm::normalize(direction);
     glm::vec3 up = std::abs(d.y) > 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
     glm::mat4 world = glm::inverse(glm::lookAt(glm::vec3(0.0f), d, up));
-    scene_.lightInstances.push_back({-1, int(scene_.lights.size()) - 1, world});
+    scene.lightInstances.push_back({-1, int(scene.lights.size()) - 1, world});
 }
 
 void SceneBuilder::addPointLight(const glm::vec3& position, float intensity, float range) {

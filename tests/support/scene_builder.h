@@ -33,6 +33,10 @@ private:
     engine::Scene scene_;
 };
 
+// A directional light shining along `direction`, added to any scene.
+void addDirectionalLight(engine::Scene& scene, const glm::vec3& direction, float intensity,
+                         const glm::vec3& color = glm::vec3(1.0f));
+
 // A black, non-reflective material that shows only its emission.
 engine::Material emissiveMaterial(const glm::vec3& emission);
 

@@ -30,8 +30,9 @@ struct Bounds {
 
 // One interleaved vertex layout for every primitive. Attributes the file lacks
 // get their glTF defaults: uv (0,0), colour (1,1,1,1). tangent.w is the
-// handedness sign (+1 or -1); tangent.w == 0 means "the file gave no tangent",
-// and the shader then derives a tangent frame from screen-space derivatives.
+// handedness sign (+1 or -1). Normal-mapped primitives without TANGENT get
+// MikkTSpace tangents from the loader; elsewhere tangent.w may be 0 ("none"),
+// and the shader then takes any frame around the normal.
 struct Vertex {
     glm::vec3 position{0.0f};
     glm::vec3 normal{0.0f, 0.0f, 1.0f};
@@ -88,6 +89,10 @@ struct Material {
     TextureRef metallicRoughnessTexture;    // linear: G = roughness, B = metallic
     TextureRef normalTexture;               // linear
     float normalScale = 1.0f;
+    // A grey-scale height map (bump map) from the material's
+    // extras.heightTexture; the loader derives normalTexture from it.
+    TextureRef heightTexture;
+    float heightStrength = 2.0f;
     TextureRef occlusionTexture;            // linear: R
     float occlusionStrength = 1.0f;
     TextureRef emissiveTexture;             // sRGB

@@ -1,6 +1,7 @@
 #include "scene/materials.h"
 
 #include <cmath>
+#include <optional>
 
 #include "scene/gltf_values.h"
 
@@ -54,6 +55,25 @@ AlphaMode alphaMode(const std::string& mode, const Diagnostics& diag, const std:
     diag.fail(what + " has an invalid alphaMode " + quoted(mode));
 }
 
+// extras: {"heightTexture": {"index": N, "texCoord": 0, "strength": 2}}: a
+// bump map for materials authored from height maps alone.
+void readHeightTexture(const tinygltf::Value& extras, size_t textureCount, Diagnostics& diag, const std::string& what,
+                       Material& out) {
+    if (!extras.IsObject() || !extras.Has("heightTexture")) return;
+    const std::string where = what + " extras.heightTexture";
+    const tinygltf::Value& height = extras.Get("heightTexture");
+    if (!height.IsObject()) diag.fail(where + " is not an object");
+    const std::optional<int> index = intMember(height, "index", diag, where);
+    if (!index) diag.fail(where + " has no index");
+    out.heightTexture = textureRef(*index, intMember(height, "texCoord", diag, where).value_or(0), {}, textureCount,
+                                   diag, where);
+    out.heightStrength = toFloat(numberMember(height, "strength", diag, where).value_or(2.0), diag, where + " strength");
+    if (out.normalTexture.present()) {
+        diag.warn(what + " has both a normalTexture and a heightTexture; the normalTexture is used");
+        out.heightTexture = TextureRef{};
+    }
+}
+
 Material convertMaterial(const tinygltf::Material& in, size_t textureCount, Diagnostics& diag,
                          const std::string& what) {
     Material out;
@@ -84,6 +104,8 @@ Material convertMaterial(const tinygltf::Material& in, size_t textureCount, Diag
             toFloat(numberMember(*strength, "emissiveStrength", diag, where).value_or(1.0), diag, where);
         if (out.emissiveStrength < 0.0f) diag.fail(where + " is negative");
     }
+
+    readHeightTexture(in.extras, textureCount, diag, what, out);
 
     out.alphaMode = alphaMode(in.alphaMode, diag, what);
     out.alphaCutoff = toFloat(in.alphaCutoff, diag, what + " alphaCutoff");

@@ -5,6 +5,7 @@
 
 #include "scene/accessor_reader.h"
 #include "scene/gltf_values.h"
+#include "scene/tangents.h"
 #include "scene/triangles.h"
 
 namespace engine::gltf {
@@ -56,6 +57,7 @@ public:
             appendIndexed(triangles, scene);
         else
             appendUnwelded(triangles, scene);
+        if (!attributes_.tangent) generateMissingTangents(out, base, scene);
         for (size_t i = base; i < scene.vertices.size(); ++i) out.bounds.extend(scene.vertices[i].position);
         mesh.primitives.push_back(out);
     }
@@ -136,7 +138,7 @@ private:
             const float* t = (*attributes_.tangent)[i];
             const glm::vec3 xyz(t[0], t[1], t[2]);
             const float length = glm::length(xyz);
-            // A tangent that cannot be normalized is left for the shader to derive.
+            // A tangent that cannot be normalized stays "none" (w = 0).
             if (std::isfinite(length) && length > 0.0f) v.tangent = glm::vec4(xyz / length, t[3] < 0.0f ? -1.0f : 1.0f);
         }
         if (attributes_.uv0) v.uv0 = {(*attributes_.uv0)[i][0], (*attributes_.uv0)[i][1]};
@@ -196,6 +198,30 @@ private:
                 scene.vertices.push_back(corner);
             }
         }
+    }
+
+    // glTF: without TANGENT, tangents come from MikkTSpace over the normal
+    // map's texture coordinates. Only normal-mapped materials read them; the
+    // vertex count may change (seams split, duplicates merge).
+    void generateMissingTangents(Primitive& out, size_t base, Scene& scene) const {
+        if (out.material < 0) return;
+        const Material& material = scene.materials[out.material];
+        const TextureRef& map = material.normalTexture.present() ? material.normalTexture : material.heightTexture;
+        if (!map.present()) return;
+        TriangleMesh mesh;
+        mesh.vertices.assign(scene.vertices.begin() + long(base), scene.vertices.end());
+        mesh.indices.reserve(out.indexCount);
+        for (size_t i = out.firstIndex; i < scene.indices.size(); ++i)
+            mesh.indices.push_back(scene.indices[i] - static_cast<uint32_t>(base));
+        generateTangents(mesh, map.texCoord);
+        if (mesh.vertices.size() > kMaxSceneVertices - base)
+            diag_.fail(what_ + " takes the scene past " + std::to_string(kMaxSceneVertices) +
+                       " vertices once its tangents are generated");
+        scene.vertices.resize(base);
+        scene.vertices.insert(scene.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+        scene.indices.resize(out.firstIndex);
+        for (uint32_t index : mesh.indices) scene.indices.push_back(static_cast<uint32_t>(base + index));
+        out.indexCount = static_cast<uint32_t>(mesh.indices.size());
     }
 
     const tinygltf::Model& model_;

@@ -9,6 +9,7 @@
 #include "scene/cameras_lights.h"
 #include "scene/diagnostics.h"
 #include "scene/gltf_document.h"
+#include "scene/height_maps.h"
 #include "scene/image_batch.h"
 #include "scene/materials.h"
 #include "scene/meshes.h"
@@ -46,6 +47,7 @@ Scene load(const std::filesystem::path& path, const LoadOptions& options, gltf::
     gltf::buildLights(model, diag, scene);
     gltf::buildNodes(model, options, diag, scene);
     scene.images = images.wait(diag);
+    gltf::convertHeightMaps(scene);
     scene.warnings = diag.takeWarnings();
     return scene;
 }
