@@ -47,6 +47,7 @@ MaterialTextures addTextures(GltfBuilder& builder, const DefaultSceneImages& ima
     t.crateOcclusion = addImageTexture(builder, images.crate.occlusion, clamp);
     t.crateNormal = addImageTexture(builder, images.crate.normal, clamp);
     t.latticeBaseColor = addImageTexture(builder, images.latticeBaseColor, clamp);
+    t.reliefHeight = addImageTexture(builder, images.reliefHeight, clamp);
     return t;
 }
 
@@ -158,6 +159,25 @@ void addLights(GltfBuilder& builder) {
     }
 }
 
+// A warm wall-washer just above the relief plaque, shining down across it so
+// that the light grazes the bumps: their upper flanks catch it, the lower
+// ones fall dark.
+void addGrazingLight(GltfBuilder& builder) {
+    tinygltf::Light spot;
+    spot.name = "relief_grazer";
+    spot.type = "spot";
+    spot.color = rounded(glm::vec3(1.0f, 0.85f, 0.65f));
+    spot.intensity = 12.0;  // candela
+    spot.range = 5.0;
+    spot.spot.innerConeAngle = 0.6;
+    spot.spot.outerConeAngle = 1.1;
+    const glm::vec3 position{0.0f, 3.5f, -kRoomSize * 0.5f + 0.3f};
+    const glm::vec3 target{0.0f, 2.0f, -kRoomSize * 0.5f};
+    const int node = builder.addNode("relief_grazing_light", {position, facing(target - position)});
+    builder.setLight(node, builder.addLight(std::move(spot)));
+    builder.addRootNode(node);
+}
+
 void addCamera(GltfBuilder& builder) {
     tinygltf::Camera camera;
     camera.name = "main_camera";
@@ -176,8 +196,8 @@ void addCamera(GltfBuilder& builder) {
 }  // namespace
 
 std::vector<const TextureImage*> DefaultSceneImages::all() const {
-    return {&floorBaseColor, &brick.baseColor, &brick.normal,   &crate.baseColor,
-            &crate.metalRoughness, &crate.occlusion, &crate.normal, &latticeBaseColor};
+    return {&floorBaseColor,       &brick.baseColor,  &brick.normal, &crate.baseColor,  &crate.metalRoughness,
+            &crate.occlusion,      &crate.normal,     &latticeBaseColor, &reliefHeight};
 }
 
 DefaultSceneImages makeDefaultSceneImages() {
@@ -186,6 +206,7 @@ DefaultSceneImages makeDefaultSceneImages() {
     images.brick = makeBrickTextures(256);
     images.crate = makeCrateTextures(256);
     images.latticeBaseColor = makeLatticeBaseColor(256);
+    images.reliefHeight = makeReliefHeight(512);
     return images;
 }
 
@@ -253,7 +274,14 @@ void buildDefaultScene(GltfBuilder& builder, const DefaultSceneImages& images) {
                             materials.paintedBlock)));
     }
 
+    // On the back wall above the sphere rows, a hand's breadth proud of the bricks.
+    builder.addRootNode(addMeshNode(
+        builder, "relief_plaque", {{0.0f, 2.45f, -kRoomSize * 0.5f + 0.02f}},
+        builder.addMesh("relief_plaque", builder.addGeometry("relief_plaque", makeQuad(kReliefAspect, 1.0f)),
+                        materials.relief)));
+
     addLights(builder);
+    addGrazingLight(builder);
     addCamera(builder);
 }
 

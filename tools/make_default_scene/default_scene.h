@@ -2,7 +2,8 @@
 // The project's default scene: a small tiled room with a row of plastic and
 // a row of gold spheres of increasing roughness, a mirror sphere in the
 // middle, a textured crate, tinted glass, a cut-out lattice, a glowing ring, a
-// vertex-coloured block, three punctual lights and a 16:9 camera.
+// vertex-coloured block, a relief plaque bump-mapped from a height map and
+// lit at a grazing angle, four punctual lights and a 16:9 camera.
 
 #include <vector>
 
@@ -16,6 +17,7 @@ struct DefaultSceneImages {
     BrickTextures brick;
     CrateTextures crate;
     TextureImage latticeBaseColor;
+    TextureImage reliefHeight;
 
     std::vector<const TextureImage*> all() const;
 };

@@ -30,4 +30,12 @@ CrateTextures makeCrateTextures(int size);
 // sRGB base colour with a cut-out lattice of interlocking rings in alpha.
 TextureImage makeLatticeBaseColor(int size);
 
+// Width : height of the relief plaque that makeReliefHeight is drawn for.
+inline constexpr float kReliefAspect = 3.0f;
+
+// A grey-scale height map (linear, 0 low, 1 high) of a relief plaque: a
+// raised frame and five bosses ringed with studs, on hammered metal. The
+// material uses it as extras.heightTexture: the renderer derives the normals.
+TextureImage makeReliefHeight(int size);
+
 }  // namespace scenegen

@@ -104,6 +104,20 @@ DefaultMaterials addDefaultMaterials(GltfBuilder& builder, const MaterialTexture
     // White, so that COLOR_0 alone gives each face its colour.
     out.paintedBlock = builder.addMaterial(pbr("vertex_color_paint", glm::vec4(1.0f), 0.0, 0.45));
 
+    {
+        // Bronze bump-mapped from a height map alone: the renderer derives
+        // the normal map (extras.heightTexture, strength in texels of height
+        // per unit of the map).
+        tinygltf::Material m = pbr("bronze_relief", glm::vec4(0.62f, 0.43f, 0.26f, 1.0f), 0.6, 0.45);
+        tinygltf::Value::Object height;
+        height["index"] = tinygltf::Value(textures.reliefHeight);
+        height["strength"] = tinygltf::Value(12.0);
+        tinygltf::Value::Object extras;
+        extras["heightTexture"] = tinygltf::Value(std::move(height));
+        m.extras = tinygltf::Value(std::move(extras));
+        out.relief = builder.addMaterial(std::move(m));
+    }
+
     builder.useExtension("KHR_texture_transform");
     builder.useExtension("KHR_materials_emissive_strength");
     return out;

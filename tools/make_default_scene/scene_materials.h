@@ -21,6 +21,7 @@ struct MaterialTextures {
     int crateOcclusion = -1;
     int crateNormal = -1;
     int latticeBaseColor = -1;
+    int reliefHeight = -1;
 };
 
 // Material indices.
@@ -36,6 +37,7 @@ struct DefaultMaterials {
     int lattice = -1;
     int ember = -1;
     int paintedBlock = -1;
+    int relief = -1;
 };
 
 // Floor tiles repeat this many times across the 12 m floor (0.75 m tiles,
