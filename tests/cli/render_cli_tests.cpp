@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -51,9 +53,34 @@ TEST(RenderCli, DefaultSceneRendersWithTimingLineAndSilentValidation) {
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
 
+TEST(RenderCli, EveryDebugViewWritesItsOwnImage) {
+    // The views a person reads when normal mapping looks wrong: each renders,
+    // and no two show the same thing.
+    const fs::path dir = test::outputDir("cli_debug_views");
+    std::vector<std::pair<std::string, engine::Pixels>> views;
+    for (const char* view : {"basecolor", "normal", "geometric-normal", "tangent", "bitangent", "uv", "normal-texel",
+                             "tangent-light", "diffuse", "metallic-roughness", "occlusion", "emissive"}) {
+        const fs::path out = dir / (std::string(view) + ".png");
+        auto result = render("-o '" + out.string() + "' --width 160 --height 90 --debug " + view);
+        ASSERT_EQ(result.exitCode, 0) << view << ": " << result.err;
+        views.emplace_back(view, engine::readImage(out));
+    }
+    for (size_t i = 0; i < views.size(); ++i)
+        for (size_t j = i + 1; j < views.size(); ++j)
+            EXPECT_FALSE(views[i].second.rgba == views[j].second.rgba)
+                << views[i].first << " and " << views[j].first << " look the same";
+}
+
+TEST(RenderCli, NoNormalMapsChangesTheImage) {
+    const fs::path dir = test::outputDir("cli_no_normal_maps");
+    ASSERT_EQ(render("-o '" + (dir / "mapped.png").string() + "' --width 160 --height 90").exitCode, 0);
+    ASSERT_EQ(render("-o '" + (dir / "flat.png").string() + "' --width 160 --height 90 --no-normal-maps").exitCode, 0);
+    EXPECT_FALSE(engine::readImage(dir / "mapped.png").rgba == engine::readImage(dir / "flat.png").rgba);
+}
+
 TEST(RenderCli, UsageErrorsExitTwoWithOneLine) {
     for (const char* args : {"--bogus", "--width", "--width abc", "--width 100000", "--height 0", "--samples 3",
-                             "--tonemap sepia", "--eye 1,2", "--target 1,2,3", "--fov 200 --eye 0,0,1", "a.gltf b.gltf"}) {
+                             "--tonemap sepia", "--debug nonsense", "--eye 1,2", "--target 1,2,3", "--fov 200 --eye 0,0,1", "a.gltf b.gltf"}) {
         auto result = render(args);
         EXPECT_EQ(result.exitCode, 2) << args;
         EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;
