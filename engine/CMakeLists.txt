@@ -1,5 +1,5 @@
 # engine_scene: CPU only (glTF loading, image files, camera maths); no Vulkan in it.
-file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp src/view/*.cpp)
+file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp src/view/*.cpp src/util/*.cpp)
 add_library(engine_scene STATIC ${SCENE_SOURCES})
 target_include_directories(engine_scene PUBLIC include PRIVATE src)
 target_compile_definitions(engine_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)

@@ -9,10 +9,14 @@
 
 #include <malloc.h>
 
+#include <cstdlib>
+#include <vector>
+
 #include "engine/camera.h"
 #include "engine/context.h"
 #include "engine/error.h"
 #include "engine/gpu_scene.h"
+#include "engine/huge_pages.h"
 #include "engine/headless.h"
 #include "engine/image_io.h"
 #include "engine/render_target.h"
@@ -118,17 +122,28 @@ int run(const RenderOptions& options) {
 }  // namespace
 
 // Touching fresh memory costs a page fault per 4 KiB, which on virtual
-// machines is expensive: with megabyte-sized images and (on lavapipe)
-// device memory coming from malloc, keeping freed blocks in the process for
-// reuse cuts the render's page faults by about a sixth.
-void keepFreedMemoryForReuse() {
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest: blocks up to 32 MiB come from the heap
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);   // and stay there once freed
-    mallopt(M_ARENA_MAX, 1);              // one heap, so that all threads share what is freed
+// machines is expensive, and a render of a textured model touches hundreds
+// of megabytes (decoded images, their decoders' buffers, device memory, which
+// lavapipe takes from malloc). So: blocks up to 32 MiB come from the heap and
+// stay there once freed, for reuse by all threads; and the heap is grown once
+// up front with a huge-page hint, so that first touches fault per 2 MiB.
+void prepareHeapForLargeImages() {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_ARENA_MAX, 1);
+    constexpr size_t kBlock = 16 << 20, kBlocks = 24;  // 384 MiB of address space, not of memory
+    std::vector<void*> blocks;
+    for (size_t i = 0; i < kBlocks; ++i) {
+        void* block = std::malloc(kBlock);
+        if (!block) break;
+        engine::adviseHugePages(block, kBlock);
+        blocks.push_back(block);
+    }
+    for (void* block : blocks) std::free(block);
 }
 
 int main(int argc, char** argv) {
-    keepFreedMemoryForReuse();
+    prepareHeapForLargeImages();
     RenderOptions options;
     try {
         options = parseOptions(argc, argv);

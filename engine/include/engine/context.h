@@ -43,6 +43,9 @@ public:
     const std::vector<std::string>& validationMessages() const { return messages_; }
 
     uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
+    VkMemoryPropertyFlags memoryTypeFlags(uint32_t typeIndex) const {
+        return memoryProperties_.memoryTypes[typeIndex].propertyFlags;
+    }
 
 private:
     static VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,

@@ -1,6 +1,7 @@
 #include "engine/resources.h"
 
 #include "engine/context.h"
+#include "engine/huge_pages.h"
 #include "gpu/vk_check.h"
 
 namespace engine {
@@ -13,6 +14,17 @@ VkDeviceMemory allocate(const Context& context, const VkMemoryRequirements& requ
     info.memoryTypeIndex = context.findMemoryType(requirements.memoryTypeBits, properties);
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VK_CHECK(vkAllocateMemory(context.device(), &info, nullptr, &memory));
+    // Where device memory is host memory (lavapipe, integrated GPUs), large
+    // allocations ask for huge pages before anything touches them.
+    constexpr VkDeviceSize kLarge = VkDeviceSize(4) << 20;
+    if (requirements.size >= kLarge &&
+        (context.memoryTypeFlags(info.memoryTypeIndex) & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)) {
+        void* mapped = nullptr;
+        if (vkMapMemory(context.device(), memory, 0, VK_WHOLE_SIZE, 0, &mapped) == VK_SUCCESS) {
+            adviseHugePages(mapped, requirements.size);
+            vkUnmapMemory(context.device(), memory);
+        }
+    }
     return memory;
 }
 

@@ -1,5 +1,7 @@
 #include "engine/height_to_normal.h"
 
+#include "engine/huge_pages.h"
+
 #include <cmath>
 #include <string>
 
@@ -54,7 +56,7 @@ Image heightToNormalMap(const Image& height, float strength, HeightBorder border
     normal.name = height.name;
     normal.width = height.width;
     normal.height = height.height;
-    normal.rgba8.resize(texels * 4);
+    resizeWithHugePages(normal.rgba8, texels * 4);
     const size_t rowBytes = size_t(height.width) * 4;
     const float scale = strength / 255.0f;
     for (uint32_t y = 0; y < height.height; ++y) {

@@ -1,5 +1,7 @@
 #include "scene/image_decode.h"
 
+#include "engine/huge_pages.h"
+
 #include <algorithm>
 #include <memory>
 #include <string>
@@ -61,7 +63,7 @@ Image decodeImage(const EncodedImage& encoded, const ImageHeader& header) {
     Image image;
     image.width = header.width;
     image.height = header.height;
-    image.rgba8.resize(size_t{header.width} * header.height * 4);
+    resizeWithHugePages(image.rgba8, size_t{header.width} * header.height * 4);
     const int channels = std::min(spec.nchannels, 4);
     // The loader already decodes one image per core.
     input->threads(1);
