@@ -111,6 +111,26 @@ int addSphereShowcase(GltfBuilder& builder, const Geometry& unitSphere, const De
     return showcase;
 }
 
+struct SpotDesc {
+    std::string name;
+    glm::vec3 color;
+    double candela, range, innerConeAngle, outerConeAngle;
+};
+
+void addSpotLight(GltfBuilder& builder, const SpotDesc& desc, const glm::vec3& position, const glm::vec3& target) {
+    tinygltf::Light spot;
+    spot.name = desc.name;
+    spot.type = "spot";
+    spot.color = rounded(desc.color);
+    spot.intensity = desc.candela;
+    spot.range = desc.range;
+    spot.spot.innerConeAngle = desc.innerConeAngle;
+    spot.spot.outerConeAngle = desc.outerConeAngle;
+    const int node = builder.addNode(desc.name + "_light", {position, facing(target - position)});
+    builder.setLight(node, builder.addLight(std::move(spot)));
+    builder.addRootNode(node);
+}
+
 void addLights(GltfBuilder& builder) {
     {
         // Key light from the front left, 30 degrees above the horizon: low
@@ -140,42 +160,15 @@ void addLights(GltfBuilder& builder) {
         builder.setLight(node, builder.addLight(std::move(point)));
         builder.addRootNode(node);
     }
-    {
-        // Cool spot from high front right onto the glass sphere and the
-        // painted block, leaving a visible pool of light on the floor.
-        tinygltf::Light spot;
-        spot.name = "cool_spot";
-        spot.type = "spot";
-        spot.color = rounded(glm::vec3(0.75f, 0.85f, 1.0f));
-        spot.intensity = 80.0;  // candela
-        spot.range = 14.0;
-        spot.spot.innerConeAngle = 0.2;
-        spot.spot.outerConeAngle = 0.4;
-        const glm::vec3 position{3.0f, 3.6f, 3.0f};
-        const glm::vec3 target{2.5f, 0.0f, 0.5f};
-        const int node = builder.addNode("cool_spot_light", {position, facing(target - position)});
-        builder.setLight(node, builder.addLight(std::move(spot)));
-        builder.addRootNode(node);
-    }
-}
-
-// A warm wall-washer just above the relief plaque, shining down across it so
-// that the light grazes the bumps: their upper flanks catch it, the lower
-// ones fall dark.
-void addGrazingLight(GltfBuilder& builder) {
-    tinygltf::Light spot;
-    spot.name = "relief_grazer";
-    spot.type = "spot";
-    spot.color = rounded(glm::vec3(1.0f, 0.85f, 0.65f));
-    spot.intensity = 12.0;  // candela
-    spot.range = 5.0;
-    spot.spot.innerConeAngle = 0.6;
-    spot.spot.outerConeAngle = 1.1;
-    const glm::vec3 position{0.0f, 3.5f, -kRoomSize * 0.5f + 0.3f};
-    const glm::vec3 target{0.0f, 2.0f, -kRoomSize * 0.5f};
-    const int node = builder.addNode("relief_grazing_light", {position, facing(target - position)});
-    builder.setLight(node, builder.addLight(std::move(spot)));
-    builder.addRootNode(node);
+    // Cool spot from high front right onto the glass sphere and the painted
+    // block, leaving a visible pool of light on the floor.
+    addSpotLight(builder, {"cool_spot", {0.75f, 0.85f, 1.0f}, 80.0, 14.0, 0.2, 0.4}, {3.0f, 3.6f, 3.0f},
+                 {2.5f, 0.0f, 0.5f});
+    // A warm wall-washer just above the relief plaque, shining down across it
+    // so that the light grazes the bumps: their upper flanks catch it, the
+    // lower ones fall dark.
+    addSpotLight(builder, {"relief_grazer", {1.0f, 0.85f, 0.65f}, 12.0, 5.0, 0.6, 1.1},
+                 {0.0f, 3.5f, -kRoomSize * 0.5f + 0.3f}, {0.0f, 2.0f, -kRoomSize * 0.5f});
 }
 
 void addCamera(GltfBuilder& builder) {
@@ -281,7 +274,6 @@ void buildDefaultScene(GltfBuilder& builder, const DefaultSceneImages& images) {
                         materials.relief)));
 
     addLights(builder);
-    addGrazingLight(builder);
     addCamera(builder);
 }
 
