@@ -12,7 +12,6 @@ find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
-find_package(glfw3 REQUIRED)
 find_package(GTest REQUIRED)
 
 # Debian's OpenImageIO config names /usr/include/opencv4, which exists only

@@ -6,5 +6,4 @@ apt-get update
 apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config \
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers glslang-tools \
-  libglfw3-dev libglm-dev libtinygltf-dev libopenimageio-dev libgtest-dev \
-  xvfb xauth
+  libglm-dev libtinygltf-dev libopenimageio-dev libgtest-dev

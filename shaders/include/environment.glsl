@@ -1,5 +1,5 @@
 // The sky-gradient environment: drawn as the background and used for ambient
-// light. engine/src/gpu/environment_sh.cpp evaluates the same function on the
+// light. engine/src/gpu/environment.cpp evaluates the same function on the
 // CPU to project it onto spherical harmonics.
 #ifndef ENVIRONMENT_GLSL
 #define ENVIRONMENT_GLSL

@@ -80,7 +80,7 @@ TEST(RenderCli, NoNormalMapsChangesTheImage) {
 
 TEST(RenderCli, UsageErrorsExitTwoWithOneLine) {
     for (const char* args : {"--bogus", "--width", "--width abc", "--width 100000", "--height 0", "--samples 3",
-                             "--tonemap sepia", "--debug nonsense", "--eye 1,2", "--target 1,2,3", "--fov 200 --eye 0,0,1", "a.gltf b.gltf"}) {
+                             "--tonemap sepia", "--debug nonsense", "--exposure 1000", "--eye 0,0,1 --up 0,0,0", "''", "-o ''", "--eye 1,2", "--target 1,2,3", "--fov 200 --eye 0,0,1", "a.gltf b.gltf"}) {
         auto result = render(args);
         EXPECT_EQ(result.exitCode, 2) << args;
         EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;
@@ -139,6 +139,18 @@ TEST(RenderCli, UnwritableOutputIsAnError) {
     auto unknown = render("'" + scene.string() + "' -o '" + (dir / "out.unknownformat").string() + "'");
     EXPECT_EQ(unknown.exitCode, 1);
     EXPECT_NE(unknown.err.find("format"), std::string::npos) << unknown.err;
+}
+
+TEST(RenderCli, AFailedWriteLeavesNoFileBehind) {
+    // The output name is taken by a directory: the image is rendered and
+    // written to a temporary file, and the final rename fails.
+    fs::path dir = test::outputDir("cli_failed_write");
+    fs::create_directory(dir / "taken.png");
+    auto result = render("-o '" + (dir / "taken.png").string() + "' --width 16 --height 16");
+    EXPECT_EQ(result.exitCode, 1);
+    EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+    EXPECT_NE(result.err.find("taken.png"), std::string::npos) << result.err;
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << "a temporary file was left";
 }
 
 TEST(RenderCli, CameraIndexOutOfRangeIsAnError) {

@@ -112,7 +112,7 @@ TEST(AnalyticRender, PointLightFallsOffWithTheInverseSquare) {
 
 TEST(AnalyticRender, CameraPutsAKnownPointAtAKnownPixel) {
     // Eye at (0,0,5), 90 degrees: tan(45) = 1, so (1, 1, 0) projects to
-    // NDC (0.2, -0.2) (Vulkan's y points down): pixel (0.6 W, 0.4 H).
+    // NDC (0.2 / aspect, -0.2) (Vulkan's y points down).
     test::SceneBuilder b;
     b.addQuad({1, 1, 0}, 0.4f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(test::emissiveMaterial(glm::vec3(1.0f))));
     b.addNoLight();

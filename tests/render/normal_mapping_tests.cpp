@@ -181,6 +181,16 @@ TEST(NormalMapping, BumpsFaceTheLightOnBothHalvesOfMirroredUvsWithSuppliedTangen
     expectBumpsFaceTheLight(b.build(), "mirrored_bumps_supplied");
 }
 
+TEST(NormalMapping, BumpsFaceTheLightUnderAMirroringNodeTransform) {
+    // The same quad under a node that mirrors x: its triangles wind the other
+    // way and its tangent frames flip handedness, as glTF says a negative
+    // determinant does. The bumps must still face the light.
+    test::SceneBuilder b;
+    int material = b.addMaterial(normalMapped(b.addTexture(bumpNormalMap())));
+    b.addMesh(mirroredQuadVertices(true), kMirroredQuadIndices, material, glm::scale(glm::mat4(1.0f), {-1, 1, 1}));
+    expectBumpsFaceTheLight(b.build(), "mirrored_bumps_mirroring_node");
+}
+
 TEST(NormalMapping, BumpsFaceTheLightOnBothHalvesOfMirroredUvsWithGeneratedTangents) {
     // The same quad from a glTF file without TANGENT: the loader generates
     // MikkTSpace tangents, which must find the mirrored half's handedness.
@@ -234,7 +244,9 @@ TEST(NormalMapping, HeightMapMaterialRendersAsTheToolsNormalMap) {
 
 TEST(NormalMapping, DiffuseTermDoesNotDependOnTheCamera) {
     // The same bumpy quad seen from two places: the Lambert term at its
-    // centre (the bump's top, where both cameras look) is the same.
+    // centre (where both cameras look) is the same. The light vectors come
+    // per vertex in each vertex's tangent frame, so this also checks that
+    // the camera does not leak into them.
     test::SceneBuilder b;
     int texture = b.addTexture(engine::heightToNormalMap(bumpHeightMap(64), 8.0f, engine::HeightBorder::Clamp));
     b.addQuad({0, 0, 0}, 2.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(normalMapped(texture)));

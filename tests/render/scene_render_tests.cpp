@@ -2,7 +2,6 @@
 // image, and a real third-party model.
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -103,8 +102,8 @@ TEST(SceneRender, DamagedHelmetNormalMapShowsWhereTheMapHasDetail) {
     ASSERT_GT(detailCount, 500u);
     ASSERT_GT(flatCount, 500u);
     const double detail = detailSum / double(detailCount), flatMean = flatSum / double(flatCount);
-    std::printf("shading difference from the normal map: %.1f where it has detail (%zu pixels), %.1f where flat (%zu)\n",
-                detail, detailCount, flatMean, flatCount);
+    RecordProperty("difference_where_detailed", std::to_string(detail));
+    RecordProperty("difference_where_flat", std::to_string(flatMean));
     EXPECT_GT(detail, 12.0) << "the normal map barely changes the shading where it has detail";
     EXPECT_GT(detail, 3.0 * flatMean) << "the shading changes as much where the map is flat";
 }

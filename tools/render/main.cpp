@@ -91,6 +91,9 @@ int run(const RenderOptions& options) {
     engine::Scene scene = engine::loadScene(scenePath);
     const double loadMs = millisecondsSince(t);
     for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    if (scene.lightInstances.size() > engine::Renderer::kMaxLights)
+        std::fprintf(stderr, "warning: the scene has %zu lights; the first %u are used\n", scene.lightInstances.size(),
+                     engine::Renderer::kMaxLights);
     const engine::View view = chooseView(options, scene);
 
     Device device = deviceReady.get();

@@ -89,7 +89,7 @@ RenderOptions parseOptions(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError(arg + " needs a value");
+            if (i + 1 >= argc || argv[i + 1][0] == '\0') throw UsageError(arg + " needs a value");
             return argv[++i];
         };
         if (arg == "-h" || arg == "--help") o.help = true;
@@ -100,7 +100,11 @@ RenderOptions parseOptions(int argc, char** argv) {
         else if (arg == "--camera") o.camera = int(parseInt(arg, value(), 0, 1 << 20));
         else if (arg == "--eye") { camera.eye = parseVec3(arg, value()); explicitEye = true; }
         else if (arg == "--target") { camera.target = parseVec3(arg, value()); cameraDetail = true; }
-        else if (arg == "--up") { camera.up = parseVec3(arg, value()); cameraDetail = true; }
+        else if (arg == "--up") {
+            camera.up = parseVec3(arg, value());
+            if (glm::length(camera.up) < 1e-6f) throw UsageError("--up must not be the zero vector");
+            cameraDetail = true;
+        }
         else if (arg == "--fov") {
             camera.fovDegrees = parseFloat(arg, value());
             if (camera.fovDegrees <= 0.0f || camera.fovDegrees >= 180.0f) throw UsageError("--fov must be between 0 and 180 degrees");
@@ -115,7 +119,10 @@ RenderOptions parseOptions(int argc, char** argv) {
         else if (arg == "--tonemap")
             o.settings.tonemap = parseChoice<engine::Tonemap>(
                 arg, value(), {{"none", engine::Tonemap::None}, {"neutral", engine::Tonemap::Neutral}, {"aces", engine::Tonemap::Aces}});
-        else if (arg == "--exposure") o.settings.exposure = parseFloat(arg, value());
+        else if (arg == "--exposure") {
+            o.settings.exposure = parseFloat(arg, value());
+            if (std::abs(o.settings.exposure) > 32.0f) throw UsageError("--exposure must be between -32 and 32 stops");
+        }
         else if (arg == "--debug")
             o.settings.debugView = parseChoice<engine::DebugView>(
                 arg, value(),
@@ -129,7 +136,8 @@ RenderOptions parseOptions(int argc, char** argv) {
         else if (arg == "--no-normal-maps") o.settings.normalMaps = false;
         else if (arg == "--validate") o.validate = true;
         else if (arg == "--device") o.device = int(parseInt(arg, value(), 0, 64));
-        else if (!arg.empty() && arg[0] == '-') throw UsageError("unknown option " + arg + " (see --help)");
+        else if (arg.empty()) throw UsageError("an empty argument is not a scene");
+        else if (arg[0] == '-') throw UsageError("unknown option " + arg + " (see --help)");
         else if (o.scene.empty()) o.scene = arg;
         else throw UsageError("more than one scene given ('" + o.scene + "' and '" + arg + "')");
     }

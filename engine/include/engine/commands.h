@@ -18,6 +18,10 @@ class Context;
 class OneShotCommands {
 public:
     explicit OneShotCommands(const Context& context);
+    // Waits for a pending submission, so that unwinding after an error never
+    // frees what the device still uses.
+    ~OneShotCommands();
+    OneShotCommands(OneShotCommands&&) = default;
     void run(const std::function<void(VkCommandBuffer)>& record);
     void submit(const std::function<void(VkCommandBuffer)>& record);
     void wait();  // for the last submit(); returns at once when none is pending

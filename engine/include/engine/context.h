@@ -6,7 +6,6 @@
 #include <atomic>
 #include <cstdint>
 #include <string>
-#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -16,8 +15,6 @@ struct ContextOptions {
     bool validation = false;                   // VK_LAYER_KHRONOS_validation + messenger
     bool synchronizationValidation = true;     // with validation: sync validation too
     bool printValidationMessages = true;       // to stderr, as they arrive
-    std::vector<const char*> instanceExtensions;  // e.g. what GLFW needs for a surface
-    bool swapchain = false;                    // enable VK_KHR_swapchain on the device
     int deviceIndex = -1;                      // -1: the best device (discrete > integrated > CPU)
 };
 
@@ -40,7 +37,6 @@ public:
     // Validation warnings and errors seen so far (best-practices advice and
     // info messages are not counted).
     uint32_t validationMessageCount() const { return validationMessages_.load(); }
-    const std::vector<std::string>& validationMessages() const { return messages_; }
 
     uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
     VkMemoryPropertyFlags memoryTypeFlags(uint32_t typeIndex) const {
@@ -54,7 +50,7 @@ private:
                                                          void* self);
     void createInstance(const ContextOptions& options);
     void pickPhysicalDevice(const ContextOptions& options);
-    void createDevice(const ContextOptions& options);
+    void createDevice();
     void destroy();
 
     VkInstance instance_ = VK_NULL_HANDLE;
@@ -68,7 +64,6 @@ private:
     bool anisotropy_ = false;
     bool printMessages_ = true;
     std::atomic<uint32_t> validationMessages_{0};
-    std::vector<std::string> messages_;
 };
 
 }  // namespace engine

@@ -23,6 +23,8 @@ class RenderTarget;
 class Renderer {
 public:
     static constexpr uint32_t kFramesInFlight = 2;
+    // Punctual lights shaded per frame; a scene's further lights are ignored.
+    static constexpr uint32_t kMaxLights = 8;
 
     Renderer(const Context& context, VkSampleCountFlagBits samples);
 
@@ -38,9 +40,6 @@ public:
     // target's colour image is in TRANSFER_SRC_OPTIMAL.
     void record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, const GpuScene& scene,
                 const View& view, const RenderSettings& settings);
-
-    // Number of primitives drawn by the last record() (after culling).
-    uint32_t lastDrawCount() const { return lastDrawCount_; }
 
 private:
     struct DrawItem {
@@ -69,7 +68,6 @@ private:
     std::array<VkDescriptorSet, kFramesInFlight> frameSets_{};
     std::vector<DrawItem> opaqueDraws_;
     std::vector<DrawItem> blendDraws_;
-    uint32_t lastDrawCount_ = 0;
     SkyGradient cachedSky_;
     std::array<glm::vec3, 9> cachedIrradiance_{};
     bool irradianceValid_ = false;

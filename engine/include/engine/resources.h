@@ -38,8 +38,6 @@ struct ImageDesc {
     VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
     uint32_t width = 1, height = 1;
     uint32_t mipLevels = 1;
-    uint32_t layers = 1;
-    bool cube = false;  // cube-compatible, with a cube view
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
@@ -54,7 +52,7 @@ public:
     GpuImage& operator=(GpuImage&& other) noexcept;
 
     VkImage handle() const { return image_; }
-    VkImageView view() const { return view_; }  // all levels and layers (a cube view when cube)
+    VkImageView view() const { return view_; }  // all mip levels
     const ImageDesc& desc() const { return desc_; }
 
 private:
@@ -102,7 +100,5 @@ using DescriptorSetLayout = DeviceObject<VkDescriptorSetLayout, vkDestroyDescrip
 using DescriptorPool = DeviceObject<VkDescriptorPool, vkDestroyDescriptorPool>;
 using CommandPool = DeviceObject<VkCommandPool, vkDestroyCommandPool>;
 using Fence = DeviceObject<VkFence, vkDestroyFence>;
-using Semaphore = DeviceObject<VkSemaphore, vkDestroySemaphore>;
-using QueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
 
 }  // namespace engine

@@ -21,6 +21,13 @@ OneShotCommands::OneShotCommands(const Context& context) : context_(context) {
     fence_ = Fence(context.device(), fence);
 }
 
+OneShotCommands::~OneShotCommands() {
+    if (!pending_) return;
+    VkFence fence = fence_.get();
+    vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX);
+    vkFreeCommandBuffers(context_.device(), pool_.get(), 1, &pending_);
+}
+
 void OneShotCommands::run(const std::function<void(VkCommandBuffer)>& record) {
     submit(record);
     wait();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "engine/error.h"
 #include "gpu/vk_check.h"
@@ -30,7 +31,7 @@ int deviceTypeRank(VkPhysicalDeviceType type) {
 }
 
 // The graphics queue family of a device that can run this renderer, or -1.
-int usableQueueFamily(VkPhysicalDevice device, bool needSwapchain) {
+int usableQueueFamily(VkPhysicalDevice device) {
     VkPhysicalDeviceProperties props;
     vkGetPhysicalDeviceProperties(device, &props);
     if (props.apiVersion < VK_API_VERSION_1_3) return -1;
@@ -39,17 +40,6 @@ int usableQueueFamily(VkPhysicalDevice device, bool needSwapchain) {
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
     vkGetPhysicalDeviceFeatures2(device, &features);
     if (!features13.dynamicRendering || !features13.synchronization2) return -1;
-
-    if (needSwapchain) {
-        uint32_t count = 0;
-        vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
-        std::vector<VkExtensionProperties> extensions(count);
-        vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
-        bool found = std::any_of(extensions.begin(), extensions.end(), [](const VkExtensionProperties& e) {
-            return std::strcmp(e.extensionName, VK_KHR_SWAPCHAIN_EXTENSION_NAME) == 0;
-        });
-        if (!found) return -1;
-    }
 
     uint32_t familyCount = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(device, &familyCount, nullptr);
@@ -66,7 +56,7 @@ Context::Context(const ContextOptions& options) : printMessages_(options.printVa
     try {
         createInstance(options);
         pickPhysicalDevice(options);
-        createDevice(options);
+        createDevice();
     } catch (...) {
         destroy();
         throw;
@@ -96,10 +86,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::onDebugMessage(VkDebugUtilsMessageSeveri
     bool counted = (severity & (VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
                                 VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT)) &&
                    !(types & VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT);
-    if (counted) {
-        ++self->validationMessages_;
-        if (self->messages_.size() < 100) self->messages_.emplace_back(data->pMessage);
-    }
+    if (counted) ++self->validationMessages_;
     if (self->printMessages_ && counted) std::fprintf(stderr, "validation: %s\n", data->pMessage);
     return VK_FALSE;
 }
@@ -110,7 +97,7 @@ void Context::createInstance(const ContextOptions& options) {
     app.pEngineName = "reflect";
     app.apiVersion = VK_API_VERSION_1_3;
 
-    std::vector<const char*> extensions = options.instanceExtensions;
+    std::vector<const char*> extensions;
     std::vector<const char*> layers;
     const char* validationLayer = "VK_LAYER_KHRONOS_validation";
     if (options.validation) {
@@ -152,6 +139,7 @@ void Context::createInstance(const ContextOptions& options) {
     if (options.validation) {
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+        if (!create) throw Error("the validation layer offers no debug messenger (VK_EXT_debug_utils)");
         messengerInfo.pNext = nullptr;
         VK_CHECK(create(instance_, &messengerInfo, nullptr, &messenger_));
     }
@@ -168,7 +156,7 @@ void Context::pickPhysicalDevice(const ContextOptions& options) {
         if (options.deviceIndex >= int(devices.size()))
             throw Error("device " + std::to_string(options.deviceIndex) + " does not exist (" +
                         std::to_string(devices.size()) + " found)");
-        int family = usableQueueFamily(devices[options.deviceIndex], options.swapchain);
+        int family = usableQueueFamily(devices[options.deviceIndex]);
         if (family < 0)
             throw Error("device " + std::to_string(options.deviceIndex) +
                         " lacks Vulkan 1.3 with dynamic rendering and synchronization2");
@@ -177,7 +165,7 @@ void Context::pickPhysicalDevice(const ContextOptions& options) {
     } else {
         int bestRank = 1 << 30;
         for (VkPhysicalDevice device : devices) {
-            int family = usableQueueFamily(device, options.swapchain);
+            int family = usableQueueFamily(device);
             if (family < 0) continue;
             VkPhysicalDeviceProperties props;
             vkGetPhysicalDeviceProperties(device, &props);
@@ -194,7 +182,7 @@ void Context::pickPhysicalDevice(const ContextOptions& options) {
     vkGetPhysicalDeviceMemoryProperties(physicalDevice_, &memoryProperties_);
 }
 
-void Context::createDevice(const ContextOptions& options) {
+void Context::createDevice() {
     VkPhysicalDeviceFeatures supported;
     vkGetPhysicalDeviceFeatures(physicalDevice_, &supported);
     anisotropy_ = supported.samplerAnisotropy;
@@ -211,14 +199,9 @@ void Context::createDevice(const ContextOptions& options) {
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
 
-    std::vector<const char*> extensions;
-    if (options.swapchain) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queueInfo;
-    info.enabledExtensionCount = uint32_t(extensions.size());
-    info.ppEnabledExtensionNames = extensions.data();
     VK_CHECK(vkCreateDevice(physicalDevice_, &info, nullptr, &device_));
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 }

@@ -31,8 +31,9 @@ GpuSampler createSampler(const Context& context, const engine::Sampler& s, float
     info.addressModeU = toVk(s.wrapS);
     info.addressModeV = toVk(s.wrapT);
     info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    // Without mipmapping, glTF samples level 0 only.
-    info.maxLod = s.mipmapMode == MipmapMode::None ? 0.0f : VK_LOD_CLAMP_NONE;
+    // Without mipmapping, glTF samples level 0 only. A maxLod of 0.25 (not 0)
+    // keeps minification, and with it minFilter, distinct from magnification.
+    info.maxLod = s.mipmapMode == MipmapMode::None ? 0.25f : VK_LOD_CLAMP_NONE;
     bool anisotropic = maxAnisotropy > 1.0f && context.anisotropySupported() && s.mipmapMode != MipmapMode::None;
     info.anisotropyEnable = anisotropic;
     info.maxAnisotropy = anisotropic ? std::min(maxAnisotropy, context.properties().limits.maxSamplerAnisotropy) : 1.0f;

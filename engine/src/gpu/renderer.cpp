@@ -21,6 +21,8 @@
 #include "spirv/mesh_vert.h"
 
 namespace engine {
+static_assert(Renderer::kMaxLights == gpu::kMaxLights);
+
 namespace {
 
 template <size_t N>
@@ -243,7 +245,6 @@ void Renderer::collectDraws(const GpuScene& gpuScene, const glm::mat4& viewProje
                      [](const DrawItem& a, const DrawItem& b) { return a.primitive->material < b.primitive->material; });
     std::stable_sort(blendDraws_.begin(), blendDraws_.end(),
                      [](const DrawItem& a, const DrawItem& b) { return a.depth > b.depth; });
-    lastDrawCount_ = uint32_t(opaqueDraws_.size() + blendDraws_.size());
 }
 
 void Renderer::recordDraws(VkCommandBuffer cmd, uint32_t frameSlot, const GpuScene& gpuScene) {

@@ -77,12 +77,11 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
 
 GpuImage::GpuImage(const Context& context, const ImageDesc& desc) : device_(context.device()), desc_(desc) {
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    info.flags = desc.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = desc.format;
     info.extent = {desc.width, desc.height, 1};
     info.mipLevels = desc.mipLevels;
-    info.arrayLayers = desc.layers;
+    info.arrayLayers = 1;
     info.samples = desc.samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
@@ -98,11 +97,9 @@ GpuImage::GpuImage(const Context& context, const ImageDesc& desc) : device_(cont
 
         VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         viewInfo.image = image_;
-        viewInfo.viewType = desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE
-                            : desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
-                                              : VK_IMAGE_VIEW_TYPE_2D;
+        viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
         viewInfo.format = desc.format;
-        viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, desc.layers};
+        viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, 1};
         VK_CHECK(vkCreateImageView(device_, &viewInfo, nullptr, &view_));
     } catch (...) {
         release();

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <system_error>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
@@ -32,21 +33,28 @@ void writeImage(const std::filesystem::path& path, const Pixels& pixels, bool ke
     const int channels = keepAlpha ? 4 : 3;
     OIIO::ImageSpec spec(int(pixels.width), int(pixels.height), channels, OIIO::TypeDesc::UINT8);
     spec.attribute("png:compressionLevel", 3);  // much faster than the default, barely larger
-    if (!output->open(temporary.string(), spec))
+    std::error_code ignored;
+    if (!output->open(temporary.string(), spec)) {
+        fs::remove(temporary, ignored);
         throw Error(path.string() + ": cannot write: cannot create a file in " + directory.string());
+    }
     // Strides skip the alpha byte when it is dropped.
     bool written = output->write_image(OIIO::TypeDesc::UINT8, pixels.rgba.data(), 4, OIIO::AutoStride, OIIO::AutoStride);
     bool closed = output->close();
     if (!written || !closed) {
         std::string message = output->geterror();
-        std::error_code ignored;
         fs::remove(temporary, ignored);
         throw Error(path.string() + ": cannot write: " + message);
+    }
+    // On disk before it takes the target's name, so that a crash leaves the
+    // old file or the new one, never a torn one.
+    if (int fd = ::open(temporary.c_str(), O_RDONLY); fd >= 0) {
+        ::fsync(fd);
+        ::close(fd);
     }
     std::error_code error;
     fs::rename(temporary, path, error);
     if (error) {
-        std::error_code ignored;
         fs::remove(temporary, ignored);
         throw Error(path.string() + ": cannot write: " + error.message());
     }

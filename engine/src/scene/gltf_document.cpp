@@ -60,13 +60,25 @@ bool readWholeFile(const std::string& path, std::vector<unsigned char>& out, std
 // Where tinygltf may look for external files: only inside the glTF file's
 // folder (tinygltf also tries the working directory, which would make a
 // missing file depend on where the program runs).
+// Paths are compared after resolving "..", "." and links, so that a URI like
+// "../../etc/passwd" stays outside.
 struct FileAccess {
-    std::string baseDirPrefix;
+    std::filesystem::path baseDir;  // canonical
 };
+
+bool insideBaseDir(const std::filesystem::path& baseDir, const std::string& path) {
+    std::error_code ec;
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
+    if (ec) return false;
+    auto base = baseDir.begin(), candidate = resolved.begin();
+    for (; base != baseDir.end(); ++base, ++candidate)
+        if (candidate == resolved.end() || *candidate != *base) return false;
+    return candidate != resolved.end();
+}
 
 bool fileExists(const std::string& path, void* user) {
     const auto* access = static_cast<const FileAccess*>(user);
-    if (path.compare(0, access->baseDirPrefix.size(), access->baseDirPrefix) != 0) return false;
+    if (!insideBaseDir(access->baseDir, path)) return false;
     std::error_code ec;
     return std::filesystem::is_regular_file(path, ec);
 }
@@ -151,8 +163,9 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
         diag.fail("JSON nesting is deeper than " + std::to_string(kMaxJsonNesting) + " levels");
 
     const std::string baseDir = path.has_parent_path() ? path.parent_path().string() : std::string(".");
-    FileAccess access{baseDir};
-    if (access.baseDirPrefix.back() != '/') access.baseDirPrefix += '/';
+    std::error_code canonicalError;
+    FileAccess access{std::filesystem::canonical(baseDir, canonicalError)};
+    if (canonicalError) diag.fail("cannot resolve its folder: " + canonicalError.message());
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(keepEncodedImage, nullptr);

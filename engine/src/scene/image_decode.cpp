@@ -55,6 +55,10 @@ Image decodeImage(const EncodedImage& encoded, const ImageHeader& header) {
     const std::unique_ptr<OIIO::ImageInput> input =
         OIIO::ImageInput::open(header.format == ImageFormat::Png ? "image.png" : "image.jpg", &config);
     if (!input) throw ImageDecodeError("cannot be decoded: " + oiioError(OIIO::geterror()));
+    // OpenImageIO falls back to other readers when the named one refuses.
+    const std::string reader = input->format_name();
+    if (reader != (header.format == ImageFormat::Png ? "png" : "jpeg"))
+        throw ImageDecodeError("cannot be decoded as " + std::string(header.format == ImageFormat::Png ? "PNG" : "JPEG"));
     const OIIO::ImageSpec& spec = input->spec();
     if (spec.width != static_cast<int>(header.width) || spec.height != static_cast<int>(header.height) ||
         spec.depth != 1 || spec.nchannels <= 0)
