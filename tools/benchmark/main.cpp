@@ -16,6 +16,20 @@
 
 namespace {
 
+// One shell word, whatever it contains.
+std::string shellQuoted(const std::string& word) {
+    std::string quoted = "'";
+    for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+}
+
+void printUsage(FILE* to) {
+    std::fprintf(to,
+                 "usage: render_benchmark [--runs N] [--baseline 'COMMAND'] -- RENDER [ARGS...]\n"
+                 "Runs RENDER ARGS... N times (default 5) and prints medians; with --baseline,\n"
+                 "runs COMMAND as often, interleaved, and prints the ratio of the wall times.\n");
+}
+
 struct Run {
     double wallMs = 0.0;
     std::map<std::string, double> phasesMs;
@@ -63,15 +77,15 @@ int main(int argc, char** argv) {
     std::string renderCommand;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
-        if (arg == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+        if (arg == "-h" || arg == "--help") {
+            printUsage(stdout);
+            return 0;
+        } else if (arg == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
         else if (arg == "--baseline" && i + 1 < argc) baseline = argv[++i];
         else if (arg == "--") {
-            for (++i; i < argc; ++i) renderCommand += std::string(renderCommand.empty() ? "" : " ") + "'" + argv[i] + "'";
+            for (++i; i < argc; ++i) renderCommand += (renderCommand.empty() ? "" : " ") + shellQuoted(argv[i]);
         } else {
-            std::fprintf(stderr,
-                         "usage: render_benchmark [--runs N] [--baseline 'COMMAND'] -- RENDER [ARGS...]\n"
-                         "Runs RENDER ARGS... N times (default 5) and prints medians; with --baseline,\n"
-                         "runs COMMAND as often, interleaved, and prints the ratio.\n");
+            printUsage(stderr);
             return 2;
         }
     }
@@ -101,7 +115,7 @@ int main(int argc, char** argv) {
     std::printf(" wall %.0f ms (min %.0f, max %.0f)\n", median(wall), *std::min_element(wall.begin(), wall.end()),
                 *std::max_element(wall.begin(), wall.end()));
     if (!baseline.empty())
-        std::printf("baseline, median of %d runs: wall %.0f ms; render is %.2fx faster\n", runs, median(baselineWall),
+        std::printf("baseline, median of %d runs: wall %.0f ms; baseline / render = %.2f\n", runs, median(baselineWall),
                     median(baselineWall) / median(wall));
     return 0;
 }
