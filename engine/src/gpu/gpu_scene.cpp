@@ -42,17 +42,30 @@ GpuSampler createSampler(const Context& context, const engine::Sampler& s, float
     return GpuSampler(context.device(), sampler);
 }
 
+// A material's textures in shader slot order (gpu::TextureSlot), each with
+// whether it holds colour (sRGB) or data (linear).
+struct SlotTexture {
+    const TextureRef* ref;
+    bool srgb;
+};
+std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& m) {
+    return {{{&m.baseColorTexture, true},
+             {&m.metallicRoughnessTexture, false},
+             {&m.normalTexture, false},
+             {&m.occlusionTexture, false},
+             {&m.emissiveTexture, true}}};
+}
+
 gpu::MaterialUniforms packMaterial(const Material& m) {
     gpu::MaterialUniforms u{};
     u.baseColorFactor = m.baseColorFactor;
     u.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, m.alphaCutoff);
     u.factors = {m.metallicFactor, m.roughnessFactor, m.normalScale, m.occlusionStrength};
-    const std::array<const TextureRef*, gpu::kTextureSlots> refs = {
-        &m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture, &m.occlusionTexture, &m.emissiveTexture};
+    const auto slots = slotTextures(m);
     int mask = 0;
     for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
-        if (refs[slot]->present()) mask |= 1 << slot;
-        const glm::mat3& t = refs[slot]->transform;  // column-major: t[column][row]
+        if (slots[slot].ref->present()) mask |= 1 << slot;
+        const glm::mat3& t = slots[slot].ref->transform;  // column-major: t[column][row]
         u.uvTransform[2 * slot] = {t[0][0], t[1][0], t[2][0], 0.0f};
         u.uvTransform[2 * slot + 1] = {t[0][1], t[1][1], t[2][1], 0.0f};
     }
@@ -75,11 +88,7 @@ GpuScene::GpuScene(const Context& context, Scene scene, VkDescriptorSetLayout ma
         if (std::find(imageKeys_.begin(), imageKeys_.end(), key) == imageKeys_.end()) imageKeys_.push_back(key);
     };
     for (const Material& m : scene_.materials) {
-        want(m.baseColorTexture, true);
-        want(m.emissiveTexture, true);
-        want(m.metallicRoughnessTexture, false);
-        want(m.normalTexture, false);
-        want(m.occlusionTexture, false);
+        for (const SlotTexture& slot : slotTextures(m)) want(*slot.ref, slot.srgb);
     }
     uploadBuffersAndImages(context);
     createSamplers(context, options);
@@ -228,18 +237,14 @@ void GpuScene::createMaterials(const Context& context, VkDescriptorSetLayout mat
     for (uint32_t i = 0; i < count; ++i) {
         const Material& m = *materials[i];
         VkDescriptorBufferInfo bufferInfo{materialUniforms_.handle(), i * stride, sizeof(gpu::MaterialUniforms)};
-        const std::array<std::pair<const TextureRef*, bool>, gpu::kTextureSlots> refs = {{{&m.baseColorTexture, true},
-                                                                                          {&m.metallicRoughnessTexture, false},
-                                                                                          {&m.normalTexture, false},
-                                                                                          {&m.occlusionTexture, false},
-                                                                                          {&m.emissiveTexture, true}}};
+        const auto slots = slotTextures(m);
         std::array<VkDescriptorImageInfo, gpu::kTextureSlots> imageInfos;
         for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
-            const TextureRef& ref = *refs[slot].first;
+            const TextureRef& ref = *slots[slot].ref;
             imageInfos[slot] = {defaultSampler, whiteView, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             if (!ref.present()) continue;
             const Texture& texture = scene_.textures[ref.texture];
-            imageInfos[slot].imageView = images_[gpuImageFor(texture.image, refs[slot].second)].view();
+            imageInfos[slot].imageView = images_[gpuImageFor(texture.image, slots[slot].srgb)].view();
             if (texture.sampler >= 0) imageInfos[slot].sampler = samplers_[texture.sampler].get();
         }
         std::array<VkWriteDescriptorSet, 2> writes{};
