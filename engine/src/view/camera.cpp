@@ -66,14 +66,27 @@ View viewLookAt(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& 
 }
 
 View viewFramingBounds(const Bounds& bounds, float yfov, float aspect) {
-    glm::vec3 center = bounds.empty() ? glm::vec3(0.0f) : bounds.center();
-    float radius = bounds.empty() ? 1.0f : std::max(glm::length(bounds.extent()) * 0.5f, 1e-4f);
-    // The narrower of the two fields of view decides the distance.
-    float halfFov = std::min(yfov, 2.0f * std::atan(std::tan(yfov * 0.5f) * aspect)) * 0.5f;
-    float distance = radius / std::sin(halfFov);
-    glm::vec3 direction = glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f));
+    const glm::vec3 center = bounds.empty() ? glm::vec3(0.0f) : bounds.center();
+    const glm::vec3 extent = bounds.empty() ? glm::vec3(1.0f) : glm::max(bounds.extent(), glm::vec3(1e-4f));
+    const glm::vec3 direction = glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f));  // from the centre toward the eye
+    const glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), direction));
+    const glm::vec3 up = glm::cross(direction, right);
+    const float tanY = std::tan(yfov * 0.5f), tanX = tanY * aspect;
+    // The nearest eye distance at which every corner of the box is inside
+    // the frustum: a corner at (x, y) across and z toward the eye needs
+    // distance >= z + |x| / tanX and >= z + |y| / tanY.
+    float distance = 0.0f, nearest = 0.0f;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 corner = center + 0.5f * extent * glm::vec3((i & 1) ? 1 : -1, (i & 2) ? 1 : -1, (i & 4) ? 1 : -1);
+        const glm::vec3 o = corner - center;
+        const float x = glm::dot(o, right), y = glm::dot(o, up), z = glm::dot(o, direction);
+        distance = std::max({distance, z + std::abs(x) / tanX, z + std::abs(y) / tanY});
+        nearest = std::max(nearest, z);
+    }
+    distance *= 1.05f;  // a little air around the subject
+    const float radius = glm::length(extent) * 0.5f;
     return viewLookAt(center + direction * distance, center, {0, 1, 0}, yfov, aspect,
-                      std::max(distance - radius * 1.5f, distance * 1e-3f), 0.0f);
+                      std::max(distance - nearest, 0.0f) * 0.5f + radius * 1e-3f, 0.0f);
 }
 
 }  // namespace engine
