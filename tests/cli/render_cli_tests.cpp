@@ -1,6 +1,7 @@
 // The render tool as a user meets it: exit codes, messages, files written.
 
 #include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <utility>
 #include <vector>
@@ -151,6 +152,27 @@ TEST(RenderCli, AFailedWriteLeavesNoFileBehind) {
     EXPECT_EQ(lineCount(result.err), 1u) << result.err;
     EXPECT_NE(result.err.find("taken.png"), std::string::npos) << result.err;
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << "a temporary file was left";
+}
+
+TEST(RenderCli, LightsBeyondTheLimitAreNamedInAWarning) {
+    fs::path dir = test::outputDir("cli_many_lights");
+    std::string json = kTriangleGltf;
+    std::string lights, lightNodes;
+    for (int i = 0; i < 9; ++i) {
+        lights += std::string(i ? "," : "") + R"({"type":"directional","intensity":0.1})";
+        lightNodes += R"(,{"extensions":{"KHR_lights_punctual":{"light":)" + std::to_string(i) + "}}}";
+    }
+    json.replace(json.find(R"("nodes":[{"mesh":0}])"), std::strlen(R"("nodes":[{"mesh":0}])"),
+                 R"("nodes":[{"mesh":0})" + lightNodes + "]");
+    json.replace(json.find(R"("scenes":[{"nodes":[0]}])"), std::strlen(R"("scenes":[{"nodes":[0]}])"),
+                 R"("scenes":[{"nodes":[0,1,2,3,4,5,6,7,8,9]}])");
+    json.insert(1, R"("extensionsUsed":["KHR_lights_punctual"],"extensions":{"KHR_lights_punctual":{"lights":[)" +
+                       lights + "]}},");
+    std::ofstream(dir / "lights.gltf") << json;
+    auto result = render("'" + (dir / "lights.gltf").string() + "' -o '" + (dir / "out.png").string() +
+                         "' --width 16 --height 16");
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_NE(result.err.find("9 lights; the first 8 are used"), std::string::npos) << result.err;
 }
 
 TEST(RenderCli, CameraIndexOutOfRangeIsAnError) {

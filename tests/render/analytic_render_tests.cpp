@@ -164,6 +164,40 @@ TEST(AnalyticRender, SceneCameraNodeLooksDownItsLocalMinusZ) {
     EXPECT_NEAR(sy / n, 40.0, 0.25);
 }
 
+TEST(AnalyticRender, OrthographicSceneCameraKeepsYmagAndFitsXToTheOutput) {
+    // ymag 2 at aspect 2: the view spans [-4, 4] x [-2, 2], so (2, 1, 0)
+    // lands at pixel (0.75 W, 0.25 H).
+    test::SceneBuilder b;
+    b.addQuad({2, 1, 0}, 0.4f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(test::emissiveMaterial(glm::vec3(1.0f))));
+    b.addNoLight();
+    engine::Scene scene = b.build();
+    engine::Camera camera;
+    camera.type = engine::Camera::Type::Orthographic;
+    camera.xmag = 1.0f;  // ignored: the output's aspect decides the width
+    camera.ymag = 2.0f;
+    camera.znear = 0.1f;
+    camera.zfar = 20.0f;
+    scene.cameras.push_back(camera);
+    scene.cameraInstances.push_back({-1, 0, glm::translate(glm::mat4(1.0f), {0, 0, 5})});
+    const uint32_t w = 200, h = 100;
+    engine::View view = engine::viewFromSceneCamera(scene, scene.cameraInstances[0], float(w) / h);
+    test::RenderRequest request = exactRequest();
+    request.width = w;
+    request.height = h;
+    engine::Pixels p = test::render(scene, view, request);
+    double sx = 0, sy = 0, n = 0;
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x)
+            if (test::pixelLinear(p, x, y).r > 0.5f) {
+                sx += x + 0.5;
+                sy += y + 0.5;
+                ++n;
+            }
+    ASSERT_GT(n, 0);
+    EXPECT_NEAR(sx / n, 150.0, 0.25);
+    EXPECT_NEAR(sy / n, 25.0, 0.25);
+}
+
 TEST(AnalyticRender, MirroringTransformKeepsFrontFacesVisible) {
     // A single-sided quad under a node with scale -1 in x: glTF says the
     // winding turns around with the determinant, so it must still be drawn.

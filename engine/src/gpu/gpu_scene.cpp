@@ -90,6 +90,11 @@ GpuScene::GpuScene(const Context& context, Scene scene, VkDescriptorSetLayout ma
     for (const Material& m : scene_.materials) {
         for (const SlotTexture& slot : slotTextures(m)) want(*slot.ref, slot.srgb);
     }
+    // Images no material samples (height maps, once turned into normal maps)
+    // are not needed at all.
+    for (size_t i = 0; i < scene_.images.size(); ++i)
+        if (std::none_of(imageKeys_.begin(), imageKeys_.end(), [&](const ImageKey& k) { return k.image == int(i); }))
+            std::vector<uint8_t>().swap(scene_.images[i].rgba8);
     uploadBuffersAndImages(context);
     createSamplers(context, options);
     createMaterials(context, materialLayout);

@@ -17,6 +17,9 @@ ImageBatch::ImageBatch(std::vector<ImageJob> jobs, uint32_t maxDimension, const 
     // calls wait(): more decoding threads than cores only add contention.
     const size_t cores = std::max(1u, std::thread::hardware_concurrency());
     const size_t threads = std::min(jobs_.size(), cores - 1);
+    // Reserved first, so that once a thread runs nothing but starting the
+    // next one can throw (an exception here must not leave a thread joinable).
+    workers_.reserve(threads);
     try {
         for (size_t i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
     } catch (const std::system_error&) {
