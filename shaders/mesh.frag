@@ -41,13 +41,13 @@ void main() {
     }
 
     // Environment light, looked up in world space: its irradiance for
-    // diffuse; for specular, the sky along the reflected ray, blurred toward
-    // the irradiance as roughness grows.
+    // diffuse; for specular, the environment along the reflected ray, from a
+    // blurrier mip level the rougher the surface.
     vec3 nWorld = s.normal;
     vec3 vWorld = normalize(worldFrame * v);  // v is in the front frame's coordinates
     float nDotV = clamp(dot(n, v), 1e-4, 1.0);
     vec3 r = reflect(-vWorld, nWorld);
-    vec3 specularLight = mix(skyRadiance(r), irradiance(r), s.roughness);
+    vec3 specularLight = environmentRadiance(r, s.roughness * frame.params.z);
     vec2 brdf = environmentBrdf(nDotV, s.roughness);
     vec3 ambient = sp.diffuseColor * irradiance(nWorld) + specularLight * (sp.f0 * brdf.x + brdf.y);
     color += ambient * s.occlusion;

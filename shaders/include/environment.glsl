@@ -1,14 +1,12 @@
-// The sky-gradient environment: drawn as the background and used for ambient
-// light. engine/src/gpu/environment.cpp evaluates the same function on the
-// CPU to project it onto spherical harmonics.
+// The environment: a cube map of linear radiance (a panorama, or the sky
+// gradient), drawn as the background and lighting every surface; its
+// irradiance comes as spherical harmonics (engine/src/gpu/environment_map.cpp).
 #ifndef ENVIRONMENT_GLSL
 #define ENVIRONMENT_GLSL
 
-vec3 skyRadiance(vec3 direction) {
-    float y = clamp(direction.y, -1.0, 1.0);
-    vec3 c = y >= 0.0 ? mix(frame.skyHorizon.rgb, frame.skyZenith.rgb, sqrt(y))
-                      : mix(frame.skyHorizon.rgb, frame.skyGround.rgb, sqrt(-y));
-    return c * frame.params.y;
+// Radiance arriving from `direction`, blurred as much as mip level `lod`.
+vec3 environmentRadiance(vec3 direction, float lod) {
+    return textureLod(environmentMap, direction, lod).rgb * frame.params.y;
 }
 
 // Cosine-convolved environment divided by pi: the diffuse light a surface
@@ -23,7 +21,7 @@ vec3 irradiance(vec3 n) {
     r += frame.irradianceSH[6].rgb * (3.0 * n.z * n.z - 1.0);
     r += frame.irradianceSH[7].rgb * (n.x * n.z);
     r += frame.irradianceSH[8].rgb * (n.x * n.x - n.y * n.y);
-    return max(r, vec3(0.0));
+    return max(r, vec3(0.0)) * frame.params.y;
 }
 
 #endif

@@ -27,13 +27,12 @@ layout(set = 0, binding = 0, std140) uniform FrameUniforms {
     mat4 inverseViewProjection;
     vec4 cameraPosition;  // xyz eye; w 1 for perspective, 0 for orthographic
     vec4 cameraForward;   // xyz direction the orthographic camera looks along
-    vec4 skyZenith;       // the environment gradient, linear radiance
-    vec4 skyHorizon;
-    vec4 skyGround;
-    vec4 irradianceSH[9]; // L2 spherical harmonics of that environment's irradiance / pi
-    vec4 params;          // x exposure multiplier, y environment intensity
+    vec4 irradianceSH[9]; // L2 spherical harmonics of the environment's irradiance / pi
+    vec4 params;          // x exposure multiplier, y environment intensity, z environment map's last mip level
     ivec4 modes;          // x light count, y tone mapping, z debug view, w flags
     Light lights[MAX_LIGHTS];
 } frame;
+
+layout(set = 0, binding = 1) uniform samplerCube environmentMap;  // linear radiance
 
 #endif

@@ -175,6 +175,24 @@ TEST(RenderCli, LightsBeyondTheLimitAreNamedInAWarning) {
     EXPECT_NE(result.err.find("9 lights; the first 8 are used"), std::string::npos) << result.err;
 }
 
+TEST(RenderCli, PanoramaEnvironmentChangesTheImageAndABadOneIsAnError) {
+    fs::path dir = test::outputDir("cli_environment");
+    engine::Pixels panorama{8, 4, std::vector<uint8_t>(8 * 4 * 4, 255)};
+    for (size_t i = 0; i < panorama.rgba.size(); i += 4) panorama.rgba[i + 1] = 40;  // magenta
+    engine::writeImage(dir / "panorama.png", panorama);
+    ASSERT_EQ(render("-o '" + (dir / "sky.png").string() + "' --width 64 --height 36").exitCode, 0);
+    auto result = render("-o '" + (dir / "panorama_lit.png").string() + "' --width 64 --height 36 --env '" +
+                         (dir / "panorama.png").string() + "'");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_FALSE(engine::readImage(dir / "sky.png").rgba == engine::readImage(dir / "panorama_lit.png").rgba);
+
+    auto missing = render("-o '" + (dir / "never.png").string() + "' --env '" + (dir / "nothing.jpg").string() + "'");
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_EQ(lineCount(missing.err), 1u) << missing.err;
+    EXPECT_NE(missing.err.find("nothing.jpg"), std::string::npos) << missing.err;
+    EXPECT_FALSE(fs::exists(dir / "never.png"));
+}
+
 TEST(RenderCli, CameraIndexOutOfRangeIsAnError) {
     fs::path dir = test::outputDir("cli_camera");
     fs::path scene = dir / "triangle.gltf";

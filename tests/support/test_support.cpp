@@ -61,6 +61,7 @@ engine::Pixels render(const engine::Scene& scene, const engine::View& view, cons
     {
         VkSampleCountFlagBits samples = engine::supportedSampleCount(*context, request.samples);
         engine::Renderer renderer(*context, samples);
+        if (request.panorama) renderer.setPanorama(*request.panorama);
         engine::GpuScene gpuScene(*context, scene, renderer.materialSetLayout());
         renderer.warmUp(gpuScene);
         engine::RenderTarget target(*context, request.width, request.height, samples);

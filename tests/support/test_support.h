@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -32,6 +33,7 @@ struct RenderRequest {
     uint32_t height = 64;
     uint32_t samples = 1;  // analytic tests read pixel centres without resolve blur
     engine::RenderSettings settings;
+    std::optional<engine::Image> panorama;  // the environment instead of the sky gradient
 };
 
 // Renders a scene with a view, on a shared validated context; fails the test

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <future>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <malloc.h>
@@ -89,6 +90,8 @@ int run(const RenderOptions& options) {
 
     auto t = start;
     engine::Scene scene = engine::loadScene(scenePath);
+    std::optional<engine::Pixels> panorama;
+    if (!options.environment.empty()) panorama = engine::readImage(options.environment);
     const double loadMs = millisecondsSince(t);
     for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     if (scene.lightInstances.size() > engine::Renderer::kMaxLights)
@@ -99,6 +102,7 @@ int run(const RenderOptions& options) {
     Device device = deviceReady.get();
     const engine::Context& context = *device.context;
     const double waitMs = millisecondsSince(t);
+    if (panorama) device.renderer->setPanorama({options.environment, panorama->width, panorama->height, panorama->rgba});
     engine::GpuScene gpuScene(context, std::move(scene), device.renderer->materialSetLayout(), {options.anisotropy});
     const double uploadMs = millisecondsSince(t);
     device.renderer->warmUp(gpuScene);

@@ -64,6 +64,9 @@ the project's default scene.
   --target X,Y,Z         (default 0,0,0), with --up (default 0,1,0) and
   --up X,Y,Z             --fov (vertical, degrees, default 45)
   --fov DEGREES
+  --env PANORAMA         an equirectangular panorama (PNG, JPEG) as the
+                         environment: background, reflections, ambient light
+                         (default: a sky gradient)
   --samples N            multisampling: 1, 2, 4 or 8 (default 4)
   --anisotropy N         anisotropic texture filtering, 1 to 16 (default 1)
   --tonemap MODE         neutral (default), aces or none
@@ -95,6 +98,7 @@ RenderOptions parseOptions(int argc, char** argv) {
         if (arg == "-h" || arg == "--help") o.help = true;
         else if (arg == "--version") o.version = true;
         else if (arg == "-o" || arg == "--output") o.output = value();
+        else if (arg == "--env") o.environment = value();
         else if (arg == "--width") o.width = uint32_t(parseInt(arg, value(), 1, 16384));
         else if (arg == "--height") o.height = uint32_t(parseInt(arg, value(), 1, 16384));
         else if (arg == "--camera") o.camera = int(parseInt(arg, value(), 0, 1 << 20));

@@ -19,6 +19,7 @@ struct ExplicitCamera {
 struct RenderOptions {
     std::string scene;   // empty: the project's default scene
     std::string output;  // empty: <scene name>.png
+    std::string environment;  // an equirectangular panorama; empty: the sky gradient
     uint32_t width = 1280;
     uint32_t height = 720;
     std::optional<int> camera;                   // index among the scene's cameras

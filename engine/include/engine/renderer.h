@@ -5,11 +5,13 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <vulkan/vulkan.h>
 
 #include "engine/camera.h"
+#include "engine/gpu_environment.h"
 #include "engine/render_settings.h"
 #include "engine/resources.h"
 #include "engine/scene.h"
@@ -29,6 +31,10 @@ public:
     Renderer(const Context& context, VkSampleCountFlagBits samples);
 
     VkDescriptorSetLayout materialSetLayout() const { return materialLayout_.get(); }
+
+    // The environment (background, reflections, ambient light) becomes this
+    // equirectangular panorama instead of RenderSettings::sky's gradient.
+    void setPanorama(const Image& panorama, uint32_t cubeSize = 256);
 
     // lavapipe compiles shaders at their first draw, specialised for the
     // textures and samplers bound: draw every material once into a tiny
@@ -68,9 +74,10 @@ private:
     std::array<VkDescriptorSet, kFramesInFlight> frameSets_{};
     std::vector<DrawItem> opaqueDraws_;
     std::vector<DrawItem> blendDraws_;
-    SkyGradient cachedSky_;
-    std::array<glm::vec3, 9> cachedIrradiance_{};
-    bool irradianceValid_ = false;
+    void useEnvironment(std::unique_ptr<GpuEnvironment> environment);
+    std::unique_ptr<GpuEnvironment> environment_;
+    bool panorama_ = false;
+    SkyGradient environmentSky_;  // what environment_ was made from, when not a panorama
 };
 
 }  // namespace engine

@@ -38,6 +38,7 @@ struct ImageDesc {
     VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
     uint32_t width = 1, height = 1;
     uint32_t mipLevels = 1;
+    bool cube = false;  // six layers, cube-compatible, viewed as a cube
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
@@ -52,7 +53,7 @@ public:
     GpuImage& operator=(GpuImage&& other) noexcept;
 
     VkImage handle() const { return image_; }
-    VkImageView view() const { return view_; }  // all mip levels
+    VkImageView view() const { return view_; }  // all mip levels (and faces, as a cube)
     const ImageDesc& desc() const { return desc_; }
 
 private:

@@ -37,15 +37,12 @@ struct FrameUniforms {
     glm::mat4 inverseViewProjection;
     glm::vec4 cameraPosition;
     glm::vec4 cameraForward;
-    glm::vec4 skyZenith;
-    glm::vec4 skyHorizon;
-    glm::vec4 skyGround;
     glm::vec4 irradianceSH[9];
     glm::vec4 params;
     glm::ivec4 modes;
     Light lights[kMaxLights];
 };
-static_assert(sizeof(FrameUniforms) == 4 * 64 + 5 * 16 + 9 * 16 + 2 * 16 + kMaxLights * 64);
+static_assert(sizeof(FrameUniforms) == 4 * 64 + 2 * 16 + 9 * 16 + 2 * 16 + kMaxLights * 64);
 
 struct MaterialUniforms {
     glm::vec4 baseColorFactor;

@@ -11,7 +11,7 @@
 #include "engine/gpu_scene.h"
 #include "engine/pipeline.h"
 #include "engine/render_target.h"
-#include "gpu/environment.h"
+#include "engine/environment_map.h"
 #include "gpu/gpu_types.h"
 #include "gpu/vk_check.h"
 
@@ -80,11 +80,12 @@ Renderer::Renderer(const Context& context, VkSampleCountFlagBits samples) : cont
     frameUniforms_ = Buffer(context, frameStride_ * kFramesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
 
     VkDevice device = context.device();
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight};
+    std::array<VkDescriptorPoolSize, 2> sizes = {{{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
+                                                  {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFramesInFlight}}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = kFramesInFlight;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
+    poolInfo.poolSizeCount = uint32_t(sizes.size());
+    poolInfo.pPoolSizes = sizes.data();
     VkDescriptorPool pool;
     VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
     descriptorPool_ = DescriptorPool(device, pool);
@@ -109,11 +110,13 @@ Renderer::Renderer(const Context& context, VkSampleCountFlagBits samples) : cont
 
 void Renderer::createLayouts() {
     VkDevice device = context_.device();
-    VkDescriptorSetLayoutBinding frameBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-                                              VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    std::array<VkDescriptorSetLayoutBinding, 2> frameBindings = {{
+        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+    }};
     VkDescriptorSetLayoutCreateInfo frameInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    frameInfo.bindingCount = 1;
-    frameInfo.pBindings = &frameBinding;
+    frameInfo.bindingCount = uint32_t(frameBindings.size());
+    frameInfo.pBindings = frameBindings.data();
     VkDescriptorSetLayout layout;
     VK_CHECK(vkCreateDescriptorSetLayout(device, &frameInfo, nullptr, &layout));
     frameLayout_ = DescriptorSetLayout(device, layout);
@@ -193,16 +196,16 @@ void Renderer::writeFrameUniforms(uint32_t frameSlot, const GpuScene& gpuScene, 
     u.inverseViewProjection = glm::inverse(u.viewProjection);
     u.cameraPosition = glm::vec4(view.eye, view.perspective ? 1.0f : 0.0f);
     u.cameraForward = glm::vec4(view.forward, 0.0f);
-    u.skyZenith = glm::vec4(settings.sky.zenith, 0.0f);
-    u.skyHorizon = glm::vec4(settings.sky.horizon, 0.0f);
-    u.skyGround = glm::vec4(settings.sky.ground, 0.0f);
-    if (!irradianceValid_ || !(cachedSky_ == settings.sky)) {
-        cachedIrradiance_ = irradianceCoefficients(settings.sky);
-        cachedSky_ = settings.sky;
-        irradianceValid_ = true;
+    // The gradient's cube map is remade only when its colours change; its
+    // intensity scales the environment as the shaders sample it.
+    SkyGradient colours = settings.sky;
+    colours.intensity = 1.0f;
+    if (!panorama_ && (!environment_ || !(environmentSky_ == colours))) {
+        useEnvironment(std::make_unique<GpuEnvironment>(context_, cubeFromSky(colours, 64)));
+        environmentSky_ = colours;
     }
-    for (int i = 0; i < 9; ++i) u.irradianceSH[i] = glm::vec4(cachedIrradiance_[i], 0.0f);
-    u.params = glm::vec4(std::exp2(settings.exposure), settings.sky.intensity, 0.0f, 0.0f);
+    for (int i = 0; i < 9; ++i) u.irradianceSH[i] = glm::vec4(environment_->irradiance()[i], 0.0f);
+    u.params = glm::vec4(std::exp2(settings.exposure), settings.sky.intensity, environment_->maxLod(), 0.0f);
 
     uint32_t lightCount = 0;
     for (const LightInstance& li : scene.lightInstances) {
@@ -222,6 +225,28 @@ void Renderer::writeFrameUniforms(uint32_t frameSlot, const GpuScene& gpuScene, 
     u.modes = glm::ivec4(int(lightCount), int(settings.tonemap), int(settings.debugView),
                          settings.normalMaps ? gpu::kFlagNormalMaps : 0);
     std::memcpy(static_cast<uint8_t*>(frameUniforms_.mapped()) + frameSlot * frameStride_, &u, sizeof(u));
+}
+
+void Renderer::setPanorama(const Image& panorama, uint32_t cubeSize) {
+    useEnvironment(std::make_unique<GpuEnvironment>(context_, cubeFromPanorama(panorama, cubeSize)));
+    panorama_ = true;
+}
+
+void Renderer::useEnvironment(std::unique_ptr<GpuEnvironment> environment) {
+    // Frames in flight may still sample the old one through these sets.
+    if (environment_) VK_CHECK(vkDeviceWaitIdle(context_.device()));
+    environment_ = std::move(environment);
+    for (VkDescriptorSet set : frameSets_) {
+        VkDescriptorImageInfo imageInfo{environment_->sampler(), environment_->view(),
+                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstSet = set;
+        write.dstBinding = 1;
+        write.descriptorCount = 1;
+        write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        write.pImageInfo = &imageInfo;
+        vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+    }
 }
 
 void Renderer::collectDraws(const GpuScene& gpuScene, const glm::mat4& viewProjection, const glm::mat4& view,

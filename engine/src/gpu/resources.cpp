@@ -81,7 +81,8 @@ GpuImage::GpuImage(const Context& context, const ImageDesc& desc) : device_(cont
     info.format = desc.format;
     info.extent = {desc.width, desc.height, 1};
     info.mipLevels = desc.mipLevels;
-    info.arrayLayers = 1;
+    info.arrayLayers = desc.cube ? 6 : 1;
+    info.flags = desc.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
     info.samples = desc.samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
@@ -97,9 +98,9 @@ GpuImage::GpuImage(const Context& context, const ImageDesc& desc) : device_(cont
 
         VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         viewInfo.image = image_;
-        viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        viewInfo.viewType = desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_2D;
         viewInfo.format = desc.format;
-        viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, 1};
+        viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, desc.cube ? 6u : 1u};
         VK_CHECK(vkCreateImageView(device_, &viewInfo, nullptr, &view_));
     } catch (...) {
         release();

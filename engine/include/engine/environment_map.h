@@ -1,0 +1,42 @@
+#pragma once
+// Static environments as cube maps: built on the CPU from an equirectangular
+// panorama or from the sky gradient, with a mip chain that rough surfaces
+// sample, and the diffuse irradiance as spherical harmonics.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/render_settings.h"
+#include "engine/scene.h"
+
+namespace engine {
+
+// Vulkan's cube-map convention (the specification's "Cube map face
+// selection" table): faces +X, -X, +Y, -Y, +Z, -Z; on each face s runs
+// right and t runs down the stored image. direction(face, s, t) is the
+// (unnormalised) direction whose lookup lands there.
+glm::vec3 cubeDirection(int face, float s, float t);
+
+// The panorama convention: longitude along x with the image centre looking
+// toward -Z and +X a quarter turn to the right of it; latitude along y with
+// the top row looking straight up (+Y).
+glm::vec2 panoramaUv(const glm::vec3& direction);
+
+struct CubeFaces {
+    uint32_t size = 0;
+    std::array<std::vector<glm::vec4>, 6> levels0;  // linear radiance, size x size per face, rows top to bottom
+};
+
+// Bilinear samples of an 8-bit sRGB panorama, in linear light.
+CubeFaces cubeFromPanorama(const Image& panorama, uint32_t size);
+CubeFaces cubeFromSky(const SkyGradient& sky, uint32_t size);
+
+// Coefficients of the basis {1, y, z, x, xy, yz, 3z^2-1, xz, x^2-y^2} (the
+// order of shaders/include/environment.glsl) whose sum is the
+// cosine-convolved radiance divided by pi.
+std::array<glm::vec3, 9> irradianceCoefficients(const CubeFaces& cube);
+
+}  // namespace engine
