@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <future>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include <malloc.h>
@@ -75,6 +74,8 @@ int run(const RenderOptions& options) {
         double ms;
     };
     std::future<Device> deviceReady = std::async(std::launch::async, [&] {
+        // The panorama is read and turned into a cube map here too: it needs
+        // nothing from the scene either.
         auto t = Clock::now();
         engine::ContextOptions contextOptions;
         contextOptions.validation = options.validate;
@@ -84,14 +85,16 @@ int run(const RenderOptions& options) {
         d.samples = engine::supportedSampleCount(*d.context, options.samples);
         d.target = std::make_unique<engine::RenderTarget>(*d.context, options.width, options.height, d.samples);
         d.renderer = std::make_unique<engine::Renderer>(*d.context, d.samples);
+        if (!options.environment.empty()) {
+            engine::Pixels panorama = engine::readImage(options.environment);
+            d.renderer->setPanorama({options.environment, panorama.width, panorama.height, std::move(panorama.rgba)});
+        }
         d.ms = millisecondsSince(t);
         return d;
     });
 
     auto t = start;
     engine::Scene scene = engine::loadScene(scenePath);
-    std::optional<engine::Pixels> panorama;
-    if (!options.environment.empty()) panorama = engine::readImage(options.environment);
     const double loadMs = millisecondsSince(t);
     for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     if (scene.lightInstances.size() > engine::Renderer::kMaxLights)
@@ -102,7 +105,6 @@ int run(const RenderOptions& options) {
     Device device = deviceReady.get();
     const engine::Context& context = *device.context;
     const double waitMs = millisecondsSince(t);
-    if (panorama) device.renderer->setPanorama({options.environment, panorama->width, panorama->height, panorama->rgba});
     engine::GpuScene gpuScene(context, std::move(scene), device.renderer->materialSetLayout(), {options.anisotropy});
     const double uploadMs = millisecondsSince(t);
     device.renderer->warmUp(gpuScene);
