@@ -26,7 +26,7 @@ glm::vec3 cubeDirection(int face, float s, float t);
 glm::vec2 panoramaUv(const glm::vec3& direction);
 
 struct CubeFaces {
-    uint32_t size = 0;
+    uint32_t size = 0;  // a power of two, so that every mip level halves exactly
     std::array<std::vector<glm::vec4>, 6> levels0;  // linear radiance, size x size per face, rows top to bottom
 };
 

@@ -24,7 +24,8 @@ void writeImage(const std::filesystem::path& path, const Pixels& pixels, bool ke
 // Whether writeImage knows the format of this path's extension.
 bool canWriteImage(const std::filesystem::path& path);
 
-// Any image OpenImageIO reads, as 8-bit RGBA.
-Pixels readImage(const std::filesystem::path& path);
+// Any image OpenImageIO reads, as 8-bit RGBA; larger than maxDimension on a
+// side is an error, found from the header before any pixels are read.
+Pixels readImage(const std::filesystem::path& path, uint32_t maxDimension = 16384);
 
 }  // namespace engine

@@ -6,6 +6,7 @@
 
 #include "engine/commands.h"
 #include "engine/context.h"
+#include "engine/error.h"
 #include "engine/mip_chain.h"
 #include "gpu/vk_check.h"
 
@@ -28,6 +29,8 @@ std::vector<glm::vec4> halve(const std::vector<glm::vec4>& from, uint32_t size) 
 
 GpuEnvironment::GpuEnvironment(const Context& context, const CubeFaces& cube)
     : irradiance_(irradianceCoefficients(cube)) {
+    if (cube.size == 0 || (cube.size & (cube.size - 1)))
+        throw Error("environment cube size " + std::to_string(cube.size) + " is not a power of two");
     const auto levels = mipLayout(cube.size, cube.size);  // the sizes; the faces pack below
     ImageDesc desc;
     desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;

@@ -62,10 +62,13 @@ void writeImage(const std::filesystem::path& path, const Pixels& pixels, bool ke
     }
 }
 
-Pixels readImage(const std::filesystem::path& path) {
+Pixels readImage(const std::filesystem::path& path, uint32_t maxDimension) {
     auto input = OIIO::ImageInput::open(path.string());
     if (!input) throw Error(path.string() + ": cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = input->spec();
+    if (spec.width <= 0 || spec.height <= 0 || uint32_t(spec.width) > maxDimension || uint32_t(spec.height) > maxDimension)
+        throw Error(path.string() + ": image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                    " pixels; at most " + std::to_string(maxDimension) + " per side are read");
     Pixels pixels;
     pixels.width = uint32_t(spec.width);
     pixels.height = uint32_t(spec.height);
