@@ -81,7 +81,7 @@ TEST(RenderCli, NoNormalMapsChangesTheImage) {
 
 TEST(RenderCli, UsageErrorsExitTwoWithOneLine) {
     for (const char* args : {"--bogus", "--width", "--width abc", "--width 100000", "--height 0", "--samples 3",
-                             "--tonemap sepia", "--debug nonsense", "--exposure 1000", "--eye 0,0,1 --up 0,0,0", "''", "-o ''", "--eye 1,2", "--target 1,2,3", "--fov 200 --eye 0,0,1", "a.gltf b.gltf"}) {
+                             "--tonemap sepia", "--debug nonsense", "--exposure 1000", "--time -1", "--eye 0,0,1 --up 0,0,0", "''", "-o ''", "--eye 1,2", "--target 1,2,3", "--fov 200 --eye 0,0,1", "a.gltf b.gltf"}) {
         auto result = render(args);
         EXPECT_EQ(result.exitCode, 2) << args;
         EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;
@@ -191,6 +191,21 @@ TEST(RenderCli, PanoramaEnvironmentChangesTheImageAndABadOneIsAnError) {
     EXPECT_EQ(lineCount(missing.err), 1u) << missing.err;
     EXPECT_NE(missing.err.find("nothing.jpg"), std::string::npos) << missing.err;
     EXPECT_FALSE(fs::exists(dir / "never.png"));
+}
+
+TEST(RenderCli, TimeMovesTheDefaultScenesAnimation) {
+    // The ember ring turns a quarter every second and loops after four; its
+    // first key is the rest pose.
+    fs::path dir = test::outputDir("cli_time");
+    auto at = [&](const std::string& name, const std::string& extra) {
+        EXPECT_EQ(render("-o '" + (dir / name).string() + "' --width 96 --height 54 " + extra).exitCode, 0) << name;
+        return engine::readImage(dir / name).rgba;
+    };
+    const auto rest = at("rest.png", ""), zero = at("zero.png", "--time 0"), one = at("one.png", "--time 1"),
+               loop = at("loop.png", "--time 4");
+    EXPECT_TRUE(rest == zero);
+    EXPECT_FALSE(zero == one) << "the ring should have turned";
+    EXPECT_TRUE(zero == loop) << "the animation should loop after four seconds";
 }
 
 TEST(RenderCli, CameraIndexOutOfRangeIsAnError) {

@@ -246,10 +246,20 @@ void buildDefaultScene(GltfBuilder& builder, const DefaultSceneImages& images) {
         // so the camera sees the tube's curvature.
         const glm::quat upright = glm::angleAxis(glm::radians(90.0f), glm::vec3(1.0f, 0.0f, 0.0f));
         constexpr float kRing = 0.3f, kTube = 0.08f;
-        builder.addRootNode(addMeshNode(
+        const int ring = addMeshNode(
             builder, "ember_ring", {{-1.25f, kRing + kTube, 1.9f}, yaw(25.0f) * upright},
             builder.addMesh("ember_torus", builder.addGeometry("ember_torus", makeTorus(kRing, kTube, 64, 24)),
-                            materials.ember)));
+                            materials.ember));
+        builder.addRootNode(ring);
+        // It spins once about the vertical every four seconds, in quarter
+        // turns so that each step of the interpolation is unambiguous.
+        std::vector<float> times;
+        std::vector<glm::quat> rotations;
+        for (int quarter = 0; quarter <= 4; ++quarter) {
+            times.push_back(float(quarter));
+            rotations.push_back(yaw(25.0f + 90.0f * float(quarter)) * upright);
+        }
+        builder.addRotationAnimation("ember_ring_spin", ring, times, rotations);
     }
 
     {

@@ -55,6 +55,28 @@ int GltfBuilder::addAccessor(const std::string& name, const std::vector<T>& valu
     return static_cast<int>(model_.accessors.size() - 1);
 }
 
+void GltfBuilder::addRotationAnimation(const std::string& name, int node, const std::vector<float>& times,
+                                       const std::vector<glm::quat>& rotations) {
+    std::vector<glm::vec4> xyzw;
+    for (const glm::quat& q : rotations) xyzw.push_back(glm::vec4(q.x, q.y, q.z, q.w));
+    tinygltf::AnimationSampler sampler;
+    sampler.input = addAccessor(name + ".times", times, TINYGLTF_TYPE_SCALAR, 0);
+    // glTF requires the bounds of an animation's input.
+    model_.accessors[size_t(sampler.input)].minValues = {round6(times.front())};
+    model_.accessors[size_t(sampler.input)].maxValues = {round6(times.back())};
+    sampler.output = addAccessor(name + ".rotations", xyzw, TINYGLTF_TYPE_VEC4, 0);
+    sampler.interpolation = "LINEAR";
+    tinygltf::AnimationChannel channel;
+    channel.sampler = 0;
+    channel.target_node = node;
+    channel.target_path = "rotation";
+    tinygltf::Animation animation;
+    animation.name = name;
+    animation.samplers.push_back(std::move(sampler));
+    animation.channels.push_back(std::move(channel));
+    model_.animations.push_back(std::move(animation));
+}
+
 Geometry GltfBuilder::addGeometry(const std::string& name, const MeshData& mesh) {
     const size_t n = mesh.positions.size();
     if (n == 0 || mesh.normals.size() != n || mesh.tangents.size() != n || mesh.uvs.size() != n ||

@@ -63,6 +63,11 @@ public:
 
     void useExtension(const std::string& name);
 
+    // A looping animation turning `node` through `rotations` at `times`
+    // (seconds), linearly interpolated.
+    void addRotationAnimation(const std::string& name, int node, const std::vector<float>& times,
+                              const std::vector<glm::quat>& rotations);
+
     const tinygltf::Model& model() const { return model_; }
 
     // Writes gltfPath and, next to it, binFileName with the binary buffer.

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "engine/animation.h"
 #include "engine/camera.h"
 #include "engine/context.h"
 #include "engine/error.h"
@@ -97,6 +98,7 @@ int run(const RenderOptions& options) {
     engine::Scene scene = engine::loadScene(scenePath);
     const double loadMs = millisecondsSince(t);
     for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    if (options.time) engine::animateScene(scene, *options.time);
     if (scene.lightInstances.size() > engine::Renderer::kMaxLights)
         std::fprintf(stderr, "warning: the scene has %zu lights; the first %u are used\n", scene.lightInstances.size(),
                      engine::Renderer::kMaxLights);

@@ -67,6 +67,8 @@ the project's default scene.
   --env PANORAMA         an equirectangular panorama (PNG, JPEG) as the
                          environment: background, reflections, ambient light
                          (default: a sky gradient)
+  --time SECONDS         pose the scene's animations at this time (each one
+                         loops); without it, the rest pose
   --samples N            multisampling: 1, 2, 4 or 8 (default 4)
   --anisotropy N         anisotropic texture filtering, 1 to 16 (default 1)
   --tonemap MODE         neutral (default), aces or none
@@ -99,6 +101,10 @@ RenderOptions parseOptions(int argc, char** argv) {
         else if (arg == "--version") o.version = true;
         else if (arg == "-o" || arg == "--output") o.output = value();
         else if (arg == "--env") o.environment = value();
+        else if (arg == "--time") {
+            o.time = parseFloat(arg, value());
+            if (*o.time < 0.0f || *o.time > 1e6f) throw UsageError("--time must be between 0 and 1000000 seconds");
+        }
         else if (arg == "--width") o.width = uint32_t(parseInt(arg, value(), 1, 16384));
         else if (arg == "--height") o.height = uint32_t(parseInt(arg, value(), 1, 16384));
         else if (arg == "--camera") o.camera = int(parseInt(arg, value(), 0, 1 << 20));

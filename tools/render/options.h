@@ -24,6 +24,7 @@ struct RenderOptions {
     uint32_t height = 720;
     std::optional<int> camera;                   // index among the scene's cameras
     std::optional<ExplicitCamera> explicitCamera;
+    std::optional<float> time;  // seconds into the scene's animations; none: the rest pose
     uint32_t samples = 4;
     float anisotropy = 1.0f;
     engine::RenderSettings settings;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 namespace engine {
 
@@ -141,6 +142,12 @@ struct Light {
 
 struct Node {
     std::string name;
+    // The rest pose as the file gives it: a matrix, or translation, rotation
+    // and scale (which animations replace).
+    bool hasMatrix = false;
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 scale{1.0f};
     glm::mat4 local{1.0f};
     glm::mat4 world{1.0f};  // computed by the loader from the hierarchy
     int parent = -1;
@@ -148,6 +155,25 @@ struct Node {
     int mesh = -1;
     int camera = -1;
     int light = -1;
+};
+
+// One animated property of one node: keyframe times (ascending, seconds) and
+// values (xyz, or a quaternion's xyzw). CubicSpline keys hold three values
+// each: in-tangent, value, out-tangent.
+struct AnimationChannel {
+    enum class Path { Translation, Rotation, Scale };
+    enum class Interpolation { Step, Linear, CubicSpline };
+    int node = -1;
+    Path path = Path::Translation;
+    Interpolation interpolation = Interpolation::Linear;
+    std::vector<float> times;
+    std::vector<glm::vec4> values;
+};
+
+struct Animation {
+    std::string name;
+    std::vector<AnimationChannel> channels;
+    float duration = 0.0f;  // the last keyframe time of any channel
 };
 
 // Flattened, world-space instances of the scene's (default scene's) nodes.
@@ -179,6 +205,7 @@ struct Scene {
     std::vector<Node> nodes;
     std::vector<Camera> cameras;
     std::vector<Light> lights;
+    std::vector<Animation> animations;
 
     std::vector<MeshInstance> meshInstances;
     std::vector<CameraInstance> cameraInstances;  // in node order

@@ -12,7 +12,9 @@ namespace engine::gltf {
 
 namespace {
 
-glm::mat4 localTransform(const tinygltf::Node& node, const Diagnostics& diag, const std::string& what) {
+// Fills the node's rest pose and returns its local matrix.
+glm::mat4 localTransform(const tinygltf::Node& node, const Diagnostics& diag, const std::string& what, Node& out) {
+    out.hasMatrix = !node.matrix.empty();
     if (!node.matrix.empty()) {
         if (node.matrix.size() != 16)
             diag.fail(what + " has a matrix of " + std::to_string(node.matrix.size()) + " numbers, expected 16");
@@ -30,6 +32,9 @@ glm::mat4 localTransform(const tinygltf::Node& node, const Diagnostics& diag, co
     if (!std::isfinite(length) || length == 0.0f) diag.fail(what + " has a zero rotation quaternion");
     const glm::vec4 unit = rotation / length;
     const glm::quat q(unit.w, unit.x, unit.y, unit.z);  // glm takes w first, glTF stores it last
+    out.translation = translation;
+    out.rotation = q;
+    out.scale = scale;
     return glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(q) * glm::scale(glm::mat4(1.0f), scale);
 }
 
@@ -62,7 +67,7 @@ public:
             Node& out = nodes_[i];
             const std::string what = name(i);
             out.name = in.name;
-            out.local = localTransform(in, diag_, what);
+            out.local = localTransform(in, diag_, what, out);
             out.mesh = checkIndex(in.mesh, scene.meshes.size(), diag_, what, "mesh");
             out.camera = checkIndex(in.camera, scene.cameras.size(), diag_, what, "camera");
             out.light = nodeLight(in, scene.lights.size(), diag_, what);

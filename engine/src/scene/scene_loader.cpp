@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "engine/error.h"
+#include "scene/animations.h"
 #include "scene/cameras_lights.h"
 #include "scene/diagnostics.h"
 #include "scene/gltf_document.h"
@@ -46,6 +47,7 @@ Scene load(const std::filesystem::path& path, const LoadOptions& options, gltf::
     gltf::buildCameras(model, diag, scene);
     gltf::buildLights(model, diag, scene);
     gltf::buildNodes(model, options, diag, scene);
+    gltf::buildAnimations(model, diag, scene);
     scene.images = images.wait(diag);
     gltf::convertHeightMaps(scene);
     scene.warnings = diag.takeWarnings();
