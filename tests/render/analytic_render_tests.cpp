@@ -1,6 +1,7 @@
 // Renders whose expected pixels follow from geometry and the BRDF alone.
 
 #include <cmath>
+#include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -21,6 +22,21 @@ test::RenderRequest exactRequest(uint32_t size = 64) {
     r.settings.tonemap = engine::Tonemap::None;
     r.settings.sky.intensity = 0.0f;
     return r;
+}
+
+// The mean pixel-centre position of the pixels whose red exceeds one half
+// (an emissive marker on black); none when there are none.
+std::optional<glm::dvec2> brightCentroid(const engine::Pixels& p) {
+    glm::dvec2 sum(0.0);
+    double n = 0;
+    for (uint32_t y = 0; y < p.height; ++y)
+        for (uint32_t x = 0; x < p.width; ++x)
+            if (test::pixelLinear(p, x, y).r > 0.5f) {
+                sum += glm::dvec2(x + 0.5, y + 0.5);
+                ++n;
+            }
+    if (n == 0) return std::nullopt;
+    return sum / n;
 }
 
 // One sRGB byte step near value v, in linear units: the tolerance of a read-back pixel.
@@ -122,18 +138,11 @@ TEST(AnalyticRender, CameraPutsAKnownPointAtAKnownPixel) {
     request.width = w;
     request.height = h;
     engine::Pixels p = test::render(b.build(), view, request);
-    double sx = 0, sy = 0, n = 0;
-    for (uint32_t y = 0; y < h; ++y)
-        for (uint32_t x = 0; x < w; ++x)
-            if (test::pixelLinear(p, x, y).r > 0.5f) {
-                sx += x + 0.5;
-                sy += y + 0.5;
-                ++n;
-            }
-    ASSERT_GT(n, 0);
+    const std::optional<glm::dvec2> centre = brightCentroid(p);
+    ASSERT_TRUE(centre);
     // At aspect 2 the horizontal half-extent is 2 tan(45) = 2: x NDC = 1 / (5 * 2).
-    EXPECT_NEAR(sx / n, (0.1 + 1) / 2 * w, 0.25);
-    EXPECT_NEAR(sy / n, (1 - 0.2) / 2 * h, 0.25);
+    EXPECT_NEAR(centre->x, (0.1 + 1) / 2 * w, 0.25);
+    EXPECT_NEAR(centre->y, (1 - 0.2) / 2 * h, 0.25);
 }
 
 TEST(AnalyticRender, SceneCameraNodeLooksDownItsLocalMinusZ) {
@@ -151,17 +160,10 @@ TEST(AnalyticRender, SceneCameraNodeLooksDownItsLocalMinusZ) {
     scene.cameraInstances.push_back({-1, 0, world});
     engine::View view = engine::viewFromSceneCamera(scene, scene.cameraInstances[0], 1.0f);
     engine::Pixels p = test::render(scene, view, exactRequest(100));
-    double sx = 0, sy = 0, n = 0;
-    for (uint32_t y = 0; y < 100; ++y)
-        for (uint32_t x = 0; x < 100; ++x)
-            if (test::pixelLinear(p, x, y).r > 0.5f) {
-                sx += x + 0.5;
-                sy += y + 0.5;
-                ++n;
-            }
-    ASSERT_GT(n, 0);
-    EXPECT_NEAR(sx / n, 60.0, 0.25);
-    EXPECT_NEAR(sy / n, 40.0, 0.25);
+    const std::optional<glm::dvec2> centre = brightCentroid(p);
+    ASSERT_TRUE(centre);
+    EXPECT_NEAR(centre->x, 60.0, 0.25);
+    EXPECT_NEAR(centre->y, 40.0, 0.25);
 }
 
 TEST(AnalyticRender, OrthographicSceneCameraKeepsYmagAndFitsXToTheOutput) {
@@ -185,17 +187,10 @@ TEST(AnalyticRender, OrthographicSceneCameraKeepsYmagAndFitsXToTheOutput) {
     request.width = w;
     request.height = h;
     engine::Pixels p = test::render(scene, view, request);
-    double sx = 0, sy = 0, n = 0;
-    for (uint32_t y = 0; y < h; ++y)
-        for (uint32_t x = 0; x < w; ++x)
-            if (test::pixelLinear(p, x, y).r > 0.5f) {
-                sx += x + 0.5;
-                sy += y + 0.5;
-                ++n;
-            }
-    ASSERT_GT(n, 0);
-    EXPECT_NEAR(sx / n, 150.0, 0.25);
-    EXPECT_NEAR(sy / n, 25.0, 0.25);
+    const std::optional<glm::dvec2> centre = brightCentroid(p);
+    ASSERT_TRUE(centre);
+    EXPECT_NEAR(centre->x, 150.0, 0.25);
+    EXPECT_NEAR(centre->y, 25.0, 0.25);
 }
 
 TEST(AnalyticRender, MirroringTransformKeepsFrontFacesVisible) {
