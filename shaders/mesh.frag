@@ -1,6 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "frame.glsl"
+#include "draw.glsl"
 #include "material.glsl"
 #include "brdf.glsl"
 #include "lights.glsl"
@@ -47,7 +48,7 @@ void main() {
     vec3 vWorld = normalize(worldFrame * v);  // v is in the front frame's coordinates
     float nDotV = clamp(dot(n, v), 1e-4, 1.0);
     vec3 r = reflect(-vWorld, nWorld);
-    vec3 specularLight = environmentRadiance(r, s.roughness * frame.params.z);
+    vec3 specularLight = environmentRadiance(r, s.roughness);
     vec2 brdf = environmentBrdf(nDotV, s.roughness);
     vec3 ambient = sp.diffuseColor * irradiance(nWorld) + specularLight * (sp.f0 * brdf.x + brdf.y);
     color += ambient * s.occlusion;
@@ -56,7 +57,9 @@ void main() {
     int debugView = frame.modes.z;
     if (debugView != 0) {
         vec3 firstLight = frame.modes.x > 0 ? normalize(vLightTangentSpace[0]) : vec3(0.0);
-        outColor = vec4(debugColor(debugView, s, vUv0, firstLight, lambert), 1.0);
+        vec3 debug = debugView == DEBUG_REFLECTION ? displayTransform(specularLight, frame.params.x, frame.modes.y)
+                                                   : debugColor(debugView, s, vUv0, firstLight, lambert);
+        outColor = vec4(debug, 1.0);
         return;
     }
     outColor = vec4(displayTransform(color, frame.params.x, frame.modes.y), alpha);

@@ -12,10 +12,13 @@ layout(location = 3) in vec2 inUv0;
 layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
 
-// Any unit vector perpendicular to n, for surfaces without a tangent.
+// A unit vector perpendicular to n, for surfaces without a tangent. The
+// light and view vectors are interpolated in each vertex's frame, so the
+// frame must turn smoothly across a surface: the horizontal direction around
+// world +Y does, except within a degree of straight up or down.
 vec3 perpendicular(vec3 n) {
-    vec3 axis = abs(n.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 1, 0);
-    return normalize(cross(axis, n));
+    vec3 t = cross(vec3(0, 1, 0), n);
+    return dot(t, t) > 3e-4 ? normalize(t) : normalize(cross(n, vec3(0, 0, 1)));
 }
 
 void main() {
@@ -24,13 +27,13 @@ void main() {
 
     // An orthonormal frame (so that vectors keep their lengths in it):
     // glTF's bitangent is w * cross(N, T); a mirroring model matrix
-    // (normalMatrix[3][3] = -1) flips the handedness.
-    vec3 n = mat3(draw.normalMatrix) * inNormal;
+    // (a negative determinant) flips the handedness.
+    vec3 n = normalMatrix() * inNormal;
     n = dot(n, n) > 1e-20 ? normalize(n) : vec3(0, 0, 1);
     vec3 t = mat3(draw.model) * inTangent.xyz;
     t -= n * dot(n, t);
     t = inTangent.w != 0.0 && dot(t, t) > 1e-20 ? normalize(t) : perpendicular(n);
-    float handedness = (inTangent.w < 0.0 ? -1.0 : 1.0) * draw.normalMatrix[3][3];
+    float handedness = (inTangent.w < 0.0 ? -1.0 : 1.0) * determinantSign();
     vec3 b = cross(n, t) * handedness;
     vWorldNormal = n;
     vWorldTangent = t;

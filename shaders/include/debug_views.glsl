@@ -15,6 +15,7 @@
 #define DEBUG_METALLIC_ROUGHNESS 10
 #define DEBUG_OCCLUSION 11
 #define DEBUG_EMISSIVE 12
+#define DEBUG_REFLECTION 13  // what the surface reflects along R, alone (mesh.frag)
 
 // Values go to an sRGB attachment: data views are pre-linearised so that the
 // stored byte is the value itself (0.5 is stored as 128).

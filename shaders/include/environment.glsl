@@ -1,12 +1,18 @@
-// The environment: a cube map of linear radiance (a panorama, or the sky
-// gradient), drawn as the background and lighting every surface; its
+// The environment: a cube map of linear radiance bound per draw, either the
+// static one (a panorama or the sky gradient), which is also the background,
+// or the live capture of an object's probe. The static environment's
 // irradiance comes as spherical harmonics (engine/src/gpu/environment_map.cpp).
+// Needs frame.glsl and draw.glsl.
 #ifndef ENVIRONMENT_GLSL
 #define ENVIRONMENT_GLSL
 
-// Radiance arriving from `direction`, blurred as much as mip level `lod`.
-vec3 environmentRadiance(vec3 direction, float lod) {
-    return textureLod(environmentMap, direction, lod).rgb * frame.params.y;
+layout(set = 2, binding = 0) uniform samplerCube environmentMap;  // linear radiance, with a mip chain
+
+// Radiance arriving from `direction`, blurred as much as `roughness` asks:
+// 0 reads the sharpest mip level, 1 the smallest.
+vec3 environmentRadiance(vec3 direction, float roughness) {
+    float lod = roughness * float(textureQueryLevels(environmentMap) - 1);
+    return textureLod(environmentMap, direction, lod).rgb * draw.environment.x;
 }
 
 // Cosine-convolved environment divided by pi: the diffuse light a surface

@@ -10,6 +10,7 @@
 #define TONEMAP_NONE 0
 #define TONEMAP_NEUTRAL 1
 #define TONEMAP_ACES 2
+#define TONEMAP_CAPTURE 3  // probe faces: scene-linear radiance, unclamped, for an HDR target
 
 #define FLAG_NORMAL_MAPS 1
 
@@ -28,11 +29,9 @@ layout(set = 0, binding = 0, std140) uniform FrameUniforms {
     vec4 cameraPosition;  // xyz eye; w 1 for perspective, 0 for orthographic
     vec4 cameraForward;   // xyz direction the orthographic camera looks along
     vec4 irradianceSH[9]; // L2 spherical harmonics of the environment's irradiance / pi
-    vec4 params;          // x exposure multiplier, y environment intensity, z environment map's last mip level
+    vec4 params;          // x exposure multiplier, y factor on the irradiance (0: environment off)
     ivec4 modes;          // x light count, y tone mapping, z debug view, w flags
     Light lights[MAX_LIGHTS];
 } frame;
-
-layout(set = 0, binding = 1) uniform samplerCube environmentMap;  // linear radiance
 
 #endif

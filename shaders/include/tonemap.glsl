@@ -28,6 +28,7 @@ vec3 tonemapAces(vec3 x) {
 
 vec3 displayTransform(vec3 color, float exposure, int mode) {
     color *= exposure;
+    if (mode == TONEMAP_CAPTURE) return color;
     if (mode == TONEMAP_NEUTRAL) color = tonemapNeutral(color);
     else if (mode == TONEMAP_ACES) color = tonemapAces(color);
     return clamp(color, 0.0, 1.0);

@@ -194,18 +194,18 @@ TEST(RenderCli, PanoramaEnvironmentChangesTheImageAndABadOneIsAnError) {
 }
 
 TEST(RenderCli, TimeMovesTheDefaultScenesAnimation) {
-    // The ember ring turns a quarter every second and loops after four; its
-    // first key is the rest pose.
+    // The ember ring turns a quarter every second and loops after four; the
+    // ball circles the mirror in eight. Their first keys are the rest pose.
     fs::path dir = test::outputDir("cli_time");
     auto at = [&](const std::string& name, const std::string& extra) {
         EXPECT_EQ(render("-o '" + (dir / name).string() + "' --width 96 --height 54 " + extra).exitCode, 0) << name;
         return engine::readImage(dir / name).rgba;
     };
     const auto rest = at("rest.png", ""), zero = at("zero.png", "--time 0"), one = at("one.png", "--time 1"),
-               loop = at("loop.png", "--time 4");
+               loop = at("loop.png", "--time 8");
     EXPECT_TRUE(rest == zero);
-    EXPECT_FALSE(zero == one) << "the ring should have turned";
-    EXPECT_TRUE(zero == loop) << "the animation should loop after four seconds";
+    EXPECT_FALSE(zero == one) << "the ring and the ball should have moved";
+    EXPECT_TRUE(zero == loop) << "the animations should loop after eight seconds";
 }
 
 TEST(RenderCli, CameraIndexOutOfRangeIsAnError) {
@@ -215,6 +215,48 @@ TEST(RenderCli, CameraIndexOutOfRangeIsAnError) {
     auto result = render("'" + scene.string() + "' -o '" + (dir / "out.png").string() + "' --camera 3");
     EXPECT_EQ(result.exitCode, 1);
     EXPECT_NE(result.err.find("camera"), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+TEST(RenderCli, DumpProbeWritesTheLiveCaptureAsACross) {
+    // The default scene's mirror sphere has a probe: its cross is 4 x 3
+    // faces. Without reflections the same option shows the environment.
+    const fs::path dir = test::outputDir("cli_dump_probe");
+    auto result = render("-o '" + (dir / "out.png").string() + "' --width 96 --height 54 --probe-size 32 --dump-probe '" +
+                         (dir / "probe.png").string() + "' --dump-environment '" + (dir / "sky.png").string() + "'");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_NE(result.out.find("probe(s) of 32 x 32"), std::string::npos) << result.out;
+    const engine::Pixels probe = engine::readImage(dir / "probe.png"), sky = engine::readImage(dir / "sky.png");
+    EXPECT_EQ(probe.width, 4u * 32u);
+    EXPECT_EQ(probe.height, 3u * 32u);
+    EXPECT_EQ(sky.width, 4u * 64u) << "the sky gradient's cube is 64 a side";
+    EXPECT_FALSE(probe.rgba == engine::readImage(dir / "out.png").rgba);
+}
+
+TEST(RenderCli, ReflectionOptionsChangeTheMirror) {
+    const fs::path dir = test::outputDir("cli_reflections");
+    auto at = [&](const std::string& name, const std::string& extra) {
+        EXPECT_EQ(render("-o '" + (dir / name).string() + "' --width 96 --height 54 " + extra).exitCode, 0) << name;
+        return engine::readImage(dir / name).rgba;
+    };
+    const auto live = at("live.png", ""), off = at("off.png", "--no-reflections"),
+               removed = at("removed.png", "--no-probe mirror_sphere --no-probe gold_sphere_rough_0.05"),
+               elsewhere = at("elsewhere.png", "--probe-at 0,3,3");
+    EXPECT_FALSE(live == off) << "the mirror should show the live room, not only the sky";
+    EXPECT_TRUE(off == removed) << "removing every probe is the same as turning reflections off";
+    EXPECT_FALSE(live == elsewhere) << "moving the probe should change what the mirror shows";
+}
+
+TEST(RenderCli, BadProbeOptionsAreOneLineErrors) {
+    const fs::path dir = test::outputDir("cli_bad_probe");
+    const std::string out = " -o '" + (dir / "out.png").string() + "'";
+    auto unknown = render("--probe teapot" + out);
+    EXPECT_EQ(unknown.exitCode, 1);
+    EXPECT_EQ(lineCount(unknown.err), 1u) << unknown.err;
+    EXPECT_NE(unknown.err.find("teapot"), std::string::npos) << unknown.err;
+    auto size = render("--probe-size 8" + out);
+    EXPECT_EQ(size.exitCode, 2);
+    EXPECT_NE(size.err.find("--probe-size"), std::string::npos) << size.err;
     EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
 

@@ -267,3 +267,14 @@ TEST(TextureErrors, InvalidSamplerEnums) {
     g.samplers = {R"({"minFilter":1})"};
     EXPECT_NE(loadTextError(dir, g.json()).find("sampler 0 has an invalid minFilter 1"), std::string::npos);
 }
+
+TEST(Materials, ReflectiveExtraIsReadAndChecked) {
+    TempDir dir;
+    GltfBuilder g = withMaterials({R"({"extras":{"reflective":true}})", R"({"extras":{"reflective":false}})", "{}"});
+    const engine::Scene scene = loadText(dir, g.json());
+    EXPECT_EQ(scene.materials[0].reflective, std::optional<bool>(true));
+    EXPECT_EQ(scene.materials[1].reflective, std::optional<bool>(false));
+    EXPECT_FALSE(scene.materials[2].reflective.has_value());
+    const std::string error = loadTextError(dir, withMaterials({R"({"extras":{"reflective":"yes"}})"}).json());
+    EXPECT_NE(error.find("extras.reflective"), std::string::npos) << error;
+}

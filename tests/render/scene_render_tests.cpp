@@ -21,7 +21,8 @@ TEST(SceneRender, DefaultSceneMatchesItsReferenceImage) {
     test::RenderRequest request;
     request.width = 320;
     request.height = 180;
-    request.samples = 4;  // as the CLI renders it
+    request.samples = 4;                      // as the CLI renders it,
+    request.probes = engine::ProbeOptions{};  // with live reflections
     engine::View view = engine::viewFromSceneCamera(scene, scene.cameraInstances[0], 320.0f / 180.0f);
     engine::Pixels pixels = test::render(scene, view, request);
     // Rasterisers differ in the last bit and at edges: small differences on

@@ -52,24 +52,42 @@ std::unique_ptr<engine::Context> makeValidatedContext() {
     return std::make_unique<engine::Context>(options);
 }
 
-engine::Pixels render(const engine::Scene& scene, const engine::View& view, const RenderRequest& request) {
-    // One context for the whole test program: creating one with validation
-    // costs far more than a small render.
+namespace {
+
+// One context for the whole test program: creating one with validation
+// costs far more than a small render.
+engine::Context& sharedContext() {
     static std::unique_ptr<engine::Context> context = makeValidatedContext();
-    const uint32_t before = context->validationMessageCount();
-    engine::Pixels pixels;
-    {
-        VkSampleCountFlagBits samples = engine::supportedSampleCount(*context, request.samples);
-        engine::Renderer renderer(*context, samples);
-        if (request.panorama) renderer.setPanorama(*request.panorama);
-        engine::GpuScene gpuScene(*context, scene, renderer.materialSetLayout());
-        renderer.warmUp(gpuScene);
-        engine::RenderTarget target(*context, request.width, request.height, samples);
-        pixels = engine::renderToPixels(*context, renderer, gpuScene, target, view, request.settings);
-        vkDeviceWaitIdle(context->device());
-    }
-    EXPECT_EQ(context->validationMessageCount(), before) << "validation reported problems (see stderr)";
-    return pixels;
+    return *context;
+}
+
+}  // namespace
+
+FrameRenderer::FrameRenderer(const engine::Scene& scene, const RenderRequest& request)
+    : context_(sharedContext()), messagesBefore_(context_.validationMessageCount()), request_(request) {
+    const VkSampleCountFlagBits samples = engine::supportedSampleCount(context_, request.samples);
+    renderer_ = std::make_unique<engine::Renderer>(context_, samples);
+    if (request.panorama) renderer_->setPanorama(*request.panorama);
+    gpuScene_ = std::make_unique<engine::GpuScene>(context_, scene, renderer_->materialSetLayout());
+    if (request.probes) renderer_->setProbes(*gpuScene_, *request.probes);
+    renderer_->warmUp(*gpuScene_);
+    target_ = std::make_unique<engine::RenderTarget>(context_, request.width, request.height, samples);
+}
+
+FrameRenderer::~FrameRenderer() {
+    vkDeviceWaitIdle(context_.device());
+    target_.reset();
+    gpuScene_.reset();
+    renderer_.reset();
+    EXPECT_EQ(context_.validationMessageCount(), messagesBefore_) << "validation reported problems (see stderr)";
+}
+
+engine::Pixels FrameRenderer::frame(const engine::View& view) {
+    return engine::renderToPixels(context_, *renderer_, *gpuScene_, *target_, view, request_.settings);
+}
+
+engine::Pixels render(const engine::Scene& scene, const engine::View& view, const RenderRequest& request) {
+    return FrameRenderer(scene, request).frame(view);
 }
 
 std::filesystem::path writeGltf(const std::filesystem::path& dir, const std::string& name, const std::string& json) {

@@ -12,7 +12,11 @@
 
 #include "engine/camera.h"
 #include "engine/context.h"
+#include "engine/gpu_scene.h"
 #include "engine/image_io.h"
+#include "engine/probe_sites.h"
+#include "engine/render_target.h"
+#include "engine/renderer.h"
 #include "engine/render_settings.h"
 #include "engine/scene.h"
 
@@ -34,10 +38,34 @@ struct RenderRequest {
     uint32_t samples = 1;  // analytic tests read pixel centres without resolve blur
     engine::RenderSettings settings;
     std::optional<engine::Image> panorama;  // the environment instead of the sky gradient
+    std::optional<engine::ProbeOptions> probes;  // live probes (none unless asked for)
 };
 
-// Renders a scene with a view, on a shared validated context; fails the test
-// on any validation message.
+// One scene on the GPU with its renderer and target, on the shared validated
+// context, for tests that render several frames or look into probes. Fails
+// the test on any validation message, checked on destruction.
+class FrameRenderer {
+public:
+    FrameRenderer(const engine::Scene& scene, const RenderRequest& request);
+    ~FrameRenderer();
+
+    // Renders one frame and reads it back; the GPU is idle on return.
+    engine::Pixels frame(const engine::View& view);
+    engine::Renderer& renderer() { return *renderer_; }
+    engine::GpuScene& gpuScene() { return *gpuScene_; }
+    engine::Context& context() { return context_; }
+    RenderRequest& request() { return request_; }
+
+private:
+    engine::Context& context_;
+    uint32_t messagesBefore_;
+    RenderRequest request_;
+    std::unique_ptr<engine::Renderer> renderer_;
+    std::unique_ptr<engine::GpuScene> gpuScene_;
+    std::unique_ptr<engine::RenderTarget> target_;
+};
+
+// Renders a scene with a view once (FrameRenderer).
 engine::Pixels render(const engine::Scene& scene, const engine::View& view, const RenderRequest& request);
 
 // Writes `json` as name.gltf in dir (with any extra files the caller wrote

@@ -263,6 +263,29 @@ void buildDefaultScene(GltfBuilder& builder, const DefaultSceneImages& images) {
     }
 
     {
+        // A ball circles above the mirror sphere, so that its reflection
+        // visibly follows it from frame to frame; once round every 8 s.
+        constexpr float kOrbit = 1.05f, kHeight = 1.75f;
+        constexpr int kKeys = 32;
+        const glm::vec3 centre(0.0f, kHeight, 0.9f);
+        auto orbitPoint = [&](int key) {
+            const float angle = glm::radians(-60.0f) + 2.0f * glm::pi<float>() * float(key) / kKeys;
+            return centre + kOrbit * glm::vec3(std::cos(angle), 0.0f, std::sin(angle));
+        };
+        const int ball = addMeshNode(builder, "orbiting_ball",
+                                     {orbitPoint(0), glm::quat(1.0f, 0.0f, 0.0f, 0.0f), glm::vec3(0.25f)},
+                                     builder.addMesh("sphere_orbiting", unitSphere, materials.orbitingBall));
+        builder.addRootNode(ball);
+        std::vector<float> times;
+        std::vector<glm::vec3> path;
+        for (int key = 0; key <= kKeys; ++key) {
+            times.push_back(8.0f * float(key) / kKeys);
+            path.push_back(orbitPoint(key));
+        }
+        builder.addTranslationAnimation("orbiting_ball_circuit", ball, times, path);
+    }
+
+    {
         // Linear face colours: +X, -X, +Y, -Y, +Z, -Z.
         const std::array<glm::vec4, 6> faceColors = {{{0.9f, 0.35f, 0.05f, 1.0f},
                                                       {0.1f, 0.55f, 0.15f, 1.0f},

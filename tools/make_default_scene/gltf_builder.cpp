@@ -59,17 +59,28 @@ void GltfBuilder::addRotationAnimation(const std::string& name, int node, const 
                                        const std::vector<glm::quat>& rotations) {
     std::vector<glm::vec4> xyzw;
     for (const glm::quat& q : rotations) xyzw.push_back(glm::vec4(q.x, q.y, q.z, q.w));
+    addAnimation(name, node, "rotation", times, addAccessor(name + ".rotations", xyzw, TINYGLTF_TYPE_VEC4, 0));
+}
+
+void GltfBuilder::addTranslationAnimation(const std::string& name, int node, const std::vector<float>& times,
+                                          const std::vector<glm::vec3>& translations) {
+    addAnimation(name, node, "translation", times,
+                 addAccessor(name + ".translations", translations, TINYGLTF_TYPE_VEC3, 0));
+}
+
+void GltfBuilder::addAnimation(const std::string& name, int node, const std::string& path,
+                               const std::vector<float>& times, int output) {
     tinygltf::AnimationSampler sampler;
     sampler.input = addAccessor(name + ".times", times, TINYGLTF_TYPE_SCALAR, 0);
     // glTF requires the bounds of an animation's input.
     model_.accessors[size_t(sampler.input)].minValues = {round6(times.front())};
     model_.accessors[size_t(sampler.input)].maxValues = {round6(times.back())};
-    sampler.output = addAccessor(name + ".rotations", xyzw, TINYGLTF_TYPE_VEC4, 0);
+    sampler.output = output;
     sampler.interpolation = "LINEAR";
     tinygltf::AnimationChannel channel;
     channel.sampler = 0;
     channel.target_node = node;
-    channel.target_path = "rotation";
+    channel.target_path = path;
     tinygltf::Animation animation;
     animation.name = name;
     animation.samplers.push_back(std::move(sampler));

@@ -63,10 +63,12 @@ public:
 
     void useExtension(const std::string& name);
 
-    // A looping animation turning `node` through `rotations` at `times`
-    // (seconds), linearly interpolated.
+    // Looping animations turning `node` through `rotations`, or moving it
+    // through `translations`, at `times` (seconds), linearly interpolated.
     void addRotationAnimation(const std::string& name, int node, const std::vector<float>& times,
                               const std::vector<glm::quat>& rotations);
+    void addTranslationAnimation(const std::string& name, int node, const std::vector<float>& times,
+                                 const std::vector<glm::vec3>& translations);
 
     const tinygltf::Model& model() const { return model_; }
 
@@ -78,6 +80,8 @@ private:
     int addBufferView(const std::string& name, const void* data, size_t byteLength, int target);
     template <typename T>
     int addAccessor(const std::string& name, const std::vector<T>& values, int type, int target);
+    void addAnimation(const std::string& name, int node, const std::string& path, const std::vector<float>& times,
+                      int output);
 
     tinygltf::Model model_;
     std::vector<unsigned char> bin_;

@@ -103,6 +103,7 @@ DefaultMaterials addDefaultMaterials(GltfBuilder& builder, const MaterialTexture
     }
     // White, so that COLOR_0 alone gives each face its colour.
     out.paintedBlock = builder.addMaterial(pbr("vertex_color_paint", glm::vec4(1.0f), 0.0, 0.45));
+    out.orbitingBall = builder.addMaterial(pbr("teal_gloss", glm::vec4(0.02f, 0.55f, 0.45f, 1.0f), 0.0, 0.3));
 
     {
         // Bronze bump-mapped from a height map alone: the renderer derives

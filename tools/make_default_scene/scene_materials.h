@@ -37,6 +37,7 @@ struct DefaultMaterials {
     int lattice = -1;
     int ember = -1;
     int paintedBlock = -1;
+    int orbitingBall = -1;
     int relief = -1;
 };
 

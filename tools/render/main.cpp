@@ -1,6 +1,8 @@
 // render: a glTF scene in, an image out, no window.
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <future>
@@ -15,6 +17,7 @@
 #include "engine/animation.h"
 #include "engine/camera.h"
 #include "engine/context.h"
+#include "engine/cube_cross.h"
 #include "engine/error.h"
 #include "engine/gpu_scene.h"
 #include "engine/huge_pages.h"
@@ -53,15 +56,31 @@ engine::View chooseView(const RenderOptions& options, const engine::Scene& scene
     return engine::viewFramingBounds(scene.bounds, glm::radians(45.0f), aspect);
 }
 
+// --dump-probe and --dump-environment: what the probes and the static
+// environment hold after the frame, as labelled crosses.
+void writeCubeDumps(const RenderOptions& options, const engine::Renderer& renderer) {
+    const float exposure = std::exp2(options.settings.exposure);
+    if (!options.dumpProbe.empty()) {
+        const bool probe = renderer.probeCount() > 0 && options.settings.reflections;
+        engine::writeImage(options.dumpProbe,
+                           engine::cubeCross(probe ? renderer.readProbe(0) : renderer.readEnvironment(), exposure));
+    }
+    if (!options.dumpEnvironment.empty())
+        engine::writeImage(options.dumpEnvironment, engine::cubeCross(renderer.readEnvironment(), exposure));
+}
+
 int run(const RenderOptions& options) {
     namespace fs = std::filesystem;
     const fs::path scenePath = options.scene.empty() ? fs::path(REFLECT_DEFAULT_SCENE) : fs::path(options.scene);
     const fs::path output = options.output.empty() ? fs::path(scenePath.stem().string() + ".png") : fs::path(options.output);
     // Output problems are found before the work, not after it.
-    if (!engine::canWriteImage(output)) throw engine::Error(output.string() + ": unknown image format (use .png, .jpg, ...)");
-    const fs::path outputDirectory = output.parent_path().empty() ? fs::path(".") : output.parent_path();
-    if (!fs::is_directory(outputDirectory))
-        throw engine::Error(output.string() + ": cannot write: directory " + outputDirectory.string() + " does not exist");
+    for (const fs::path& path : {output, fs::path(options.dumpProbe), fs::path(options.dumpEnvironment)}) {
+        if (path.empty()) continue;
+        if (!engine::canWriteImage(path)) throw engine::Error(path.string() + ": unknown image format (use .png, .jpg, ...)");
+        const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+        if (!fs::is_directory(directory))
+            throw engine::Error(path.string() + ": cannot write: directory " + directory.string() + " does not exist");
+    }
 
     const auto start = Clock::now();
 
@@ -108,6 +127,7 @@ int run(const RenderOptions& options) {
     const engine::Context& context = *device.context;
     const double waitMs = millisecondsSince(t);
     engine::GpuScene gpuScene(context, std::move(scene), device.renderer->materialSetLayout(), {options.anisotropy});
+    device.renderer->setProbes(gpuScene, options.probes);
     const double uploadMs = millisecondsSince(t);
     device.renderer->warmUp(gpuScene);
     const double warmMs = millisecondsSince(t);
@@ -116,6 +136,7 @@ int run(const RenderOptions& options) {
         engine::renderToPixels(context, *device.renderer, gpuScene, *device.target, view, options.settings);
     const double renderMs = millisecondsSince(t);
     engine::writeImage(output, pixels);
+    writeCubeDumps(options, *device.renderer);
     const double encodeMs = millisecondsSince(t);
 
     std::printf("%s: %ux%u on %s | load %.0f ms, device %.0f ms (alongside load, then waited %.0f ms), upload %.0f ms, "
@@ -123,6 +144,9 @@ int run(const RenderOptions& options) {
                 output.string().c_str(), options.width, options.height, context.deviceName().c_str(), loadMs, device.ms,
                 waitMs, uploadMs, warmMs, renderMs, encodeMs,
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    if (const std::optional<engine::FrameTimings> gpu = device.renderer->timings(0))
+        std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms, main pass %.1f ms\n", gpu->probes,
+                    device.renderer->probeSize(), device.renderer->probeSize(), gpu->probeMs, gpu->mainMs);
     if (options.validate && context.validationMessageCount() > 0) {
         std::fprintf(stderr, "render: validation reported %u warning(s) or error(s)\n", context.validationMessageCount());
         return 3;

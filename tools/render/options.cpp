@@ -64,7 +64,7 @@ the project's default scene.
   --target X,Y,Z         (default 0,0,0), with --up (default 0,1,0) and
   --up X,Y,Z             --fov (vertical, degrees, default 45)
   --fov DEGREES
-  --env PANORAMA         an equirectangular panorama (PNG, JPEG) as the
+  --env PANORAMA         an equirectangular panorama (PNG, JPEG, HDR, EXR) as the
                          environment: background, reflections, ambient light
                          (default: a sky gradient)
   --time SECONDS         pose the scene's animations at this time (each one
@@ -77,8 +77,22 @@ the project's default scene.
                          normal), geometric-normal, tangent, bitangent, uv,
                          normal-texel, tangent-light (the first light in the
                          tangent frame), diffuse (Lambert term of the lights),
-                         metallic-roughness, occlusion, emissive
+                         metallic-roughness, occlusion, emissive, reflection
+                         (what each surface reflects, alone)
   --no-normal-maps       ignore normal textures
+
+Live reflections: objects whose material says extras.reflective, or is a
+mirror (metallic >= 0.9, roughness <= 0.1), get a probe that captures the
+scene around them (without themselves) into a cube map every frame.
+  --no-reflections       no probes: every surface reflects the environment
+  --probe NODE           give node NODE a probe (repeatable)
+  --no-probe NODE        never give node NODE a probe (repeatable)
+  --probe-size N         texels along a probe face, 16 to 2048 (default 256)
+  --probe-at X,Y,Z       capture from this point instead of the centre of each
+                         probe's object
+  --dump-probe FILE      write the first probe's six faces as a labelled cross
+                         (the environment's when the scene has no probe)
+  --dump-environment FILE  the static environment's cube map, likewise
   --validate             run with the Vulkan validation layer; exit 3 if it
                          reports any warning or error
   --device N             use Vulkan device N (default: the best one)
@@ -142,8 +156,17 @@ RenderOptions parseOptions(int argc, char** argv) {
                  {"normal-texel", engine::DebugView::NormalTexel},
                  {"tangent-light", engine::DebugView::TangentSpaceLight}, {"diffuse", engine::DebugView::Diffuse},
                  {"metallic-roughness", engine::DebugView::MetallicRoughness},
-                 {"occlusion", engine::DebugView::Occlusion}, {"emissive", engine::DebugView::Emissive}});
+                 {"occlusion", engine::DebugView::Occlusion}, {"emissive", engine::DebugView::Emissive},
+                 {"reflection", engine::DebugView::Reflection}});
         else if (arg == "--no-normal-maps") o.settings.normalMaps = false;
+        else if (arg == "--no-reflections") o.settings.reflections = false;
+        else if (arg == "--probe-size")
+            o.probes.size = uint32_t(parseInt(arg, value(), engine::kMinProbeSize, engine::kMaxProbeSize));
+        else if (arg == "--probe") o.probes.add.push_back(value());
+        else if (arg == "--no-probe") o.probes.remove.push_back(value());
+        else if (arg == "--probe-at") o.probes.position = parseVec3(arg, value());
+        else if (arg == "--dump-probe") o.dumpProbe = value();
+        else if (arg == "--dump-environment") o.dumpEnvironment = value();
         else if (arg == "--validate") o.validate = true;
         else if (arg == "--device") o.device = int(parseInt(arg, value(), 0, 64));
         else if (arg.empty()) throw UsageError("an empty argument is not a scene");

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "engine/probe_sites.h"
 #include "engine/render_settings.h"
 
 struct ExplicitCamera {
@@ -28,6 +29,9 @@ struct RenderOptions {
     uint32_t samples = 4;
     float anisotropy = 1.0f;
     engine::RenderSettings settings;
+    engine::ProbeOptions probes;
+    std::string dumpProbe;        // where to write the first probe's faces as a cross; empty: nowhere
+    std::string dumpEnvironment;  // likewise for the static environment
     bool validate = false;
     int device = -1;
     bool help = false;

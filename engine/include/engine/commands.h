@@ -47,4 +47,7 @@ struct ImageBarrier {
 
 void imageBarrier(VkCommandBuffer cmd, const ImageBarrier& barrier);
 
+// Copies into `buffer` become visible to the host once the submission completes.
+void copiedToHostBarrier(VkCommandBuffer cmd, VkBuffer buffer);
+
 }  // namespace engine

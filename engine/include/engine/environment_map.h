@@ -20,6 +20,21 @@ namespace engine {
 // (unnormalised) direction whose lookup lands there.
 glm::vec3 cubeDirection(int face, float s, float t);
 
+// How a probe's camera looks at each face: along `direction`, with `up`
+// toward growing t. With cubeFaceProjection, pixel (x, y) of a face rendered
+// from this view sees cubeDirection(face, (x + 0.5) / n, (y + 0.5) / n).
+struct CubeFaceBasis {
+    glm::vec3 direction;
+    glm::vec3 up;
+};
+CubeFaceBasis cubeFaceBasis(int face);
+glm::mat4 cubeFaceView(int face, const glm::vec3& centre);
+// Square, 90 degrees, reversed depth with an infinite far plane; unlike
+// View's projections it does not flip y (view-space up lands on growing
+// framebuffer y, as the face table wants), so the image is mirrored and
+// front faces wind the other way round.
+glm::mat4 cubeFaceProjection(float znear);
+
 // The panorama convention: longitude along x with the image centre looking
 // toward -Z and +X a quarter turn to the right of it; latitude along y with
 // the top row looking straight up (+Y).

@@ -14,13 +14,16 @@ namespace engine {
 
 class Context;
 
+// Trilinear and clamped, as every environment cube map is sampled.
+GpuSampler createEnvironmentSampler(const Context& context);
+
 class GpuEnvironment {
 public:
     GpuEnvironment(const Context& context, const CubeFaces& cube);
 
+    const GpuImage& image() const { return image_; }  // SHADER_READ_ONLY_OPTIMAL
     VkImageView view() const { return image_.view(); }
     VkSampler sampler() const { return sampler_.get(); }
-    float maxLod() const { return float(image_.desc().mipLevels - 1); }
     const std::array<glm::vec3, 9>& irradiance() const { return irradiance_; }
 
 private:

@@ -31,6 +31,9 @@ public:
     VkDescriptorSet materialSet(int material) const;
 
     const Scene& scene() const { return scene_; }
+    // For posing (animateScene) between frames: transforms may change, the
+    // meshes, materials and textures on the GPU may not.
+    Scene& scene() { return scene_; }
 
 private:
     struct ImageKey {

@@ -22,6 +22,7 @@ enum class DebugView {
     MetallicRoughness,
     Occlusion,
     Emissive,
+    Reflection,         // the reflected environment (a probe's or the static one) alone
 };
 
 // The environment until panoramas arrive: a vertical gradient, in linear
@@ -40,6 +41,8 @@ struct RenderSettings {
     float exposure = 0.0f;  // in stops (EV): radiance is scaled by 2^exposure
     DebugView debugView = DebugView::None;
     bool normalMaps = true;
+    bool reflections = true;  // live probes; off: every surface reflects the static environment
+    bool environment = true;  // off: a black background and no environment light
     SkyGradient sky;
 };
 

@@ -101,5 +101,7 @@ using DescriptorSetLayout = DeviceObject<VkDescriptorSetLayout, vkDestroyDescrip
 using DescriptorPool = DeviceObject<VkDescriptorPool, vkDestroyDescriptorPool>;
 using CommandPool = DeviceObject<VkCommandPool, vkDestroyCommandPool>;
 using Fence = DeviceObject<VkFence, vkDestroyFence>;
+using ImageView = DeviceObject<VkImageView, vkDestroyImageView>;
+using QueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
 
 }  // namespace engine

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,9 @@ struct Material {
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
+    // extras.reflective: objects with this material get a live environment
+    // probe (std::nullopt: decided by how mirror-like the material is).
+    std::optional<bool> reflective;
 };
 
 // A triangle list: indices (already offset into Scene::vertices) in

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/camera.h"
 #include "gpu/environment.h"
 
 namespace engine {
@@ -50,6 +53,28 @@ glm::vec3 cubeDirection(int face, float s, float t) {
         case 4: return {u, -v, 1.0f};    // +Z: sc = +x, tc = -y
         default: return {-u, -v, -1.0f}; // -Z: sc = -x, tc = -y
     }
+}
+
+CubeFaceBasis cubeFaceBasis(int face) {
+    // The direction of each face's centre, and the way its t grows there
+    // (the derivative of cubeDirection in t); s then grows along
+    // cross(direction, up), the right-hand side of a look-at camera.
+    static const CubeFaceBasis table[6] = {
+        {{1, 0, 0}, {0, -1, 0}},  {{-1, 0, 0}, {0, -1, 0}}, {{0, 1, 0}, {0, 0, 1}},
+        {{0, -1, 0}, {0, 0, -1}}, {{0, 0, 1}, {0, -1, 0}},  {{0, 0, -1}, {0, -1, 0}},
+    };
+    return table[face];
+}
+
+glm::mat4 cubeFaceView(int face, const glm::vec3& centre) {
+    const CubeFaceBasis basis = cubeFaceBasis(face);
+    return glm::lookAt(centre, centre + basis.direction, basis.up);
+}
+
+glm::mat4 cubeFaceProjection(float znear) {
+    glm::mat4 p = perspectiveReverseZ(kPi / 2.0f, 1.0f, znear, 0.0f);
+    p[1][1] = -p[1][1];
+    return p;
 }
 
 glm::vec2 panoramaUv(const glm::vec3& direction) {

@@ -37,7 +37,7 @@ GpuEnvironment::GpuEnvironment(const Context& context, const CubeFaces& cube)
     desc.width = desc.height = cube.size;
     desc.mipLevels = uint32_t(levels.size());
     desc.cube = true;
-    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     image_ = GpuImage(context, desc);
 
     // Every level of every face, as half floats, one after another.
@@ -69,7 +69,10 @@ GpuEnvironment::GpuEnvironment(const Context& context, const CubeFaces& cube)
                            VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
     });
+    sampler_ = createEnvironmentSampler(context);
+}
 
+GpuSampler createEnvironmentSampler(const Context& context) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = VK_FILTER_LINEAR;
     info.minFilter = VK_FILTER_LINEAR;
@@ -78,7 +81,7 @@ GpuEnvironment::GpuEnvironment(const Context& context, const CubeFaces& cube)
     info.maxLod = VK_LOD_CLAMP_NONE;
     VkSampler sampler;
     VK_CHECK(vkCreateSampler(context.device(), &info, nullptr, &sampler));
-    sampler_ = GpuSampler(context.device(), sampler);
+    return GpuSampler(context.device(), sampler);
 }
 
 }  // namespace engine

@@ -13,6 +13,7 @@ constexpr uint32_t kMaxLights = 8;  // MAX_LIGHTS in shaders/include/frame.glsl
 
 enum LightType : int32_t { kLightDirectional = 0, kLightPoint = 1, kLightSpot = 2 };
 enum FrameFlags : int32_t { kFlagNormalMaps = 1 };
+constexpr int32_t kTonemapCapture = 3;  // TONEMAP_CAPTURE: probe faces keep scene-linear radiance
 enum TextureSlot : uint32_t {
     kTexBaseColor = 0,
     kTexMetallicRoughness = 1,
@@ -57,7 +58,8 @@ static_assert(sizeof(MaterialUniforms) == 6 * 16 + 10 * 16);
 
 struct DrawConstants {
     glm::mat4 model;
-    glm::mat4 normalMatrix;  // [3][3] holds the sign of the model matrix's determinant
+    glm::vec4 normalColumns[3];  // normalColumns[0].w holds the sign of the model matrix's determinant
+    glm::vec4 environment;       // x: factor on the bound environment map
 };
 static_assert(sizeof(DrawConstants) == 128);
 

@@ -106,6 +106,11 @@ Material convertMaterial(const tinygltf::Material& in, size_t textureCount, Diag
     }
 
     readHeightTexture(in.extras, textureCount, diag, what, out);
+    if (in.extras.IsObject() && in.extras.Has("reflective")) {
+        const tinygltf::Value& reflective = in.extras.Get("reflective");
+        if (!reflective.IsBool()) diag.fail(what + " extras.reflective is not true or false");
+        out.reflective = reflective.Get<bool>();
+    }
 
     out.alphaMode = alphaMode(in.alphaMode, diag, what);
     out.alphaCutoff = toFloat(in.alphaCutoff, diag, what + " alphaCutoff");

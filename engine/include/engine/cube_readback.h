@@ -1,0 +1,16 @@
+#pragma once
+// Reads level 0 of an RGBA16F cube map back to the host, for tests and for
+// looking at what a probe saw (render --dump-probe).
+
+#include "engine/environment_map.h"
+#include "engine/resources.h"
+
+namespace engine {
+
+class Context;
+
+// `cube` must be idle on the device and in SHADER_READ_ONLY_OPTIMAL, where it
+// is left; the result is in linear radiance.
+CubeFaces readCubeFaces(const Context& context, const GpuImage& cube);
+
+}  // namespace engine

@@ -1,0 +1,105 @@
+// Renderer: live environment probes, and warming every pipeline up.
+
+#include <algorithm>
+
+#include "engine/commands.h"
+#include "engine/context.h"
+#include "engine/cube_readback.h"
+#include "engine/error.h"
+#include "engine/gpu_scene.h"
+#include "engine/render_target.h"
+#include "engine/renderer.h"
+#include "gpu/environment_binding.h"
+#include "gpu/vk_check.h"
+
+namespace engine {
+namespace {
+
+// Near enough that neighbours of the probe's owner are not clipped, far
+// enough that reversed float depth stays precise.
+float probeNearPlane(const Bounds& sceneBounds) {
+    const float diagonal = sceneBounds.empty() ? 1.0f : glm::length(sceneBounds.max - sceneBounds.min);
+    return std::max(1e-5f, 1e-3f * diagonal);
+}
+
+}  // namespace
+
+void Renderer::setProbes(const GpuScene& gpuScene, const ProbeOptions& options) {
+    const Scene& scene = gpuScene.scene();
+    std::vector<ProbeSite> sites = chooseProbeSites(scene, options);
+    VK_CHECK(vkDeviceWaitIdle(context_.device()));
+    probes_.clear();
+    probeBindings_.clear();
+    sites_ = std::move(sites);
+    probeOptions_ = options;
+    probeOfInstance_.assign(scene.meshInstances.size(), -1);
+    if (!sites_.empty() && !probePipelines_.opaque.get())
+        probePipelines_ = createPipelines(kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT);
+    for (size_t i = 0; i < sites_.size(); ++i) {
+        probes_.push_back(std::make_unique<EnvironmentProbe>(context_, options.size));
+        probeBindings_.push_back(std::make_unique<EnvironmentBinding>(context_, environmentLayout_.get()));
+        probeBindings_.back()->bind(context_.device(), probes_.back()->cube().view(), probes_.back()->sampler());
+        probeOfInstance_[sites_[i].instance] = int(i);
+    }
+    // The main pass, then six faces per probe.
+    allocateFrameUniforms(1 + 6 * uint32_t(sites_.size()));
+}
+
+void Renderer::recordProbeUpdate(VkCommandBuffer cmd, uint32_t frameSlot, const EnvironmentProbe& probe,
+                                 const glm::vec3& centre, int owner, uint32_t firstPass, const GpuScene& scene,
+                                 const View& view, const RenderSettings& settings) {
+    const float znear = probeNearPlane(scene.scene().bounds);
+    probe.beginCapture(cmd);
+    for (int face = 0; face < 6; ++face) {
+        View faceView;
+        faceView.view = cubeFaceView(face, centre);
+        faceView.projection = cubeFaceProjection(znear);
+        faceView.eye = centre;
+        faceView.forward = cubeFaceBasis(face).direction;
+        faceView.up = -cubeFaceBasis(face).up;
+        const uint32_t uniforms = firstPass + uint32_t(face);
+        writeFrameUniforms(frameSlot, uniforms, scene, faceView, view, settings, true);
+        // The owner cannot appear in its own environment map: it would wrap
+        // the probe from inside.
+        collectDraws(scene, faceView.projection * faceView.view, faceView.view, owner);
+        probe.beginFace(cmd);
+        Pass pass{};
+        pass.pipelines = &probePipelines_;
+        pass.color = probe.faceView(face);
+        pass.resolve = VK_NULL_HANDLE;
+        pass.depth = probe.depth().view();
+        pass.width = pass.height = probe.size();
+        pass.uniforms = uniforms;
+        pass.mirrored = true;
+        pass.probeReflections = false;  // inside a capture, everything reflects the static environment
+        recordRendering(cmd, frameSlot, scene, pass);
+    }
+    probe.finishCapture(cmd);
+}
+
+CubeFaces Renderer::readProbe(uint32_t probe) const {
+    if (probe >= probes_.size()) throw Error("probe " + std::to_string(probe) + " does not exist");
+    VK_CHECK(vkDeviceWaitIdle(context_.device()));
+    return readCubeFaces(context_, probes_[probe]->cube());
+}
+
+void Renderer::warmUp(const GpuScene& scene) {
+    RenderTarget target(context_, 8, 8, samples_);
+    const View view = viewFramingBounds(scene.scene().bounds, 0.8f, 1.0f);
+    const RenderSettings settings;
+    ensureEnvironment(settings);
+    // A tiny probe goes through the probe pipelines and the mip blits.
+    std::unique_ptr<EnvironmentProbe> probe;
+    if (!probes_.empty()) probe = std::make_unique<EnvironmentProbe>(context_, 8);
+    warming_ = true;
+    OneShotCommands commands(context_);
+    commands.run([&](VkCommandBuffer cmd) {
+        if (probe) recordProbeUpdate(cmd, 0, *probe, view.eye, -1, 1, scene, view, settings);
+        writeFrameUniforms(0, 0, scene, view, view, settings, false);
+        collectDraws(scene, view.projection * view.view, view.view, -1);
+        recordMainPass(cmd, 0, target, scene, !probes_.empty());
+    });
+    warming_ = false;
+}
+
+}  // namespace engine

@@ -1,0 +1,66 @@
+#include "engine/probe_sites.h"
+
+#include <algorithm>
+
+#include "engine/error.h"
+
+namespace engine {
+namespace {
+
+bool instanceWantsProbe(const Scene& scene, const MeshInstance& instance) {
+    for (const Primitive& primitive : scene.meshes[instance.mesh].primitives) {
+        const Material& m = primitive.material >= 0 ? scene.materials[primitive.material] : scene.defaultMaterial;
+        if (wantsProbe(m)) return true;
+    }
+    return false;
+}
+
+const std::string& nodeName(const Scene& scene, const MeshInstance& instance) {
+    static const std::string unnamed;
+    return instance.node >= 0 ? scene.nodes[instance.node].name : unnamed;
+}
+
+void requireMeshNode(const Scene& scene, const std::string& name, const char* option) {
+    for (const MeshInstance& instance : scene.meshInstances)
+        if (nodeName(scene, instance) == name) return;
+    throw Error(std::string(option) + " " + name + ": the scene has no node of that name with a mesh");
+}
+
+}  // namespace
+
+bool wantsProbe(const Material& material) {
+    if (material.reflective) return *material.reflective;
+    return material.metallicFactor >= kMirrorMetallic && material.roughnessFactor <= kMirrorRoughness;
+}
+
+std::vector<ProbeSite> chooseProbeSites(const Scene& scene, const ProbeOptions& options) {
+    if (options.size < kMinProbeSize || options.size > kMaxProbeSize)
+        throw Error("probe size " + std::to_string(options.size) + " is outside " + std::to_string(kMinProbeSize) +
+                    ".." + std::to_string(kMaxProbeSize));
+    for (const std::string& name : options.add) requireMeshNode(scene, name, "--probe");
+    for (const std::string& name : options.remove) requireMeshNode(scene, name, "--no-probe");
+    auto listed = [](const std::vector<std::string>& names, const std::string& name) {
+        return !name.empty() && std::find(names.begin(), names.end(), name) != names.end();
+    };
+
+    std::vector<ProbeSite> sites;
+    for (size_t i = 0; i < scene.meshInstances.size(); ++i) {
+        const MeshInstance& instance = scene.meshInstances[i];
+        const std::string& name = nodeName(scene, instance);
+        if (listed(options.remove, name)) continue;
+        if (listed(options.add, name) || instanceWantsProbe(scene, instance)) sites.push_back({int(i), name});
+    }
+    if (sites.size() > kMaxProbes)
+        throw Error("the scene asks for " + std::to_string(sites.size()) + " probes; at most " +
+                    std::to_string(kMaxProbes) + " are supported (remove some with --no-probe)");
+    return sites;
+}
+
+glm::vec3 instanceCentre(const Scene& scene, const MeshInstance& instance) {
+    Bounds local;
+    for (const Primitive& primitive : scene.meshes[instance.mesh].primitives) local.extend(primitive.bounds);
+    if (local.empty()) return glm::vec3(instance.world[3]);
+    return local.transformed(instance.world).center();
+}
+
+}  // namespace engine

@@ -1,0 +1,393 @@
+// Live environment probes, with expectations from ray casts on the CPU: what
+// each cube face shows, what a mirror sphere shows, that captures follow a
+// moving object, that a probe never sees its own object, that captures hold
+// the panorama, and that normal maps disturb a mirror's reflection.
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "analytic_scenes.h"
+#include "engine/cube_cross.h"
+#include "engine/render_target.h"
+#include "engine/environment_map.h"
+#include "scene_builder.h"
+#include "test_support.h"
+
+namespace {
+
+struct Ball {
+    glm::vec3 centre;
+    float radius;
+    glm::vec3 colour;  // emitted, linear
+};
+
+// The colour a ray from `origin` along `direction` meets first: a ball's, or
+// the black sky's.
+glm::vec3 trace(const std::vector<Ball>& balls, const glm::vec3& origin, const glm::vec3& direction) {
+    const glm::vec3 d = glm::normalize(direction);
+    float nearest = INFINITY;
+    glm::vec3 colour(0.0f);
+    for (const Ball& ball : balls) {
+        const glm::vec3 oc = origin - ball.centre;
+        const float b = glm::dot(oc, d), c = glm::dot(oc, oc) - ball.radius * ball.radius;
+        const float discriminant = b * b - c;
+        if (discriminant < 0.0f) continue;
+        const float t = -b - std::sqrt(discriminant);
+        if (t > 0.0f && t < nearest) {
+            nearest = t;
+            colour = ball.colour;
+        }
+    }
+    return colour;
+}
+
+// Coloured balls on the six axes, and off each axis a white marker toward
+// the face's upper right (s = 0.8, t = 0.3) that a mirrored or turned face
+// would move. The probe's owner sits at the origin.
+std::vector<Ball> axisBalls() {
+    const glm::vec3 colours[6] = {{0.9f, 0.1f, 0.1f}, {0.1f, 0.8f, 0.8f}, {0.1f, 0.9f, 0.1f},
+                                  {0.8f, 0.1f, 0.8f}, {0.1f, 0.1f, 0.9f}, {0.9f, 0.9f, 0.1f}};
+    std::vector<Ball> balls;
+    for (int face = 0; face < 6; ++face) {
+        balls.push_back({3.0f * engine::cubeDirection(face, 0.5f, 0.5f), 0.8f, colours[face]});
+        balls.push_back({3.0f * glm::normalize(engine::cubeDirection(face, 0.8f, 0.3f)), 0.3f, glm::vec3(0.9f)});
+    }
+    return balls;
+}
+
+struct ProbeScene {
+    test::SceneBuilder builder;
+    std::vector<Ball> balls;
+    std::vector<int> ballInstances;  // into Scene::meshInstances
+    int owner = -1;                  // the probe's owner's instance
+};
+
+std::vector<engine::Vertex> sphere(std::vector<uint32_t>& indices) { return test::sphereVertices(48, 96, indices); }
+
+glm::mat4 placed(const glm::vec3& centre, float radius) {
+    return glm::scale(glm::translate(glm::mat4(1.0f), centre), glm::vec3(radius));
+}
+
+// The balls as emissive spheres under no light, and an owner sphere of
+// radius 0.5 at the origin.
+ProbeScene makeProbeScene(const std::vector<Ball>& balls, const engine::Material& ownerMaterial) {
+    ProbeScene s;
+    s.balls = balls;
+    std::vector<uint32_t> indices;
+    const std::vector<engine::Vertex> vertices = sphere(indices);
+    for (const Ball& ball : balls) {
+        s.builder.addMesh(vertices, indices, s.builder.addMaterial(test::emissiveMaterial(ball.colour)),
+                          placed(ball.centre, ball.radius));
+        s.ballInstances.push_back(int(s.builder.scene().meshInstances.size()) - 1);
+    }
+    s.builder.addMesh(vertices, indices, s.builder.addMaterial(ownerMaterial), placed(glm::vec3(0.0f), 0.5f));
+    s.owner = int(s.builder.scene().meshInstances.size()) - 1;
+    s.builder.addNoLight();
+    return s;
+}
+
+engine::Material mirrorMaterial() {
+    engine::Material m;
+    m.metallicFactor = 1.0f;
+    m.roughnessFactor = 0.0f;
+    return m;
+}
+
+// Black sky, no tone mapping: pixels hold radiance as it is.
+test::RenderRequest probeRequest(uint32_t probeSize, uint32_t size = 64) {
+    test::RenderRequest r;
+    r.width = r.height = size;
+    r.settings.tonemap = engine::Tonemap::None;
+    r.settings.sky = {glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(0.0f), 1.0f};
+    r.probes = engine::ProbeOptions{};
+    r.probes->size = probeSize;
+    return r;
+}
+
+glm::vec3 texel(const engine::CubeFaces& cube, int face, uint32_t x, uint32_t y) {
+    return glm::vec3(cube.levels0[face][size_t(y) * cube.size + x]);
+}
+
+glm::vec3 texelDirection(int face, float x, float y, uint32_t size) {
+    return engine::cubeDirection(face, (x + 0.5f) / size, (y + 0.5f) / size);
+}
+
+// Each face texel shows what the scene shows in that texel's direction,
+// wherever the answer does not change within a texel's reach.
+void expectCaptureMatchesScene(const engine::CubeFaces& cube, const std::vector<Ball>& balls, const glm::vec3& centre) {
+    const uint32_t n = cube.size;
+    for (int face = 0; face < 6; ++face) {
+        int checked = 0, markers = 0, mismatches = 0;
+        for (uint32_t y = 0; y < n; ++y)
+            for (uint32_t x = 0; x < n; ++x) {
+                const glm::vec3 expected = trace(balls, centre, texelDirection(face, float(x), float(y), n));
+                bool robust = true;
+                for (glm::vec2 o : {glm::vec2(-1, 0), glm::vec2(1, 0), glm::vec2(0, -1), glm::vec2(0, 1)})
+                    robust = robust && trace(balls, centre, texelDirection(face, x + o.x, y + o.y, n)) == expected;
+                if (!robust) continue;
+                ++checked;
+                if (expected == glm::vec3(0.9f)) ++markers;
+                const glm::vec3 actual = texel(cube, face, x, y);
+                if (glm::length(actual - expected) > 0.03f && mismatches++ < 5)
+                    ADD_FAILURE() << "face " << face << " texel " << x << "," << y << ": expected " << expected.r << ","
+                                  << expected.g << "," << expected.b << ", got " << actual.r << "," << actual.g << ","
+                                  << actual.b;
+            }
+        EXPECT_GT(checked, int(n * n) / 2) << "face " << face;
+        EXPECT_GT(markers, 4) << "face " << face << " should show its marker";
+        EXPECT_EQ(mismatches, 0) << "face " << face;
+    }
+}
+
+TEST(Probes, FaceTableCubeFaceViewsSeeTheirTexelsDirections) {
+    // The camera of each face, through its projection, sees at pixel (x, y)
+    // exactly the direction the cube-map lookup maps to that texel.
+    const uint32_t n = 16;
+    for (int face = 0; face < 6; ++face) {
+        const glm::mat4 inverse = glm::inverse(engine::cubeFaceProjection(0.1f) * engine::cubeFaceView(face, {1, 2, 3}));
+        for (uint32_t y = 0; y < n; y += 5)
+            for (uint32_t x = 0; x < n; x += 5) {
+                const glm::vec2 ndc((x + 0.5f) / n * 2.0f - 1.0f, (y + 0.5f) / n * 2.0f - 1.0f);
+                const glm::vec4 a = inverse * glm::vec4(ndc, 1.0f, 1.0f), b = inverse * glm::vec4(ndc, 0.5f, 1.0f);
+                const glm::vec3 seen = glm::normalize(glm::vec3(b) / b.w - glm::vec3(a) / a.w);
+                const glm::vec3 expected = glm::normalize(texelDirection(face, float(x), float(y), n));
+                EXPECT_LT(glm::length(seen - expected), 1e-4f) << "face " << face << " pixel " << x << "," << y;
+            }
+    }
+}
+
+TEST(Probes, EachFaceShowsTheSceneInItsDirections) {
+    engine::Material owner = test::emissiveMaterial({1.0f, 0.0f, 1.0f});
+    owner.reflective = true;
+    ProbeScene s = makeProbeScene(axisBalls(), owner);
+    test::FrameRenderer renderer(s.builder.build(), probeRequest(64));
+    ASSERT_EQ(renderer.renderer().probeCount(), 1u);
+    renderer.frame(engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
+    const engine::CubeFaces cube = renderer.renderer().readProbe(0);
+    engine::writeImage(test::outputDir("probe_faces") / "cross.png", engine::cubeCross(cube));
+    expectCaptureMatchesScene(cube, s.balls, glm::vec3(0.0f));
+}
+
+TEST(Probes, OwnerNeverAppearsInItsOwnCapture) {
+    // The owner glows orange on both sides: seen from inside it would cover
+    // every texel. A second probe, on the +X ball, must see it, so that its
+    // absence from the first is no accident of the scene.
+    const glm::vec3 orange(1.0f, 0.5f, 0.0f);
+    engine::Material owner = test::emissiveMaterial(orange);
+    owner.doubleSided = true;
+    owner.reflective = true;
+    ProbeScene s = makeProbeScene(axisBalls(), owner);
+    const engine::Scene scene = s.builder.build();
+    test::RenderRequest request = probeRequest(32);
+    request.probes->add = {scene.nodes[scene.meshInstances[s.ballInstances[0]].node].name};
+    test::FrameRenderer renderer(scene, request);
+    ASSERT_EQ(renderer.renderer().probeCount(), 2u);
+    renderer.frame(engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
+    auto ownerTexels = [&](const engine::CubeFaces& cube) {
+        int count = 0;
+        for (const auto& face : cube.levels0)
+            for (const glm::vec4& t : face) count += glm::length(glm::vec3(t) - orange) < 0.1f;
+        return count;
+    };
+    // Probes follow instance order: the ball's comes first.
+    const engine::CubeFaces fromBall = renderer.renderer().readProbe(0);
+    const engine::CubeFaces fromOwner = renderer.renderer().readProbe(1);
+    EXPECT_GT(ownerTexels(fromBall), 20) << "the ball's probe should see the owner";
+    EXPECT_EQ(ownerTexels(fromOwner), 0) << "the owner appears in its own capture";
+}
+
+TEST(Probes, MirrorSphereShowsWhatItsReflectedRaysHit) {
+    // Looking at a mirror sphere at the origin from a diagonal: at each
+    // pixel, reflect the eye ray about the sphere's normal and cast it. A
+    // probe's cube map answers as if from the centre, so pixels are checked
+    // where rays from the surface point and from the centre agree.
+    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+    const uint32_t size = 96;
+    test::FrameRenderer renderer(s.builder.build(), probeRequest(128, size));
+    const glm::vec3 eye = glm::normalize(glm::vec3(1.0f, 0.7f, 1.3f)) * 2.2f;
+    const engine::View view = engine::viewLookAt(eye, {0, 0, 0}, {0, 1, 0}, glm::radians(32.0f), 1.0f, 0.05f);
+    const engine::Pixels p = renderer.frame(view);
+    engine::writeImage(test::outputDir("probe_mirror_sphere") / "mirror.png", p);
+    int checked = 0, coloured = 0;
+    for (uint32_t py = 0; py < size; py += 2)
+        for (uint32_t px = 0; px < size; px += 2) {
+            const glm::vec3 d = test::pixelRay(view, px, py, size);
+            const float b = glm::dot(eye, d), c = glm::dot(eye, eye) - 0.25f;
+            if (b * b - c < 0.0f) continue;
+            const glm::vec3 hit = eye + d * (-b - std::sqrt(b * b - c));
+            const glm::vec3 n = glm::normalize(hit);
+            if (glm::dot(n, -d) < 0.4f) continue;  // near the rim the reflection changes too fast per pixel
+            const glm::vec3 r = glm::reflect(d, n);
+            const glm::vec3 expected = trace(s.balls, glm::vec3(0.0f), r);
+            bool robust = trace(s.balls, hit, r) == expected;
+            for (glm::vec3 jitter : {glm::vec3(0.03f, 0, 0), glm::vec3(0, 0.03f, 0), glm::vec3(0, 0, 0.03f)})
+                robust = robust && trace(s.balls, glm::vec3(0.0f), r + jitter) == expected &&
+                         trace(s.balls, glm::vec3(0.0f), r - jitter) == expected;
+            if (!robust) continue;
+            ++checked;
+            coloured += expected != glm::vec3(0.0f);
+            // A mirror (f0 = 1) reflects all but the environment-BRDF fit's few percent.
+            const glm::vec3 actual = test::pixelLinear(p, px, py);
+            EXPECT_LT(glm::length(actual - expected), 0.08f)
+                << "pixel " << px << "," << py << ": expected " << expected.r << "," << expected.g << "," << expected.b
+                << ", got " << actual.r << "," << actual.g << "," << actual.b;
+        }
+    EXPECT_GT(checked, 300);
+    EXPECT_GT(coloured, 40) << "the mirror should show some balls";
+}
+
+TEST(Probes, CaptureFollowsAMovingObjectInTheNextFrame) {
+    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+    test::FrameRenderer renderer(s.builder.build(), probeRequest(32));
+    const engine::View view = engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f);
+    renderer.frame(view);
+    const glm::vec3 before = texel(renderer.renderer().readProbe(0), 0, 16, 16);
+    EXPECT_LT(glm::length(before - s.balls[0].colour), 0.03f) << "the +X face should show the +X ball";
+
+    // The +X ball moves in front of the -Z ball: gone from +X, and -Z's
+    // centre shows it instead.
+    engine::MeshInstance& ball = renderer.gpuScene().scene().meshInstances[s.ballInstances[0]];
+    ball.world = placed({0.0f, 0.0f, -1.8f}, 0.8f);
+    s.balls[0].centre = {0.0f, 0.0f, -1.8f};
+    renderer.frame(view);
+    const engine::CubeFaces after = renderer.renderer().readProbe(0);
+    EXPECT_LT(glm::length(texel(after, 0, 16, 16)), 0.03f) << "+X should now see the black sky";
+    EXPECT_LT(glm::length(texel(after, 5, 16, 16) - s.balls[0].colour), 0.03f)
+        << "-Z should now see the moved ball in front of its own";
+    expectCaptureMatchesScene(after, s.balls, glm::vec3(0.0f));
+}
+
+TEST(Probes, CapturesHoldThePanoramaAsBackground) {
+    // Nothing but the owner: every texel of the capture is the panorama's
+    // colour for its direction.
+    test::SceneBuilder b;
+    std::vector<uint32_t> indices;
+    const std::vector<engine::Vertex> vertices = sphere(indices);
+    b.addMesh(vertices, indices, b.addMaterial(mirrorMaterial()), placed(glm::vec3(0.0f), 0.5f));
+    b.addNoLight();
+    test::RenderRequest request = probeRequest(32);
+    request.panorama = test::directionPanorama(512);
+    test::FrameRenderer renderer(b.build(), request);
+    renderer.frame(engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
+    const engine::CubeFaces cube = renderer.renderer().readProbe(0);
+    for (int face = 0; face < 6; ++face)
+        for (uint32_t y = 1; y < 32; y += 5)
+            for (uint32_t x = 1; x < 32; x += 5) {
+                const glm::vec3 expected = test::directionColour(texelDirection(face, float(x), float(y), 32));
+                EXPECT_LT(glm::length(texel(cube, face, x, y) - expected), 0.04f)
+                    << "face " << face << " texel " << x << "," << y;
+            }
+}
+
+TEST(Probes, NormalMapDisturbsTheReflectionOnlyWhereItIsNotFlat) {
+    // A mirror quad facing the camera reflects a panorama through its probe.
+    // Its normal map is flat on the left half and rippled on the right: the
+    // bumped and the unmapped mirror agree on the left and differ on the right.
+    auto mirrorQuad = [](bool bumped) {
+        test::SceneBuilder b;
+        engine::Material m = mirrorMaterial();
+        m.reflective = true;
+        if (bumped) {
+            const uint32_t n = 64;
+            engine::Image map{"ripples", n, n, {}};
+            for (uint32_t y = 0; y < n; ++y)
+                for (uint32_t x = 0; x < n; ++x) {
+                    const float slope = x < n / 2 ? 0.0f : 0.5f * std::sin(float(x) * 0.6f);
+                    const glm::vec3 normal = glm::normalize(glm::vec3(slope, 0.0f, 1.0f)) * 0.5f + 0.5f;
+                    for (int c = 0; c < 3; ++c) map.rgba8.push_back(uint8_t(std::lround(normal[c] * 255.0f)));
+                    map.rgba8.push_back(255);
+                }
+            m.normalTexture.texture = b.addTexture(map);
+        }
+        b.addQuad({0, 0, 0}, 2.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(m));
+        b.addNoLight();
+        return b.build();
+    };
+    test::RenderRequest request = probeRequest(64, 64);
+    request.panorama = test::directionPanorama(512);
+    const engine::View view = engine::viewLookAt({0, 0, 2.0f}, {0, 0, 0}, {0, 1, 0}, glm::radians(40.0f), 1.0f, 0.05f);
+    const engine::Pixels flat = test::FrameRenderer(mirrorQuad(false), request).frame(view);
+    const engine::Pixels bumped = test::FrameRenderer(mirrorQuad(true), request).frame(view);
+    const std::filesystem::path out = test::outputDir("probe_bumped_mirror");
+    engine::writeImage(out / "flat.png", flat);
+    engine::writeImage(out / "bumped.png", bumped);
+    // The quad fills the view; its left half is x < 32.
+    double leftDifference = 0.0, rightDifference = 0.0;
+    int left = 0, right = 0;
+    for (uint32_t y = 14; y < 50; ++y)
+        for (uint32_t x = 14; x < 50; ++x) {
+            if (x >= 29 && x <= 34) continue;  // the seam, where filtering mixes both halves
+            const float d = glm::length(test::pixelBytes(flat, x, y) - test::pixelBytes(bumped, x, y));
+            (x < 32 ? leftDifference : rightDifference) += d;
+            ++(x < 32 ? left : right);
+        }
+    // A flat texel stores 0.5 as 128/255, which tilts the normal by 0.2
+    // degrees: about a byte of difference, and no more.
+    EXPECT_LT(leftDifference / left, 2.5) << "the flat half should reflect as the unmapped mirror";
+    EXPECT_GT(rightDifference / right, 15.0) << "the rippled half should bend the reflection";
+}
+
+TEST(Probes, FramesInFlightKeepSynchronisationValidationSilent) {
+    // As the viewer renders: two frames in flight, each waiting only for the
+    // frame that last used its slot, with the scene moving in between.
+    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+    test::FrameRenderer frames(s.builder.build(), probeRequest(32));
+    engine::Context& context = frames.context();
+    VkDevice device = context.device();
+    engine::RenderTarget target(context, 64, 64, VK_SAMPLE_COUNT_1_BIT);
+
+    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = context.queueFamily();
+    VkCommandPool rawPool;
+    ASSERT_EQ(vkCreateCommandPool(device, &poolInfo, nullptr, &rawPool), VK_SUCCESS);
+    const engine::CommandPool pool(device, rawPool);
+    VkCommandBuffer commands[engine::Renderer::kFramesInFlight];
+    VkCommandBufferAllocateInfo allocInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    allocInfo.commandPool = rawPool;
+    allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    allocInfo.commandBufferCount = engine::Renderer::kFramesInFlight;
+    ASSERT_EQ(vkAllocateCommandBuffers(device, &allocInfo, commands), VK_SUCCESS);
+    std::vector<engine::Fence> fences;
+    for (uint32_t i = 0; i < engine::Renderer::kFramesInFlight; ++i) {
+        VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+        VkFence fence;
+        ASSERT_EQ(vkCreateFence(device, &fenceInfo, nullptr, &fence), VK_SUCCESS);
+        fences.emplace_back(device, fence);
+    }
+
+    const engine::View view = engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f);
+    for (uint32_t frame = 0; frame < 6; ++frame) {
+        const uint32_t slot = frame % engine::Renderer::kFramesInFlight;
+        VkFence fence = fences[slot].get();
+        ASSERT_EQ(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX), VK_SUCCESS);
+        ASSERT_EQ(vkResetFences(device, 1, &fence), VK_SUCCESS);
+        if (frame >= engine::Renderer::kFramesInFlight) {
+            const std::optional<engine::FrameTimings> timings = frames.renderer().timings(slot);
+            if (timings) {
+                EXPECT_EQ(timings->probes, 1u);
+            }
+        }
+        frames.gpuScene().scene().meshInstances[s.ballInstances[0]].world =
+            placed({3.0f, 0.2f * float(frame), 0.0f}, 0.8f);
+        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        ASSERT_EQ(vkBeginCommandBuffer(commands[slot], &begin), VK_SUCCESS);
+        frames.renderer().record(commands[slot], slot, target, frames.gpuScene(), view, frames.request().settings);
+        ASSERT_EQ(vkEndCommandBuffer(commands[slot]), VK_SUCCESS);
+        VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+        submit.commandBufferCount = 1;
+        submit.pCommandBuffers = &commands[slot];
+        ASSERT_EQ(vkQueueSubmit(context.queue(), 1, &submit, fence), VK_SUCCESS);
+    }
+    ASSERT_EQ(vkDeviceWaitIdle(device), VK_SUCCESS);
+}
+
+}  // namespace
