@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <OpenImageIO/imageio.h>
 
 #include "engine/image_io.h"
 #include "run_tool.h"
@@ -258,6 +260,34 @@ TEST(RenderCli, BadProbeOptionsAreOneLineErrors) {
     EXPECT_EQ(size.exitCode, 2);
     EXPECT_NE(size.err.find("--probe-size"), std::string::npos) << size.err;
     EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+TEST(RenderCli, HighDynamicRangePanoramasKeepTheirFullRange) {
+    // A uniform panorama of radiance 4 (beyond any 8-bit file), seen at -3 EV
+    // without tone mapping, is 0.5 in linear light; NaN and infinite texels
+    // in the file must not spread.
+    const fs::path dir = test::outputDir("cli_hdr_panorama");
+    std::ofstream(dir / "triangle.gltf") << kTriangleGltf;
+    for (const char* name : {"bright.exr", "bright.hdr"}) {
+        const int width = 64, height = 32;
+        std::vector<float> texels(size_t(width) * height * 3, 4.0f);
+        texels[0] = std::numeric_limits<float>::quiet_NaN();
+        texels[3] = std::numeric_limits<float>::infinity();
+        auto output = OIIO::ImageOutput::create((dir / name).string());
+        ASSERT_TRUE(output && output->open((dir / name).string(), OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT)));
+        ASSERT_TRUE(output->write_image(OIIO::TypeDesc::FLOAT, texels.data()));
+        output->close();
+        const fs::path out = dir / (std::string(name) + ".png");
+        // Looking away from the triangle: only the environment is in view.
+        auto result = render("'" + (dir / "triangle.gltf").string() + "' -o '" + out.string() + "' --env '" +
+                             (dir / name).string() +
+                             "' --eye 0,0,-1 --target 0,0,-2 --width 32 --height 32 --tonemap none --exposure -3 --validate");
+        ASSERT_EQ(result.exitCode, 0) << result.err;
+        const engine::Pixels pixels = engine::readImage(out);
+        for (uint32_t y = 0; y < 32; y += 5)
+            for (uint32_t x = 0; x < 32; x += 5)
+                EXPECT_NEAR(test::pixelLinear(pixels, x, y).g, 0.5f, 0.02f) << name << " pixel " << x << "," << y;
+    }
 }
 
 }  // namespace

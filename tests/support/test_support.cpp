@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "engine/environment_map.h"
 #include "engine/gpu_scene.h"
 #include "engine/headless.h"
 #include "engine/render_target.h"
@@ -67,7 +68,7 @@ FrameRenderer::FrameRenderer(const engine::Scene& scene, const RenderRequest& re
     : context_(sharedContext()), messagesBefore_(context_.validationMessageCount()), request_(request) {
     const VkSampleCountFlagBits samples = engine::supportedSampleCount(context_, request.samples);
     renderer_ = std::make_unique<engine::Renderer>(context_, samples);
-    if (request.panorama) renderer_->setPanorama(*request.panorama);
+    if (request.panorama) renderer_->setPanorama(engine::radianceFromSrgb(*request.panorama));
     gpuScene_ = std::make_unique<engine::GpuScene>(context_, scene, renderer_->materialSetLayout());
     if (request.probes) renderer_->setProbes(*gpuScene_, *request.probes);
     renderer_->warmUp(*gpuScene_);

@@ -106,8 +106,7 @@ int run(const RenderOptions& options) {
         d.target = std::make_unique<engine::RenderTarget>(*d.context, options.width, options.height, d.samples);
         d.renderer = std::make_unique<engine::Renderer>(*d.context, d.samples);
         if (!options.environment.empty()) {
-            engine::Pixels panorama = engine::readImage(options.environment);
-            d.renderer->setPanorama({options.environment, panorama.width, panorama.height, std::move(panorama.rgba)});
+            d.renderer->setPanorama(engine::readRadianceImage(options.environment));
         }
         d.ms = millisecondsSince(t);
         return d;

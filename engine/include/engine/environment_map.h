@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "engine/image_io.h"
 #include "engine/render_settings.h"
 #include "engine/scene.h"
 
@@ -45,8 +46,10 @@ struct CubeFaces {
     std::array<std::vector<glm::vec4>, 6> levels0;  // linear radiance, size x size per face, rows top to bottom
 };
 
-// Bilinear samples of an 8-bit sRGB panorama, in linear light.
-CubeFaces cubeFromPanorama(const Image& panorama, uint32_t size);
+// Bilinear samples of an equirectangular panorama of linear radiance.
+CubeFaces cubeFromPanorama(const RadianceImage& panorama, uint32_t size);
+// An 8-bit sRGB image (a scene's, or a test's) as linear radiance.
+RadianceImage radianceFromSrgb(const Image& image);
 CubeFaces cubeFromSky(const SkyGradient& sky, uint32_t size);
 
 // Coefficients of the basis {1, y, z, x, xy, yz, 3z^2-1, xz, x^2-y^2} (the

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 namespace engine {
 
 // 8-bit RGBA pixels, rows top to bottom, tightly packed.
@@ -27,5 +29,22 @@ bool canWriteImage(const std::filesystem::path& path);
 // Any image OpenImageIO reads, as 8-bit RGBA; larger than maxDimension on a
 // side is an error, found from the header before any pixels are read.
 Pixels readImage(const std::filesystem::path& path, uint32_t maxDimension = 16384);
+
+// Linear radiance, RGBA, rows top to bottom: environments at full range.
+struct RadianceImage {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<glm::vec4> rgba;
+};
+// An sRGB-encoded byte in linear light.
+float srgbByteToLinear(uint8_t value);
+
+// The largest radiance kept (half float's largest finite value).
+constexpr float kMaxRadiance = 65504.0f;
+
+// As readImage, but in linear light: float files (HDR, EXR) as they are,
+// integer files decoded from sRGB; non-finite or negative values are made
+// finite and non-negative.
+RadianceImage readRadianceImage(const std::filesystem::path& path, uint32_t maxDimension = 16384);
 
 }  // namespace engine

@@ -51,7 +51,7 @@ public:
 
     // The environment (background, reflections, ambient light) becomes this
     // equirectangular panorama instead of RenderSettings::sky's gradient.
-    void setPanorama(const Image& panorama, uint32_t cubeSize = 256);
+    void setPanorama(const RadianceImage& panorama, uint32_t cubeSize = 256);
 
     // Chooses the scene's probes (chooseProbeSites) and makes their images;
     // waits for the device to be idle. Throws Error for bad options.

@@ -13,18 +13,6 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 
-float srgbToLinear(uint8_t value) {
-    static const std::array<float, 256> table = [] {
-        std::array<float, 256> t;
-        for (int i = 0; i < 256; ++i) {
-            float c = i / 255.0f;
-            t[i] = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-        }
-        return t;
-    }();
-    return table[value];
-}
-
 template <typename Radiance>
 CubeFaces buildCube(uint32_t size, const Radiance& radiance) {
     CubeFaces cube;
@@ -83,13 +71,22 @@ glm::vec2 panoramaUv(const glm::vec3& direction) {
     return {0.5f + longitude / (2.0f * kPi), std::acos(std::clamp(d.y, -1.0f, 1.0f)) / kPi};
 }
 
-CubeFaces cubeFromPanorama(const Image& panorama, uint32_t size) {
+RadianceImage radianceFromSrgb(const Image& image) {
+    RadianceImage out{image.width, image.height, {}};
+    out.rgba.resize(size_t(image.width) * image.height);
+    for (size_t i = 0; i < out.rgba.size(); ++i) {
+        const uint8_t* p = &image.rgba8[i * 4];
+        out.rgba[i] = glm::vec4(srgbByteToLinear(p[0]), srgbByteToLinear(p[1]), srgbByteToLinear(p[2]), p[3] / 255.0f);
+    }
+    return out;
+}
+
+CubeFaces cubeFromPanorama(const RadianceImage& panorama, uint32_t size) {
     const int w = int(panorama.width), h = int(panorama.height);
     auto texel = [&](int x, int y) {
         x = ((x % w) + w) % w;  // longitude wraps
         y = std::clamp(y, 0, h - 1);
-        const uint8_t* p = &panorama.rgba8[(size_t(y) * w + x) * 4];
-        return glm::vec3(srgbToLinear(p[0]), srgbToLinear(p[1]), srgbToLinear(p[2]));
+        return glm::vec3(panorama.rgba[size_t(y) * w + x]);
     };
     return buildCube(size, [&](const glm::vec3& d) {
         const glm::vec2 uv = panoramaUv(d);

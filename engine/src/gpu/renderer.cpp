@@ -225,7 +225,7 @@ void Renderer::writeFrameUniforms(uint32_t frameSlot, uint32_t pass, const GpuSc
     std::memcpy(static_cast<uint8_t*>(frameUniforms_.mapped()) + offset, &u, sizeof(u));
 }
 
-void Renderer::setPanorama(const Image& panorama, uint32_t cubeSize) {
+void Renderer::setPanorama(const RadianceImage& panorama, uint32_t cubeSize) {
     useEnvironment(std::make_unique<GpuEnvironment>(context_, cubeFromPanorama(panorama, cubeSize)));
     panorama_ = true;
 }

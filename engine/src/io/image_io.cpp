@@ -1,6 +1,10 @@
 #include "engine/image_io.h"
 
+#include <algorithm>
+#include <array>
 #include <atomic>
+#include <cmath>
+#include <memory>
 #include <system_error>
 
 #include <fcntl.h>
@@ -11,6 +15,20 @@
 #include "engine/error.h"
 
 namespace engine {
+
+// By table: a panorama has millions of bytes.
+float srgbByteToLinear(uint8_t value) {
+    static const std::array<float, 256> table = [] {
+        std::array<float, 256> t;
+        for (int i = 0; i < 256; ++i) {
+            const float c = i / 255.0f;
+            t[i] = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+        }
+        return t;
+    }();
+    return table[value];
+}
+
 
 bool canWriteImage(const std::filesystem::path& path) {
     return !path.extension().empty() && OIIO::ImageOutput::create(path.string()) != nullptr;
@@ -62,27 +80,76 @@ void writeImage(const std::filesystem::path& path, const Pixels& pixels, bool ke
     }
 }
 
-Pixels readImage(const std::filesystem::path& path, uint32_t maxDimension) {
+namespace {
+
+// Opens an image and refuses absurd sizes before any pixels are read.
+std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path, uint32_t maxDimension) {
     auto input = OIIO::ImageInput::open(path.string());
     if (!input) throw Error(path.string() + ": cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = input->spec();
     if (spec.width <= 0 || spec.height <= 0 || uint32_t(spec.width) > maxDimension || uint32_t(spec.height) > maxDimension)
         throw Error(path.string() + ": image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                     " pixels; at most " + std::to_string(maxDimension) + " per side are read");
-    Pixels pixels;
-    pixels.width = uint32_t(spec.width);
-    pixels.height = uint32_t(spec.height);
-    pixels.rgba.assign(size_t(spec.width) * spec.height * 4, 255);
+    return input;
+}
+
+// Reads the channels there are into an RGBA layout; grey fills RGB, and a
+// missing alpha stays at `opaque`.
+template <typename T>
+std::vector<T> readRgba(OIIO::ImageInput& input, const std::filesystem::path& path, OIIO::TypeDesc type, T opaque) {
+    const OIIO::ImageSpec& spec = input.spec();
+    std::vector<T> rgba(size_t(spec.width) * spec.height * 4, opaque);
     const int channels = std::min(spec.nchannels, 4);
-    // Read the channels there are into the RGBA layout; grey fills RGB.
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.rgba.data(), 4))
-        throw Error(path.string() + ": cannot read image: " + input->geterror());
+    if (!input.read_image(0, 0, 0, channels, type, rgba.data(), 4 * sizeof(T)))
+        throw Error(path.string() + ": cannot read image: " + input.geterror());
     if (channels <= 2)
-        for (size_t i = 0; i < pixels.rgba.size(); i += 4) {
-            if (channels == 2) pixels.rgba[i + 3] = pixels.rgba[i + 1];
-            pixels.rgba[i + 1] = pixels.rgba[i + 2] = pixels.rgba[i];
+        for (size_t i = 0; i < rgba.size(); i += 4) {
+            if (channels == 2) rgba[i + 3] = rgba[i + 1];
+            rgba[i + 1] = rgba[i + 2] = rgba[i];
         }
+    return rgba;
+}
+
+}  // namespace
+
+Pixels readImage(const std::filesystem::path& path, uint32_t maxDimension) {
+    auto input = openImage(path, maxDimension);
+    Pixels pixels;
+    pixels.width = uint32_t(input->spec().width);
+    pixels.height = uint32_t(input->spec().height);
+    pixels.rgba = readRgba<uint8_t>(*input, path, OIIO::TypeDesc::UINT8, 255);
     return pixels;
+}
+
+RadianceImage readRadianceImage(const std::filesystem::path& path, uint32_t maxDimension) {
+    auto input = openImage(path, maxDimension);
+    const OIIO::ImageSpec& spec = input->spec();
+    // Float files (HDR, EXR) hold linear radiance; integer ones (PNG, JPEG)
+    // hold sRGB-encoded colour.
+    const bool linear = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF ||
+                        spec.format.basetype == OIIO::TypeDesc::DOUBLE;
+    RadianceImage image;
+    image.width = uint32_t(spec.width);
+    image.height = uint32_t(spec.height);
+    image.rgba.resize(size_t(spec.width) * spec.height);
+    if (!linear) {
+        const std::vector<uint8_t> bytes = readRgba<uint8_t>(*input, path, OIIO::TypeDesc::UINT8, 255);
+        for (size_t i = 0; i < image.rgba.size(); ++i)
+            image.rgba[i] = glm::vec4(srgbByteToLinear(bytes[4 * i]), srgbByteToLinear(bytes[4 * i + 1]),
+                                      srgbByteToLinear(bytes[4 * i + 2]), bytes[4 * i + 3] / 255.0f);
+        return image;
+    }
+    const std::vector<float> values = readRgba<float>(*input, path, OIIO::TypeDesc::FLOAT, 1.0f);
+    for (size_t i = 0; i < image.rgba.size(); ++i) {
+        glm::vec4 texel(values[4 * i], values[4 * i + 1], values[4 * i + 2], values[4 * i + 3]);
+        // Half floats on the GPU: NaN and infinities (and negative light)
+        // from a hostile file become something finite.
+        for (int c = 0; c < 3; ++c)
+            texel[c] = std::isfinite(texel[c]) ? std::clamp(texel[c], 0.0f, kMaxRadiance)
+                                               : (texel[c] > 0.0f ? kMaxRadiance : 0.0f);
+        image.rgba[i] = texel;
+    }
+    return image;
 }
 
 }  // namespace engine
