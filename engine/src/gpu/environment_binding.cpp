@@ -16,21 +16,26 @@ DescriptorSetLayout createEnvironmentSetLayout(VkDevice device) {
     return DescriptorSetLayout(device, layout);
 }
 
-EnvironmentBinding::EnvironmentBinding(const Context& context, VkDescriptorSetLayout layout) {
-    VkDevice device = context.device();
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
+DescriptorPool allocateSingleSet(VkDevice device, VkDescriptorType type, VkDescriptorSetLayout layout,
+                                 VkDescriptorSet& set) {
+    VkDescriptorPoolSize size{type, 1};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
     poolInfo.poolSizeCount = 1;
     poolInfo.pPoolSizes = &size;
     VkDescriptorPool pool;
     VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    pool_ = DescriptorPool(device, pool);
+    DescriptorPool owned(device, pool);
     VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     allocInfo.descriptorPool = pool;
     allocInfo.descriptorSetCount = 1;
     allocInfo.pSetLayouts = &layout;
-    VK_CHECK(vkAllocateDescriptorSets(device, &allocInfo, &set_));
+    VK_CHECK(vkAllocateDescriptorSets(device, &allocInfo, &set));
+    return owned;
+}
+
+EnvironmentBinding::EnvironmentBinding(const Context& context, VkDescriptorSetLayout layout) {
+    pool_ = allocateSingleSet(context.device(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, layout, set_);
 }
 
 void EnvironmentBinding::bind(VkDevice device, VkImageView cube, VkSampler sampler) {

@@ -12,6 +12,10 @@ class Context;
 
 DescriptorSetLayout createEnvironmentSetLayout(VkDevice device);
 
+// A pool holding exactly one set of `layout`, whose one binding has `type`.
+DescriptorPool allocateSingleSet(VkDevice device, VkDescriptorType type, VkDescriptorSetLayout layout,
+                                 VkDescriptorSet& set);
+
 class EnvironmentBinding {
 public:
     EnvironmentBinding() = default;

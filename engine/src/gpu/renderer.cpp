@@ -56,21 +56,8 @@ Renderer::Renderer(const Context& context, VkSampleCountFlagBits samples) : cont
     timer_ = std::make_unique<GpuTimer>(context, kFramesInFlight, kTimerMarks);
     environmentBinding_ = std::make_unique<EnvironmentBinding>(context, environmentLayout_.get());
 
-    VkDevice device = context.device();
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
-    VkDescriptorPool pool;
-    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    descriptorPool_ = DescriptorPool(device, pool);
-    VkDescriptorSetLayout layout = frameLayout_.get();
-    VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocInfo.descriptorPool = pool;
-    allocInfo.descriptorSetCount = 1;
-    allocInfo.pSetLayouts = &layout;
-    VK_CHECK(vkAllocateDescriptorSets(device, &allocInfo, &frameSet_));
+    descriptorPool_ = allocateSingleSet(context.device(), VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                                        frameLayout_.get(), frameSet_);
 
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
     frameStride_ = (sizeof(gpu::FrameUniforms) + alignment - 1) / alignment * alignment;
