@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -16,6 +17,10 @@ struct ContextOptions {
     bool synchronizationValidation = true;     // with validation: sync validation too
     bool printValidationMessages = true;       // to stderr, as they arrive
     int deviceIndex = -1;                      // -1: the best device (discrete > integrated > CPU)
+    // Enabled besides the engine's own: a window needs VK_KHR_surface and its
+    // platform's surface extension, and VK_KHR_swapchain on the device.
+    std::vector<std::string> instanceExtensions;
+    std::vector<std::string> deviceExtensions;
 };
 
 class Context {
@@ -50,7 +55,7 @@ private:
                                                          void* self);
     void createInstance(const ContextOptions& options);
     void pickPhysicalDevice(const ContextOptions& options);
-    void createDevice();
+    void createDevice(const ContextOptions& options);
     void destroy();
 
     VkInstance instance_ = VK_NULL_HANDLE;

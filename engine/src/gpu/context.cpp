@@ -56,7 +56,7 @@ Context::Context(const ContextOptions& options) : printMessages_(options.printVa
     try {
         createInstance(options);
         pickPhysicalDevice(options);
-        createDevice();
+        createDevice(options);
     } catch (...) {
         destroy();
         throw;
@@ -107,6 +107,7 @@ void Context::createInstance(const ContextOptions& options) {
         layers.push_back(validationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
+    for (const std::string& name : options.instanceExtensions) extensions.push_back(name.c_str());
 
     VkValidationFeatureEnableEXT syncValidation = VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
     VkValidationFeaturesEXT validationFeatures{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
@@ -182,7 +183,7 @@ void Context::pickPhysicalDevice(const ContextOptions& options) {
     vkGetPhysicalDeviceMemoryProperties(physicalDevice_, &memoryProperties_);
 }
 
-void Context::createDevice() {
+void Context::createDevice(const ContextOptions& options) {
     VkPhysicalDeviceFeatures supported;
     vkGetPhysicalDeviceFeatures(physicalDevice_, &supported);
     anisotropy_ = supported.samplerAnisotropy;
@@ -199,9 +200,13 @@ void Context::createDevice() {
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
 
+    std::vector<const char*> extensions;
+    for (const std::string& name : options.deviceExtensions) extensions.push_back(name.c_str());
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queueInfo;
+    info.enabledExtensionCount = uint32_t(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
     VK_CHECK(vkCreateDevice(physicalDevice_, &info, nullptr, &device_));
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 }
