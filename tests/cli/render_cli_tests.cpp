@@ -57,12 +57,12 @@ TEST(RenderCli, DefaultSceneRendersWithTimingLineAndSilentValidation) {
 }
 
 TEST(RenderCli, EveryDebugViewWritesItsOwnImage) {
-    // The views a person reads when normal mapping looks wrong: each renders,
+    // The views a person reads when normal mapping or reflections look wrong: each renders,
     // and no two show the same thing.
     const fs::path dir = test::outputDir("cli_debug_views");
     std::vector<std::pair<std::string, engine::Pixels>> views;
     for (const char* view : {"basecolor", "normal", "geometric-normal", "tangent", "bitangent", "uv", "normal-texel",
-                             "tangent-light", "diffuse", "metallic-roughness", "occlusion", "emissive"}) {
+                             "tangent-light", "diffuse", "metallic-roughness", "occlusion", "emissive", "reflection"}) {
         const fs::path out = dir / (std::string(view) + ".png");
         auto result = render("-o '" + out.string() + "' --width 160 --height 90 --debug " + view);
         ASSERT_EQ(result.exitCode, 0) << view << ": " << result.err;

@@ -144,8 +144,9 @@ int run(const RenderOptions& options) {
                 waitMs, uploadMs, warmMs, renderMs, encodeMs,
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     if (const std::optional<engine::FrameTimings> gpu = device.renderer->timings(0))
-        std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms, main pass %.1f ms\n", gpu->probes,
-                    device.renderer->probeSize(), device.renderer->probeSize(), gpu->probeMs, gpu->mainMs);
+        std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms (%.1f ms each), main pass %.1f ms\n", gpu->probes,
+                    device.renderer->probeSize(), device.renderer->probeSize(), gpu->probeMs,
+                    gpu->probes ? gpu->probeMs / gpu->probes : 0.0, gpu->mainMs);
     if (options.validate && context.validationMessageCount() > 0) {
         std::fprintf(stderr, "render: validation reported %u warning(s) or error(s)\n", context.validationMessageCount());
         return 3;
