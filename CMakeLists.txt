@@ -13,6 +13,13 @@ find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
 find_package(GTest REQUIRED)
+# The viewer's window and overlay. Debian's libimgui-dev has no CMake config,
+# only a pkg-config file; its libimgui.a already holds the GLFW and Vulkan
+# backends, whose headers live in backends/.
+find_package(glfw3 3.3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_path(IMGUI_BACKENDS_DIR imgui_impl_vulkan.h PATHS ${IMGUI_INCLUDE_DIRS} PATH_SUFFIXES backends NO_DEFAULT_PATH REQUIRED)
 
 # Debian's OpenImageIO config names /usr/include/opencv4, which exists only
 # when libopencv-dev is installed: drop include paths that are not there.

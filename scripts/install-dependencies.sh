@@ -6,4 +6,5 @@ apt-get update
 apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config \
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers glslang-tools \
-  libglm-dev libtinygltf-dev libopenimageio-dev libgtest-dev
+  libglm-dev libtinygltf-dev libopenimageio-dev libgtest-dev \
+  libglfw3-dev libimgui-dev xvfb xauth

@@ -32,3 +32,14 @@ foreach(suite render cli)
   gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 add_dependencies(cli_tests render make_default_scene normalmap)
+
+# The viewer: its command line, cameras and statistics directly (viewer_core),
+# and the program as a user runs it, in a window under Xvfb on lavapipe. The
+# prefix lets `ctest -R viewer` pick these out.
+file(GLOB viewer_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
+add_executable(viewer_tests ${viewer_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_tool.cpp)
+target_include_directories(viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(viewer_tests PRIVATE viewer_core test_support GTest::gtest_main)
+target_compile_definitions(viewer_tests PRIVATE REFLECT_VIEWER_TOOL="$<TARGET_FILE:viewer>")
+add_dependencies(viewer_tests viewer render)
+gtest_discover_tests(viewer_tests TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -26,6 +26,7 @@
 #include "engine/render_target.h"
 #include "engine/renderer.h"
 #include "engine/scene_loader.h"
+#include "common/scene_view.h"
 #include "options.h"
 
 namespace {
@@ -39,29 +40,12 @@ double millisecondsSince(Clock::time_point& start) {
     return ms;
 }
 
-engine::View chooseView(const RenderOptions& options, const engine::Scene& scene) {
-    const float aspect = float(options.width) / float(options.height);
-    if (options.explicitCamera) {
-        const ExplicitCamera& c = *options.explicitCamera;
-        if (glm::length(c.target - c.eye) <= 0.0f) throw engine::Error("--eye and --target are the same point");
-        return engine::viewLookAt(c.eye, c.target, c.up, glm::radians(c.fovDegrees), aspect);
-    }
-    if (options.camera) {
-        if (*options.camera >= int(scene.cameraInstances.size()))
-            throw engine::Error("--camera " + std::to_string(*options.camera) + ": the scene has " +
-                                std::to_string(scene.cameraInstances.size()) + " camera(s)");
-        return engine::viewFromSceneCamera(scene, scene.cameraInstances[*options.camera], aspect);
-    }
-    if (!scene.cameraInstances.empty()) return engine::viewFromSceneCamera(scene, scene.cameraInstances[0], aspect);
-    return engine::viewFramingBounds(scene.bounds, glm::radians(45.0f), aspect);
-}
-
 // --dump-probe and --dump-environment: what the probes and the static
 // environment hold after the frame, as labelled crosses.
 void writeCubeDumps(const RenderOptions& options, const engine::Renderer& renderer) {
-    const float exposure = std::exp2(options.settings.exposure);
+    const float exposure = std::exp2(options.scene.settings.exposure);
     if (!options.dumpProbe.empty()) {
-        const bool probe = renderer.probeCount() > 0 && options.settings.reflections;
+        const bool probe = renderer.probeCount() > 0 && options.scene.settings.reflections;
         engine::writeImage(options.dumpProbe,
                            engine::cubeCross(probe ? renderer.readProbe(0) : renderer.readEnvironment(), exposure));
     }
@@ -71,7 +55,7 @@ void writeCubeDumps(const RenderOptions& options, const engine::Renderer& render
 
 int run(const RenderOptions& options) {
     namespace fs = std::filesystem;
-    const fs::path scenePath = options.scene.empty() ? fs::path(REFLECT_DEFAULT_SCENE) : fs::path(options.scene);
+    const fs::path scenePath = options.scene.scene.empty() ? fs::path(REFLECT_DEFAULT_SCENE) : fs::path(options.scene.scene);
     const fs::path output = options.output.empty() ? fs::path(scenePath.stem().string() + ".png") : fs::path(options.output);
     // Output problems are found before the work, not after it.
     for (const fs::path& path : {output, fs::path(options.dumpProbe), fs::path(options.dumpEnvironment)}) {
@@ -98,15 +82,15 @@ int run(const RenderOptions& options) {
         // nothing from the scene either.
         auto t = Clock::now();
         engine::ContextOptions contextOptions;
-        contextOptions.validation = options.validate;
-        contextOptions.deviceIndex = options.device;
+        contextOptions.validation = options.scene.validate;
+        contextOptions.deviceIndex = options.scene.device;
         Device d;
         d.context = std::make_unique<engine::Context>(contextOptions);
-        d.samples = engine::supportedSampleCount(*d.context, options.samples);
-        d.target = std::make_unique<engine::RenderTarget>(*d.context, options.width, options.height, d.samples);
+        d.samples = engine::supportedSampleCount(*d.context, options.scene.samples);
+        d.target = std::make_unique<engine::RenderTarget>(*d.context, options.scene.width, options.scene.height, d.samples);
         d.renderer = std::make_unique<engine::Renderer>(*d.context, d.samples);
-        if (!options.environment.empty()) {
-            d.renderer->setPanorama(engine::readRadianceImage(options.environment));
+        if (!options.scene.environment.empty()) {
+            d.renderer->setPanorama(engine::readRadianceImage(options.scene.environment));
         }
         d.ms = millisecondsSince(t);
         return d;
@@ -116,23 +100,24 @@ int run(const RenderOptions& options) {
     engine::Scene scene = engine::loadScene(scenePath);
     const double loadMs = millisecondsSince(t);
     for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
-    if (options.time) engine::animateScene(scene, *options.time);
+    if (options.scene.time) engine::animateScene(scene, *options.scene.time);
     if (scene.lightInstances.size() > engine::Renderer::kMaxLights)
         std::fprintf(stderr, "warning: the scene has %zu lights; the first %u are used\n", scene.lightInstances.size(),
                      engine::Renderer::kMaxLights);
-    const engine::View view = chooseView(options, scene);
+    const engine::View view =
+        cli::chooseView(options.scene, scene, float(options.scene.width) / float(options.scene.height));
 
     Device device = deviceReady.get();
     const engine::Context& context = *device.context;
     const double waitMs = millisecondsSince(t);
-    engine::GpuScene gpuScene(context, std::move(scene), device.renderer->materialSetLayout(), {options.anisotropy});
-    device.renderer->setProbes(gpuScene, options.probes);
+    engine::GpuScene gpuScene(context, std::move(scene), device.renderer->materialSetLayout(), {options.scene.anisotropy});
+    device.renderer->setProbes(gpuScene, options.scene.probes);
     const double uploadMs = millisecondsSince(t);
     device.renderer->warmUp(gpuScene);
     const double warmMs = millisecondsSince(t);
 
     engine::Pixels pixels =
-        engine::renderToPixels(context, *device.renderer, gpuScene, *device.target, view, options.settings);
+        engine::renderToPixels(context, *device.renderer, gpuScene, *device.target, view, options.scene.settings);
     const double renderMs = millisecondsSince(t);
     engine::writeImage(output, pixels);
     writeCubeDumps(options, *device.renderer);
@@ -140,14 +125,14 @@ int run(const RenderOptions& options) {
 
     std::printf("%s: %ux%u on %s | load %.0f ms, device %.0f ms (alongside load, then waited %.0f ms), upload %.0f ms, "
                 "warm %.0f ms, render %.0f ms, encode %.0f ms, total %.0f ms\n",
-                output.string().c_str(), options.width, options.height, context.deviceName().c_str(), loadMs, device.ms,
+                output.string().c_str(), options.scene.width, options.scene.height, context.deviceName().c_str(), loadMs, device.ms,
                 waitMs, uploadMs, warmMs, renderMs, encodeMs,
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     if (const std::optional<engine::FrameTimings> gpu = device.renderer->timings(0))
         std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms (%.1f ms each), main pass %.1f ms\n", gpu->probes,
                     device.renderer->probeSize(), device.renderer->probeSize(), gpu->probeMs,
                     gpu->probes ? gpu->probeMs / gpu->probes : 0.0, gpu->mainMs);
-    if (options.validate && context.validationMessageCount() > 0) {
+    if (options.scene.validate && context.validationMessageCount() > 0) {
         std::fprintf(stderr, "render: validation reported %u warning(s) or error(s)\n", context.validationMessageCount());
         return 3;
     }
@@ -182,12 +167,12 @@ int main(int argc, char** argv) {
     RenderOptions options;
     try {
         options = parseOptions(argc, argv);
-    } catch (const UsageError& e) {
+    } catch (const cli::UsageError& e) {
         std::fprintf(stderr, "render: %s\n", e.what());
         return 2;
     }
     if (options.help) {
-        std::fputs(usageText(), stdout);
+        std::fputs(usageText().c_str(), stdout);
         return 0;
     }
     if (options.version) {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/error.h"
-#include "gpu/vk_check.h"
+#include "engine/vk_check.h"
 
 namespace engine {
 namespace {

@@ -1,7 +1,7 @@
 #include "gpu/environment_binding.h"
 
 #include "engine/context.h"
-#include "gpu/vk_check.h"
+#include "engine/vk_check.h"
 
 namespace engine {
 

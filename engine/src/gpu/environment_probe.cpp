@@ -7,7 +7,7 @@
 #include "engine/gpu_environment.h"
 #include "engine/mip_chain.h"
 #include "engine/render_target.h"
-#include "gpu/vk_check.h"
+#include "engine/vk_check.h"
 
 namespace engine {
 

@@ -8,7 +8,7 @@
 #include "engine/context.h"
 #include "engine/error.h"
 #include "engine/mip_chain.h"
-#include "gpu/vk_check.h"
+#include "engine/vk_check.h"
 
 namespace engine {
 namespace {

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "engine/context.h"
-#include "gpu/vk_check.h"
+#include "engine/vk_check.h"
 
 namespace engine {
 

@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include "gpu/vk_check.h"
+#include "engine/vk_check.h"
 
 namespace engine {
 

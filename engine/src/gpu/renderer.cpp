@@ -12,7 +12,7 @@
 #include "gpu/environment_binding.h"
 #include "gpu/gpu_timer.h"
 #include "gpu/gpu_types.h"
-#include "gpu/vk_check.h"
+#include "engine/vk_check.h"
 
 #include "spirv/background_frag.h"
 #include "spirv/background_vert.h"

@@ -10,7 +10,7 @@
 #include "engine/render_target.h"
 #include "engine/renderer.h"
 #include "gpu/environment_binding.h"
-#include "gpu/vk_check.h"
+#include "engine/vk_check.h"
 
 namespace engine {
 namespace {

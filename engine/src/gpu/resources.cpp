@@ -2,7 +2,7 @@
 
 #include "engine/context.h"
 #include "engine/huge_pages.h"
-#include "gpu/vk_check.h"
+#include "engine/vk_check.h"
 
 namespace engine {
 namespace {

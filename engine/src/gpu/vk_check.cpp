@@ -1,4 +1,4 @@
-#include "gpu/vk_check.h"
+#include "engine/vk_check.h"
 
 #include <filesystem>
 #include <string>

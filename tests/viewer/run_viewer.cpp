@@ -1,0 +1,41 @@
+#include "run_viewer.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "test_support.h"
+
+namespace test {
+namespace {
+
+bool onPath(const std::string& program) {
+    std::istringstream path(envOr("PATH", "/usr/bin:/bin"));
+    std::string directory;
+    while (std::getline(path, directory, ':'))
+        if (!directory.empty() && access((std::filesystem::path(directory) / program).c_str(), X_OK) == 0) return true;
+    return false;
+}
+
+}  // namespace
+
+std::string viewerTool() { return REFLECT_VIEWER_TOOL; }
+
+bool haveXvfb() { return onPath("xvfb-run") && onPath("xauth"); }
+
+ToolResult runViewer(const std::string& arguments) {
+    // Tests run in parallel, each in its own process: starting the search
+    // for a free display at a number of its own keeps two xvfb-run from
+    // racing for the same one. A 24-bit screen larger than any test window.
+    const int server = 100 + int(getpid() % 800);
+    return runTool("xvfb-run", "-a -n " + std::to_string(server) + " -s '-screen 0 1600x1200x24 -nolisten tcp' '" +
+                                   viewerTool() + "' " + arguments);
+}
+
+ToolResult runViewerWithoutDisplay(const std::string& arguments) {
+    return runTool("env", "-u DISPLAY -u WAYLAND_DISPLAY '" + viewerTool() + "' " + arguments);
+}
+
+}  // namespace test

@@ -1,0 +1,180 @@
+// The viewer as a person or CI runs it: in a window under Xvfb, on lavapipe,
+// with validation (core and synchronisation) on wherever it is asked for.
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <regex>
+
+#include <gtest/gtest.h>
+
+#include "engine/image_io.h"
+#include "image_compare.h"
+#include "run_viewer.h"
+#include "test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+
+size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
+
+// The viewer's screenshot and render's image of the same scene, camera and
+// time. Both come from the same renderer; the viewer's passes through the
+// swapchain (a blit between sRGB formats) and back.
+TEST(ViewerRun, ScreenshotMatchesTheRenderTool) {
+    REQUIRE_XVFB();
+    const fs::path dir = test::outputDir("viewer_screenshot");
+    const std::string common = " --width 320 --height 240 --time 0.75 --probe-size 64";
+    const test::ToolResult shown = test::runViewer("--frames 3 --pause --no-overlay --validate --screenshot " +
+                                                   quoted(dir / "viewer.png") + common);
+    ASSERT_EQ(shown.exitCode, 0) << shown.err;
+    EXPECT_EQ(shown.err.find("validation"), std::string::npos) << shown.err;
+    const test::ToolResult rendered = test::runTool(REFLECT_RENDER_TOOL, "-o " + quoted(dir / "render.png") + common);
+    ASSERT_EQ(rendered.exitCode, 0) << rendered.err;
+
+    const engine::Pixels viewer = engine::readImage(dir / "viewer.png");
+    const engine::Pixels render = engine::readImage(dir / "render.png");
+    engine::Pixels diff;
+    // Tolerance: every channel within 1 step on all but 0.1% of the pixels.
+    // Blitting between sRGB formats decodes and re-encodes, which a
+    // conformant device does exactly; the slack is for devices that round.
+    const test::ImageComparison c = test::compareImages(viewer, render, 1, &diff);
+    if (c.sizeMatches) engine::writeImage(dir / "diff.png", diff);
+    ASSERT_TRUE(c.sizeMatches) << viewer.width << "x" << viewer.height;
+    EXPECT_LE(c.differingFraction, 0.001) << "see " << dir;
+    EXPECT_LE(c.meanDifference, 0.05) << "see " << dir;
+}
+
+// The overlay is part of what is presented, and so of the screenshot; the
+// picture around it is the same.
+TEST(ViewerRun, OverlayIsDrawnOverThePicture) {
+    REQUIRE_XVFB();
+    const fs::path dir = test::outputDir("viewer_overlay");
+    // Large enough that the panel leaves the bottom right corner free.
+    const std::string common = " --frames 2 --pause --width 640 --height 480 --probe-size 16";
+    ASSERT_EQ(test::runViewer("--no-overlay --screenshot " + quoted(dir / "plain.png") + common).exitCode, 0);
+    ASSERT_EQ(test::runViewer("--screenshot " + quoted(dir / "overlay.png") + common).exitCode, 0);
+    const engine::Pixels plain = engine::readImage(dir / "plain.png");
+    const engine::Pixels overlay = engine::readImage(dir / "overlay.png");
+    ASSERT_EQ(plain.width, overlay.width);
+    ASSERT_EQ(plain.height, overlay.height);
+    auto differs = [&](uint32_t x, uint32_t y) { return std::memcmp(plain.at(x, y), overlay.at(x, y), 3) != 0; };
+    size_t panel = 0, corner = 0;
+    for (uint32_t y = 0; y < 40; ++y)
+        for (uint32_t x = 0; x < 120; ++x) {
+            panel += differs(20 + x, 20 + y);                         // the panel, top left
+            corner += differs(plain.width - 1 - x, plain.height - 1 - y);  // far from it
+        }
+    EXPECT_GT(panel, 40u * 120u / 2);
+    EXPECT_EQ(corner, 0u);
+}
+
+// Sizes one after another, every 8 frames: smaller, a single pixel, a
+// sliver, larger than at the start, and back.
+TEST(ViewerRun, ScriptedResizesKeepValidationSilent) {
+    REQUIRE_XVFB();
+    const fs::path dir = test::outputDir("viewer_resize");
+    const test::ToolResult result =
+        test::runViewer("--frames 64 --width 320 --height 240 --probe-size 16 --validate "
+                        "--script-resize 200x150,1x1,3x2,960x720,17x480,320x240 --screenshot " +
+                        quoted(dir / "after.png"));
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
+    std::smatch made;
+    ASSERT_TRUE(std::regex_search(result.out, made, std::regex(R"((\d+) swapchain\(s\) made)"))) << result.out;
+    EXPECT_GE(std::stoi(made[1]), 7) << "one at the start and one per size: " << result.out;
+    const engine::Pixels after = engine::readImage(dir / "after.png");
+    EXPECT_EQ(after.width, 320u);
+    EXPECT_EQ(after.height, 240u);
+}
+
+// Resident memory between a quarter of the way in (everything made, caches
+// warm) and the end. The bound allows for the allocator's fluctuation (about
+// 1 MiB seen); a leak of 14 KiB a frame or more fails.
+TEST(ViewerRun, MemoryDoesNotGrowOverHundredsOfFrames) {
+    REQUIRE_XVFB();
+    const test::ToolResult result = test::runViewer("--frames 300 --width 160 --height 120 --probe-size 16 --report-memory");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    std::smatch growth;
+    ASSERT_TRUE(std::regex_search(result.out, growth, std::regex(R"(([-+][0-9.]+) MiB since frame (\d+))"))) << result.out;
+    EXPECT_EQ(growth[2], "75");
+    EXPECT_LT(std::stod(growth[1]), 3.0) << result.out;
+}
+
+// A valid one-triangle scene (no camera, no light: framed, with the key light).
+const char* kTriangleGltf = R"({"asset":{"version":"2.0"},
+  "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+  "bufferViews":[{"buffer":0,"byteLength":36}],
+  "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
+  "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+  "nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})";
+
+// Files dropped on the window (scripted, through the same path as a real
+// drop): what cannot be opened is one line on stderr and leaves the scene
+// as it was; a good file replaces it, with frames in flight.
+TEST(ViewerRun, DroppedFilesOpenOrLeaveTheSceneAsItWas) {
+    REQUIRE_XVFB();
+    const fs::path dir = test::outputDir("viewer_drop");
+    std::ofstream(dir / "broken.gltf") << "{ this is not json";
+    std::ofstream(dir / "notes.txt") << "not a scene";
+    std::ofstream(dir / "triangle.gltf") << kTriangleGltf;
+    const std::string common = " --frames 24 --pause --no-overlay --width 160 --height 120 --probe-size 16 --validate";
+
+    const test::ToolResult plain = test::runViewer("--screenshot " + quoted(dir / "plain.png") + common);
+    ASSERT_EQ(plain.exitCode, 0) << plain.err;
+    const test::ToolResult bad = test::runViewer("--screenshot " + quoted(dir / "kept.png") + " --script-drop " +
+                                                 quoted(dir / "broken.gltf") + " --script-drop " +
+                                                 quoted(dir / "notes.txt") + common);
+    ASSERT_EQ(bad.exitCode, 0) << bad.err;
+    EXPECT_EQ(lineCount(bad.err), 2u) << bad.err;
+    EXPECT_NE(bad.err.find("broken.gltf"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("notes.txt: not a glTF file"), std::string::npos) << bad.err;
+    EXPECT_TRUE(engine::readImage(dir / "kept.png").rgba == engine::readImage(dir / "plain.png").rgba)
+        << "the scene shown changed after a failed drop";
+
+    const test::ToolResult good = test::runViewer("--screenshot " + quoted(dir / "opened.png") + " --script-drop " +
+                                                  quoted(dir / "triangle.gltf") + common);
+    ASSERT_EQ(good.exitCode, 0) << good.err;
+    EXPECT_TRUE(good.err.empty()) << good.err;
+    EXPECT_FALSE(engine::readImage(dir / "opened.png").rgba == engine::readImage(dir / "plain.png").rgba);
+}
+
+// Before any window: a scene that cannot be read is one line and exit 1.
+TEST(ViewerRun, UnreadableSceneIsAnErrorBeforeAnyWindow) {
+    const fs::path dir = test::outputDir("viewer_bad_scene");
+    for (const fs::path& scene : {dir / "missing.gltf", dir / "broken.gltf"}) {
+        if (scene.filename() == "broken.gltf") std::ofstream(scene) << "{ this is not json";
+        const test::ToolResult result = test::runViewerWithoutDisplay(quoted(scene) + " --frames 1");
+        EXPECT_EQ(result.exitCode, 1) << result.err;
+        EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+        EXPECT_EQ(result.err.rfind("viewer: ", 0), 0u) << result.err;
+        EXPECT_NE(result.err.find(scene.filename().string()), std::string::npos) << result.err;
+    }
+}
+
+TEST(ViewerRun, WithoutADisplayTheErrorSaysWhatToDo) {
+    const test::ToolResult result = test::runViewerWithoutDisplay("--frames 1");
+    EXPECT_EQ(result.exitCode, 1);
+    EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+    EXPECT_NE(result.err.find("xvfb-run"), std::string::npos) << result.err;
+}
+
+TEST(ViewerRun, CommandLineMistakesExitTwoAndHelpExitsZero) {
+    const test::ToolResult bad = test::runViewerWithoutDisplay("--frames nine");
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_EQ(lineCount(bad.err), 1u) << bad.err;
+    const test::ToolResult unwritable = test::runViewerWithoutDisplay("--screenshot /no/such/dir/out.png");
+    EXPECT_EQ(unwritable.exitCode, 1);
+    EXPECT_NE(unwritable.err.find("does not exist"), std::string::npos) << unwritable.err;
+    const test::ToolResult help = test::runViewerWithoutDisplay("--help");
+    EXPECT_EQ(help.exitCode, 0);
+    EXPECT_EQ(help.out.rfind("usage: viewer", 0), 0u);
+    const test::ToolResult version = test::runViewerWithoutDisplay("--version");
+    EXPECT_EQ(version.exitCode, 0);
+    EXPECT_NE(version.out.find("viewer (reflect)"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,156 @@
+#include "common/scene_options.h"
+
+#include <cmath>
+#include <map>
+
+#include "common/cli_values.h"
+
+namespace cli {
+namespace {
+
+template <typename Enum>
+std::map<std::string, Enum> choiceMap(const std::vector<std::pair<std::string, Enum>>& names, bool withFirst) {
+    std::map<std::string, Enum> map;
+    for (size_t i = withFirst ? 0 : 1; i < names.size(); ++i) map.emplace(names[i].first, names[i].second);
+    return map;
+}
+
+template <typename Enum>
+std::string lookUpName(const std::vector<std::pair<std::string, Enum>>& names, Enum value) {
+    for (const auto& [name, v] : names)
+        if (v == value) return name;
+    return "?";
+}
+
+}  // namespace
+
+const std::vector<std::pair<std::string, engine::DebugView>>& debugViewNames() {
+    using engine::DebugView;
+    static const std::vector<std::pair<std::string, DebugView>> names = {
+        {"none", DebugView::None},
+        {"basecolor", DebugView::BaseColor},
+        {"normal", DebugView::Normal},
+        {"geometric-normal", DebugView::GeometricNormal},
+        {"tangent", DebugView::Tangent},
+        {"bitangent", DebugView::Bitangent},
+        {"uv", DebugView::Uv},
+        {"normal-texel", DebugView::NormalTexel},
+        {"tangent-light", DebugView::TangentSpaceLight},
+        {"diffuse", DebugView::Diffuse},
+        {"metallic-roughness", DebugView::MetallicRoughness},
+        {"occlusion", DebugView::Occlusion},
+        {"emissive", DebugView::Emissive},
+        {"reflection", DebugView::Reflection},
+    };
+    return names;
+}
+
+const std::vector<std::pair<std::string, engine::Tonemap>>& tonemapNames() {
+    static const std::vector<std::pair<std::string, engine::Tonemap>> names = {
+        {"neutral", engine::Tonemap::Neutral}, {"aces", engine::Tonemap::Aces}, {"none", engine::Tonemap::None}};
+    return names;
+}
+
+std::string nameOf(engine::DebugView view) { return lookUpName(debugViewNames(), view); }
+std::string nameOf(engine::Tonemap tonemap) { return lookUpName(tonemapNames(), tonemap); }
+
+const char* sceneOptionsUsage() {
+    return R"(  --camera N             use the scene's camera N (default: its first camera;
+                         scenes without one are framed automatically)
+  --eye X,Y,Z            place the camera explicitly, looking at --target
+  --target X,Y,Z         (default 0,0,0), with --up (default 0,1,0) and
+  --up X,Y,Z             --fov (vertical, degrees, default 45)
+  --fov DEGREES
+  --env PANORAMA         an equirectangular panorama (PNG, JPEG, HDR, EXR) as the
+                         environment: background, reflections, ambient light
+                         (default: a sky gradient)
+  --time SECONDS         pose the scene's animations at this time (each one
+                         loops); without it, the rest pose
+  --samples N            multisampling: 1, 2, 4 or 8 (default 4)
+  --anisotropy N         anisotropic texture filtering, 1 to 16 (default 1)
+  --tonemap MODE         neutral (default), aces or none
+  --exposure EV          exposure in stops (default 0)
+  --debug VIEW           show one shading input: basecolor, normal (shading
+                         normal), geometric-normal, tangent, bitangent, uv,
+                         normal-texel, tangent-light (the first light in the
+                         tangent frame), diffuse (Lambert term of the lights),
+                         metallic-roughness, occlusion, emissive, reflection
+                         (what each surface reflects, alone)
+  --no-normal-maps       ignore normal textures
+  --no-environment       a black background and no environment light
+
+Live reflections: objects whose material says extras.reflective, or is a
+mirror (metallic >= 0.9, roughness <= 0.1), get a probe that captures the
+scene around them (without themselves) into a cube map every frame.
+  --no-reflections       no probes: every surface reflects the environment
+  --probe NODE           give node NODE a probe (repeatable)
+  --no-probe NODE        never give node NODE a probe (repeatable)
+  --probe-size N         texels along a probe face, 16 to 2048 (default 256)
+  --probe-at X,Y,Z       capture from this point instead of the centre of each
+                         probe's object
+  --validate             run with the Vulkan validation layer; exit 3 if it
+                         reports any warning or error
+  --device N             use Vulkan device N (default: the best one)
+)";
+}
+
+bool SceneOptionParser::parse(const std::string& arg, const std::function<std::string()>& value) {
+    SceneOptions& o = options_;
+    if (arg == "--env") o.environment = value();
+    else if (arg == "--time") {
+        o.time = parseFloat(arg, value());
+        if (*o.time < 0.0f || *o.time > 1e6f) throw UsageError("--time must be between 0 and 1000000 seconds");
+    }
+    else if (arg == "--width") o.width = uint32_t(parseInt(arg, value(), 1, 16384));
+    else if (arg == "--height") o.height = uint32_t(parseInt(arg, value(), 1, 16384));
+    else if (arg == "--camera") o.camera = int(parseInt(arg, value(), 0, 1 << 20));
+    else if (arg == "--eye") { camera_.eye = parseVec3(arg, value()); explicitEye_ = true; }
+    else if (arg == "--target") { camera_.target = parseVec3(arg, value()); cameraDetail_ = true; }
+    else if (arg == "--up") {
+        camera_.up = parseVec3(arg, value());
+        if (glm::length(camera_.up) < 1e-6f) throw UsageError("--up must not be the zero vector");
+        cameraDetail_ = true;
+    }
+    else if (arg == "--fov") {
+        camera_.fovDegrees = parseFloat(arg, value());
+        if (camera_.fovDegrees <= 0.0f || camera_.fovDegrees >= 180.0f)
+            throw UsageError("--fov must be between 0 and 180 degrees");
+        cameraDetail_ = true;
+    }
+    else if (arg == "--samples") {
+        long s = parseInt(arg, value(), 1, 8);
+        if (s & (s - 1)) throw UsageError("--samples must be 1, 2, 4 or 8");
+        o.samples = uint32_t(s);
+    }
+    else if (arg == "--anisotropy") o.anisotropy = float(parseInt(arg, value(), 1, 16));
+    else if (arg == "--tonemap") o.settings.tonemap = parseChoice(arg, value(), choiceMap(tonemapNames(), true));
+    else if (arg == "--exposure") {
+        o.settings.exposure = parseFloat(arg, value());
+        if (std::abs(o.settings.exposure) > 32.0f) throw UsageError("--exposure must be between -32 and 32 stops");
+    }
+    // "none" is what the viewer cycles back to, not something to ask for.
+    else if (arg == "--debug") o.settings.debugView = parseChoice(arg, value(), choiceMap(debugViewNames(), false));
+    else if (arg == "--no-normal-maps") o.settings.normalMaps = false;
+    else if (arg == "--no-reflections") o.settings.reflections = false;
+    else if (arg == "--no-environment") o.settings.environment = false;
+    else if (arg == "--probe-size")
+        o.probes.size = uint32_t(parseInt(arg, value(), engine::kMinProbeSize, engine::kMaxProbeSize));
+    else if (arg == "--probe") o.probes.add.push_back(value());
+    else if (arg == "--no-probe") o.probes.remove.push_back(value());
+    else if (arg == "--probe-at") o.probes.position = parseVec3(arg, value());
+    else if (arg == "--validate") o.validate = true;
+    else if (arg == "--device") o.device = int(parseInt(arg, value(), 0, 64));
+    else if (arg.empty()) throw UsageError("an empty argument is not a scene");
+    else if (arg[0] == '-') return false;
+    else if (o.scene.empty()) o.scene = arg;
+    else throw UsageError("more than one scene given ('" + o.scene + "' and '" + arg + "')");
+    return true;
+}
+
+void SceneOptionParser::finish() {
+    if (cameraDetail_ && !explicitEye_) throw UsageError("--target, --up and --fov need --eye");
+    if (explicitEye_ && options_.camera) throw UsageError("--camera and --eye exclude each other");
+    if (explicitEye_) options_.explicitCamera = camera_;
+}
+
+}  // namespace cli

@@ -1,0 +1,47 @@
+#pragma once
+// The viewer's keys: one table that both the key handling and the help
+// overlay read, so that the help can never list a key that does nothing.
+
+#include <optional>
+#include <vector>
+
+#include "input.h"
+
+namespace viewer {
+
+enum class Action {
+    Quit,
+    ToggleHelp,
+    ToggleOverlay,
+    ToggleNormalMaps,
+    ToggleReflections,
+    ToggleEnvironment,
+    NextDebugView,
+    PreviousDebugView,
+    TogglePause,
+    Screenshot,
+    FrameScene,
+    ToggleFly,
+    NextCamera,
+    PreviousCamera,
+};
+
+struct KeyBinding {
+    int key;             // GLFW_KEY_*
+    bool shift;          // needs Shift held
+    Action action;
+    const char* keyName;
+    const char* what;
+};
+
+const std::vector<KeyBinding>& keyBindings();
+std::optional<Action> actionFor(const KeyPress& press);
+
+// Mouse and fly-mode movement, which have no single action: lines for the help.
+struct HelpLine {
+    const char* input;
+    const char* what;
+};
+const std::vector<HelpLine>& movementHelp();
+
+}  // namespace viewer

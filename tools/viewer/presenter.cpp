@@ -1,0 +1,263 @@
+#include "presenter.h"
+
+#include <utility>
+
+#include "engine/commands.h"
+#include "engine/context.h"
+#include "engine/error.h"
+#include "engine/vk_check.h"
+
+namespace viewer {
+namespace {
+
+// The stages that touch a swapchain image: the blit or copy into it, the
+// overlay's render pass, the readback. The acquire semaphore is waited on
+// before them and the present semaphore signalled after them.
+constexpr VkPipelineStageFlags2 kImageStages =
+    VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+
+bool hasFeature(const engine::Context& context, VkFormat format, VkFormatFeatureFlags feature) {
+    VkFormatProperties properties;
+    vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &properties);
+    return (properties.optimalTilingFeatures & feature) == feature;
+}
+
+}  // namespace
+
+Presenter::Presenter(const engine::Context& context, Window& window, PresentMode mode, VkSampleCountFlagBits samples)
+    : context_(context), window_(window), samples_(samples),
+      swapchain_(context, window.createSurface(context.instance()), mode) {
+    if (swapchain_.format() != engine::kColorFormat &&
+        !(hasFeature(context, engine::kColorFormat, VK_FORMAT_FEATURE_BLIT_SRC_BIT) &&
+          hasFeature(context, swapchain_.format(), VK_FORMAT_FEATURE_BLIT_DST_BIT)))
+        throw engine::Error("the device cannot blit the rendered image to the window's swapchain format");
+    createRenderPass();
+    VkDevice device = context.device();
+    for (Slot& slot : slots_) {
+        VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+        poolInfo.queueFamilyIndex = context.queueFamily();
+        VkCommandPool pool;
+        VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
+        slot.pool = engine::CommandPool(device, pool);
+        VkCommandBufferAllocateInfo allocInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        allocInfo.commandPool = pool;
+        allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        allocInfo.commandBufferCount = 1;
+        VK_CHECK(vkAllocateCommandBuffers(device, &allocInfo, &slot.cmd));
+
+        VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT;  // the first wait finds the slot free
+        VkFence fence;
+        VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
+        slot.fence = engine::Fence(device, fence);
+
+        VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VkSemaphore semaphore;
+        VK_CHECK(vkCreateSemaphore(device, &semaphoreInfo, nullptr, &semaphore));
+        slot.acquired = Semaphore(device, semaphore);
+    }
+}
+
+Presenter::~Presenter() {
+    // Unwinding after an error must not free what the device still uses.
+    vkDeviceWaitIdle(context_.device());
+}
+
+void Presenter::createRenderPass() {
+    // The overlay draws over the blitted image: load it, keep it, no layout
+    // change inside the pass (the barriers around it say where it is).
+    VkAttachmentDescription attachment{};
+    attachment.format = swapchain_.format();
+    attachment.samples = VK_SAMPLE_COUNT_1_BIT;
+    attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    attachment.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    attachment.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    attachment.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    attachment.finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    VkAttachmentReference reference{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 1;
+    subpass.pColorAttachments = &reference;
+    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    info.attachmentCount = 1;
+    info.pAttachments = &attachment;
+    info.subpassCount = 1;
+    info.pSubpasses = &subpass;
+    VkRenderPass pass;
+    VK_CHECK(vkCreateRenderPass(context_.device(), &info, nullptr, &pass));
+    renderPass_ = RenderPass(context_.device(), pass);
+}
+
+void Presenter::waitIdle() {
+    VK_CHECK(vkDeviceWaitIdle(context_.device()));
+    // Oldest submission first: the slot recorded next is the one submitted longest ago.
+    for (uint32_t i = 0; i < kFramesInFlight; ++i) collectReadback(slots_[(current_ + i) % kFramesInFlight]);
+}
+
+void Presenter::collectReadback(Slot& slot) {
+    if (!slot.readback) return;
+    engine::Pixels pixels = slot.readback->pixels();
+    if (swapchain_.readable() && swapchain_.format() == VK_FORMAT_B8G8R8A8_SRGB)
+        for (size_t i = 0; i < pixels.rgba.size(); i += 4) std::swap(pixels.rgba[i], pixels.rgba[i + 2]);
+    readbacks_.push_back(std::move(pixels));
+    slot.readback.reset();
+}
+
+std::deque<engine::Pixels>& Presenter::finishedReadbacks() { return readbacks_; }
+
+bool Presenter::recreate() {
+    if (window_.minimised()) return false;
+    waitIdle();
+    framebuffers_.clear();
+    for (Slot& slot : slots_) slot.target.reset();  // before the new ones: not both sets at once
+    sizeAtRecreation_ = window_.framebufferSize();
+    if (!swapchain_.recreate(sizeAtRecreation_)) return false;
+
+    const VkExtent2D extent = swapchain_.extent();
+    VkDevice device = context_.device();
+    for (uint32_t i = 0; i < swapchain_.imageCount(); ++i) {
+        VkImageView view = swapchain_.view(i);
+        VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+        info.renderPass = renderPass_.get();
+        info.attachmentCount = 1;
+        info.pAttachments = &view;
+        info.width = extent.width;
+        info.height = extent.height;
+        info.layers = 1;
+        VkFramebuffer framebuffer;
+        VK_CHECK(vkCreateFramebuffer(device, &info, nullptr, &framebuffer));
+        framebuffers_.emplace_back(device, framebuffer);
+    }
+    // After waiting for the device, no present still waits on these.
+    while (rendered_.size() < swapchain_.imageCount()) {
+        VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        VkSemaphore semaphore;
+        VK_CHECK(vkCreateSemaphore(device, &info, nullptr, &semaphore));
+        rendered_.emplace_back(device, semaphore);
+    }
+    for (Slot& slot : slots_)
+        slot.target = std::make_unique<engine::RenderTarget>(context_, extent.width, extent.height, samples_);
+    stale_ = false;
+    ++recreations_;
+    return true;
+}
+
+std::optional<Presenter::Frame> Presenter::begin() {
+    if (stale_ && !recreate()) return std::nullopt;
+    Slot& slot = slots_[current_];
+    VkFence fence = slot.fence.get();
+    VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+    collectReadback(slot);
+
+    const SwapStatus status = swapchain_.acquire(slot.acquired.get(), imageIndex_);
+    if (status == SwapStatus::OutOfDate) {
+        // Nothing was acquired and the semaphore stays unsignalled.
+        stale_ = true;
+        return std::nullopt;
+    }
+    // Suboptimal: this image can still be presented; a new swapchain follows.
+    if (status == SwapStatus::Suboptimal) stale_ = true;
+
+    VK_CHECK(vkResetFences(context_.device(), 1, &fence));
+    VK_CHECK(vkResetCommandPool(context_.device(), slot.pool.get(), 0));
+    VkCommandBufferBeginInfo beginInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    beginInfo.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(slot.cmd, &beginInfo));
+    return Frame{slot.cmd, current_, *slot.target};
+}
+
+void Presenter::end(const std::function<void(VkCommandBuffer)>& overlay, bool readBack) {
+    Slot& slot = slots_[current_];
+    VkCommandBuffer cmd = slot.cmd;
+    const VkImage image = swapchain_.image(imageIndex_);
+    const VkExtent2D extent = swapchain_.extent();
+    const engine::RenderTarget& target = *slot.target;
+
+    // The acquire semaphore is waited on at the transfer stage, which this
+    // barrier's first scope names: the chain orders the layout change after
+    // the presentation engine's last read.
+    engine::imageBarrier(cmd, {image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                               VK_ACCESS_2_TRANSFER_WRITE_BIT});
+    const VkImageSubresourceLayers layers{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    if (swapchain_.format() == target.color().desc().format) {
+        VkImageCopy region{layers, {0, 0, 0}, layers, {0, 0, 0}, {extent.width, extent.height, 1}};
+        vkCmdCopyImage(cmd, target.color().handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
+                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    } else {
+        // Same size, other channel order: a nearest-filtered blit swizzles
+        // and leaves the sRGB bytes as they are.
+        const VkOffset3D corner{int32_t(extent.width), int32_t(extent.height), 1};
+        VkImageBlit region{layers, {{0, 0, 0}, corner}, layers, {{0, 0, 0}, corner}};
+        vkCmdBlitImage(cmd, target.color().handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
+                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
+    }
+    VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    VkAccessFlags2 access = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+
+    if (overlay) {
+        engine::imageBarrier(cmd, {image, layout, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, stage, access,
+                                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                   VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+        VkRenderPassBeginInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+        pass.renderPass = renderPass_.get();
+        pass.framebuffer = framebuffers_[imageIndex_].get();
+        pass.renderArea = {{0, 0}, extent};
+        vkCmdBeginRenderPass(cmd, &pass, VK_SUBPASS_CONTENTS_INLINE);
+        overlay(cmd);
+        vkCmdEndRenderPass(cmd);
+        layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+        access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+    }
+
+    if (readBack) {
+        slot.readback = std::make_unique<engine::Readback>(context_, extent.width, extent.height);
+        if (swapchain_.readable()) {
+            engine::imageBarrier(cmd, {image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage, access,
+                                       VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+            slot.readback->record(cmd, image);
+            layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+            stage = VK_PIPELINE_STAGE_2_COPY_BIT;
+            access = VK_ACCESS_2_NONE;  // a read leaves nothing to make available
+        } else {
+            slot.readback->record(cmd, target.color().handle());  // still a transfer source
+        }
+    }
+
+    // Into the presentable layout before the semaphore signal, whose stages
+    // are this barrier's second scope.
+    engine::imageBarrier(cmd, {image, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, stage, access, kImageStages,
+                               VK_ACCESS_2_NONE});
+    VK_CHECK(vkEndCommandBuffer(cmd));
+
+    VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    wait.semaphore = slot.acquired.get();
+    wait.stageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    signal.semaphore = rendered_[imageIndex_].get();
+    signal.stageMask = kImageStages;
+    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmdInfo.commandBuffer = cmd;
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.waitSemaphoreInfoCount = 1;
+    submit.pWaitSemaphoreInfos = &wait;
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cmdInfo;
+    submit.signalSemaphoreInfoCount = 1;
+    submit.pSignalSemaphoreInfos = &signal;
+    VK_CHECK(vkQueueSubmit2(context_.queue(), 1, &submit, slot.fence.get()));
+
+    const SwapStatus status = swapchain_.present(rendered_[imageIndex_].get(), imageIndex_);
+    // A new window size is noticed here too: not every platform reports it
+    // as out of date. (Against the size the swapchain was made for, not its
+    // extent, which the surface may fix at something else.)
+    if (status != SwapStatus::Ok || window_.framebufferSize() != sizeAtRecreation_) stale_ = true;
+    current_ = (current_ + 1) % kFramesInFlight;
+}
+
+}  // namespace viewer

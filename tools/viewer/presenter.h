@@ -1,0 +1,101 @@
+#pragma once
+// Frames in flight between the renderer and the window. Each frame slot has
+// its own command buffer, fence, acquire semaphore and offscreen target; the
+// renderer draws into the target, which is blitted to the acquired
+// swapchain image, the overlay is drawn over it in a render pass, and the
+// image is presented. What the window shows is therefore the renderer's
+// image byte for byte (plus the overlay): what the headless CLI writes.
+//
+// Out-of-date and suboptimal swapchains and size changes recreate the
+// swapchain and the targets; a minimised window has none until it returns.
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "engine/image_io.h"
+#include "engine/readback.h"
+#include "engine/render_target.h"
+#include "engine/renderer.h"
+#include "engine/resources.h"
+#include "swapchain.h"
+#include "window.h"
+
+namespace viewer {
+
+using Semaphore = engine::DeviceObject<VkSemaphore, vkDestroySemaphore>;
+using RenderPass = engine::DeviceObject<VkRenderPass, vkDestroyRenderPass>;
+using Framebuffer = engine::DeviceObject<VkFramebuffer, vkDestroyFramebuffer>;
+
+class Presenter {
+public:
+    static constexpr uint32_t kFramesInFlight = engine::Renderer::kFramesInFlight;
+
+    Presenter(const engine::Context& context, Window& window, PresentMode mode, VkSampleCountFlagBits samples);
+    ~Presenter();  // waits for the device
+    Presenter(const Presenter&) = delete;
+    Presenter& operator=(const Presenter&) = delete;
+
+    struct Frame {
+        VkCommandBuffer cmd;                // recording; the renderer's commands go first
+        uint32_t slot;                      // < kFramesInFlight, for Renderer::record
+        const engine::RenderTarget& target; // the swapchain's size
+    };
+    // Waits until the next slot is free and an image is acquired. Nothing
+    // when there is nothing to draw into this time (a minimised window, or a
+    // swapchain that had to be made anew: try again next iteration).
+    std::optional<Frame> begin();
+    // After the renderer has recorded: blit, `overlay` (may be empty) inside
+    // overlayRenderPass(), a readback of the finished image when `readBack`,
+    // then submit and present.
+    void end(const std::function<void(VkCommandBuffer)>& overlay, bool readBack);
+
+    // Readbacks whose frames have finished, oldest first. They show the
+    // swapchain image as presented, or, where the surface forbids reading
+    // its images, the renderer's image (without the overlay).
+    std::deque<engine::Pixels>& finishedReadbacks();
+    bool readsPresentedImage() const { return swapchain_.readable(); }
+
+    VkRenderPass overlayRenderPass() const { return renderPass_.get(); }
+    uint32_t imageCount() const { return swapchain_.imageCount(); }
+    uint32_t minImageCount() const { return swapchain_.minImageCount(); }
+    VkExtent2D extent() const { return swapchain_.extent(); }
+    uint64_t recreations() const { return recreations_; }
+    void waitIdle();
+
+private:
+    struct Slot {
+        engine::CommandPool pool;
+        VkCommandBuffer cmd = VK_NULL_HANDLE;
+        engine::Fence fence;
+        Semaphore acquired;
+        std::unique_ptr<engine::RenderTarget> target;
+        std::unique_ptr<engine::Readback> readback;  // pending until the fence signals
+    };
+    bool recreate();
+    void createRenderPass();
+    void collectReadback(Slot& slot);
+
+    const engine::Context& context_;
+    Window& window_;
+    VkSampleCountFlagBits samples_;
+    Swapchain swapchain_;
+    RenderPass renderPass_;
+    std::vector<Framebuffer> framebuffers_;  // per swapchain image
+    std::vector<Semaphore> rendered_;        // per swapchain image: the present waits on it
+    std::array<Slot, kFramesInFlight> slots_;
+    uint32_t current_ = 0;       // the slot being recorded
+    uint32_t imageIndex_ = 0;    // the image acquired for it
+    bool stale_ = true;          // the swapchain must be made (anew) before the next frame
+    uint64_t recreations_ = 0;
+    glm::uvec2 sizeAtRecreation_{0};
+    std::deque<engine::Pixels> readbacks_;
+};
+
+}  // namespace viewer

@@ -1,0 +1,392 @@
+#include "viewer_app.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "camera_rig.h"
+#include "controls.h"
+#include "engine/animation.h"
+#include "engine/context.h"
+#include "engine/error.h"
+#include "engine/image_io.h"
+#include "engine/renderer.h"
+#include "frame_stats.h"
+#include "loaded_scene.h"
+#include "overlay.h"
+#include "presenter.h"
+#include "window.h"
+
+namespace viewer {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kMiB = 1024.0 * 1024.0;
+
+void checkWritable(const fs::path& output) {
+    if (!engine::canWriteImage(output))
+        throw engine::Error(output.string() + ": unknown image format (use .png, .jpg, ...)");
+    const fs::path directory = output.parent_path().empty() ? fs::path(".") : output.parent_path();
+    if (!fs::is_directory(directory))
+        throw engine::Error(output.string() + ": cannot write: directory " + directory.string() + " does not exist");
+}
+
+// The scene's path, once the screenshot's destination is known to be
+// writable: output problems are found before the work, not after it.
+const fs::path& checkedScreenshot(const ViewerOptions& options, const fs::path& scene) {
+    if (!options.screenshot.empty()) checkWritable(options.screenshot);
+    return scene;
+}
+
+std::string windowTitle(const fs::path& scene) { return "reflect viewer: " + scene.filename().string(); }
+
+// The first light as the overlay describes it: what it is and where it shines.
+void describeLight(const engine::Scene& scene, OverlayModel& model) {
+    model.lightDirection.reset();
+    if (scene.lightInstances.empty()) {
+        model.light = "light: the built-in key light, over the viewer's shoulder";
+        return;
+    }
+    const engine::LightInstance& instance = scene.lightInstances.front();
+    const engine::Light& light = scene.lights[size_t(instance.light)];
+    const std::string name = light.name.empty() ? "" : " '" + light.name + "'";
+    if (light.type == engine::Light::Type::Point) {
+        const glm::vec3 p(instance.world[3]);
+        char text[160];
+        std::snprintf(text, sizeof text, "light: point%s at (%.2f, %.2f, %.2f)", name.c_str(), p.x, p.y, p.z);
+        model.light = text;
+        return;
+    }
+    model.light = std::string("light: ") + (light.type == engine::Light::Type::Spot ? "spot" : "directional") + name;
+    model.lightDirection = glm::normalize(-glm::vec3(instance.world[2]));  // lights shine down their -Z
+}
+
+class Viewer {
+public:
+    explicit Viewer(const ViewerOptions& options);
+    // Frames in flight may still use the scene, which goes first.
+    ~Viewer() {
+        if (context_) vkDeviceWaitIdle(context_->device());
+    }
+    Viewer(const Viewer&) = delete;
+    Viewer& operator=(const Viewer&) = delete;
+    int run();
+
+private:
+    void handleInput(float seconds, float aspect);
+    void act(Action action, float aspect);
+    void open(const fs::path& path, float aspect);
+    void pose();
+    OverlayModel overlayModel(const ProbeStatus& probes, VkExtent2D size);
+    void writeFinishedScreenshots();
+    void printSummary() const;
+
+    const ViewerOptions& options_;
+    fs::path scenePath_;
+    // Read before the window and the device are made: a bad file fails fast,
+    // and without a display.
+    engine::Scene initialScene_;
+    Window window_;
+    std::unique_ptr<engine::Context> context_;
+    VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
+    std::unique_ptr<engine::Renderer> renderer_;
+    std::unique_ptr<Presenter> presenter_;
+    std::unique_ptr<Overlay> overlay_;
+    LoadedScene scene_;
+    CameraRig camera_;
+
+    engine::RenderSettings settings_;
+    bool paused_ = false;
+    bool showPanel_ = true, showHelp_ = false;
+    double sceneTime_ = 0.0;
+    std::optional<double> posedAt_;  // the time the scene was last posed at; none: never
+    bool restPose_ = true;           // as loaded, not yet posed by its animations
+    std::string message_;
+    std::deque<fs::path> screenshotQueue_;  // destinations of readbacks in flight, oldest first
+    bool screenshotKey_ = false;
+    uint32_t screenshotNumber_ = 0;
+
+    FrameStats frameStats_, probeStats_, mainStats_;
+    uint64_t counted_ = 0;     // frames toward --frames (drawn, or skipped while minimised)
+    uint64_t presented_ = 0;
+    uint64_t memoryAtQuarter_ = 0;
+};
+
+Viewer::Viewer(const ViewerOptions& options)
+    : options_(options),
+      scenePath_(options.scene.scene.empty() ? fs::path(REFLECT_DEFAULT_SCENE) : fs::path(options.scene.scene)),
+      initialScene_(readScene(checkedScreenshot(options, scenePath_))),
+      window_(options.scene.width, options.scene.height, windowTitle(scenePath_)),
+      settings_(options.scene.settings), paused_(options.pause), showPanel_(options.overlay),
+      sceneTime_(options.scene.time.value_or(0.0f)) {
+    engine::ContextOptions contextOptions;
+    contextOptions.instanceExtensions = Window::requiredInstanceExtensions();
+    contextOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+    contextOptions.validation = options.scene.validate;
+    contextOptions.deviceIndex = options.scene.device;
+    context_ = std::make_unique<engine::Context>(contextOptions);
+    samples_ = engine::supportedSampleCount(*context_, options.scene.samples);
+    renderer_ = std::make_unique<engine::Renderer>(*context_, samples_);
+    if (!options.scene.environment.empty()) renderer_->setPanorama(engine::readRadianceImage(options.scene.environment));
+    presenter_ = std::make_unique<Presenter>(*context_, window_, options.presentMode, samples_);
+    overlay_ = std::make_unique<Overlay>(*context_, window_, presenter_->overlayRenderPass(), Presenter::kFramesInFlight);
+    scene_ = uploadScene(*context_, *renderer_, std::move(initialScene_), scenePath_, options.scene);
+    const glm::uvec2 size = window_.framebufferSize();
+    camera_.reset(scene_.gpu->scene(), &options.scene, size.y ? float(size.x) / float(size.y) : 1.0f);
+    // Paused without --time: the rest pose, as render shows without --time.
+    if (paused_ && !options.scene.time) posedAt_ = sceneTime_;
+}
+
+void Viewer::pose() {
+    if (!scene_.animated || (posedAt_ && *posedAt_ == sceneTime_)) return;
+    engine::animateScene(scene_.gpu->scene(), float(sceneTime_));
+    posedAt_ = sceneTime_;
+    restPose_ = false;
+}
+
+void Viewer::open(const fs::path& path, float aspect) {
+    if (!isGltfPath(path)) {
+        message_ = path.string() + ": not a glTF file (.gltf or .glb)";
+        std::fprintf(stderr, "viewer: %s\n", message_.c_str());
+        return;
+    }
+    engine::Scene scene;
+    try {
+        scene = readScene(path);
+    } catch (const std::exception& e) {
+        message_ = e.what();
+        std::fprintf(stderr, "viewer: %s\n", e.what());
+        return;
+    }
+    presenter_->waitIdle();  // frames in flight still draw the old scene
+    try {
+        LoadedScene next = uploadScene(*context_, *renderer_, std::move(scene), path, options_.scene);
+        scene_ = std::move(next);
+    } catch (const std::exception& e) {
+        message_ = e.what();
+        std::fprintf(stderr, "viewer: %s\n", e.what());
+        renderer_->setProbes(*scene_.gpu, options_.scene.probes);  // they may name the scene that failed
+        return;
+    }
+    message_.clear();
+    camera_.reset(scene_.gpu->scene(), nullptr, aspect);
+    sceneTime_ = 0.0;
+    posedAt_.reset();
+    restPose_ = true;
+    window_.setTitle(windowTitle(path));
+}
+
+void Viewer::act(Action action, float aspect) {
+    const engine::Scene& scene = scene_.gpu->scene();
+    const auto& views = cli::debugViewNames();
+    auto stepDebugView = [&](int step) {  // through all of them, "none" included, and round
+        const int count = int(views.size());
+        int i = 0;
+        while (i < count && views[size_t(i)].second != settings_.debugView) ++i;
+        settings_.debugView = views[size_t(((i + step) % count + count) % count)].second;
+    };
+    switch (action) {
+        case Action::Quit: window_.requestClose(); break;
+        case Action::ToggleHelp: showHelp_ = !showHelp_; break;
+        case Action::ToggleOverlay: showPanel_ = !showPanel_; break;
+        case Action::ToggleNormalMaps: settings_.normalMaps = !settings_.normalMaps; break;
+        case Action::ToggleReflections: settings_.reflections = !settings_.reflections; break;
+        case Action::ToggleEnvironment: settings_.environment = !settings_.environment; break;
+        case Action::NextDebugView: stepDebugView(1); break;
+        case Action::PreviousDebugView: stepDebugView(-1); break;
+        case Action::TogglePause: paused_ = !paused_; break;
+        case Action::Screenshot: screenshotKey_ = true; break;
+        case Action::FrameScene: camera_.frameScene(scene, aspect); break;
+        case Action::ToggleFly: camera_.toggleFly(scene, aspect); break;
+        case Action::NextCamera:
+        case Action::PreviousCamera:
+            if (!camera_.stepSceneCamera(action == Action::NextCamera ? 1 : -1, scene, aspect))
+                message_ = "this scene has no cameras of its own";
+            break;
+    }
+}
+
+void Viewer::handleInput(float seconds, float aspect) {
+    WindowInput& input = window_.input();
+    if (!input.drops.empty()) open(input.drops.back(), aspect);  // several at once: the last one
+    if (!overlay_->wantsKeyboard())
+        for (const KeyPress& press : input.keys)
+            if (std::optional<Action> action = actionFor(press)) act(*action, aspect);
+
+    CameraInput camera;
+    const bool mouse = !overlay_->wantsMouse();
+    camera.drag = input.cursorDelta;
+    camera.rotating = mouse && window_.buttonDown(GLFW_MOUSE_BUTTON_LEFT);
+    camera.panning = mouse && (window_.buttonDown(GLFW_MOUSE_BUTTON_RIGHT) || window_.buttonDown(GLFW_MOUSE_BUTTON_MIDDLE));
+    camera.wheel = mouse ? input.wheel : 0.0f;
+    if (!overlay_->wantsKeyboard()) {
+        auto axis = [&](int positive, int negative) {
+            return (window_.keyDown(positive) ? 1.0f : 0.0f) - (window_.keyDown(negative) ? 1.0f : 0.0f);
+        };
+        camera.fly = {axis(GLFW_KEY_D, GLFW_KEY_A), axis(GLFW_KEY_E, GLFW_KEY_Q), axis(GLFW_KEY_W, GLFW_KEY_S)};
+        camera.fast = window_.keyDown(GLFW_KEY_LEFT_SHIFT) || window_.keyDown(GLFW_KEY_RIGHT_SHIFT);
+    }
+    camera.seconds = seconds;
+    camera.viewportHeight = float(std::max(presenter_->extent().height, 1u));
+    camera_.update(camera, scene_.gpu->scene(), aspect);
+    window_.clearInput();
+}
+
+OverlayModel Viewer::overlayModel(const ProbeStatus& probes, VkExtent2D size) {
+    OverlayModel model;
+    model.scene = scene_.path.filename().string();
+    model.triangles = scene_.triangles;
+    model.camera = camera_.describe(scene_.gpu->scene());
+    model.device = context_->deviceName();
+    model.size = size;
+    model.frameMs = frameStats_.last();
+    model.medianMs = frameStats_.median();
+    model.graph = &frameStats_.graph();
+    model.probes = probes;
+    describeLight(scene_.gpu->scene(), model);
+    model.sceneTime = sceneTime_;
+    model.animated = scene_.animated;
+    model.restPose = restPose_;
+    model.message = message_;
+    model.settings = &settings_;
+    model.paused = &paused_;
+    return model;
+}
+
+void Viewer::writeFinishedScreenshots() {
+    std::deque<engine::Pixels>& finished = presenter_->finishedReadbacks();
+    while (!finished.empty() && !screenshotQueue_.empty()) {
+        engine::writeImage(screenshotQueue_.front(), finished.front());
+        std::printf("screenshot: %s (%ux%u)\n", screenshotQueue_.front().string().c_str(), finished.front().width,
+                    finished.front().height);
+        finished.pop_front();
+        screenshotQueue_.pop_front();
+    }
+}
+
+int Viewer::run() {
+    const std::optional<uint64_t> frames = options_.frames;
+    auto lastFrameStart = Clock::now();
+    bool firstFrame = true, finalShotTaken = false;
+    size_t scriptDropsDone = 0;  // a frame that is not drawn comes round again
+    for (;;) {
+        const bool closing = window_.shouldClose();
+        if (closing && (options_.screenshot.empty() || finalShotTaken || presented_ == 0)) break;
+        if (frames && counted_ >= *frames) break;
+
+        window_.pollEvents();
+        if (counted_ % kScriptInterval == 0 && counted_ > 0) {
+            // Scripted steps go through the same paths as a person's.
+            const size_t step = size_t(counted_ / kScriptInterval - 1);
+            if (step < options_.scriptResize.size())
+                window_.setClientSize(options_.scriptResize[step].x, options_.scriptResize[step].y);
+            if (step < options_.scriptDrop.size() && step == scriptDropsDone) {
+                window_.input().drops.push_back(options_.scriptDrop[step]);
+                ++scriptDropsDone;
+            }
+        }
+        if (window_.minimised()) {
+            // Nothing to draw into: wait for the window to come back, but a
+            // --frames run keeps counting so that it always ends.
+            window_.waitEvents(frames ? 0.01 : 0.25);
+            if (frames) ++counted_;
+            window_.clearInput();
+            continue;
+        }
+
+        const auto now = Clock::now();
+        const double realSeconds = std::chrono::duration<double>(now - lastFrameStart).count();
+        const double seconds = frames ? kFixedTimeStep : std::min(realSeconds, 0.25);
+        const VkExtent2D extent = presenter_->extent();
+        const float aspect = extent.height ? float(extent.width) / float(extent.height) : 1.0f;
+        handleInput(float(seconds), aspect);
+
+        std::optional<Presenter::Frame> frame = presenter_->begin();
+        if (!frame) continue;  // a new swapchain, or none while minimised: try again
+        const auto frameStart = Clock::now();
+        if (!firstFrame) frameStats_.add(std::chrono::duration<double, std::milli>(frameStart - lastFrameStart).count());
+        lastFrameStart = frameStart;
+        firstFrame = false;
+
+        // Of the frame this slot drew before, whose fence begin() waited for.
+        const ProbeStatus probes{renderer_->probeCount(), renderer_->probeSize(), renderer_->timings(frame->slot)};
+        if (probes.timings && presented_ >= Presenter::kFramesInFlight) {
+            probeStats_.add(probes.timings->probeMs);
+            mainStats_.add(probes.timings->mainMs);
+        }
+
+        pose();
+        const VkExtent2D size{frame->target.width(), frame->target.height()};
+        const float frameAspect = float(size.width) / float(size.height);
+        const engine::View view = camera_.view(scene_.gpu->scene(), frameAspect);
+
+        overlay_->build(overlayModel(probes, size), showPanel_, showHelp_);
+
+        renderer_->record(frame->cmd, frame->slot, frame->target, *scene_.gpu, view, settings_);
+
+        const bool lastFrame = frames && counted_ + 1 == *frames;
+        const bool finalShot = !options_.screenshot.empty() && (lastFrame || closing);
+        if (finalShot) screenshotQueue_.push_back(options_.screenshot);
+        if (screenshotKey_) screenshotQueue_.push_back("viewer-" + std::to_string(++screenshotNumber_) + ".png");
+        const bool readBack = finalShot || screenshotKey_;
+        screenshotKey_ = false;
+        finalShotTaken = finalShotTaken || finalShot;
+        presenter_->end(showPanel_ || showHelp_ ? [&](VkCommandBuffer cmd) { overlay_->record(cmd); }
+                                                : std::function<void(VkCommandBuffer)>(),
+                        readBack);
+        ++presented_;
+        ++counted_;
+        if (!paused_) sceneTime_ += seconds;
+        if (options_.reportMemory && frames && counted_ == std::max<uint64_t>(*frames / 4, 1)) {
+            memoryAtQuarter_ = residentMemoryBytes();
+            std::printf("memory: frame %llu: %.1f MiB resident\n", (unsigned long long)counted_, memoryAtQuarter_ / kMiB);
+        }
+        writeFinishedScreenshots();
+    }
+    presenter_->waitIdle();
+    writeFinishedScreenshots();
+    if (!options_.screenshot.empty() && !finalShotTaken)
+        throw engine::Error(options_.screenshot + ": not written: no frame was presented");
+
+    if (options_.reportMemory) {
+        const uint64_t end = residentMemoryBytes();
+        std::printf("memory: frame %llu (last): %.1f MiB resident, %+.2f MiB since frame %llu\n",
+                    (unsigned long long)counted_, end / kMiB, (double(end) - double(memoryAtQuarter_)) / kMiB,
+                    (unsigned long long)std::max<uint64_t>(frames.value_or(4) / 4, 1));
+    }
+    printSummary();
+    if (options_.scene.validate && context_->validationMessageCount() > 0) {
+        std::fprintf(stderr, "viewer: validation reported %u warning(s) or error(s)\n", context_->validationMessageCount());
+        return 3;
+    }
+    return 0;
+}
+
+void Viewer::printSummary() const {
+    const double median = frameStats_.median();
+    std::printf("viewer: %llu frames presented, %ux%u on %s, %s, median frame %.2f ms (%.1f fps)",
+                (unsigned long long)presented_, presenter_->extent().width, presenter_->extent().height,
+                context_->deviceName().c_str(), nameOf(options_.presentMode), median,
+                median > 0.0 ? 1000.0 / median : 0.0);
+    if (probeStats_.count() && mainStats_.count())
+        std::printf(", GPU median: probes %.2f ms, main pass %.2f ms", probeStats_.median(), mainStats_.median());
+    std::printf(", %llu swapchain(s) made\n", (unsigned long long)presenter_->recreations());
+}
+
+}  // namespace
+
+int runViewer(const ViewerOptions& options) {
+    Viewer viewer(options);
+    return viewer.run();
+}
+
+}  // namespace viewer

@@ -1,0 +1,97 @@
+#include "viewer_options.h"
+
+#include <map>
+
+namespace viewer {
+namespace {
+
+// "WxH,WxH,...": each side 1 to 16384.
+std::vector<glm::uvec2> parseSizes(const std::string& option, const std::string& text) {
+    std::vector<glm::uvec2> sizes;
+    size_t start = 0;
+    while (start <= text.size()) {
+        size_t comma = text.find(',', start);
+        const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const size_t x = item.find('x');
+        if (x == std::string::npos) throw cli::UsageError(option + " expects WxH[,WxH...], not '" + text + "'");
+        sizes.emplace_back(uint32_t(cli::parseInt(option, item.substr(0, x), 1, 16384)),
+                           uint32_t(cli::parseInt(option, item.substr(x + 1), 1, 16384)));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return sizes;
+}
+
+}  // namespace
+
+const char* nameOf(PresentMode mode) {
+    switch (mode) {
+        case PresentMode::Fifo: return "fifo";
+        case PresentMode::FifoRelaxed: return "fifo-relaxed";
+        case PresentMode::Mailbox: return "mailbox";
+        case PresentMode::Immediate: return "immediate";
+    }
+    return "?";
+}
+
+const std::string& viewerUsageText() {
+    static const std::string text = std::string(R"(usage: viewer [SCENE.gltf|SCENE.glb] [options]
+
+Shows a glTF 2.0 scene in a window, live. With no scene, the project's
+default scene; drop a .gltf or .glb file on the window to open it. Press H in
+the window for the keys.
+
+  --width N, --height N  the window's client size (default 1280x720)
+)") + cli::sceneOptionsUsage() +
+                                   R"(
+The window, and runs without a person:
+  --present-mode MODE    fifo (default), fifo-relaxed, mailbox or immediate
+  --pause                start with the animations paused (with --time: at
+                         that pose; without: the rest pose)
+  --no-overlay           hide the overlay panel (Tab shows it)
+  --frames N             draw N frames, then exit; scene time advances 1/60 s
+                         a frame instead of by the clock
+  --screenshot FILE      on exit, write the last presented image (the overlay
+                         included, if shown) to FILE (.png, .jpg, ...)
+  --script-resize WxH,.. resize the window to each size in turn, one every 8
+                         frames (for tests)
+  --script-drop FILE     open FILE as if dropped on the window, after 8 frames;
+                         repeated, one every 8 frames (for tests)
+  --report-memory        print the resident memory at frame N/4 and at exit
+  -h, --help             this text
+  --version              the version
+)";
+    return text;
+}
+
+ViewerOptions parseViewerOptions(int argc, const char* const* argv) {
+    ViewerOptions o;
+    cli::SceneOptionParser shared(o.scene);
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc || argv[i + 1][0] == '\0') throw cli::UsageError(arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "-h" || arg == "--help") o.help = true;
+        else if (arg == "--version") o.version = true;
+        else if (arg == "--frames") o.frames = uint32_t(cli::parseInt(arg, value(), 1, 100000000));
+        else if (arg == "--screenshot") o.screenshot = value();
+        else if (arg == "--present-mode")
+            o.presentMode = cli::parseChoice<PresentMode>(arg, value(),
+                                                          {{"fifo", PresentMode::Fifo},
+                                                           {"fifo-relaxed", PresentMode::FifoRelaxed},
+                                                           {"mailbox", PresentMode::Mailbox},
+                                                           {"immediate", PresentMode::Immediate}});
+        else if (arg == "--pause") o.pause = true;
+        else if (arg == "--no-overlay") o.overlay = false;
+        else if (arg == "--report-memory") o.reportMemory = true;
+        else if (arg == "--script-resize") o.scriptResize = parseSizes(arg, value());
+        else if (arg == "--script-drop") o.scriptDrop.push_back(value());
+        else if (!shared.parse(arg, value)) throw cli::UsageError("unknown option " + arg + " (see --help)");
+    }
+    shared.finish();
+    return o;
+}
+
+}  // namespace viewer
