@@ -174,6 +174,27 @@ TEST(Probes, EachFaceShowsTheSceneInItsDirections) {
     expectCaptureMatchesScene(cube, s.balls, glm::vec3(0.0f));
 }
 
+TEST(Probes, CapturesCullBackFacesLikeTheMainPass) {
+    // A face projection mirrors the image, so the front face must flip with
+    // it: a one-sided quad facing the probe shows, one facing away does not.
+    test::SceneBuilder b;
+    std::vector<uint32_t> indices;
+    const std::vector<engine::Vertex> vertices = sphere(indices);
+    engine::Material owner = mirrorMaterial();
+    owner.reflective = true;
+    b.addMesh(vertices, indices, b.addMaterial(owner), placed(glm::vec3(0.0f), 0.5f));
+    const glm::vec3 colour(0.2f, 0.7f, 0.3f);
+    const int glow = b.addMaterial(test::emissiveMaterial(colour));
+    b.addQuad({2, 0, 0}, 1.5f, {-1, 0, 0}, {0, 0, 1}, glow);   // faces the probe
+    b.addQuad({-2, 0, 0}, 1.5f, {-1, 0, 0}, {0, 0, 1}, glow);  // turns its back on it
+    b.addNoLight();
+    test::FrameRenderer renderer(b.build(), probeRequest(32));
+    renderer.frame(engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
+    const engine::CubeFaces cube = renderer.renderer().readProbe(0);
+    EXPECT_LT(glm::length(texel(cube, 0, 16, 16) - colour), 0.03f) << "+X should show the quad's front";
+    EXPECT_LT(glm::length(texel(cube, 1, 16, 16)), 0.03f) << "-X should not show the quad's back";
+}
+
 TEST(Probes, OwnerNeverAppearsInItsOwnCapture) {
     // The owner glows orange on both sides: seen from inside it would cover
     // every texel. A second probe, on the +X ball, must see it, so that its
