@@ -9,10 +9,13 @@
 layout(set = 2, binding = 0) uniform samplerCube environmentMap;  // linear radiance, with a mip chain
 
 // Radiance arriving from `direction`, blurred as much as `roughness` asks:
-// 0 reads the sharpest mip level, 1 the smallest.
+// as much as level roughness * 8 of a 256-texel cube (0: the sharpest, 1: a
+// single texel a face), whatever this cube's size, so that a surface looks
+// the same through a probe of any size or the static environment.
 vec3 environmentRadiance(vec3 direction, float roughness) {
-    float lod = roughness * float(textureQueryLevels(environmentMap) - 1);
-    return textureLod(environmentMap, direction, lod).rgb * draw.environment.x;
+    float lastLevel = float(textureQueryLevels(environmentMap) - 1);
+    float lod = roughness * 8.0 + log2(float(textureSize(environmentMap, 0).x)) - 8.0;
+    return textureLod(environmentMap, direction, clamp(lod, 0.0, lastLevel)).rgb * draw.environment.x;
 }
 
 // Cosine-convolved environment divided by pi: the diffuse light a surface

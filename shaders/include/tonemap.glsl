@@ -26,9 +26,18 @@ vec3 tonemapAces(vec3 x) {
     return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
 }
 
+// Probe faces are RGBA16F: radiance beyond half float's largest value
+// would become infinite (and then NaN in tone mapping), so it is scaled down
+// as a whole, which keeps its hue; NaN becomes black.
+vec3 captureRadiance(vec3 color) {
+    color = mix(color, vec3(0.0), isnan(color));
+    float peak = max(color.r, max(color.g, color.b));
+    return peak > 65504.0 ? color * (65504.0 / peak) : color;
+}
+
 vec3 displayTransform(vec3 color, float exposure, int mode) {
     color *= exposure;
-    if (mode == TONEMAP_CAPTURE) return color;
+    if (mode == TONEMAP_CAPTURE) return captureRadiance(color);
     if (mode == TONEMAP_NEUTRAL) color = tonemapNeutral(color);
     else if (mode == TONEMAP_ACES) color = tonemapAces(color);
     return clamp(color, 0.0, 1.0);

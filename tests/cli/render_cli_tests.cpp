@@ -286,7 +286,9 @@ TEST(RenderCli, HighDynamicRangePanoramasKeepTheirFullRange) {
         const engine::Pixels pixels = engine::readImage(out);
         for (uint32_t y = 0; y < 32; y += 5)
             for (uint32_t x = 0; x < 32; x += 5)
-                EXPECT_NEAR(test::pixelLinear(pixels, x, y).g, 0.5f, 0.02f) << name << " pixel " << x << "," << y;
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_NEAR(test::pixelLinear(pixels, x, y)[c], 0.5f, 0.02f)
+                        << name << " pixel " << x << "," << y << " channel " << c;
     }
 }
 

@@ -195,6 +195,20 @@ TEST(Probes, CapturesCullBackFacesLikeTheMainPass) {
     EXPECT_LT(glm::length(texel(cube, 1, 16, 16)), 0.03f) << "-X should not show the quad's back";
 }
 
+TEST(Probes, LightBeyondHalfFloatRangeKeepsItsHue) {
+    // Captures are RGBA16F: a ball glowing at 10^6 must come out finite and
+    // as orange as it is, not clipped per channel to white or infinite.
+    std::vector<Ball> balls = {{{3, 0, 0}, 1.2f, glm::vec3(1e6f, 5e5f, 1e5f)}};
+    ProbeScene s = makeProbeScene(balls, mirrorMaterial());
+    test::FrameRenderer renderer(s.builder.build(), probeRequest(16));
+    renderer.frame(engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
+    const glm::vec3 t = texel(renderer.renderer().readProbe(0), 0, 8, 8);
+    ASSERT_TRUE(std::isfinite(t.r) && std::isfinite(t.g) && std::isfinite(t.b)) << t.r << "," << t.g << "," << t.b;
+    EXPECT_GT(t.r, 60000.0f);
+    EXPECT_NEAR(t.g / t.r, 0.5f, 0.01f);
+    EXPECT_NEAR(t.b / t.r, 0.1f, 0.01f);
+}
+
 TEST(Probes, OwnerNeverAppearsInItsOwnCapture) {
     // The owner glows orange on both sides: seen from inside it would cover
     // every texel. A second probe, on the +X ball, must see it, so that its

@@ -41,16 +41,20 @@ double millisecondsSince(Clock::time_point& start) {
 }
 
 // --dump-probe and --dump-environment: what the probes and the static
-// environment hold after the frame, as labelled crosses.
+// environment hold after the frame, as labelled crosses, at the frame's
+// exposure. The static cube is stored at unit intensity (the shaders scale
+// it), so its dump is scaled as the frame saw it; probes hold what they saw.
 void writeCubeDumps(const RenderOptions& options, const engine::Renderer& renderer) {
-    const float exposure = std::exp2(options.scene.settings.exposure);
+    const engine::RenderSettings& settings = options.scene.settings;
+    const float exposure = std::exp2(settings.exposure);
+    const float environmentExposure = exposure * (settings.environment ? settings.sky.intensity : 0.0f);
     if (!options.dumpProbe.empty()) {
-        const bool probe = renderer.probeCount() > 0 && options.scene.settings.reflections;
-        engine::writeImage(options.dumpProbe,
-                           engine::cubeCross(probe ? renderer.readProbe(0) : renderer.readEnvironment(), exposure));
+        const bool liveProbe = renderer.probeCount() > 0 && settings.reflections;
+        engine::writeImage(options.dumpProbe, liveProbe ? engine::cubeCross(renderer.readProbe(0), exposure)
+                                                        : engine::cubeCross(renderer.readEnvironment(), environmentExposure));
     }
     if (!options.dumpEnvironment.empty())
-        engine::writeImage(options.dumpEnvironment, engine::cubeCross(renderer.readEnvironment(), exposure));
+        engine::writeImage(options.dumpEnvironment, engine::cubeCross(renderer.readEnvironment(), environmentExposure));
 }
 
 int run(const RenderOptions& options) {
@@ -128,10 +132,14 @@ int run(const RenderOptions& options) {
                 output.string().c_str(), options.scene.width, options.scene.height, context.deviceName().c_str(), loadMs, device.ms,
                 waitMs, uploadMs, warmMs, renderMs, encodeMs,
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-    if (const std::optional<engine::FrameTimings> gpu = device.renderer->timings(0))
-        std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms (%.1f ms each), main pass %.1f ms\n", gpu->probes,
-                    device.renderer->probeSize(), device.renderer->probeSize(), gpu->probeMs,
-                    gpu->probes ? gpu->probeMs / gpu->probes : 0.0, gpu->mainMs);
+    if (const std::optional<engine::FrameTimings> gpu = device.renderer->timings(0)) {
+        if (gpu->probes > 0)
+            std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms (%.1f ms each), main pass %.1f ms\n", gpu->probes,
+                        device.renderer->probeSize(), device.renderer->probeSize(), gpu->probeMs,
+                        gpu->probeMs / gpu->probes, gpu->mainMs);
+        else
+            std::printf("  GPU: no probes, main pass %.1f ms\n", gpu->mainMs);
+    }
     if (options.scene.validate && context.validationMessageCount() > 0) {
         std::fprintf(stderr, "render: validation reported %u warning(s) or error(s)\n", context.validationMessageCount());
         return 3;

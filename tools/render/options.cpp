@@ -33,7 +33,7 @@ the project's default scene.
                                     R"(
 Looking at what the probes saw:
   --dump-probe FILE      write the first probe's six faces as a labelled cross
-                         (the environment's when the scene has no probe)
+                         (the environment's when no probe is live)
   --dump-environment FILE  the static environment's cube map, likewise
   -h, --help             this text
   --version              the version

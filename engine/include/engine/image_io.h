@@ -43,8 +43,9 @@ float srgbByteToLinear(uint8_t value);
 constexpr float kMaxRadiance = 65504.0f;
 
 // As readImage, but in linear light: float files (HDR, EXR) as they are,
-// integer files decoded from sRGB; non-finite or negative values are made
-// finite and non-negative.
+// integer files decoded from sRGB. Every value comes out finite and
+// non-negative, and no texel brighter than kMaxRadiance (a brighter one is
+// scaled down as a whole, keeping its hue).
 RadianceImage readRadianceImage(const std::filesystem::path& path, uint32_t maxDimension = 16384);
 
 }  // namespace engine

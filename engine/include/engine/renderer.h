@@ -58,7 +58,6 @@ public:
     void setProbes(const GpuScene& scene, const ProbeOptions& options);
     uint32_t probeCount() const { return uint32_t(probes_.size()); }
     uint32_t probeSize() const { return probeOptions_.size; }
-    const std::vector<ProbeSite>& probeSites() const { return sites_; }
 
     // lavapipe compiles shaders at their first draw, specialised for the
     // textures and samplers bound: draw every material once into tiny
@@ -116,6 +115,8 @@ private:
     void recordRendering(VkCommandBuffer cmd, uint32_t frameSlot, const GpuScene& scene, const Pass& pass);
     void recordMainPass(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, const GpuScene& scene,
                         bool probeReflections);
+    // Probes were made for this very scene (by setProbes), and there are some.
+    bool hasProbesFor(const GpuScene& scene) const { return !probes_.empty() && probeScene_ == &scene; }
     void recordProbeUpdate(VkCommandBuffer cmd, uint32_t frameSlot, const EnvironmentProbe& probe,
                            const glm::vec3& centre, int owner, uint32_t firstPass, const GpuScene& scene,
                            const View& view, const RenderSettings& settings);
@@ -151,6 +152,7 @@ private:
     std::vector<std::unique_ptr<EnvironmentProbe>> probes_;
     std::vector<std::unique_ptr<EnvironmentBinding>> probeBindings_;
     std::vector<int> probeOfInstance_;  // per mesh instance: its probe, or -1
+    const GpuScene* probeScene_ = nullptr;  // the scene setProbes chose them in
 };
 
 }  // namespace engine

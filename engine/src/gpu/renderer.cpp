@@ -6,6 +6,7 @@
 
 #include "engine/context.h"
 #include "engine/cube_readback.h"
+#include "engine/error.h"
 #include "engine/gpu_scene.h"
 #include "engine/pipeline.h"
 #include "engine/render_target.h"
@@ -237,11 +238,11 @@ CubeFaces Renderer::readEnvironment() const {
 
 void Renderer::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, const GpuScene& scene,
                       const View& view, const RenderSettings& settings) {
+    if (frameSlot >= kFramesInFlight) throw Error("frame slot " + std::to_string(frameSlot) + " does not exist");
     ensureEnvironment(settings);
     timer_->reset(cmd, frameSlot);
     timer_->mark(cmd, frameSlot, 0);
-    const bool liveProbes = settings.reflections && !probes_.empty() &&
-                            probeOfInstance_.size() == scene.scene().meshInstances.size();
+    const bool liveProbes = settings.reflections && hasProbesFor(scene);
     probesInSlot_[frameSlot] = liveProbes ? probeCount() : 0;
     if (liveProbes) {
         const Scene& s = scene.scene();

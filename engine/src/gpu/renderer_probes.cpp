@@ -15,11 +15,12 @@
 namespace engine {
 namespace {
 
-// Near enough that neighbours of the probe's owner are not clipped, far
-// enough that reversed float depth stays precise.
+// Near enough that neighbours of the probe's owner are not clipped even in a
+// large scene; reversed float depth with an infinite far plane stays precise
+// over far larger ratios than this.
 float probeNearPlane(const Bounds& sceneBounds) {
     const float diagonal = sceneBounds.empty() ? 1.0f : glm::length(sceneBounds.max - sceneBounds.min);
-    return std::max(1e-5f, 1e-3f * diagonal);
+    return std::max(1e-6f, 1e-5f * diagonal);
 }
 
 }  // namespace
@@ -28,21 +29,27 @@ void Renderer::setProbes(const GpuScene& gpuScene, const ProbeOptions& options) 
     const Scene& scene = gpuScene.scene();
     std::vector<ProbeSite> sites = chooseProbeSites(scene, options);
     VK_CHECK(vkDeviceWaitIdle(context_.device()));
-    probes_.clear();
-    probeBindings_.clear();
-    sites_ = std::move(sites);
-    probeOptions_ = options;
-    probeOfInstance_.assign(scene.meshInstances.size(), -1);
-    if (!sites_.empty() && !probePipelines_.opaque.get())
+    // Everything new is made before anything old goes, so that a failure
+    // (out of memory, say) leaves the renderer as it was.
+    if (!sites.empty() && !probePipelines_.opaque.get())
         probePipelines_ = createPipelines(kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT);
-    for (size_t i = 0; i < sites_.size(); ++i) {
-        probes_.push_back(std::make_unique<EnvironmentProbe>(context_, options.size));
-        probeBindings_.push_back(std::make_unique<EnvironmentBinding>(context_, environmentLayout_.get()));
-        probeBindings_.back()->bind(context_.device(), probes_.back()->cube().view(), probes_.back()->sampler());
-        probeOfInstance_[sites_[i].instance] = int(i);
+    std::vector<std::unique_ptr<EnvironmentProbe>> probes;
+    std::vector<std::unique_ptr<EnvironmentBinding>> bindings;
+    std::vector<int> probeOfInstance(scene.meshInstances.size(), -1);
+    for (size_t i = 0; i < sites.size(); ++i) {
+        probes.push_back(std::make_unique<EnvironmentProbe>(context_, options.size));
+        bindings.push_back(std::make_unique<EnvironmentBinding>(context_, environmentLayout_.get()));
+        bindings.back()->bind(context_.device(), probes.back()->cube().view(), probes.back()->sampler());
+        probeOfInstance[sites[i].instance] = int(i);
     }
     // The main pass, then six faces per probe.
-    allocateFrameUniforms(1 + 6 * uint32_t(sites_.size()));
+    allocateFrameUniforms(1 + 6 * uint32_t(sites.size()));
+    probes_ = std::move(probes);
+    probeBindings_ = std::move(bindings);
+    probeOfInstance_ = std::move(probeOfInstance);
+    sites_ = std::move(sites);
+    probeOptions_ = options;
+    probeScene_ = &gpuScene;
 }
 
 void Renderer::recordProbeUpdate(VkCommandBuffer cmd, uint32_t frameSlot, const EnvironmentProbe& probe,
@@ -89,15 +96,16 @@ void Renderer::warmUp(const GpuScene& scene) {
     const RenderSettings settings;
     ensureEnvironment(settings);
     // A tiny probe goes through the probe pipelines and the mip blits.
+    const bool probes = hasProbesFor(scene);
     std::unique_ptr<EnvironmentProbe> probe;
-    if (!probes_.empty()) probe = std::make_unique<EnvironmentProbe>(context_, 8);
+    if (probes) probe = std::make_unique<EnvironmentProbe>(context_, 8);
     warming_ = true;
     OneShotCommands commands(context_);
     commands.run([&](VkCommandBuffer cmd) {
         if (probe) recordProbeUpdate(cmd, 0, *probe, view.eye, -1, 1, scene, view, settings);
         writeFrameUniforms(0, 0, scene, view, view, settings, false);
         collectDraws(scene, view.projection * view.view, view.view, -1);
-        recordMainPass(cmd, 0, target, scene, !probes_.empty());
+        recordMainPass(cmd, 0, target, scene, probes);
     });
     warming_ = false;
 }

@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <system_error>
 
@@ -28,7 +29,6 @@ float srgbByteToLinear(uint8_t value) {
     }();
     return table[value];
 }
-
 
 bool canWriteImage(const std::filesystem::path& path) {
     return !path.extension().empty() && OIIO::ImageOutput::create(path.string()) != nullptr;
@@ -93,21 +93,33 @@ std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path, u
     return input;
 }
 
-// Reads the channels there are into an RGBA layout; grey fills RGB, and a
-// missing alpha stays at `opaque`.
+// Reads the channels there are into `rgba` (width x height x 4 values of T,
+// alpha already opaque); grey fills RGB.
 template <typename T>
-std::vector<T> readRgba(OIIO::ImageInput& input, const std::filesystem::path& path, OIIO::TypeDesc type, T opaque) {
+void readRgba(OIIO::ImageInput& input, const std::filesystem::path& path, OIIO::TypeDesc type, T* rgba) {
     const OIIO::ImageSpec& spec = input.spec();
-    std::vector<T> rgba(size_t(spec.width) * spec.height * 4, opaque);
     const int channels = std::min(spec.nchannels, 4);
-    if (!input.read_image(0, 0, 0, channels, type, rgba.data(), 4 * sizeof(T)))
+    if (!input.read_image(0, 0, 0, channels, type, rgba, 4 * sizeof(T)))
         throw Error(path.string() + ": cannot read image: " + input.geterror());
     if (channels <= 2)
-        for (size_t i = 0; i < rgba.size(); i += 4) {
+        for (size_t i = 0; i < size_t(spec.width) * spec.height * 4; i += 4) {
             if (channels == 2) rgba[i + 3] = rgba[i + 1];
             rgba[i + 1] = rgba[i + 2] = rgba[i];
         }
-    return rgba;
+}
+
+// Half floats on the GPU: NaN, infinite and negative light from a hostile
+// file become finite, and a texel brighter than kMaxRadiance is scaled down
+// as a whole, keeping its hue.
+glm::vec4 finiteRadiance(glm::vec4 texel) {
+    for (int c = 0; c < 4; ++c)
+        texel[c] = std::isnan(texel[c]) ? 0.0f : std::clamp(texel[c], 0.0f, std::numeric_limits<float>::max());
+    const float peak = std::max(texel.r, std::max(texel.g, texel.b));
+    if (peak > kMaxRadiance) {
+        const glm::vec3 scaled = glm::vec3(texel) * (kMaxRadiance / peak);
+        texel = glm::vec4(scaled, std::min(texel.a, 1.0f));
+    }
+    return texel;
 }
 
 }  // namespace
@@ -117,7 +129,8 @@ Pixels readImage(const std::filesystem::path& path, uint32_t maxDimension) {
     Pixels pixels;
     pixels.width = uint32_t(input->spec().width);
     pixels.height = uint32_t(input->spec().height);
-    pixels.rgba = readRgba<uint8_t>(*input, path, OIIO::TypeDesc::UINT8, 255);
+    pixels.rgba.assign(size_t(pixels.width) * pixels.height * 4, 255);
+    readRgba(*input, path, OIIO::TypeDesc::UINT8, pixels.rgba.data());
     return pixels;
 }
 
@@ -131,24 +144,18 @@ RadianceImage readRadianceImage(const std::filesystem::path& path, uint32_t maxD
     RadianceImage image;
     image.width = uint32_t(spec.width);
     image.height = uint32_t(spec.height);
-    image.rgba.resize(size_t(spec.width) * spec.height);
+    image.rgba.assign(size_t(spec.width) * spec.height, glm::vec4(1.0f));
     if (!linear) {
-        const std::vector<uint8_t> bytes = readRgba<uint8_t>(*input, path, OIIO::TypeDesc::UINT8, 255);
+        std::vector<uint8_t> bytes(image.rgba.size() * 4, 255);
+        readRgba(*input, path, OIIO::TypeDesc::UINT8, bytes.data());
         for (size_t i = 0; i < image.rgba.size(); ++i)
             image.rgba[i] = glm::vec4(srgbByteToLinear(bytes[4 * i]), srgbByteToLinear(bytes[4 * i + 1]),
                                       srgbByteToLinear(bytes[4 * i + 2]), bytes[4 * i + 3] / 255.0f);
         return image;
     }
-    const std::vector<float> values = readRgba<float>(*input, path, OIIO::TypeDesc::FLOAT, 1.0f);
-    for (size_t i = 0; i < image.rgba.size(); ++i) {
-        glm::vec4 texel(values[4 * i], values[4 * i + 1], values[4 * i + 2], values[4 * i + 3]);
-        // Half floats on the GPU: NaN and infinities (and negative light)
-        // from a hostile file become something finite.
-        for (int c = 0; c < 3; ++c)
-            texel[c] = std::isfinite(texel[c]) ? std::clamp(texel[c], 0.0f, kMaxRadiance)
-                                               : (texel[c] > 0.0f ? kMaxRadiance : 0.0f);
-        image.rgba[i] = texel;
-    }
+    // Straight into the result: a large float panorama is big enough once.
+    readRgba(*input, path, OIIO::TypeDesc::FLOAT, &image.rgba[0].x);
+    for (glm::vec4& texel : image.rgba) texel = finiteRadiance(texel);
     return image;
 }
 
