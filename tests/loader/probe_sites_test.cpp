@@ -72,10 +72,14 @@ TEST(ProbeSites, UnknownNamesAndBadSizesAreErrors) {
     EXPECT_THROW(engine::chooseProbeSites(scene, huge), engine::Error);
 }
 
-TEST(ProbeSites, TooManyProbesAreAnError) {
+TEST(ProbeSites, BeyondTheLimitTheFirstProbesAreKept) {
     std::vector<engine::Material> mirrors;
-    for (size_t i = 0; i <= engine::kMaxProbes; ++i) mirrors.push_back(material("m" + std::to_string(i), 1.0f, 0.0f));
-    EXPECT_THROW(engine::chooseProbeSites(sceneWith(mirrors), {}), engine::Error);
+    for (size_t i = 0; i < engine::kMaxProbes + 3; ++i) mirrors.push_back(material("m" + std::to_string(i), 1.0f, 0.0f));
+    size_t left = 0;
+    const std::vector<engine::ProbeSite> sites = engine::chooseProbeSites(sceneWith(mirrors), {}, &left);
+    ASSERT_EQ(sites.size(), engine::kMaxProbes);
+    EXPECT_EQ(sites.front().name, "m0");
+    EXPECT_EQ(left, 3u);
 }
 
 TEST(ProbeSites, ProbeSitsAtTheCentreOfItsObjectsWorldBounds) {

@@ -115,7 +115,9 @@ int run(const RenderOptions& options) {
     const engine::Context& context = *device.context;
     const double waitMs = millisecondsSince(t);
     engine::GpuScene gpuScene(context, std::move(scene), device.renderer->materialSetLayout(), {options.scene.anisotropy});
-    device.renderer->setProbes(gpuScene, options.scene.probes);
+    if (const size_t left = device.renderer->setProbes(gpuScene, options.scene.probes))
+        std::fprintf(stderr, "warning: %zu more objects want a probe; the first %zu have one (--no-probe chooses)\n",
+                     left, engine::kMaxProbes);
     const double uploadMs = millisecondsSince(t);
     device.renderer->warmUp(gpuScene);
     const double warmMs = millisecondsSince(t);

@@ -35,10 +35,10 @@ struct ProbeSite {
 };
 
 // The mesh instances that get a probe: those with a primitive whose material
-// wants one, plus options.add, minus options.remove, in instance order.
-// Throws Error for a name no mesh node has, a size out of range or more
-// than kMaxProbes probes.
-std::vector<ProbeSite> chooseProbeSites(const Scene& scene, const ProbeOptions& options);
+// wants one, plus options.add, minus options.remove, in instance order, the
+// first kMaxProbes of them (`left` counts the others). Throws Error for a
+// name no mesh node has or a size out of range.
+std::vector<ProbeSite> chooseProbeSites(const Scene& scene, const ProbeOptions& options, size_t* left = nullptr);
 
 // The centre of an instance's world-space bounds, where its probe sits
 // unless ProbeOptions::position says otherwise.

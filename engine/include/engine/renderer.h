@@ -54,8 +54,9 @@ public:
     void setPanorama(const RadianceImage& panorama, uint32_t cubeSize = 256);
 
     // Chooses the scene's probes (chooseProbeSites) and makes their images;
-    // waits for the device to be idle. Throws Error for bad options.
-    void setProbes(const GpuScene& scene, const ProbeOptions& options);
+    // waits for the device to be idle. Throws Error for bad options. Returns
+    // how many probes the scene wanted beyond kMaxProbes (left without).
+    size_t setProbes(const GpuScene& scene, const ProbeOptions& options);
     uint32_t probeCount() const { return uint32_t(probes_.size()); }
     uint32_t probeSize() const { return probeOptions_.size; }
 

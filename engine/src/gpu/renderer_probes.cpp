@@ -25,9 +25,10 @@ float probeNearPlane(const Bounds& sceneBounds) {
 
 }  // namespace
 
-void Renderer::setProbes(const GpuScene& gpuScene, const ProbeOptions& options) {
+size_t Renderer::setProbes(const GpuScene& gpuScene, const ProbeOptions& options) {
     const Scene& scene = gpuScene.scene();
-    std::vector<ProbeSite> sites = chooseProbeSites(scene, options);
+    size_t left = 0;
+    std::vector<ProbeSite> sites = chooseProbeSites(scene, options, &left);
     VK_CHECK(vkDeviceWaitIdle(context_.device()));
     // Everything new is made before anything old goes, so that a failure
     // (out of memory, say) leaves the renderer as it was.
@@ -50,6 +51,7 @@ void Renderer::setProbes(const GpuScene& gpuScene, const ProbeOptions& options) 
     sites_ = std::move(sites);
     probeOptions_ = options;
     probeScene_ = &gpuScene;
+    return left;
 }
 
 void Renderer::recordProbeUpdate(VkCommandBuffer cmd, uint32_t frameSlot, const EnvironmentProbe& probe,

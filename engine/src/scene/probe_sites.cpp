@@ -33,7 +33,7 @@ bool wantsProbe(const Material& material) {
     return material.metallicFactor >= kMirrorMetallic && material.roughnessFactor <= kMirrorRoughness;
 }
 
-std::vector<ProbeSite> chooseProbeSites(const Scene& scene, const ProbeOptions& options) {
+std::vector<ProbeSite> chooseProbeSites(const Scene& scene, const ProbeOptions& options, size_t* left) {
     if (options.size < kMinProbeSize || options.size > kMaxProbeSize)
         throw Error("probe size " + std::to_string(options.size) + " is outside " + std::to_string(kMinProbeSize) +
                     ".." + std::to_string(kMaxProbeSize));
@@ -50,9 +50,8 @@ std::vector<ProbeSite> chooseProbeSites(const Scene& scene, const ProbeOptions& 
         if (listed(options.remove, name)) continue;
         if (listed(options.add, name) || instanceWantsProbe(scene, instance)) sites.push_back({int(i), name});
     }
-    if (sites.size() > kMaxProbes)
-        throw Error("the scene asks for " + std::to_string(sites.size()) + " probes; at most " +
-                    std::to_string(kMaxProbes) + " are supported (remove some with --no-probe)");
+    if (left) *left = sites.size() > kMaxProbes ? sites.size() - kMaxProbes : 0;
+    if (sites.size() > kMaxProbes) sites.resize(kMaxProbes);
     return sites;
 }
 
