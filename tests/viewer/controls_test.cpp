@@ -2,6 +2,7 @@
 // lists every key that does something, and flying keeps its keys.
 
 #include <set>
+#include <string>
 #include <utility>
 
 #define GLFW_INCLUDE_NONE
@@ -34,6 +35,25 @@ TEST(Controls, HelpNamesAKeyForEveryAction) {
         }
     EXPECT_EQ(described.size(), size_t(viewer::Action::PreviousCamera) + 1);
     EXPECT_FALSE(viewer::movementHelp().empty());
+}
+
+// --script-key takes the names the help shows, and presses what they name.
+TEST(Controls, TheHelpsKeyNamesCanBePressed) {
+    for (const viewer::KeyBinding& b : viewer::keyBindings()) {
+        if (!b.keyName) continue;
+        const std::string names = b.keyName;  // "F12 / P": two keys, one action
+        for (size_t start = 0; start < names.size();) {
+            const size_t slash = names.find(" / ", start);
+            const std::string name = names.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+            const std::optional<viewer::KeyPress> press = viewer::keyPressNamed(name);
+            ASSERT_TRUE(press) << name;
+            EXPECT_EQ(viewer::actionFor(*press), b.action) << name;
+            start = slash == std::string::npos ? names.size() : slash + 3;
+        }
+    }
+    EXPECT_FALSE(viewer::keyPressNamed("F13"));
+    EXPECT_FALSE(viewer::keyPressNamed("Shift+"));
+    EXPECT_FALSE(viewer::keyPressNamed("escape"));
 }
 
 TEST(Controls, FlyingKeysStayUnbound) {

@@ -19,19 +19,26 @@ bool onPath(const std::string& program) {
     return false;
 }
 
+// xvfb-run's arguments for the viewer with `arguments`.
+std::string underXvfb(const std::string& arguments) {
+    // Tests run in parallel, each in its own process: starting the search
+    // for a free display at a number of its own keeps two xvfb-run from
+    // racing for the same one. A 24-bit screen larger than any test window.
+    const int server = 100 + int(getpid() % 800);
+    return "-a -n " + std::to_string(server) + " -s '-screen 0 1600x1200x24 -nolisten tcp' '" + viewerTool() + "' " +
+           arguments;
+}
+
 }  // namespace
 
 std::string viewerTool() { return REFLECT_VIEWER_TOOL; }
 
 bool haveXvfb() { return onPath("xvfb-run") && onPath("xauth"); }
 
-ToolResult runViewer(const std::string& arguments) {
-    // Tests run in parallel, each in its own process: starting the search
-    // for a free display at a number of its own keeps two xvfb-run from
-    // racing for the same one. A 24-bit screen larger than any test window.
-    const int server = 100 + int(getpid() % 800);
-    return runTool("xvfb-run", "-a -n " + std::to_string(server) + " -s '-screen 0 1600x1200x24 -nolisten tcp' '" +
-                                   viewerTool() + "' " + arguments);
+ToolResult runViewer(const std::string& arguments) { return runTool("xvfb-run", underXvfb(arguments)); }
+
+ToolResult runViewerIn(const std::filesystem::path& directory, const std::string& arguments) {
+    return runTool("env", "-C '" + directory.string() + "' xvfb-run " + underXvfb(arguments));
 }
 
 ToolResult runViewerWithoutDisplay(const std::string& arguments) {

@@ -2,6 +2,7 @@
 // Running the viewer as a test would: in a window on a private Xvfb server
 // (xvfb-run), on lavapipe, with its output captured.
 
+#include <filesystem>
 #include <string>
 
 #include "run_tool.h"
@@ -12,6 +13,8 @@ namespace test {
 bool haveXvfb();
 // `arguments` go to the viewer as they are (quote paths with spaces).
 ToolResult runViewer(const std::string& arguments);
+// The same, in `directory` (where key screenshots, viewer-N.png, go).
+ToolResult runViewerIn(const std::filesystem::path& directory, const std::string& arguments);
 // Without a display: for what must fail before a window is opened.
 ToolResult runViewerWithoutDisplay(const std::string& arguments);
 std::string viewerTool();

@@ -1,6 +1,8 @@
 // The viewer's command line: its own options, and the options it shares with
 // render meaning what they mean there.
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
 #include "viewer_options.h"
@@ -30,7 +32,8 @@ TEST(ViewerOptions, TestingOptions) {
     const viewer::ViewerOptions o = parse({"scene.glb", "--frames", "12", "--screenshot", "out.png", "--width", "320",
                                            "--height", "240", "--no-overlay", "--pause", "--report-memory",
                                            "--present-mode", "immediate", "--script-resize", "200x100,1x1,640x480",
-                                           "--script-drop", "a.gltf", "--script-drop", "b,c.glb"});
+                                           "--script-drop", "a.gltf", "--script-drop", "b,c.glb", "--script-key",
+                                           "F12", "--script-key", "Shift+G"});
     EXPECT_EQ(o.scene.scene, "scene.glb");
     EXPECT_EQ(o.frames, 12u);
     EXPECT_EQ(o.screenshot, "out.png");
@@ -45,6 +48,11 @@ TEST(ViewerOptions, TestingOptions) {
     EXPECT_EQ(o.scriptResize[1], glm::uvec2(1, 1));
     EXPECT_EQ(o.scriptResize[2], glm::uvec2(640, 480));
     EXPECT_EQ(o.scriptDrop, (std::vector<std::string>{"a.gltf", "b,c.glb"}));
+    ASSERT_EQ(o.scriptKeys.size(), 2u);
+    EXPECT_EQ(o.scriptKeys[0].key, GLFW_KEY_F12);
+    EXPECT_EQ(o.scriptKeys[0].mods, 0);
+    EXPECT_EQ(o.scriptKeys[1].key, GLFW_KEY_G);
+    EXPECT_EQ(o.scriptKeys[1].mods, GLFW_MOD_SHIFT);
 }
 
 TEST(ViewerOptions, SharedOptionsMeanWhatTheyMeanForRender) {
@@ -94,12 +102,13 @@ TEST(ViewerOptions, MistakesAreUsageErrorsThatSayWhatIsWrong) {
     EXPECT_NE(message({"--eye", "1,1,1", "--camera", "0"}).find("exclude"), std::string::npos);
     EXPECT_NE(message({"--probe-size", "8"}).find("--probe-size"), std::string::npos);
     EXPECT_NE(message({"--debug", "none"}).find("--debug expects"), std::string::npos);
+    EXPECT_NE(message({"--script-key", "PrintScreen"}).find("--script-key expects a key"), std::string::npos);
 }
 
 TEST(ViewerOptions, HelpListsTheViewersOwnAndTheSharedOptions) {
     const std::string& text = viewer::viewerUsageText();
     for (const char* option : {"--frames", "--screenshot", "--present-mode", "--no-overlay", "--pause", "--script-resize",
-                               "--report-memory", "--script-drop", "--eye", "--camera", "--time", "--debug", "--probe-size", "--validate"})
+                               "--report-memory", "--script-drop", "--script-key", "--eye", "--camera", "--time", "--debug", "--probe-size", "--validate"})
         EXPECT_NE(text.find(option), std::string::npos) << option;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <regex>
 
 #include <gtest/gtest.h>
@@ -92,16 +93,17 @@ TEST(ViewerRun, ScriptedResizesKeepValidationSilent) {
 }
 
 // Resident memory between a quarter of the way in (everything made, caches
-// warm) and the end. The bound allows for the allocator's fluctuation (about
-// 1 MiB seen); a leak of 14 KiB a frame or more fails.
+// warm) and the end. The bound allows for the allocator's and lavapipe's
+// fluctuation (up to 2.8 MiB seen with other tests running beside); a leak
+// of 21 KiB a frame or more fails.
 TEST(ViewerRun, MemoryDoesNotGrowOverHundredsOfFrames) {
     REQUIRE_XVFB();
-    const test::ToolResult result = test::runViewer("--frames 300 --width 160 --height 120 --probe-size 16 --report-memory");
+    const test::ToolResult result = test::runViewer("--frames 400 --width 160 --height 120 --probe-size 16 --report-memory");
     ASSERT_EQ(result.exitCode, 0) << result.err;
     std::smatch growth;
     ASSERT_TRUE(std::regex_search(result.out, growth, std::regex(R"(([-+][0-9.]+) MiB since frame (\d+))"))) << result.out;
-    EXPECT_EQ(growth[2], "75");
-    EXPECT_LT(std::stod(growth[1]), 3.0) << result.out;
+    EXPECT_EQ(growth[2], "100");
+    EXPECT_LT(std::stod(growth[1]), 6.0) << result.out;
 }
 
 // A valid one-triangle scene (no camera, no light: framed, with the key light).
@@ -140,6 +142,69 @@ TEST(ViewerRun, DroppedFilesOpenOrLeaveTheSceneAsItWas) {
     ASSERT_EQ(good.exitCode, 0) << good.err;
     EXPECT_TRUE(good.err.empty()) << good.err;
     EXPECT_FALSE(engine::readImage(dir / "opened.png").rgba == engine::readImage(dir / "plain.png").rgba);
+}
+
+// --probe and --no-probe name nodes of the scene on the command line: a scene
+// dropped later, which lacks them, opens as it would without them.
+TEST(ViewerRun, ProbeNodesOfTheFirstSceneDoNotStopADrop) {
+    REQUIRE_XVFB();
+    const fs::path dir = test::outputDir("viewer_drop_probes");
+    std::ofstream(dir / "triangle.gltf") << kTriangleGltf;
+    const std::string common = " --frames 16 --pause --no-overlay --width 160 --height 120 --probe-size 16 --validate"
+                               " --script-drop " + quoted(dir / "triangle.gltf");
+
+    const test::ToolResult plain = test::runViewer("--screenshot " + quoted(dir / "plain.png") + common);
+    ASSERT_EQ(plain.exitCode, 0) << plain.err;
+    const test::ToolResult named = test::runViewer("--probe plastic_step --no-probe mirror_sphere --screenshot " +
+                                                   quoted(dir / "named.png") + common);
+    ASSERT_EQ(named.exitCode, 0) << named.err;
+    EXPECT_TRUE(named.err.empty()) << named.err;
+    EXPECT_TRUE(engine::readImage(dir / "named.png").rgba == engine::readImage(dir / "plain.png").rgba)
+        << "the dropped scene was not opened, or not as without --probe/--no-probe; see " << dir;
+}
+
+std::string contents(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Key screenshots (scripted F12 and P, through the same path as a person's
+// key) take the first viewer-N.png not already there; one pressed for the
+// run's last frame is written as well as --screenshot, from the same image.
+TEST(ViewerRun, KeyScreenshotsKeepEarlierFilesAndShareTheLastFrame) {
+    REQUIRE_XVFB();
+    const fs::path dir = test::outputDir("viewer_key_screenshots");
+    const std::string earlier = "an earlier session's screenshot";
+    std::ofstream(dir / "viewer-1.png") << earlier;
+    // Keys at frames 8 and 16, the last.
+    const test::ToolResult result = test::runViewerIn(
+        dir, "--frames 17 --pause --no-overlay --width 160 --height 120 --probe-size 16 --script-key P "
+             "--script-key F12 --screenshot final.png");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(result.err.empty()) << result.err;
+    EXPECT_EQ(contents(dir / "viewer-1.png"), earlier);
+    ASSERT_TRUE(fs::exists(dir / "viewer-2.png")) << result.out;
+    ASSERT_TRUE(fs::exists(dir / "viewer-3.png")) << result.out;
+    EXPECT_FALSE(fs::exists(dir / "viewer-4.png")) << result.out;
+    const engine::Pixels last = engine::readImage(dir / "final.png");
+    EXPECT_TRUE(engine::readImage(dir / "viewer-3.png").rgba == last.rgba);
+    EXPECT_EQ(engine::readImage(dir / "viewer-2.png").width, last.width);
+}
+
+// A key screenshot that cannot be written is one line on stderr (and the
+// panel's message), not the end of the session. /proc takes no new files,
+// whoever runs the test, root included.
+TEST(ViewerRun, AFailedKeyScreenshotIsAMessageAndTheSessionGoesOn) {
+    REQUIRE_XVFB();
+    const fs::path dir = test::outputDir("viewer_key_screenshot_fails");
+    const test::ToolResult result = test::runViewerIn(
+        "/proc", "--frames 17 --pause --width 160 --height 120 --probe-size 16 --script-key F12 --screenshot " +
+                     quoted(dir / "final.png"));
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+    EXPECT_EQ(result.err.rfind("viewer: viewer-1.png: cannot write", 0), 0u) << result.err;
+    EXPECT_NE(result.out.find("17 frames presented"), std::string::npos) << result.out;
+    EXPECT_TRUE(fs::exists(dir / "final.png"));
 }
 
 // Before any window: a scene that cannot be read is one line and exit 1.

@@ -27,6 +27,7 @@
 #include "engine/renderer.h"
 #include "engine/scene_loader.h"
 #include "common/scene_view.h"
+#include "common/tool_io.h"
 #include "options.h"
 
 namespace {
@@ -62,13 +63,8 @@ int run(const RenderOptions& options) {
     const fs::path scenePath = options.scene.scene.empty() ? fs::path(REFLECT_DEFAULT_SCENE) : fs::path(options.scene.scene);
     const fs::path output = options.output.empty() ? fs::path(scenePath.stem().string() + ".png") : fs::path(options.output);
     // Output problems are found before the work, not after it.
-    for (const fs::path& path : {output, fs::path(options.dumpProbe), fs::path(options.dumpEnvironment)}) {
-        if (path.empty()) continue;
-        if (!engine::canWriteImage(path)) throw engine::Error(path.string() + ": unknown image format (use .png, .jpg, ...)");
-        const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-        if (!fs::is_directory(directory))
-            throw engine::Error(path.string() + ": cannot write: directory " + directory.string() + " does not exist");
-    }
+    for (const fs::path& path : {output, fs::path(options.dumpProbe), fs::path(options.dumpEnvironment)})
+        if (!path.empty()) cli::requireWritableImage(path);
 
     const auto start = Clock::now();
 
@@ -103,11 +99,8 @@ int run(const RenderOptions& options) {
     auto t = start;
     engine::Scene scene = engine::loadScene(scenePath);
     const double loadMs = millisecondsSince(t);
-    for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    cli::printSceneWarnings(scene);
     if (options.scene.time) engine::animateScene(scene, *options.scene.time);
-    if (scene.lightInstances.size() > engine::Renderer::kMaxLights)
-        std::fprintf(stderr, "warning: the scene has %zu lights; the first %u are used\n", scene.lightInstances.size(),
-                     engine::Renderer::kMaxLights);
     const engine::View view =
         cli::chooseView(options.scene, scene, float(options.scene.width) / float(options.scene.height));
 

@@ -35,6 +35,20 @@ std::optional<Action> actionFor(const KeyPress& press) {
     return std::nullopt;
 }
 
+std::optional<KeyPress> keyPressNamed(const std::string& name) {
+    const std::string shift = "Shift+";
+    const bool shifted = name.rfind(shift, 0) == 0;
+    const std::string key = shifted ? name.substr(shift.size()) : name;
+    const int mods = shifted ? GLFW_MOD_SHIFT : 0;
+    if (key.size() == 1 && key[0] >= 'A' && key[0] <= 'Z') return KeyPress{GLFW_KEY_A + (key[0] - 'A'), mods};
+    for (int n = 1; n <= 12; ++n)
+        if (key == "F" + std::to_string(n)) return KeyPress{GLFW_KEY_F1 + n - 1, mods};
+    if (key == "Tab") return KeyPress{GLFW_KEY_TAB, mods};
+    if (key == "Space") return KeyPress{GLFW_KEY_SPACE, mods};
+    if (key == "Esc") return KeyPress{GLFW_KEY_ESCAPE, mods};
+    return std::nullopt;
+}
+
 const std::vector<HelpLine>& movementHelp() {
     static const std::vector<HelpLine> lines = {
         {"left drag", "orbit (fly mode: look around)"},

@@ -3,6 +3,7 @@
 // overlay read, so that the help can never list a key that does nothing.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "input.h"
@@ -36,6 +37,10 @@ struct KeyBinding {
 
 const std::vector<KeyBinding>& keyBindings();
 std::optional<Action> actionFor(const KeyPress& press);
+
+// A key as the help spells it ("P", "F12", "Tab", "Space", "Esc", with an
+// optional "Shift+"), for --script-key; nothing for any other name.
+std::optional<KeyPress> keyPressNamed(const std::string& name);
 
 // Mouse and fly-mode movement, which have no single action: lines for the help.
 struct HelpLine {

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 
-#include "engine/error.h"
+#include "common/tool_io.h"
 #include "engine/renderer.h"
 #include "engine/scene_loader.h"
 
@@ -18,24 +17,29 @@ bool isGltfPath(const std::filesystem::path& path) {
 
 engine::Scene readScene(const std::filesystem::path& path) {
     engine::Scene scene = engine::loadScene(path);
-    for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
-    if (scene.lightInstances.size() > engine::Renderer::kMaxLights)
-        std::fprintf(stderr, "warning: the scene has %zu lights; the first %u are used\n", scene.lightInstances.size(),
-                     engine::Renderer::kMaxLights);
+    cli::printSceneWarnings(scene);
     return scene;
 }
 
+engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLine) {
+    engine::ProbeOptions probes = commandLine;
+    probes.add.clear();
+    probes.remove.clear();
+    return probes;
+}
+
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
-                        const std::filesystem::path& path, const cli::SceneOptions& options) {
+                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes) {
     LoadedScene loaded;
     loaded.path = path;
+    loaded.probes = probes;
     for (const engine::MeshInstance& instance : scene.meshInstances)
         for (const engine::Primitive& primitive : scene.meshes[size_t(instance.mesh)].primitives)
             loaded.triangles += primitive.indexCount / 3;
     loaded.animated = !scene.animations.empty();
     loaded.gpu = std::make_unique<engine::GpuScene>(context, std::move(scene), renderer.materialSetLayout(),
-                                                    engine::GpuSceneOptions{options.anisotropy});
-    renderer.setProbes(*loaded.gpu, options.probes);
+                                                    engine::GpuSceneOptions{anisotropy});
+    renderer.setProbes(*loaded.gpu, probes);
     renderer.warmUp(*loaded.gpu);
     return loaded;
 }

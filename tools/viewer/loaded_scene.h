@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <memory>
 
-#include "common/scene_options.h"
 #include "engine/gpu_scene.h"
+#include "engine/probe_sites.h"
 #include "engine/scene.h"
 
 namespace engine {
@@ -23,6 +23,7 @@ struct LoadedScene {
     std::unique_ptr<engine::GpuScene> gpu;
     size_t triangles = 0;  // drawn per frame, over all instances
     bool animated = false;
+    engine::ProbeOptions probes;  // what its probes were chosen with
 };
 
 // Whether a dropped file looks like something to open (.gltf or .glb).
@@ -30,10 +31,15 @@ bool isGltfPath(const std::filesystem::path& path);
 
 // The CPU half, which touches nothing on the GPU; warnings go to stderr.
 engine::Scene readScene(const std::filesystem::path& path);
+// The probe options for a scene dropped on the window: the command line's
+// size and position, but not its --probe/--no-probe, whose node names are
+// the first scene's (another scene lacking them is no reason to refuse it).
+engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLine);
 // The GPU half. The device must be idle: warming up uses the renderer's
 // first frame slot. Should it fail, the renderer's probes may name the
-// failed scene: setProbes() again for the scene kept.
+// failed scene: setProbes() again, with its LoadedScene::probes, for the
+// scene kept.
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
-                        const std::filesystem::path& path, const cli::SceneOptions& options);
+                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes);
 
 }  // namespace viewer

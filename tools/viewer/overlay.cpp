@@ -20,6 +20,8 @@ void checkImGuiResult(VkResult result) {
     if (result < 0) engine::throwVulkanError(result, "ImGui's Vulkan backend", __FILE__, __LINE__);
 }
 
+// Not engine::srgbByteToLinear: ImGui's colours are floats, which rounding
+// to a byte first would change.
 float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 
 // ImGui's colours are sRGB values meant for a UNORM target; the swapchain

@@ -60,11 +60,8 @@ public:
     // swapchain image as presented, or, where the surface forbids reading
     // its images, the renderer's image (without the overlay).
     std::deque<engine::Pixels>& finishedReadbacks();
-    bool readsPresentedImage() const { return swapchain_.readable(); }
 
     VkRenderPass overlayRenderPass() const { return renderPass_.get(); }
-    uint32_t imageCount() const { return swapchain_.imageCount(); }
-    uint32_t minImageCount() const { return swapchain_.minImageCount(); }
     VkExtent2D extent() const { return swapchain_.extent(); }
     uint64_t recreations() const { return recreations_; }
     void waitIdle();

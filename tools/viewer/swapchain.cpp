@@ -106,12 +106,12 @@ bool Swapchain::recreate(glm::uvec2 fallback) {
 
     // One image more than the minimum, so that acquiring rarely waits for
     // the presentation engine to let go of one.
-    minImageCount_ = caps.minImageCount + 1;
-    if (caps.maxImageCount) minImageCount_ = std::min(minImageCount_, caps.maxImageCount);
+    uint32_t minImageCount = caps.minImageCount + 1;
+    if (caps.maxImageCount) minImageCount = std::min(minImageCount, caps.maxImageCount);
 
     VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
     info.surface = surface_;
-    info.minImageCount = minImageCount_;
+    info.minImageCount = minImageCount;
     info.imageFormat = format_;
     info.imageColorSpace = colorSpace_;
     info.imageExtent = extent;

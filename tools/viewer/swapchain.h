@@ -33,7 +33,6 @@ public:
     // to the application). The device must be idle. False when the surface
     // has no area (a minimised window): there is then no swapchain.
     bool recreate(glm::uvec2 fallback);
-    bool valid() const { return swapchain_ != VK_NULL_HANDLE; }
 
     SwapStatus acquire(VkSemaphore signal, uint32_t& imageIndex);
     SwapStatus present(VkSemaphore wait, uint32_t imageIndex);
@@ -41,11 +40,9 @@ public:
     VkFormat format() const { return format_; }
     VkExtent2D extent() const { return extent_; }
     uint32_t imageCount() const { return uint32_t(images_.size()); }
-    uint32_t minImageCount() const { return minImageCount_; }
     VkImage image(uint32_t i) const { return images_[i]; }
     VkImageView view(uint32_t i) const { return views_[i]; }
     bool readable() const { return readable_; }  // images can be transfer sources
-    PresentMode presentMode() const { return mode_; }
 
 private:
     void destroyViews();
@@ -57,7 +54,6 @@ private:
     VkColorSpaceKHR colorSpace_ = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
     VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
     VkExtent2D extent_{0, 0};
-    uint32_t minImageCount_ = 2;
     bool readable_ = false;
     std::vector<VkImage> images_;
     std::vector<VkImageView> views_;

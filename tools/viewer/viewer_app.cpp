@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <system_error>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 #include "camera_rig.h"
+#include "common/tool_io.h"
 #include "controls.h"
 #include "engine/animation.h"
 #include "engine/context.h"
@@ -31,21 +33,31 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kMiB = 1024.0 * 1024.0;
-
-void checkWritable(const fs::path& output) {
-    if (!engine::canWriteImage(output))
-        throw engine::Error(output.string() + ": unknown image format (use .png, .jpg, ...)");
-    const fs::path directory = output.parent_path().empty() ? fs::path(".") : output.parent_path();
-    if (!fs::is_directory(directory))
-        throw engine::Error(output.string() + ": cannot write: directory " + directory.string() + " does not exist");
-}
+// How long a loop that has nothing to draw waits for events, in seconds:
+// long enough not to spin, short enough to notice a new swapchain at once.
+constexpr double kRetryWait = 0.01;
+// Tries (kRetryWait apart) a closing window gets to draw the frame for
+// --screenshot before the run gives up on it.
+constexpr uint32_t kClosingTries = 100;
 
 // The scene's path, once the screenshot's destination is known to be
 // writable: output problems are found before the work, not after it.
 const fs::path& checkedScreenshot(const ViewerOptions& options, const fs::path& scene) {
-    if (!options.screenshot.empty()) checkWritable(options.screenshot);
+    if (!options.screenshot.empty()) cli::requireWritableImage(options.screenshot);
     return scene;
 }
+
+void writeScreenshot(const fs::path& path, const engine::Pixels& pixels) {
+    engine::writeImage(path, pixels);
+    std::printf("screenshot: %s (%ux%u)\n", path.string().c_str(), pixels.width, pixels.height);
+}
+
+// Where one readback goes: the --screenshot file, a key's viewer-N.png, or
+// both, when the key is pressed for the frame that ends the run.
+struct ScreenshotRequest {
+    fs::path final;  // empty: none
+    fs::path key;    // empty: none
+};
 
 std::string windowTitle(const fs::path& scene) { return "reflect viewer: " + scene.filename().string(); }
 
@@ -86,7 +98,9 @@ private:
     void act(Action action, float aspect);
     void open(const fs::path& path, float aspect);
     void pose();
+    void takeScriptStep();
     OverlayModel overlayModel(const ProbeStatus& probes, VkExtent2D size);
+    fs::path nextKeyScreenshot();
     void writeFinishedScreenshots();
     void printSummary() const;
 
@@ -111,12 +125,13 @@ private:
     std::optional<double> posedAt_;  // the time the scene was last posed at; none: never
     bool restPose_ = true;           // as loaded, not yet posed by its animations
     std::string message_;
-    std::deque<fs::path> screenshotQueue_;  // destinations of readbacks in flight, oldest first
+    std::deque<ScreenshotRequest> screenshotQueue_;  // readbacks in flight, oldest first
     bool screenshotKey_ = false;
-    uint32_t screenshotNumber_ = 0;
+    uint32_t screenshotNumber_ = 0;  // the N of the last viewer-N.png taken or found there
+    size_t scriptStepsDone_ = 0;     // a frame that is not drawn comes round again
 
     FrameStats frameStats_, probeStats_, mainStats_;
-    uint64_t counted_ = 0;     // frames toward --frames (drawn, or skipped while minimised)
+    uint64_t counted_ = 0;     // frames toward --frames (drawn, or not drawn: see run())
     uint64_t presented_ = 0;
     uint64_t memoryAtQuarter_ = 0;
 };
@@ -139,7 +154,8 @@ Viewer::Viewer(const ViewerOptions& options)
     if (!options.scene.environment.empty()) renderer_->setPanorama(engine::readRadianceImage(options.scene.environment));
     presenter_ = std::make_unique<Presenter>(*context_, window_, options.presentMode, samples_);
     overlay_ = std::make_unique<Overlay>(*context_, window_, presenter_->overlayRenderPass(), Presenter::kFramesInFlight);
-    scene_ = uploadScene(*context_, *renderer_, std::move(initialScene_), scenePath_, options.scene);
+    scene_ = uploadScene(*context_, *renderer_, std::move(initialScene_), scenePath_, options.scene.anisotropy,
+                         options.scene.probes);
     const glm::uvec2 size = window_.framebufferSize();
     camera_.reset(scene_.gpu->scene(), &options.scene, size.y ? float(size.x) / float(size.y) : 1.0f);
     // Paused without --time: the rest pose, as render shows without --time.
@@ -169,12 +185,13 @@ void Viewer::open(const fs::path& path, float aspect) {
     }
     presenter_->waitIdle();  // frames in flight still draw the old scene
     try {
-        LoadedScene next = uploadScene(*context_, *renderer_, std::move(scene), path, options_.scene);
+        LoadedScene next = uploadScene(*context_, *renderer_, std::move(scene), path, options_.scene.anisotropy,
+                                       probesForDroppedScene(options_.scene.probes));
         scene_ = std::move(next);
     } catch (const std::exception& e) {
         message_ = e.what();
         std::fprintf(stderr, "viewer: %s\n", e.what());
-        renderer_->setProbes(*scene_.gpu, options_.scene.probes);  // they may name the scene that failed
+        renderer_->setProbes(*scene_.gpu, scene_.probes);  // they may name the scene that failed
         return;
     }
     message_.clear();
@@ -262,42 +279,76 @@ OverlayModel Viewer::overlayModel(const ProbeStatus& probes, VkExtent2D size) {
     return model;
 }
 
+// The first viewer-N.png that is not there yet: a session keeps the files
+// of the sessions before it.
+fs::path Viewer::nextKeyScreenshot() {
+    for (;;) {
+        fs::path path = "viewer-" + std::to_string(++screenshotNumber_) + ".png";
+        std::error_code error;  // a name that cannot be looked up is tried, and its failure said when written
+        if (!fs::exists(path, error)) return path;
+    }
+}
+
 void Viewer::writeFinishedScreenshots() {
     std::deque<engine::Pixels>& finished = presenter_->finishedReadbacks();
     while (!finished.empty() && !screenshotQueue_.empty()) {
-        engine::writeImage(screenshotQueue_.front(), finished.front());
-        std::printf("screenshot: %s (%ux%u)\n", screenshotQueue_.front().string().c_str(), finished.front().width,
-                    finished.front().height);
+        const ScreenshotRequest& request = screenshotQueue_.front();
+        if (!request.key.empty()) {
+            // A person's snapshot: a failure is said, and the session goes on.
+            try {
+                writeScreenshot(request.key, finished.front());
+            } catch (const std::exception& e) {
+                message_ = e.what();
+                std::fprintf(stderr, "viewer: %s\n", e.what());
+            }
+        }
+        // The run's result: a failure ends it (its directory was checked at the start).
+        if (!request.final.empty()) writeScreenshot(request.final, finished.front());
         finished.pop_front();
         screenshotQueue_.pop_front();
     }
+}
+
+// --script-*: every kScriptInterval frames toward --frames, the next step,
+// through the same paths as a person's resize, drop or key.
+void Viewer::takeScriptStep() {
+    if (counted_ == 0 || counted_ % kScriptInterval != 0) return;
+    const size_t step = size_t(counted_ / kScriptInterval - 1);
+    if (step < options_.scriptResize.size())
+        window_.setClientSize(options_.scriptResize[step].x, options_.scriptResize[step].y);
+    if (step != scriptStepsDone_) return;  // its drop and key were given when the frame first came round
+    if (step < options_.scriptDrop.size()) window_.input().drops.push_back(options_.scriptDrop[step]);
+    if (step < options_.scriptKeys.size()) window_.input().keys.push_back(options_.scriptKeys[step]);
+    ++scriptStepsDone_;
 }
 
 int Viewer::run() {
     const std::optional<uint64_t> frames = options_.frames;
     auto lastFrameStart = Clock::now();
     bool firstFrame = true, finalShotTaken = false;
-    size_t scriptDropsDone = 0;  // a frame that is not drawn comes round again
+    // Why the last iteration drew nothing (none: it drew), for a --screenshot
+    // that could not be taken.
+    const char* notDrawn = nullptr;
+    uint32_t closingTries = 0;
     for (;;) {
+        // A closing window still draws one frame for --screenshot, which a
+        // minimised one cannot: waiting for it to come back would never end.
         const bool closing = window_.shouldClose();
         if (closing && (options_.screenshot.empty() || finalShotTaken || presented_ == 0)) break;
+        if (closing && window_.minimised()) {
+            notDrawn = "the window was minimised";
+            break;
+        }
+        if (closing && closingTries >= kClosingTries) break;
         if (frames && counted_ >= *frames) break;
 
         window_.pollEvents();
-        if (counted_ % kScriptInterval == 0 && counted_ > 0) {
-            // Scripted steps go through the same paths as a person's.
-            const size_t step = size_t(counted_ / kScriptInterval - 1);
-            if (step < options_.scriptResize.size())
-                window_.setClientSize(options_.scriptResize[step].x, options_.scriptResize[step].y);
-            if (step < options_.scriptDrop.size() && step == scriptDropsDone) {
-                window_.input().drops.push_back(options_.scriptDrop[step]);
-                ++scriptDropsDone;
-            }
-        }
+        takeScriptStep();
         if (window_.minimised()) {
             // Nothing to draw into: wait for the window to come back, but a
             // --frames run keeps counting so that it always ends.
-            window_.waitEvents(frames ? 0.01 : 0.25);
+            notDrawn = "the window was minimised";
+            window_.waitEvents(frames ? kRetryWait : 0.25);
             if (frames) ++counted_;
             window_.clearInput();
             continue;
@@ -311,7 +362,17 @@ int Viewer::run() {
         handleInput(float(seconds), aspect);
 
         std::optional<Presenter::Frame> frame = presenter_->begin();
-        if (!frame) continue;  // a new swapchain, or none while minimised: try again
+        if (!frame) {
+            // A new swapchain, or none for now: try again after a moment, not
+            // at once. Counted like a minimised frame, for the same reason,
+            // and a closing window only tries so often.
+            notDrawn = "no swapchain image could be acquired";
+            window_.waitEvents(kRetryWait);
+            if (frames) ++counted_;
+            if (closing) ++closingTries;
+            continue;
+        }
+        notDrawn = nullptr;
         const auto frameStart = Clock::now();
         if (!firstFrame) frameStats_.add(std::chrono::duration<double, std::milli>(frameStart - lastFrameStart).count());
         lastFrameStart = frameStart;
@@ -334,12 +395,13 @@ int Viewer::run() {
         renderer_->record(frame->cmd, frame->slot, frame->target, *scene_.gpu, view, settings_);
 
         const bool lastFrame = frames && counted_ + 1 == *frames;
-        const bool finalShot = !options_.screenshot.empty() && (lastFrame || closing);
-        if (finalShot) screenshotQueue_.push_back(options_.screenshot);
-        if (screenshotKey_) screenshotQueue_.push_back("viewer-" + std::to_string(++screenshotNumber_) + ".png");
-        const bool readBack = finalShot || screenshotKey_;
+        ScreenshotRequest shot;
+        if (!options_.screenshot.empty() && (lastFrame || closing)) shot.final = options_.screenshot;
+        if (screenshotKey_) shot.key = nextKeyScreenshot();
         screenshotKey_ = false;
-        finalShotTaken = finalShotTaken || finalShot;
+        finalShotTaken = finalShotTaken || !shot.final.empty();
+        const bool readBack = !shot.final.empty() || !shot.key.empty();
+        if (readBack) screenshotQueue_.push_back(std::move(shot));
         presenter_->end(showPanel_ || showHelp_ ? [&](VkCommandBuffer cmd) { overlay_->record(cmd); }
                                                 : std::function<void(VkCommandBuffer)>(),
                         readBack);
@@ -355,7 +417,10 @@ int Viewer::run() {
     presenter_->waitIdle();
     writeFinishedScreenshots();
     if (!options_.screenshot.empty() && !finalShotTaken)
-        throw engine::Error(options_.screenshot + ": not written: no frame was presented");
+        throw engine::Error(options_.screenshot + ": not written: " +
+                            (presented_ == 0 ? std::string("no frame was presented")
+                                             : std::string("the last frame could not be captured") +
+                                                   (notDrawn ? std::string(" (") + notDrawn + ")" : "")));
 
     if (options_.reportMemory) {
         const uint64_t end = residentMemoryBytes();

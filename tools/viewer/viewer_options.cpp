@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include "controls.h"
+
 namespace viewer {
 namespace {
 
@@ -20,6 +22,12 @@ std::vector<glm::uvec2> parseSizes(const std::string& option, const std::string&
         start = comma + 1;
     }
     return sizes;
+}
+
+KeyPress parseKey(const std::string& option, const std::string& text) {
+    if (std::optional<KeyPress> press = keyPressNamed(text)) return *press;
+    throw cli::UsageError(option + " expects a key as the help names it (P, F12, Shift+G, Space, Esc, ...), not '" +
+                          text + "'");
 }
 
 }  // namespace
@@ -57,6 +65,9 @@ The window, and runs without a person:
                          frames (for tests)
   --script-drop FILE     open FILE as if dropped on the window, after 8 frames;
                          repeated, one every 8 frames (for tests)
+  --script-key KEY       press KEY, named as in the key help (P, Shift+G, Esc,
+                         ...), after 8 frames; repeated, one every 8 frames
+                         (for tests)
   --report-memory        print the resident memory at frame N/4 and at exit
   -h, --help             this text
   --version              the version
@@ -88,6 +99,7 @@ ViewerOptions parseViewerOptions(int argc, const char* const* argv) {
         else if (arg == "--report-memory") o.reportMemory = true;
         else if (arg == "--script-resize") o.scriptResize = parseSizes(arg, value());
         else if (arg == "--script-drop") o.scriptDrop.push_back(value());
+        else if (arg == "--script-key") o.scriptKeys.push_back(parseKey(arg, value()));
         else if (!shared.parse(arg, value)) throw cli::UsageError("unknown option " + arg + " (see --help)");
     }
     shared.finish();

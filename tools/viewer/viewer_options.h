@@ -12,6 +12,7 @@
 
 #include "common/cli_values.h"
 #include "common/scene_options.h"
+#include "input.h"
 
 namespace viewer {
 
@@ -35,6 +36,7 @@ struct ViewerOptions {
     bool reportMemory = false;
     std::vector<glm::uvec2> scriptResize;  // window sizes, one every kScriptInterval frames
     std::vector<std::string> scriptDrop;   // files dropped on the window, one every kScriptInterval frames
+    std::vector<KeyPress> scriptKeys;      // keys pressed, one every kScriptInterval frames
     bool help = false;
     bool version = false;
 };

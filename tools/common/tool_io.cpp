@@ -1,0 +1,27 @@
+#include "common/tool_io.h"
+
+#include <cstdio>
+#include <string>
+
+#include "engine/error.h"
+#include "engine/image_io.h"
+#include "engine/renderer.h"
+
+namespace cli {
+
+void requireWritableImage(const std::filesystem::path& path) {
+    namespace fs = std::filesystem;
+    if (!engine::canWriteImage(path)) throw engine::Error(path.string() + ": unknown image format (use .png, .jpg, ...)");
+    const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    if (!fs::is_directory(directory))
+        throw engine::Error(path.string() + ": cannot write: directory " + directory.string() + " does not exist");
+}
+
+void printSceneWarnings(const engine::Scene& scene) {
+    for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    if (scene.lightInstances.size() > engine::Renderer::kMaxLights)
+        std::fprintf(stderr, "warning: the scene has %zu lights; the first %u are used\n", scene.lightInstances.size(),
+                     engine::Renderer::kMaxLights);
+}
+
+}  // namespace cli

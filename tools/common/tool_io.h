@@ -1,0 +1,20 @@
+#pragma once
+// What render and viewer both say about their files: whether an image can
+// be written where asked, before any work is done; and what was not quite
+// right in a scene just loaded.
+
+#include <filesystem>
+
+#include "engine/scene.h"
+
+namespace cli {
+
+// Throws engine::Error (one line, naming `path`) when its extension is no
+// image format the engine writes, or its directory does not exist.
+void requireWritableImage(const std::filesystem::path& path);
+
+// The loader's warnings, and the lights beyond those the renderer shades,
+// one "warning: ..." line each on stderr.
+void printSceneWarnings(const engine::Scene& scene);
+
+}  // namespace cli
