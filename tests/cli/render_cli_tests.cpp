@@ -24,13 +24,6 @@ test::ToolResult render(const std::string& arguments) { return test::runTool(ren
 
 size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
 
-// A valid one-triangle scene, for tests that need one.
-const char* kTriangleGltf = R"({"asset":{"version":"2.0"},
-  "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
-  "bufferViews":[{"buffer":0,"byteLength":36}],
-  "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
-  "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
-  "nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})";
 
 TEST(RenderCli, HelpAndVersionExitZero) {
     auto help = render("--help");
@@ -122,7 +115,7 @@ TEST_P(RenderCliBadInput, ExitsOneWithOneLineAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Inputs, RenderCliBadInput,
     testing::Values(BadInput{"missing", "nothing-here.gltf", "", "nothing-here.gltf"},
-                    BadInput{"truncated", "truncated.gltf", std::string(kTriangleGltf).substr(0, 120), "truncated.gltf"},
+                    BadInput{"truncated", "truncated.gltf", std::string(test::kTriangleGltf).substr(0, 120), "truncated.gltf"},
                     BadInput{"not_gltf", "garbage.glb", "this is not a glb file at all", "garbage.glb"},
                     BadInput{"required_extension", "ext.gltf",
                              std::string(R"({"asset":{"version":"2.0"},"extensionsRequired":["KHR_draco_mesh_compression"],)"
@@ -133,7 +126,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(RenderCli, UnwritableOutputIsAnError) {
     fs::path dir = test::outputDir("cli_unwritable");
     fs::path scene = dir / "triangle.gltf";
-    std::ofstream(scene) << kTriangleGltf;
+    std::ofstream(scene) << test::kTriangleGltf;
     auto result = render("'" + scene.string() + "' -o /nonexistent-directory/out.png --width 16 --height 16");
     EXPECT_EQ(result.exitCode, 1);
     EXPECT_EQ(lineCount(result.err), 1u) << result.err;
@@ -158,7 +151,7 @@ TEST(RenderCli, AFailedWriteLeavesNoFileBehind) {
 
 TEST(RenderCli, LightsBeyondTheLimitAreNamedInAWarning) {
     fs::path dir = test::outputDir("cli_many_lights");
-    std::string json = kTriangleGltf;
+    std::string json = test::kTriangleGltf;
     std::string lights, lightNodes;
     for (int i = 0; i < 9; ++i) {
         lights += std::string(i ? "," : "") + R"({"type":"directional","intensity":0.1})";
@@ -213,7 +206,7 @@ TEST(RenderCli, TimeMovesTheDefaultScenesAnimation) {
 TEST(RenderCli, CameraIndexOutOfRangeIsAnError) {
     fs::path dir = test::outputDir("cli_camera");
     fs::path scene = dir / "triangle.gltf";
-    std::ofstream(scene) << kTriangleGltf;
+    std::ofstream(scene) << test::kTriangleGltf;
     auto result = render("'" + scene.string() + "' -o '" + (dir / "out.png").string() + "' --camera 3");
     EXPECT_EQ(result.exitCode, 1);
     EXPECT_NE(result.err.find("camera"), std::string::npos) << result.err;
@@ -267,7 +260,7 @@ TEST(RenderCli, HighDynamicRangePanoramasKeepTheirFullRange) {
     // without tone mapping, is 0.5 in linear light; NaN and infinite texels
     // in the file must not spread.
     const fs::path dir = test::outputDir("cli_hdr_panorama");
-    std::ofstream(dir / "triangle.gltf") << kTriangleGltf;
+    std::ofstream(dir / "triangle.gltf") << test::kTriangleGltf;
     for (const char* name : {"bright.exr", "bright.hdr"}) {
         const int width = 64, height = 32;
         std::vector<float> texels(size_t(width) * height * 3, 4.0f);

@@ -73,6 +73,10 @@ engine::Pixels render(const engine::Scene& scene, const engine::View& view, cons
 std::filesystem::path writeGltf(const std::filesystem::path& dir, const std::string& name, const std::string& json);
 std::string base64(const void* data, size_t size);
 
+// A valid glTF of one triangle (no camera, no light), for tests that need
+// any scene at all.
+extern const char* const kTriangleGltf;
+
 glm::vec3 pixelLinear(const engine::Pixels& p, uint32_t x, uint32_t y);  // sRGB bytes decoded to linear
 glm::vec3 pixelBytes(const engine::Pixels& p, uint32_t x, uint32_t y);   // raw 0..255
 float srgbToLinear(float byteValue);

@@ -106,13 +106,6 @@ TEST(ViewerRun, MemoryDoesNotGrowOverHundredsOfFrames) {
     EXPECT_LT(std::stod(growth[1]), 6.0) << result.out;
 }
 
-// A valid one-triangle scene (no camera, no light: framed, with the key light).
-const char* kTriangleGltf = R"({"asset":{"version":"2.0"},
-  "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
-  "bufferViews":[{"buffer":0,"byteLength":36}],
-  "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
-  "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
-  "nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})";
 
 // Files dropped on the window (scripted, through the same path as a real
 // drop): what cannot be opened is one line on stderr and leaves the scene
@@ -122,7 +115,7 @@ TEST(ViewerRun, DroppedFilesOpenOrLeaveTheSceneAsItWas) {
     const fs::path dir = test::outputDir("viewer_drop");
     std::ofstream(dir / "broken.gltf") << "{ this is not json";
     std::ofstream(dir / "notes.txt") << "not a scene";
-    std::ofstream(dir / "triangle.gltf") << kTriangleGltf;
+    std::ofstream(dir / "triangle.gltf") << test::kTriangleGltf;
     const std::string common = " --frames 24 --pause --no-overlay --width 160 --height 120 --probe-size 16 --validate";
 
     const test::ToolResult plain = test::runViewer("--screenshot " + quoted(dir / "plain.png") + common);
@@ -149,7 +142,7 @@ TEST(ViewerRun, DroppedFilesOpenOrLeaveTheSceneAsItWas) {
 TEST(ViewerRun, ProbeNodesOfTheFirstSceneDoNotStopADrop) {
     REQUIRE_XVFB();
     const fs::path dir = test::outputDir("viewer_drop_probes");
-    std::ofstream(dir / "triangle.gltf") << kTriangleGltf;
+    std::ofstream(dir / "triangle.gltf") << test::kTriangleGltf;
     const std::string common = " --frames 16 --pause --no-overlay --width 160 --height 120 --probe-size 16 --validate"
                                " --script-drop " + quoted(dir / "triangle.gltf");
 
