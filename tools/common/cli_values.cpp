@@ -5,6 +5,18 @@
 
 namespace cli {
 
+void forEachArgument(int argc, const char* const* argv,
+                     const std::function<bool(const std::string& arg, const std::function<std::string()>& value)>& take) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc || argv[i + 1][0] == '\0') throw UsageError(arg + " needs a value");
+            return argv[++i];
+        };
+        if (!take(arg, value)) throw UsageError("unknown option " + arg + " (see --help)");
+    }
+}
+
 float parseFloat(const std::string& option, const std::string& text) {
     float value = 0.0f;
     auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);

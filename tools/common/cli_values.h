@@ -2,6 +2,7 @@
 // Reading option values from a command line. Every failure is a UsageError
 // whose message names the option and the text it could not use.
 
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,12 @@ namespace cli {
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
+
+// Walks argv: `take(arg, value)` handles each argument, calling value() to
+// read the option's value (a UsageError when there is none), and returns
+// false for an option it does not know, which is then a UsageError.
+void forEachArgument(int argc, const char* const* argv,
+                     const std::function<bool(const std::string& arg, const std::function<std::string()>& value)>& take);
 
 float parseFloat(const std::string& option, const std::string& text);
 long parseInt(const std::string& option, const std::string& text, long min, long max);

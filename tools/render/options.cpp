@@ -3,19 +3,15 @@
 RenderOptions parseOptions(int argc, char** argv) {
     RenderOptions o;
     cli::SceneOptionParser shared(o.scene);
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc || argv[i + 1][0] == '\0') throw cli::UsageError(arg + " needs a value");
-            return argv[++i];
-        };
+    cli::forEachArgument(argc, argv, [&](const std::string& arg, const std::function<std::string()>& value) {
         if (arg == "-h" || arg == "--help") o.help = true;
         else if (arg == "--version") o.version = true;
         else if (arg == "-o" || arg == "--output") o.output = value();
         else if (arg == "--dump-probe") o.dumpProbe = value();
         else if (arg == "--dump-environment") o.dumpEnvironment = value();
-        else if (!shared.parse(arg, value)) throw cli::UsageError("unknown option " + arg + " (see --help)");
-    }
+        else return shared.parse(arg, value);
+        return true;
+    });
     shared.finish();
     return o;
 }

@@ -78,12 +78,7 @@ The window, and runs without a person:
 ViewerOptions parseViewerOptions(int argc, const char* const* argv) {
     ViewerOptions o;
     cli::SceneOptionParser shared(o.scene);
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc || argv[i + 1][0] == '\0') throw cli::UsageError(arg + " needs a value");
-            return argv[++i];
-        };
+    cli::forEachArgument(argc, argv, [&](const std::string& arg, const std::function<std::string()>& value) {
         if (arg == "-h" || arg == "--help") o.help = true;
         else if (arg == "--version") o.version = true;
         else if (arg == "--frames") o.frames = uint32_t(cli::parseInt(arg, value(), 1, 100000000));
@@ -100,8 +95,9 @@ ViewerOptions parseViewerOptions(int argc, const char* const* argv) {
         else if (arg == "--script-resize") o.scriptResize = parseSizes(arg, value());
         else if (arg == "--script-drop") o.scriptDrop.push_back(value());
         else if (arg == "--script-key") o.scriptKeys.push_back(parseKey(arg, value()));
-        else if (!shared.parse(arg, value)) throw cli::UsageError("unknown option " + arg + " (see --help)");
-    }
+        else return shared.parse(arg, value);
+        return true;
+    });
     shared.finish();
     return o;
 }
