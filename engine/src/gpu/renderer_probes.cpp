@@ -101,7 +101,12 @@ void Renderer::warmUp(const GpuScene& scene) {
     const bool probes = hasProbesFor(scene);
     std::unique_ptr<EnvironmentProbe> probe;
     if (probes) probe = std::make_unique<EnvironmentProbe>(context_, 8);
-    warming_ = true;
+    // Until the end of this scope, even when recording throws.
+    struct Warming {
+        bool& flag;
+        explicit Warming(bool& f) : flag(f) { flag = true; }
+        ~Warming() { flag = false; }
+    } warming(warming_);
     OneShotCommands commands(context_);
     commands.run([&](VkCommandBuffer cmd) {
         if (probe) recordProbeUpdate(cmd, 0, *probe, view.eye, -1, 1, scene, view, settings);
@@ -109,7 +114,6 @@ void Renderer::warmUp(const GpuScene& scene) {
         collectDraws(scene, view.projection * view.view, view.view, -1);
         recordMainPass(cmd, 0, target, scene, probes);
     });
-    warming_ = false;
 }
 
 }  // namespace engine
