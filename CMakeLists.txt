@@ -1,44 +1,44 @@
 cmake_minimum_required(VERSION 3.25)
-project(reflect VERSION 0.1.0 LANGUAGES CXX)
+project(reflect VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Vulkan glTF 2.0 renderer with live environment reflections, on a GPU or on none")
+
+option(REFLECT_BUILD_TESTS "Build the test suite (needs GoogleTest)" ON)
+option(REFLECT_BUILD_VIEWER "Build the windowed viewer (needs GLFW and Dear ImGui)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# A default for single-configuration generators; a build type the user gave
+# is kept.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  set_property(CACHE CMAKE_BUILD_TYPE PROPERTY STRINGS Debug Release RelWithDebInfo MinSizeRel)
 endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(ReflectCompileOptions)
 
 find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
-find_package(GTest REQUIRED)
-# The viewer's window and overlay. Debian's libimgui-dev has no CMake config,
-# only a pkg-config file; its libimgui.a already holds the GLFW and Vulkan
-# backends, whose headers live in backends/.
-find_package(glfw3 3.3 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-find_path(IMGUI_BACKENDS_DIR imgui_impl_vulkan.h PATHS ${IMGUI_INCLUDE_DIRS} PATH_SUFFIXES backends NO_DEFAULT_PATH REQUIRED)
+include(OpenImageIOFixup)
 
-# Debian's OpenImageIO config names /usr/include/opencv4, which exists only
-# when libopencv-dev is installed: drop include paths that are not there.
-get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-set(_oiio_existing)
-foreach(_dir IN LISTS _oiio_includes)
-  if(EXISTS "${_dir}")
-    list(APPEND _oiio_existing "${_dir}")
-  endif()
-endforeach()
-set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
-
-# -Wmissing-field-initializers fires on every `VkFoo info{sType}`; GCC 12's
-# -Wrestrict reports std::string concatenation falsely (GCC bug 105329).
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Wno-restrict)
+# The build tree has the installed layout: programs in bin/, their data (the
+# default scene) in share/reflect/, which they find relative to themselves.
+set(REFLECT_BUILD_BINDIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(REFLECT_BUILD_DATADIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/reflect)
+file(RELATIVE_PATH REFLECT_DATA_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/reflect)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
+add_subdirectory(scenes)
 add_subdirectory(tools)
 
-enable_testing()
-add_subdirectory(tests)
+if(REFLECT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(ReflectPackage)

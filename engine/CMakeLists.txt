@@ -1,12 +1,26 @@
 # engine_scene: CPU only (glTF loading, image files, camera maths); no Vulkan in it.
 file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp src/view/*.cpp src/util/*.cpp)
 add_library(engine_scene STATIC ${SCENE_SOURCES})
-target_include_directories(engine_scene PUBLIC include PRIVATE src)
+target_include_directories(engine_scene
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/reflect>
+  PRIVATE src)
 target_compile_definitions(engine_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_link_libraries(engine_scene PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
+reflect_compile_options(engine_scene)
 
 # engine: the Vulkan renderer both tools drive.
 file(GLOB GPU_SOURCES CONFIGURE_DEPENDS src/gpu/*.cpp)
 add_library(engine STATIC ${GPU_SOURCES})
-target_include_directories(engine PUBLIC include PRIVATE src)
-target_link_libraries(engine PUBLIC engine_scene Vulkan::Vulkan PRIVATE shaders)
+target_include_directories(engine PRIVATE src)
+# The embedded SPIR-V is compiled in: nothing of it is installed.
+target_link_libraries(engine PUBLIC engine_scene Vulkan::Vulkan PRIVATE $<BUILD_INTERFACE:shaders>)
+reflect_compile_options(engine)
+
+# Installed as libreflect_scene.a and libreflect_engine.a, imported as
+# reflect::scene and reflect::engine, headers as <engine/...> under
+# include/reflect.
+set_target_properties(engine_scene PROPERTIES OUTPUT_NAME reflect_scene EXPORT_NAME scene)
+set_target_properties(engine PROPERTIES OUTPUT_NAME reflect_engine EXPORT_NAME engine)
+install(TARGETS engine_scene engine EXPORT reflectTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
+install(DIRECTORY include/engine DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reflect COMPONENT development)

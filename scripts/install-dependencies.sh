@@ -1,10 +1,11 @@
 #!/bin/sh
-# Installs what building and testing need, from Debian 12's packages. Run as root.
+# Installs what building, testing and packaging need (file and dpkg-dev are
+# what cpack -G DEB uses), from Debian 12's packages. Run as root.
 set -eu
 export DEBIAN_FRONTEND=noninteractive
 apt-get update
 apt-get install -y --no-install-recommends \
-  build-essential cmake ninja-build pkg-config \
+  build-essential cmake ninja-build pkg-config file \
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers glslang-tools \
-  libglm-dev libtinygltf-dev libopenimageio-dev libgtest-dev \
+  libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools libgtest-dev \
   libglfw3-dev libimgui-dev xvfb xauth

@@ -1,3 +1,4 @@
+find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # What the tests need to find, compiled in. The test support library also
@@ -9,13 +10,19 @@ set(TEST_DEFINITIONS
   REFLECT_MESA_SHADER_CACHE="${CMAKE_BINARY_DIR}/mesa-shader-cache"
   REFLECT_RENDER_TOOL="$<TARGET_FILE:render>"
   REFLECT_MAKE_SCENE_TOOL="$<TARGET_FILE:make_default_scene>"
-  REFLECT_NORMALMAP_TOOL="$<TARGET_FILE:normalmap>")
+  REFLECT_NORMALMAP_TOOL="$<TARGET_FILE:normalmap>"
+  REFLECT_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  REFLECT_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  REFLECT_CMAKE_GENERATOR="${CMAKE_GENERATOR}"
+  REFLECT_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
+  REFLECT_VIEWER_BUILT=$<BOOL:${REFLECT_BUILD_VIEWER}>)
 
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(test_support PUBLIC support)
 target_link_libraries(test_support PUBLIC engine GTest::gtest OpenImageIO::OpenImageIO)
 target_compile_definitions(test_support PUBLIC ${TEST_DEFINITIONS})
+reflect_compile_options(test_support)
 
 file(GLOB loader_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loader/*.cpp)
 add_executable(loader_tests ${loader_sources})
@@ -23,23 +30,31 @@ target_link_libraries(loader_tests PRIVATE engine_scene GTest::gtest_main)
 # Unit tests of the loader's internal pieces (tangent generation) see its sources.
 target_include_directories(loader_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(loader_tests PRIVATE ${TEST_DEFINITIONS})
+reflect_compile_options(loader_tests)
 gtest_discover_tests(loader_tests PROPERTIES TIMEOUT 120)
 
 foreach(suite render cli)
   file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
   add_executable(${suite}_tests ${suite_sources})
   target_link_libraries(${suite}_tests PRIVATE test_support GTest::gtest_main TinyGLTF::TinyGLTF)
+  reflect_compile_options(${suite}_tests)
   gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
-add_dependencies(cli_tests render make_default_scene normalmap)
+add_dependencies(cli_tests render make_default_scene normalmap render_benchmark)
+if(REFLECT_BUILD_VIEWER)
+  add_dependencies(cli_tests viewer)
+endif()
 
-# The viewer: its command line, cameras and statistics directly (viewer_core),
-# and the program as a user runs it, in a window under Xvfb on lavapipe. The
-# prefix lets `ctest -R viewer` pick these out.
-file(GLOB viewer_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
-add_executable(viewer_tests ${viewer_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_tool.cpp)
-target_include_directories(viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(viewer_tests PRIVATE viewer_core test_support GTest::gtest_main)
-target_compile_definitions(viewer_tests PRIVATE REFLECT_VIEWER_TOOL="$<TARGET_FILE:viewer>")
-add_dependencies(viewer_tests viewer render)
-gtest_discover_tests(viewer_tests TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+if(REFLECT_BUILD_VIEWER)
+  # The viewer: its command line, cameras and statistics directly (viewer_core),
+  # and the program as a user runs it, in a window under Xvfb on lavapipe. The
+  # prefix lets `ctest -R viewer` pick these out.
+  file(GLOB viewer_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
+  add_executable(viewer_tests ${viewer_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_tool.cpp)
+  target_include_directories(viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+  target_link_libraries(viewer_tests PRIVATE viewer_core test_support GTest::gtest_main)
+  target_compile_definitions(viewer_tests PRIVATE REFLECT_VIEWER_TOOL="$<TARGET_FILE:viewer>")
+  reflect_compile_options(viewer_tests)
+  add_dependencies(viewer_tests viewer render)
+  gtest_discover_tests(viewer_tests TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()

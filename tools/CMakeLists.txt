@@ -1,49 +1,50 @@
-file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
-add_executable(render ${RENDER_SOURCES})
-target_link_libraries(render PRIVATE engine tool_common tool_io)
-target_compile_definitions(render PRIVATE
-  REFLECT_VERSION="${PROJECT_VERSION}"
-  REFLECT_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/default/default.gltf")
-
-file(GLOB MAKE_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_default_scene/*.cpp)
-add_executable(make_default_scene ${MAKE_SCENE_SOURCES})
-target_link_libraries(make_default_scene PRIVATE engine TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
-
-add_executable(render_benchmark benchmark/main.cpp)
-
-add_executable(normalmap normalmap/main.cpp)
-target_link_libraries(normalmap PRIVATE engine_scene)
+# The programs are built into bin/, beside the share/ folder their data is in.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${REFLECT_BUILD_BINDIR})
 
 # What the command-line tools share: option values, the scene and camera
-# options render and viewer both take, and how they pick the first view.
+# options render and viewer both take, how they pick the first view, and
+# where their data is.
 file(GLOB TOOL_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
 list(REMOVE_ITEM TOOL_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/common/tool_io.cpp)
 add_library(tool_common STATIC ${TOOL_COMMON_SOURCES})
 target_include_directories(tool_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tool_common PUBLIC engine_scene)
+target_compile_definitions(tool_common PRIVATE REFLECT_DATA_FROM_BINDIR="${REFLECT_DATA_FROM_BINDIR}")
+reflect_compile_options(tool_common)
 
 # tool_io: the output-path checks and scene warnings both tools print. Apart
 # from tool_common because it reads the renderer's light limit, and so needs
 # the engine (and Vulkan), which the viewer's tested core does without.
 add_library(tool_io STATIC common/tool_io.cpp)
 target_link_libraries(tool_io PUBLIC tool_common engine)
+reflect_compile_options(tool_io)
 
-# viewer_core: the viewer's parts that need neither a window nor a device
-# (its command line, keys, cameras, frame statistics), which viewer_tests
-# test directly. The key table names GLFW's key codes, from its header alone.
-add_library(viewer_core STATIC
-  viewer/viewer_options.cpp viewer/controls.cpp viewer/orbit_camera.cpp viewer/camera_rig.cpp viewer/frame_stats.cpp)
-target_include_directories(viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
-target_include_directories(viewer_core SYSTEM PRIVATE $<TARGET_PROPERTY:glfw,INTERFACE_INCLUDE_DIRECTORIES>)
-target_link_libraries(viewer_core PUBLIC tool_common engine_scene)
+# The installed programs carry the project's name, so that none collides
+# with another program on a user's PATH.
+file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+add_executable(render ${RENDER_SOURCES})
+set_target_properties(render PROPERTIES OUTPUT_NAME reflect-render)
+target_link_libraries(render PRIVATE engine tool_common tool_io)
+target_compile_definitions(render PRIVATE REFLECT_VERSION="${PROJECT_VERSION}")
+reflect_compile_options(render)
 
-# The windowed viewer. libimgui.a holds the GLFW and Vulkan backends, so glfw
-# and Vulkan follow it on the link line.
-add_executable(viewer
-  viewer/main.cpp viewer/viewer_app.cpp viewer/loaded_scene.cpp viewer/window.cpp
-  viewer/swapchain.cpp viewer/presenter.cpp viewer/overlay.cpp)
-target_include_directories(viewer SYSTEM PRIVATE ${IMGUI_BACKENDS_DIR})
-target_link_libraries(viewer PRIVATE viewer_core tool_io engine PkgConfig::IMGUI glfw Vulkan::Vulkan)
-target_compile_definitions(viewer PRIVATE
-  REFLECT_VERSION="${PROJECT_VERSION}"
-  REFLECT_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/default/default.gltf")
+add_executable(render_benchmark benchmark/main.cpp)
+set_target_properties(render_benchmark PROPERTIES OUTPUT_NAME reflect-benchmark)
+reflect_compile_options(render_benchmark)
+
+add_executable(normalmap normalmap/main.cpp)
+set_target_properties(normalmap PROPERTIES OUTPUT_NAME reflect-normalmap)
+target_link_libraries(normalmap PRIVATE engine_scene)
+reflect_compile_options(normalmap)
+
+install(TARGETS render render_benchmark normalmap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+
+# The default scene's generator, a tool of the project's own (not installed).
+file(GLOB MAKE_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_default_scene/*.cpp)
+add_executable(make_default_scene ${MAKE_SCENE_SOURCES})
+target_link_libraries(make_default_scene PRIVATE engine TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
+reflect_compile_options(make_default_scene)
+
+if(REFLECT_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()

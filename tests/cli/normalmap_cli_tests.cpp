@@ -34,7 +34,7 @@ engine::Image asImage(engine::Pixels pixels) { return {"", pixels.width, pixels.
 TEST(NormalmapCli, HelpExitsZero) {
     auto help = normalmap("--help");
     EXPECT_EQ(help.exitCode, 0);
-    EXPECT_EQ(help.out.rfind("usage: normalmap", 0), 0u) << help.out;
+    EXPECT_EQ(help.out.rfind("usage: reflect-normalmap", 0), 0u) << help.out;
     EXPECT_TRUE(help.err.empty()) << help.err;
 }
 
@@ -77,7 +77,7 @@ TEST(NormalmapCli, UnreadableInputOrUnwritableOutputExitsOneWithOneLine) {
         auto result = normalmap(args);
         EXPECT_EQ(result.exitCode, 1) << args;
         EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;
-        EXPECT_EQ(result.err.rfind("normalmap: ", 0), 0u) << args << ": " << result.err;
+        EXPECT_EQ(result.err.rfind("reflect-normalmap: ", 0), 0u) << args << ": " << result.err;
     }
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
@@ -89,7 +89,7 @@ TEST(NormalmapCli, UsageErrorsExitTwoWithOneLine) {
         auto result = normalmap(args);
         EXPECT_EQ(result.exitCode, 2) << args;
         EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;
-        EXPECT_EQ(result.err.rfind("normalmap: ", 0), 0u) << args << ": " << result.err;
+        EXPECT_EQ(result.err.rfind("reflect-normalmap: ", 0), 0u) << args << ": " << result.err;
     }
 }
 

@@ -28,10 +28,10 @@ size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(
 TEST(RenderCli, HelpAndVersionExitZero) {
     auto help = render("--help");
     EXPECT_EQ(help.exitCode, 0);
-    EXPECT_NE(help.out.find("usage: render"), std::string::npos);
+    EXPECT_NE(help.out.find("usage: reflect-render"), std::string::npos);
     auto version = render("--version");
     EXPECT_EQ(version.exitCode, 0);
-    EXPECT_NE(version.out.find("render (reflect)"), std::string::npos);
+    EXPECT_NE(version.out.find("reflect-render "), std::string::npos);
 }
 
 TEST(RenderCli, DefaultSceneRendersWithTimingLineAndSilentValidation) {
@@ -80,7 +80,7 @@ TEST(RenderCli, UsageErrorsExitTwoWithOneLine) {
         auto result = render(args);
         EXPECT_EQ(result.exitCode, 2) << args;
         EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;
-        EXPECT_EQ(result.err.rfind("render: ", 0), 0u) << args << ": " << result.err;
+        EXPECT_EQ(result.err.rfind("reflect-render: ", 0), 0u) << args << ": " << result.err;
     }
 }
 
@@ -120,7 +120,12 @@ INSTANTIATE_TEST_SUITE_P(
                     BadInput{"required_extension", "ext.gltf",
                              std::string(R"({"asset":{"version":"2.0"},"extensionsRequired":["KHR_draco_mesh_compression"],)"
                                          R"("extensionsUsed":["KHR_draco_mesh_compression"]})"),
-                             "KHR_draco_mesh_compression"}),
+                             "KHR_draco_mesh_compression"},
+                    // glTF 1.0 keeps its objects in dictionaries keyed by id.
+                    BadInput{"gltf_1_0", "old.gltf",
+                             R"({"asset":{"version":"1.0"},"scene":"s","scenes":{"s":{"nodes":["n"]}},)"
+                             R"("nodes":{"n":{"meshes":["m"]}},"meshes":{"m":{"primitives":[]}}})",
+                             "glTF 1.0, which is not supported: convert it to glTF 2.0"}),
     [](const testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
 TEST(RenderCli, UnwritableOutputIsAnError) {

@@ -24,6 +24,13 @@ void expectFileError(const std::filesystem::path& path, const std::string& expec
     EXPECT_NE(message.find(expected), std::string::npos) << "expected \"" << expected << "\" in: " << message;
 }
 
+// The triangle document with its asset object replaced.
+std::string withAsset(const std::string& asset) {
+    std::string json = triangleModel().json();
+    const std::string original = R"("asset":{"version":"2.0"})";
+    return json.replace(json.find(original), original.size(), R"("asset":)" + asset);
+}
+
 }  // namespace
 
 TEST(Documents, ExternalBufferFile) {
@@ -88,6 +95,26 @@ TEST(DocumentErrors, DeeplyNestedJsonIsRejectedBeforeParsing) {
     const std::string json =
         R"({"asset":{"version":"2.0"},"extras":)" + std::string(100000, '[') + std::string(100000, ']') + "}";
     expectTextError(dir, json, "JSON nesting is deeper than 128 levels");
+}
+
+TEST(Documents, LaterMinorVersionsAndAMinVersionOfTwoPointZeroLoad) {
+    TempDir dir;
+    EXPECT_EQ(loadText(dir, withAsset(R"({"version":"2.1"})")).vertices.size(), 3u);
+    EXPECT_EQ(loadText(dir, withAsset(R"({"version":"2.0","minVersion":"2.0"})")).vertices.size(), 3u);
+}
+
+TEST(DocumentErrors, OtherVersionsAreRefusedSayingWhich) {
+    TempDir dir;
+    expectTextError(dir, withAsset(R"({"version":"1.0"})"),
+                    "is glTF 1.0, which is not supported: convert it to glTF 2.0");
+    expectTextError(dir, withAsset(R"({"version":"3.0"})"), "is glTF 3.0, which is not supported (only glTF 2.x is)");
+    expectTextError(dir, withAsset(R"({"version":"2.1","minVersion":"2.1"})"),
+                    "needs glTF 2.1 (asset.minVersion), and only glTF 2.0 is supported");
+    expectTextError(dir, withAsset(R"({"version":"2.0","minVersion":"3.0"})"), "needs glTF 3.0 (asset.minVersion)");
+    for (const char* version : {"2", "2.", ".0", "two", "2.0.1", "-2.0", ""})
+        expectTextError(dir, withAsset(R"({"version":")" + std::string(version) + R"("})"), "is not a glTF version");
+    expectTextError(dir, withAsset(R"({"version":"2.0","minVersion":"2.x"})"),
+                    "asset.minVersion '2.x' is not a glTF version");
 }
 
 TEST(DocumentErrors, MissingFiles) {

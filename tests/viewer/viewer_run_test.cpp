@@ -195,7 +195,7 @@ TEST(ViewerRun, AFailedKeyScreenshotIsAMessageAndTheSessionGoesOn) {
                      quoted(dir / "final.png"));
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_EQ(lineCount(result.err), 1u) << result.err;
-    EXPECT_EQ(result.err.rfind("viewer: viewer-1.png: cannot write", 0), 0u) << result.err;
+    EXPECT_EQ(result.err.rfind("reflect-viewer: viewer-1.png: cannot write", 0), 0u) << result.err;
     EXPECT_NE(result.out.find("17 frames presented"), std::string::npos) << result.out;
     EXPECT_TRUE(fs::exists(dir / "final.png"));
 }
@@ -208,7 +208,7 @@ TEST(ViewerRun, UnreadableSceneIsAnErrorBeforeAnyWindow) {
         const test::ToolResult result = test::runViewerWithoutDisplay(quoted(scene) + " --frames 1");
         EXPECT_EQ(result.exitCode, 1) << result.err;
         EXPECT_EQ(lineCount(result.err), 1u) << result.err;
-        EXPECT_EQ(result.err.rfind("viewer: ", 0), 0u) << result.err;
+        EXPECT_EQ(result.err.rfind("reflect-viewer: ", 0), 0u) << result.err;
         EXPECT_NE(result.err.find(scene.filename().string()), std::string::npos) << result.err;
     }
 }
@@ -229,10 +229,10 @@ TEST(ViewerRun, CommandLineMistakesExitTwoAndHelpExitsZero) {
     EXPECT_NE(unwritable.err.find("does not exist"), std::string::npos) << unwritable.err;
     const test::ToolResult help = test::runViewerWithoutDisplay("--help");
     EXPECT_EQ(help.exitCode, 0);
-    EXPECT_EQ(help.out.rfind("usage: viewer", 0), 0u);
+    EXPECT_EQ(help.out.rfind("usage: reflect-viewer", 0), 0u);
     const test::ToolResult version = test::runViewerWithoutDisplay("--version");
     EXPECT_EQ(version.exitCode, 0);
-    EXPECT_NE(version.out.find("viewer (reflect)"), std::string::npos);
+    EXPECT_NE(version.out.find("reflect-viewer "), std::string::npos);
 }
 
 }  // namespace

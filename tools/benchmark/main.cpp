@@ -1,4 +1,4 @@
-// render_benchmark: runs the render tool several times as a user would
+// reflect-benchmark: runs the render tool several times as a user would
 // (start to image on disk) and prints the median of each phase and of the
 // wall-clock time; with --baseline, runs that command as often, interleaved,
 // and prints the ratio, so that both see the same machine load.
@@ -25,7 +25,7 @@ std::string shellQuoted(const std::string& word) {
 
 void printUsage(FILE* to) {
     std::fprintf(to,
-                 "usage: render_benchmark [--runs N] [--baseline 'COMMAND'] -- RENDER [ARGS...]\n"
+                 "usage: reflect-benchmark [--runs N] [--baseline 'COMMAND'] -- RENDER [ARGS...]\n"
                  "Runs RENDER ARGS... N times (default 5) and prints medians; with --baseline,\n"
                  "runs COMMAND as often, interleaved, and prints the ratio of the wall times.\n");
 }
@@ -48,7 +48,7 @@ Run runCommand(const std::string& command, bool parsePhases) {
     auto start = std::chrono::steady_clock::now();
     FILE* pipe = popen((command + " 2>&1").c_str(), "r");
     if (!pipe) {
-        std::fprintf(stderr, "render_benchmark: cannot run %s\n", command.c_str());
+        std::fprintf(stderr, "reflect-benchmark: cannot run %s\n", command.c_str());
         std::exit(1);
     }
     std::string output;
@@ -57,7 +57,7 @@ Run runCommand(const std::string& command, bool parsePhases) {
     int status = pclose(pipe);
     run.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        std::fprintf(stderr, "render_benchmark: '%s' failed:\n%s", command.c_str(), output.c_str());
+        std::fprintf(stderr, "reflect-benchmark: '%s' failed:\n%s", command.c_str(), output.c_str());
         std::exit(1);
     }
     if (parsePhases) {
@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
         }
     }
     if (renderCommand.empty()) {
-        std::fprintf(stderr, "render_benchmark: no render command given (see --help)\n");
+        std::fprintf(stderr, "reflect-benchmark: no render command given (see --help)\n");
         return 2;
     }
 

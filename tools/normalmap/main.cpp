@@ -28,7 +28,7 @@ struct UsageError : std::runtime_error {
 };
 
 const char* usageText() {
-    return R"(usage: normalmap HEIGHT.png -o NORMAL.png [options]
+    return R"(usage: reflect-normalmap HEIGHT.png -o NORMAL.png [options]
 
 Turns a grey-scale height map (white = high; the red channel of a colour image)
 into a glTF tangent-space normal map: red = right, green = up in the image,
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     try {
         options = parseOptions(argc, argv);
     } catch (const UsageError& e) {
-        std::fprintf(stderr, "normalmap: %s\n", e.what());
+        std::fprintf(stderr, "reflect-normalmap: %s\n", e.what());
         return 2;
     }
     if (options.help) {
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
         run(options);
         return 0;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "normalmap: %s\n", e.what());
+        std::fprintf(stderr, "reflect-normalmap: %s\n", e.what());
         return 1;
     }
 }

@@ -26,6 +26,7 @@
 #include "engine/render_target.h"
 #include "engine/renderer.h"
 #include "engine/scene_loader.h"
+#include "common/data_files.h"
 #include "common/scene_view.h"
 #include "common/tool_io.h"
 #include "options.h"
@@ -60,7 +61,7 @@ void writeCubeDumps(const RenderOptions& options, const engine::Renderer& render
 
 int run(const RenderOptions& options) {
     namespace fs = std::filesystem;
-    const fs::path scenePath = options.scene.scene.empty() ? fs::path(REFLECT_DEFAULT_SCENE) : fs::path(options.scene.scene);
+    const fs::path scenePath = options.scene.scene.empty() ? cli::defaultScenePath() : fs::path(options.scene.scene);
     const fs::path output = options.output.empty() ? fs::path(scenePath.stem().string() + ".png") : fs::path(options.output);
     // Output problems are found before the work, not after it.
     for (const fs::path& path : {output, fs::path(options.dumpProbe), fs::path(options.dumpEnvironment)})
@@ -136,7 +137,7 @@ int run(const RenderOptions& options) {
             std::printf("  GPU: no probes, main pass %.1f ms\n", gpu->mainMs);
     }
     if (options.scene.validate && context.validationMessageCount() > 0) {
-        std::fprintf(stderr, "render: validation reported %u warning(s) or error(s)\n", context.validationMessageCount());
+        std::fprintf(stderr, "reflect-render: validation reported %u warning(s) or error(s)\n", context.validationMessageCount());
         return 3;
     }
     return 0;
@@ -171,7 +172,7 @@ int main(int argc, char** argv) {
     try {
         options = parseOptions(argc, argv);
     } catch (const cli::UsageError& e) {
-        std::fprintf(stderr, "render: %s\n", e.what());
+        std::fprintf(stderr, "reflect-render: %s\n", e.what());
         return 2;
     }
     if (options.help) {
@@ -179,13 +180,13 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (options.version) {
-        std::printf("render (reflect) %s\n", REFLECT_VERSION);
+        std::printf("reflect-render %s\n", REFLECT_VERSION);
         return 0;
     }
     try {
         return run(options);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "render: %s\n", e.what());
+        std::fprintf(stderr, "reflect-render: %s\n", e.what());
         return 1;
     }
 }

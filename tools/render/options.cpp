@@ -17,7 +17,7 @@ RenderOptions parseOptions(int argc, char** argv) {
 }
 
 const std::string& usageText() {
-    static const std::string text = std::string(R"(usage: render [SCENE.gltf|SCENE.glb] [-o OUT.png] [options]
+    static const std::string text = std::string(R"(usage: reflect-render [SCENE.gltf|SCENE.glb] [-o OUT.png] [options]
 
 Renders a glTF 2.0 scene to an image, without a window. With no scene, renders
 the project's default scene.

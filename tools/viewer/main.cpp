@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
     try {
         options = viewer::parseViewerOptions(argc, argv);
     } catch (const cli::UsageError& e) {
-        std::fprintf(stderr, "viewer: %s\n", e.what());
+        std::fprintf(stderr, "reflect-viewer: %s\n", e.what());
         return 2;
     }
     if (options.help) {
@@ -20,13 +20,13 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (options.version) {
-        std::printf("viewer (reflect) %s\n", REFLECT_VERSION);
+        std::printf("reflect-viewer %s\n", REFLECT_VERSION);
         return 0;
     }
     try {
         return viewer::runViewer(options);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "viewer: %s\n", e.what());
+        std::fprintf(stderr, "reflect-viewer: %s\n", e.what());
         return 1;
     }
 }

@@ -13,6 +13,7 @@
 #include <GLFW/glfw3.h>
 
 #include "camera_rig.h"
+#include "common/data_files.h"
 #include "common/tool_io.h"
 #include "controls.h"
 #include "engine/animation.h"
@@ -138,7 +139,7 @@ private:
 
 Viewer::Viewer(const ViewerOptions& options)
     : options_(options),
-      scenePath_(options.scene.scene.empty() ? fs::path(REFLECT_DEFAULT_SCENE) : fs::path(options.scene.scene)),
+      scenePath_(options.scene.scene.empty() ? cli::defaultScenePath() : fs::path(options.scene.scene)),
       initialScene_(readScene(checkedScreenshot(options, scenePath_))),
       window_(options.scene.width, options.scene.height, windowTitle(scenePath_)),
       settings_(options.scene.settings), paused_(options.pause), showPanel_(options.overlay),
@@ -172,7 +173,7 @@ void Viewer::pose() {
 void Viewer::open(const fs::path& path, float aspect) {
     if (!isGltfPath(path)) {
         message_ = path.string() + ": not a glTF file (.gltf or .glb)";
-        std::fprintf(stderr, "viewer: %s\n", message_.c_str());
+        std::fprintf(stderr, "reflect-viewer: %s\n", message_.c_str());
         return;
     }
     engine::Scene scene;
@@ -180,7 +181,7 @@ void Viewer::open(const fs::path& path, float aspect) {
         scene = readScene(path);
     } catch (const std::exception& e) {
         message_ = e.what();
-        std::fprintf(stderr, "viewer: %s\n", e.what());
+        std::fprintf(stderr, "reflect-viewer: %s\n", e.what());
         return;
     }
     presenter_->waitIdle();  // frames in flight still draw the old scene
@@ -190,7 +191,7 @@ void Viewer::open(const fs::path& path, float aspect) {
         scene_ = std::move(next);
     } catch (const std::exception& e) {
         message_ = e.what();
-        std::fprintf(stderr, "viewer: %s\n", e.what());
+        std::fprintf(stderr, "reflect-viewer: %s\n", e.what());
         renderer_->setProbes(*scene_.gpu, scene_.probes);  // they may name the scene that failed
         return;
     }
@@ -299,7 +300,7 @@ void Viewer::writeFinishedScreenshots() {
                 writeScreenshot(request.key, finished.front());
             } catch (const std::exception& e) {
                 message_ = e.what();
-                std::fprintf(stderr, "viewer: %s\n", e.what());
+                std::fprintf(stderr, "reflect-viewer: %s\n", e.what());
             }
         }
         // The run's result: a failure ends it (its directory was checked at the start).
@@ -430,7 +431,7 @@ int Viewer::run() {
     }
     printSummary();
     if (options_.scene.validate && context_->validationMessageCount() > 0) {
-        std::fprintf(stderr, "viewer: validation reported %u warning(s) or error(s)\n", context_->validationMessageCount());
+        std::fprintf(stderr, "reflect-viewer: validation reported %u warning(s) or error(s)\n", context_->validationMessageCount());
         return 3;
     }
     return 0;
@@ -438,7 +439,7 @@ int Viewer::run() {
 
 void Viewer::printSummary() const {
     const double median = frameStats_.median();
-    std::printf("viewer: %llu frames presented, %ux%u on %s, %s, median frame %.2f ms (%.1f fps)",
+    std::printf("reflect-viewer: %llu frames presented, %ux%u on %s, %s, median frame %.2f ms (%.1f fps)",
                 (unsigned long long)presented_, presenter_->extent().width, presenter_->extent().height,
                 context_->deviceName().c_str(), nameOf(options_.presentMode), median,
                 median > 0.0 ? 1000.0 / median : 0.0);

@@ -43,7 +43,7 @@ const char* nameOf(PresentMode mode) {
 }
 
 const std::string& viewerUsageText() {
-    static const std::string text = std::string(R"(usage: viewer [SCENE.gltf|SCENE.glb] [options]
+    static const std::string text = std::string(R"(usage: reflect-viewer [SCENE.gltf|SCENE.glb] [options]
 
 Shows a glTF 2.0 scene in a window, live. With no scene, the project's
 default scene; drop a .gltf or .glb file on the window to open it. Press H in

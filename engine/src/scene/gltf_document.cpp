@@ -6,6 +6,7 @@
 #include <exception>
 #include <fstream>
 #include <limits>
+#include <string>
 #include <string_view>
 #include <system_error>
 
@@ -145,6 +146,37 @@ std::string_view jsonText(const std::vector<unsigned char>& bytes, bool binary) 
     return {chars + kGlbHeaderSize, std::min<size_t>(chunkLength, available)};
 }
 
+// "MAJOR.MINOR", as the specification writes versions; false for anything else.
+bool parseVersion(const std::string& text, unsigned& major, unsigned& minor) {
+    const size_t dot = text.find('.');
+    if (dot == 0 || dot == std::string::npos || dot + 1 == text.size()) return false;
+    const auto digits = [](std::string_view part) {
+        return part.size() <= 6 && std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    const std::string_view all(text);
+    if (!digits(all.substr(0, dot)) || !digits(all.substr(dot + 1))) return false;
+    major = static_cast<unsigned>(std::stoul(text.substr(0, dot)));
+    minor = static_cast<unsigned>(std::stoul(text.substr(dot + 1)));
+    return true;
+}
+
+// This reader reads glTF 2.x: a later minor version may add what it ignores,
+// but a file whose minVersion is above 2.0 says it needs what it lacks.
+void checkVersion(const tinygltf::Asset& asset, Diagnostics& diag) {
+    unsigned major = 0, minor = 0;
+    if (!parseVersion(asset.version, major, minor))
+        diag.fail("asset.version " + gltf::quoted(asset.version) + " is not a glTF version (MAJOR.MINOR)");
+    if (major == 1)
+        diag.fail("is glTF " + asset.version +
+                  ", which is not supported: convert it to glTF 2.0 (for example with gltf-pipeline)");
+    if (major != 2) diag.fail("is glTF " + asset.version + ", which is not supported (only glTF 2.x is)");
+    if (asset.minVersion.empty()) return;
+    if (!parseVersion(asset.minVersion, major, minor))
+        diag.fail("asset.minVersion " + gltf::quoted(asset.minVersion) + " is not a glTF version (MAJOR.MINOR)");
+    if (major != 2 || minor > 0)
+        diag.fail("needs glTF " + asset.minVersion + " (asset.minVersion), and only glTF 2.0 is supported");
+}
+
 bool hasGlbExtension(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -191,6 +223,9 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
         if (end > start) diag.warn(warn.substr(start, end - start));
         start = end + 1;
     }
+    // A file of another version fails tinygltf's 2.0 checks for reasons that
+    // would only confuse: its version is the error, when it was read.
+    if (ok || model.asset.version != tinygltf::Asset().version) checkVersion(model.asset, diag);
     if (!ok || !err.empty()) {
         // tinygltf sometimes fails with only a warning to say why.
         const std::string reason = !err.empty() ? err : warn;

@@ -1,0 +1,31 @@
+#!/bin/sh
+# CI, inside a fresh Debian 12 root (scripts/ci-fresh-root.sh --artifacts DIR):
+# the README's two commands as a newcomer runs them, with warnings as errors
+# and a configure that must print no CMake warning; then the Debian packages,
+# left in /src/artifacts for scripts/ci-package.sh to install in a root of
+# their own. Each step says how long it took.
+set -eu
+cd "$(dirname "$0")/.."
+. scripts/ci-steps.sh
+
+# The quick start's output, kept for the configure check; sh has no pipefail.
+quickstart_render() {
+  { scripts/quickstart-render.sh -DCMAKE_COMPILE_WARNING_AS_ERROR=ON 2>&1; echo $? >/tmp/quickstart.rc; } |
+    tee /tmp/quickstart.log
+  [ "$(cat /tmp/quickstart.rc)" -eq 0 ]
+  [ -s default.png ] || { echo "ci: the quick start wrote no default.png" >&2; return 1; }
+  if grep -n "CMake Warning\|CMake Deprecation Warning\|CMake Error" /tmp/quickstart.log; then
+    echo "ci: configure printed CMake warnings (above)" >&2
+    return 1
+  fi
+}
+
+make_packages() {
+  (cd build && cpack -G DEB)
+  cp build/reflect_*.deb build/reflect-dev_*.deb /src/artifacts/
+  for deb in /src/artifacts/*.deb; do dpkg-deb --field "$deb" Package Depends; done
+}
+
+step "quick start: install, build, render (scripts/quickstart-render.sh)" quickstart_render
+step "quick start: the test suite (scripts/quickstart-test.sh)" scripts/quickstart-test.sh
+step "Debian packages (cpack -G DEB)" make_packages

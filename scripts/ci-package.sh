@@ -1,0 +1,44 @@
+#!/bin/sh
+# CI, inside a second fresh Debian 12 root, with the packages that
+# scripts/ci-newcomer.sh made in /src/artifacts:
+#   - the programs' package alone installs with apt and renders the default
+#     scene (its dependencies are complete);
+#   - with the -dev package, a project of the user's builds against /usr
+#     and renders;
+#   - the project itself configures without GoogleTest, GLFW or Dear ImGui
+#     (tests and viewer off) and builds with the default generator (Unix
+#     Makefiles), and what it builds renders.
+set -eu
+cd "$(dirname "$0")/.."
+. scripts/ci-steps.sh
+export DEBIAN_FRONTEND=noninteractive
+
+install_programs() {
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends /src/artifacts/reflect_*.deb
+  reflect-render -o /tmp/packaged.png
+  [ -s /tmp/packaged.png ]
+  reflect-viewer --version
+  reflect-normalmap --help >/dev/null
+}
+
+consumer_against_the_package() {
+  apt-get install -y -qq --no-install-recommends /src/artifacts/reflect-dev_*.deb cmake g++ make
+  cmake -S examples/render_png -B /tmp/consumer
+  cmake --build /tmp/consumer -j2
+  /tmp/consumer/render_png /usr/share/reflect/scenes/default/default.gltf /tmp/consumer.png
+  [ -s /tmp/consumer.png ]
+}
+
+minimal_build_with_makefiles() {
+  apt-get install -y -qq --no-install-recommends glslang-tools
+  cmake -S . -B /tmp/build-make -DREFLECT_BUILD_TESTS=OFF -DREFLECT_BUILD_VIEWER=OFF \
+    -DCMAKE_COMPILE_WARNING_AS_ERROR=ON
+  cmake --build /tmp/build-make --target render -j2
+  /tmp/build-make/bin/reflect-render -o /tmp/make.png
+  [ -s /tmp/make.png ]
+}
+
+step "the reflect package alone: apt install, render" install_programs
+step "reflect-dev: a project of the user's against /usr" consumer_against_the_package
+step "tests and viewer off, Unix Makefiles: build and render" minimal_build_with_makefiles

@@ -1,0 +1,77 @@
+// The installed tree as a user meets it: `cmake --install` into a prefix of
+// its own, the programs there finding their data, and a project of the
+// user's (examples/render_png) that finds the engine with find_package and
+// renders through its API.
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/image_io.h"
+#include "image_compare.h"
+#include "run_tool.h"
+#include "test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string quote(const fs::path& path) { return "'" + path.string() + "'"; }
+
+test::ToolResult cmake(const std::string& arguments) { return test::runTool(REFLECT_CMAKE_COMMAND, arguments); }
+
+bool fileContains(const fs::path& file, const std::string& text) {
+    std::ifstream in(file, std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    return bytes.find(text) != std::string::npos;
+}
+
+TEST(InstalledTree, ProgramsFindTheirDataAndAConsumerProjectRendersThroughTheLibrary) {
+    const fs::path dir = test::outputDir("installed_tree");
+    const fs::path prefix = dir / "prefix";
+    auto install = cmake("--install " + quote(REFLECT_BINARY_DIR) + " --prefix " + quote(prefix));
+    ASSERT_EQ(install.exitCode, 0) << install.out << install.err;
+
+    // Names that cannot collide on a PATH, the default scene beside them, the
+    // headers and the CMake package.
+    std::vector<std::string> programs = {"reflect-render", "reflect-normalmap", "reflect-benchmark"};
+    if (REFLECT_VIEWER_BUILT) programs.push_back("reflect-viewer");
+    for (const std::string& program : programs) {
+        const fs::path file = prefix / "bin" / program;
+        ASSERT_TRUE(fs::is_regular_file(file)) << file;
+        EXPECT_FALSE(fileContains(file, test::sourceDir().string())) << file << " names the source tree";
+    }
+    const fs::path scene = prefix / "share/reflect/scenes/default/default.gltf";
+    EXPECT_TRUE(fs::is_regular_file(scene)) << scene;
+    EXPECT_TRUE(fs::is_regular_file(prefix / "include/reflect/engine/renderer.h"));
+    EXPECT_TRUE(fs::is_regular_file(prefix / REFLECT_INSTALL_LIBDIR / "cmake/reflect/reflectConfig.cmake"));
+
+    // The installed render tool finds the installed default scene by itself.
+    const fs::path toolImage = dir / "tool.png";
+    auto render = test::runTool((prefix / "bin/reflect-render").string(),
+                                "-o " + quote(toolImage) + " --width 640 --height 360");
+    ASSERT_EQ(render.exitCode, 0) << render.err;
+
+    const fs::path consumer = dir / "consumer";
+    auto configure = cmake("-S " + quote(test::sourceDir() / "examples/render_png") + " -B " + quote(consumer) + " -G " +
+                           quote(REFLECT_CMAKE_GENERATOR) + " -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=" +
+                           quote(prefix));
+    ASSERT_EQ(configure.exitCode, 0) << configure.out << configure.err;
+    auto build = cmake("--build " + quote(consumer));
+    ASSERT_EQ(build.exitCode, 0) << build.out << build.err;
+
+    const fs::path image = dir / "consumer.png";
+    auto run = test::runTool((consumer / "render_png").string(), quote(scene) + " " + quote(image));
+    ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+    // The example's defaults are the tool's: the same scene camera, settings
+    // and probes give the same picture.
+    const test::ImageComparison same =
+        test::compareImages(engine::readImage(image), engine::readImage(toolImage), 2, nullptr);
+    EXPECT_TRUE(same.passes({2, 0.0, 0.01})) << "differing fraction " << same.differingFraction << ", mean difference "
+                                             << same.meanDifference;
+}
+
+}  // namespace
