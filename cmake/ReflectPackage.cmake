@@ -27,7 +27,10 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME reflect)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "mesa-vulkan-drivers | vulkan-icd")
-# A description's first line is the package's summary.
+# A description's first line is the package's summary. CPack would put the
+# project's description in front of each, unless the summary is CPack's own
+# default.
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${CPACK_PACKAGE_NAME} built using CMake")
 set(CPACK_DEBIAN_RUNTIME_DESCRIPTION "${PROJECT_DESCRIPTION}
 reflect-render renders a glTF 2.0 scene to an image without a window;
 reflect-viewer shows it in one; reflect-normalmap turns a height map into

@@ -5,6 +5,8 @@ target_include_directories(engine_scene
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/reflect>
   PRIVATE src)
 target_compile_definitions(engine_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+# The public headers are C++20 (defaulted comparisons), and so is every user.
+target_compile_features(engine_scene PUBLIC cxx_std_20)
 target_link_libraries(engine_scene PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
 reflect_compile_options(engine_scene)
 
@@ -16,6 +18,8 @@ target_include_directories(engine PRIVATE src)
 target_link_libraries(engine PUBLIC engine_scene Vulkan::Vulkan PRIVATE $<BUILD_INTERFACE:shaders>)
 reflect_compile_options(engine)
 
+# Position-independent, so that a user may link them into a shared library.
+set_target_properties(engine_scene engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Installed as libreflect_scene.a and libreflect_engine.a, imported as
 # reflect::scene and reflect::engine, headers as <engine/...> under
 # include/reflect.

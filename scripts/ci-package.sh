@@ -33,8 +33,13 @@ consumer_against_the_package() {
 minimal_build_with_makefiles() {
   apt-get install -y -qq --no-install-recommends glslang-tools
   cmake -S . -B /tmp/build-make -DREFLECT_BUILD_TESTS=OFF -DREFLECT_BUILD_VIEWER=OFF \
-    -DCMAKE_COMPILE_WARNING_AS_ERROR=ON
-  cmake --build /tmp/build-make --target render -j2
+    -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/tmp/configure.log 2>&1 || { cat /tmp/configure.log; return 1; }
+  cat /tmp/configure.log
+  if grep -n "CMake Warning\|CMake Deprecation Warning" /tmp/configure.log; then
+    echo "ci: configure printed CMake warnings (above)" >&2
+    return 1
+  fi
+  cmake --build /tmp/build-make -j2
   /tmp/build-make/bin/reflect-render -o /tmp/make.png
   [ -s /tmp/make.png ]
 }

@@ -8,12 +8,13 @@ set(TEST_DEFINITIONS
   REFLECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   REFLECT_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
   REFLECT_MESA_SHADER_CACHE="${CMAKE_BINARY_DIR}/mesa-shader-cache"
-  REFLECT_RENDER_TOOL="$<TARGET_FILE:render>"
+  REFLECT_RENDER_TOOL="$<TARGET_FILE:reflect-render>"
   REFLECT_MAKE_SCENE_TOOL="$<TARGET_FILE:make_default_scene>"
-  REFLECT_NORMALMAP_TOOL="$<TARGET_FILE:normalmap>"
+  REFLECT_NORMALMAP_TOOL="$<TARGET_FILE:reflect-normalmap>"
   REFLECT_BINARY_DIR="${CMAKE_BINARY_DIR}"
   REFLECT_CMAKE_COMMAND="${CMAKE_COMMAND}"
   REFLECT_CMAKE_GENERATOR="${CMAKE_GENERATOR}"
+  REFLECT_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   REFLECT_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
   REFLECT_VIEWER_BUILT=$<BOOL:${REFLECT_BUILD_VIEWER}>)
 
@@ -40,9 +41,9 @@ foreach(suite render cli)
   reflect_compile_options(${suite}_tests)
   gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
-add_dependencies(cli_tests render make_default_scene normalmap render_benchmark)
+add_dependencies(cli_tests reflect-render make_default_scene reflect-normalmap reflect-benchmark)
 if(REFLECT_BUILD_VIEWER)
-  add_dependencies(cli_tests viewer)
+  add_dependencies(cli_tests reflect-viewer)
 endif()
 
 if(REFLECT_BUILD_VIEWER)
@@ -53,8 +54,8 @@ if(REFLECT_BUILD_VIEWER)
   add_executable(viewer_tests ${viewer_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_tool.cpp)
   target_include_directories(viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
   target_link_libraries(viewer_tests PRIVATE viewer_core test_support GTest::gtest_main)
-  target_compile_definitions(viewer_tests PRIVATE REFLECT_VIEWER_TOOL="$<TARGET_FILE:viewer>")
+  target_compile_definitions(viewer_tests PRIVATE REFLECT_VIEWER_TOOL="$<TARGET_FILE:reflect-viewer>")
   reflect_compile_options(viewer_tests)
-  add_dependencies(viewer_tests viewer render)
+  add_dependencies(viewer_tests reflect-viewer reflect-render)
   gtest_discover_tests(viewer_tests TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()

@@ -1,5 +1,7 @@
-# The programs are built into bin/, beside the share/ folder their data is in.
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${REFLECT_BUILD_BINDIR})
+# The programs are built into bin/, beside the share/ folder their data is in
+# (a generator expression keeps multi-configuration generators from adding
+# a folder per configuration).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY $<1:${REFLECT_BUILD_BINDIR}>)
 
 # What the command-line tools share: option values, the scene and camera
 # options render and viewer both take, how they pick the first view, and
@@ -22,22 +24,20 @@ reflect_compile_options(tool_io)
 # The installed programs carry the project's name, so that none collides
 # with another program on a user's PATH.
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
-add_executable(render ${RENDER_SOURCES})
-set_target_properties(render PROPERTIES OUTPUT_NAME reflect-render)
-target_link_libraries(render PRIVATE engine tool_common tool_io)
-target_compile_definitions(render PRIVATE REFLECT_VERSION="${PROJECT_VERSION}")
-reflect_compile_options(render)
+add_executable(reflect-render ${RENDER_SOURCES})
+target_link_libraries(reflect-render PRIVATE engine tool_common tool_io)
+target_compile_definitions(reflect-render PRIVATE REFLECT_VERSION="${PROJECT_VERSION}")
+reflect_compile_options(reflect-render)
 
-add_executable(render_benchmark benchmark/main.cpp)
-set_target_properties(render_benchmark PROPERTIES OUTPUT_NAME reflect-benchmark)
-reflect_compile_options(render_benchmark)
+add_executable(reflect-benchmark benchmark/main.cpp)
+reflect_compile_options(reflect-benchmark)
 
-add_executable(normalmap normalmap/main.cpp)
-set_target_properties(normalmap PROPERTIES OUTPUT_NAME reflect-normalmap)
-target_link_libraries(normalmap PRIVATE engine_scene)
-reflect_compile_options(normalmap)
+add_executable(reflect-normalmap normalmap/main.cpp)
+target_link_libraries(reflect-normalmap PRIVATE engine_scene)
+reflect_compile_options(reflect-normalmap)
 
-install(TARGETS render render_benchmark normalmap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(TARGETS reflect-render reflect-benchmark reflect-normalmap
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # The default scene's generator, a tool of the project's own (not installed).
 file(GLOB MAKE_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_default_scene/*.cpp)

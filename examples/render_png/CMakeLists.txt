@@ -8,5 +8,4 @@ project(render_png LANGUAGES CXX)
 find_package(reflect CONFIG REQUIRED)
 
 add_executable(render_png main.cpp)
-target_compile_features(render_png PRIVATE cxx_std_20)
 target_link_libraries(render_png PRIVATE reflect::engine)

@@ -3,7 +3,7 @@
 // user's (examples/render_png) that finds the engine with find_package and
 // renders through its API.
 
-#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -30,6 +30,8 @@ bool fileContains(const fs::path& file, const std::string& text) {
 }
 
 TEST(InstalledTree, ProgramsFindTheirDataAndAConsumerProjectRendersThroughTheLibrary) {
+    // What is found must be found from the install alone.
+    unsetenv("REFLECT_DATA_DIR");
     const fs::path dir = test::outputDir("installed_tree");
     const fs::path prefix = dir / "prefix";
     auto install = cmake("--install " + quote(REFLECT_BINARY_DIR) + " --prefix " + quote(prefix));
@@ -57,9 +59,12 @@ TEST(InstalledTree, ProgramsFindTheirDataAndAConsumerProjectRendersThroughTheLib
 
     const fs::path consumer = dir / "consumer";
     auto configure = cmake("-S " + quote(test::sourceDir() / "examples/render_png") + " -B " + quote(consumer) + " -G " +
-                           quote(REFLECT_CMAKE_GENERATOR) + " -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=" +
-                           quote(prefix));
+                           quote(REFLECT_CMAKE_GENERATOR) + " -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=" +
+                           quote(REFLECT_CXX_COMPILER) + " -DCMAKE_PREFIX_PATH=" + quote(prefix));
     ASSERT_EQ(configure.exitCode, 0) << configure.out << configure.err;
+    // The package in the prefix, not one installed on the machine.
+    EXPECT_TRUE(fileContains(consumer / "CMakeCache.txt",
+                             "reflect_DIR:PATH=" + (prefix / REFLECT_INSTALL_LIBDIR / "cmake/reflect").string()));
     auto build = cmake("--build " + quote(consumer));
     ASSERT_EQ(build.exitCode, 0) << build.out << build.err;
 

@@ -28,7 +28,9 @@ void expectFileError(const std::filesystem::path& path, const std::string& expec
 std::string withAsset(const std::string& asset) {
     std::string json = triangleModel().json();
     const std::string original = R"("asset":{"version":"2.0"})";
-    return json.replace(json.find(original), original.size(), R"("asset":)" + asset);
+    const size_t at = json.find(original);
+    EXPECT_NE(at, std::string::npos) << json;
+    return at == std::string::npos ? json : json.replace(at, original.size(), R"("asset":)" + asset);
 }
 
 }  // namespace
@@ -115,6 +117,16 @@ TEST(DocumentErrors, OtherVersionsAreRefusedSayingWhich) {
         expectTextError(dir, withAsset(R"({"version":")" + std::string(version) + R"("})"), "is not a glTF version");
     expectTextError(dir, withAsset(R"({"version":"2.0","minVersion":"2.x"})"),
                     "asset.minVersion '2.x' is not a glTF version");
+}
+
+TEST(DocumentErrors, GlbContainersOtherThanVersionTwoAreRefused) {
+    TempDir dir;
+    const GltfBuilder g = triangleModel();
+    std::vector<uint8_t> glb = encodeGlb(g.glbJson(), g.bin.bytes());
+    putLittleEndian32(glb, 4, 1);
+    expectFileError(dir.write("old.glb", glb), "is a glTF 1.0 binary, which is not supported: convert it to glTF 2.0");
+    putLittleEndian32(glb, 4, 3);
+    expectFileError(dir.write("later.glb", glb), "is a GLB of container version 3, which is not supported (only 2 is)");
 }
 
 TEST(DocumentErrors, MissingFiles) {

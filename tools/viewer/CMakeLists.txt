@@ -18,12 +18,11 @@ reflect_compile_options(viewer_core)
 
 # The windowed viewer. libimgui.a holds the GLFW and Vulkan backends, so glfw
 # and Vulkan follow it on the link line.
-add_executable(viewer
+add_executable(reflect-viewer
   main.cpp viewer_app.cpp loaded_scene.cpp window.cpp swapchain.cpp presenter.cpp overlay.cpp)
-set_target_properties(viewer PROPERTIES OUTPUT_NAME reflect-viewer)
-target_include_directories(viewer SYSTEM PRIVATE ${IMGUI_BACKENDS_DIR})
-target_link_libraries(viewer PRIVATE viewer_core tool_io engine PkgConfig::IMGUI glfw Vulkan::Vulkan)
-target_compile_definitions(viewer PRIVATE REFLECT_VERSION="${PROJECT_VERSION}")
-reflect_compile_options(viewer)
+target_include_directories(reflect-viewer SYSTEM PRIVATE ${IMGUI_BACKENDS_DIR})
+target_link_libraries(reflect-viewer PRIVATE viewer_core tool_io engine PkgConfig::IMGUI glfw Vulkan::Vulkan)
+target_compile_definitions(reflect-viewer PRIVATE REFLECT_VERSION="${PROJECT_VERSION}")
+reflect_compile_options(reflect-viewer)
 
-install(TARGETS viewer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(TARGETS reflect-viewer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -1,6 +1,6 @@
 #pragma once
 // Reads level 0 of an RGBA16F cube map back to the host, for tests and for
-// looking at what a probe saw (render --dump-probe).
+// looking at what a probe saw (reflect-render --dump-probe).
 
 #include "engine/environment_map.h"
 #include "engine/resources.h"

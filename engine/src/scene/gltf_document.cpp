@@ -173,8 +173,19 @@ void checkVersion(const tinygltf::Asset& asset, Diagnostics& diag) {
     if (asset.minVersion.empty()) return;
     if (!parseVersion(asset.minVersion, major, minor))
         diag.fail("asset.minVersion " + gltf::quoted(asset.minVersion) + " is not a glTF version (MAJOR.MINOR)");
-    if (major != 2 || minor > 0)
+    if (major > 2 || (major == 2 && minor > 0))
         diag.fail("needs glTF " + asset.minVersion + " (asset.minVersion), and only glTF 2.0 is supported");
+}
+
+// tinygltf does not read a GLB header's version: a glTF 1.0 binary
+// (KHR_binary_glTF, container version 1) would fail with a bare "invalid".
+void checkGlbContainerVersion(const std::vector<unsigned char>& bytes, Diagnostics& diag) {
+    if (!hasGlbMagic(bytes) || bytes.size() < 8) return;
+    uint32_t version = 0;
+    std::memcpy(&version, bytes.data() + 4, 4);
+    if (version == 1)
+        diag.fail("is a glTF 1.0 binary, which is not supported: convert it to glTF 2.0 (for example with gltf-pipeline)");
+    if (version != 2) diag.fail("is a GLB of container version " + std::to_string(version) + ", which is not supported (only 2 is)");
 }
 
 bool hasGlbExtension(const std::filesystem::path& path) {
@@ -191,6 +202,7 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
     if (!readWholeFile(path.string(), bytes, readError)) diag.fail("cannot read file: " + readError);
 
     const bool binary = hasGlbMagic(bytes) || hasGlbExtension(path);
+    checkGlbContainerVersion(bytes, diag);
     if (jsonNesting(jsonText(bytes, binary), kMaxJsonNesting) > kMaxJsonNesting)
         diag.fail("JSON nesting is deeper than " + std::to_string(kMaxJsonNesting) + " levels");
 
