@@ -1,6 +1,7 @@
 // The render tool as a user meets it: exit codes, messages, files written.
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -47,6 +48,19 @@ TEST(RenderCli, DefaultSceneRendersWithTimingLineAndSilentValidation) {
     EXPECT_EQ(pixels.height, 180u);
     // No temporary file is left beside the output.
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+TEST(RenderCli, AMissingDefaultSceneSaysWhereItWasLookedFor) {
+    const fs::path dir = test::outputDir("cli_no_data");
+    setenv("REFLECT_DATA_DIR", (dir / "elsewhere").c_str(), 1);
+    auto result = render("-o '" + (dir / "out.png").string() + "'");
+    unsetenv("REFLECT_DATA_DIR");
+    EXPECT_EQ(result.exitCode, 1);
+    EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+    EXPECT_NE(result.err.find("the default scene is not at " + (dir / "elsewhere/scenes/default/default.gltf").string()),
+              std::string::npos)
+        << result.err;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
 
 TEST(RenderCli, EveryDebugViewWritesItsOwnImage) {

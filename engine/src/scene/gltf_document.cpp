@@ -185,7 +185,8 @@ void checkGlbContainerVersion(const std::vector<unsigned char>& bytes, Diagnosti
     std::memcpy(&version, bytes.data() + 4, 4);
     if (version == 1)
         diag.fail("is a glTF 1.0 binary, which is not supported: convert it to glTF 2.0 (for example with gltf-pipeline)");
-    if (version != 2) diag.fail("is a GLB of container version " + std::to_string(version) + ", which is not supported (only 2 is)");
+    if (version != 2)
+        diag.fail("is a GLB of container version " + std::to_string(version) + ", which is not supported (only 2 is)");
 }
 
 bool hasGlbExtension(const std::filesystem::path& path) {
