@@ -6,18 +6,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY $<1:${REFLECT_BUILD_BINDIR}>)
 # What the command-line tools share: option values, the scene and camera
 # options render and viewer both take, how they pick the first view, and
 # where their data is.
-file(GLOB TOOL_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
-list(REMOVE_ITEM TOOL_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/common/tool_io.cpp)
-add_library(tool_common STATIC ${TOOL_COMMON_SOURCES})
+add_library(tool_common STATIC
+  common/cli_values.cpp common/scene_options.cpp common/scene_view.cpp common/data_files.cpp)
 target_include_directories(tool_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tool_common PUBLIC engine_scene)
 target_compile_definitions(tool_common PRIVATE REFLECT_DATA_FROM_BINDIR="${REFLECT_DATA_FROM_BINDIR}")
 reflect_compile_options(tool_common)
 
-# tool_io: the output-path checks and scene warnings both tools print. Apart
-# from tool_common because it reads the renderer's light limit, and so needs
-# the engine (and Vulkan), which the viewer's tested core does without.
-add_library(tool_io STATIC common/tool_io.cpp)
+# tool_io: how both tools open a scene, and what they say about their files
+# and scenes. Apart from tool_common because it needs the renderer (and
+# Vulkan), which the viewer's tested core does without.
+add_library(tool_io STATIC common/tool_io.cpp common/scene_opening.cpp)
 target_link_libraries(tool_io PUBLIC tool_common engine)
 reflect_compile_options(tool_io)
 

@@ -12,6 +12,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "engine/image_io.h"
+#include "engine/probe_sites.h"
 #include "run_tool.h"
 #include "test_support.h"
 
@@ -61,6 +62,16 @@ TEST(RenderCli, AMissingDefaultSceneSaysWhereItWasLookedFor) {
               std::string::npos)
         << result.err;
     EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+TEST(RenderCli, ObjectsBeyondTheProbeLimitAreSaidAndTheRestRender) {
+    const fs::path dir = test::outputDir("cli_probe_limit");
+    const fs::path scene = test::writeGltf(dir, "mirrors", test::mirrorTrianglesGltf(engine::kMaxProbes + 2));
+    auto result = render("'" + scene.string() + "' -o '" + (dir / "out.png").string() +
+                         "' --width 32 --height 32 --probe-size 16");
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_NE(result.err.find("warning: 2 more objects want a probe; the first 16 have one"), std::string::npos)
+        << result.err;
 }
 
 TEST(RenderCli, EveryDebugViewWritesItsOwnImage) {

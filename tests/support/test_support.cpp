@@ -120,6 +120,21 @@ const char* const kTriangleGltf = R"({"asset":{"version":"2.0"},
   "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
   "nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})";
 
+std::string mirrorTrianglesGltf(size_t count) {
+    std::string nodes, roots;
+    for (size_t i = 0; i < count; ++i) {
+        nodes += std::string(i ? "," : "") + R"({"mesh":0,"translation":[)" + std::to_string(1.5 * double(i)) + ",0,0]}";
+        roots += std::string(i ? "," : "") + std::to_string(i);
+    }
+    return R"({"asset":{"version":"2.0"},
+  "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+  "bufferViews":[{"buffer":0,"byteLength":36}],
+  "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
+  "materials":[{"pbrMetallicRoughness":{"metallicFactor":1,"roughnessFactor":0}}],
+  "meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],
+  "nodes":[)" + nodes + R"(],"scenes":[{"nodes":[)" + roots + R"(]}],"scene":0})";
+}
+
 float srgbToLinear(float byteValue) {
     float c = byteValue / 255.0f;
     return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);

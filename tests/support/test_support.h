@@ -76,6 +76,9 @@ std::string base64(const void* data, size_t size);
 // A valid glTF of one triangle (no camera, no light), for tests that need
 // any scene at all.
 extern const char* const kTriangleGltf;
+// That triangle as `count` mirrors side by side (metallic 1, roughness 0),
+// each of which wants a live probe.
+std::string mirrorTrianglesGltf(size_t count);
 
 glm::vec3 pixelLinear(const engine::Pixels& p, uint32_t x, uint32_t y);  // sRGB bytes decoded to linear
 glm::vec3 pixelBytes(const engine::Pixels& p, uint32_t x, uint32_t y);   // raw 0..255

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/image_io.h"
+#include "engine/probe_sites.h"
 #include "image_compare.h"
 #include "run_viewer.h"
 #include "test_support.h"
@@ -154,6 +155,22 @@ TEST(ViewerRun, ProbeNodesOfTheFirstSceneDoNotStopADrop) {
     EXPECT_TRUE(named.err.empty()) << named.err;
     EXPECT_TRUE(engine::readImage(dir / "named.png").rgba == engine::readImage(dir / "plain.png").rgba)
         << "the dropped scene was not opened, or not as without --probe/--no-probe; see " << dir;
+}
+
+// Opening a scene is the render tool's path, warnings included: the first
+// scene and one dropped on the window both say which objects got no probe.
+TEST(ViewerRun, ObjectsBeyondTheProbeLimitAreSaid) {
+    REQUIRE_XVFB();
+    const fs::path dir = test::outputDir("viewer_probe_limit");
+    const fs::path scene = test::writeGltf(dir, "mirrors", test::mirrorTrianglesGltf(engine::kMaxProbes + 1));
+    const test::ToolResult shown =
+        test::runViewer(quoted(scene) + " --frames 10 --pause --no-overlay --width 64 --height 64 --probe-size 16"
+                        " --screenshot " + quoted(dir / "shown.png") + " --script-drop " + quoted(scene));
+    ASSERT_EQ(shown.exitCode, 0) << shown.err;
+    const std::string warning = "warning: 1 more objects want a probe; the first 16 have one";
+    const size_t first = shown.err.find(warning);
+    ASSERT_NE(first, std::string::npos) << shown.err;
+    EXPECT_NE(shown.err.find(warning, first + 1), std::string::npos) << "not said for the dropped scene: " << shown.err;
 }
 
 std::string contents(const fs::path& path) {

@@ -25,8 +25,7 @@
 #include "engine/image_io.h"
 #include "engine/render_target.h"
 #include "engine/renderer.h"
-#include "engine/scene_loader.h"
-#include "common/data_files.h"
+#include "common/scene_opening.h"
 #include "common/scene_view.h"
 #include "common/tool_io.h"
 #include "options.h"
@@ -61,7 +60,7 @@ void writeCubeDumps(const RenderOptions& options, const engine::Renderer& render
 
 int run(const RenderOptions& options) {
     namespace fs = std::filesystem;
-    const fs::path scenePath = options.scene.scene.empty() ? cli::defaultScenePath() : fs::path(options.scene.scene);
+    const fs::path scenePath = cli::scenePath(options.scene);
     const fs::path output = options.output.empty() ? fs::path(scenePath.stem().string() + ".png") : fs::path(options.output);
     // Output problems are found before the work, not after it.
     for (const fs::path& path : {output, fs::path(options.dumpProbe), fs::path(options.dumpEnvironment)})
@@ -98,9 +97,8 @@ int run(const RenderOptions& options) {
     });
 
     auto t = start;
-    engine::Scene scene = engine::loadScene(scenePath);
+    engine::Scene scene = cli::readScene(scenePath);
     const double loadMs = millisecondsSince(t);
-    cli::printSceneWarnings(scene);
     if (options.scene.time) engine::animateScene(scene, *options.scene.time);
     const engine::View view =
         cli::chooseView(options.scene, scene, float(options.scene.width) / float(options.scene.height));
@@ -108,10 +106,9 @@ int run(const RenderOptions& options) {
     Device device = deviceReady.get();
     const engine::Context& context = *device.context;
     const double waitMs = millisecondsSince(t);
-    engine::GpuScene gpuScene(context, std::move(scene), device.renderer->materialSetLayout(), {options.scene.anisotropy});
-    if (const size_t left = device.renderer->setProbes(gpuScene, options.scene.probes))
-        std::fprintf(stderr, "warning: %zu more objects want a probe; the first %zu have one (--no-probe chooses)\n",
-                     left, engine::kMaxProbes);
+    const std::unique_ptr<engine::GpuScene> uploaded =
+        cli::uploadScene(context, *device.renderer, std::move(scene), options.scene.anisotropy, options.scene.probes);
+    const engine::GpuScene& gpuScene = *uploaded;
     const double uploadMs = millisecondsSince(t);
     device.renderer->warmUp(gpuScene);
     const double warmMs = millisecondsSince(t);
@@ -136,11 +133,7 @@ int run(const RenderOptions& options) {
         else
             std::printf("  GPU: no probes, main pass %.1f ms\n", gpu->mainMs);
     }
-    if (options.scene.validate && context.validationMessageCount() > 0) {
-        std::fprintf(stderr, "reflect-render: validation reported %u warning(s) or error(s)\n", context.validationMessageCount());
-        return 3;
-    }
-    return 0;
+    return cli::validationExitStatus(context, options.scene.validate, "reflect-render");
 }
 
 }  // namespace

@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cctype>
 
-#include "common/tool_io.h"
+#include "common/scene_opening.h"
 #include "engine/renderer.h"
-#include "engine/scene_loader.h"
 
 namespace viewer {
 
@@ -13,12 +12,6 @@ bool isGltfPath(const std::filesystem::path& path) {
     std::string extension = path.extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
     return extension == ".gltf" || extension == ".glb";
-}
-
-engine::Scene readScene(const std::filesystem::path& path) {
-    engine::Scene scene = engine::loadScene(path);
-    cli::printSceneWarnings(scene);
-    return scene;
 }
 
 engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLine) {
@@ -37,9 +30,7 @@ LoadedScene uploadScene(const engine::Context& context, engine::Renderer& render
         for (const engine::Primitive& primitive : scene.meshes[size_t(instance.mesh)].primitives)
             loaded.triangles += primitive.indexCount / 3;
     loaded.animated = !scene.animations.empty();
-    loaded.gpu = std::make_unique<engine::GpuScene>(context, std::move(scene), renderer.materialSetLayout(),
-                                                    engine::GpuSceneOptions{anisotropy});
-    renderer.setProbes(*loaded.gpu, probes);
+    loaded.gpu = cli::uploadScene(context, renderer, std::move(scene), anisotropy, probes);
     renderer.warmUp(*loaded.gpu);
     return loaded;
 }

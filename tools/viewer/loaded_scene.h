@@ -1,7 +1,8 @@
 #pragma once
-// Opening a scene for the viewer: load, upload, choose its probes, warm its
-// materials. Either all of that succeeds or the error (engine::Error, one
-// line) leaves the scene shown before untouched.
+// Opening a scene for the viewer: upload, choose its probes, warm its
+// materials, as render does (tools/common/scene_opening.h). Either all of
+// that succeeds or the error (engine::Error, one line) leaves the scene shown
+// before untouched.
 
 #include <cstddef>
 #include <filesystem>
@@ -29,14 +30,12 @@ struct LoadedScene {
 // Whether a dropped file looks like something to open (.gltf or .glb).
 bool isGltfPath(const std::filesystem::path& path);
 
-// The CPU half, which touches nothing on the GPU; warnings go to stderr.
-engine::Scene readScene(const std::filesystem::path& path);
 // The probe options for a scene dropped on the window: the command line's
 // size and position, but not its --probe/--no-probe, whose node names are
 // the first scene's (another scene lacking them is no reason to refuse it).
 engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLine);
-// The GPU half. The device must be idle: warming up uses the renderer's
-// first frame slot. Should it fail, the renderer's probes may name the
+// The GPU half of opening (the CPU half is cli::readScene). The device must
+// be idle: warming up uses the renderer's first frame slot. Should it fail, the renderer's probes may name the
 // failed scene: setProbes() again, with its LoadedScene::probes, for the
 // scene kept.
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,

@@ -13,7 +13,7 @@
 #include <GLFW/glfw3.h>
 
 #include "camera_rig.h"
-#include "common/data_files.h"
+#include "common/scene_opening.h"
 #include "common/tool_io.h"
 #include "controls.h"
 #include "engine/animation.h"
@@ -139,8 +139,8 @@ private:
 
 Viewer::Viewer(const ViewerOptions& options)
     : options_(options),
-      scenePath_(options.scene.scene.empty() ? cli::defaultScenePath() : fs::path(options.scene.scene)),
-      initialScene_(readScene(checkedScreenshot(options, scenePath_))),
+      scenePath_(cli::scenePath(options.scene)),
+      initialScene_(cli::readScene(checkedScreenshot(options, scenePath_))),
       window_(options.scene.width, options.scene.height, windowTitle(scenePath_)),
       settings_(options.scene.settings), paused_(options.pause), showPanel_(options.overlay),
       sceneTime_(options.scene.time.value_or(0.0f)) {
@@ -178,7 +178,7 @@ void Viewer::open(const fs::path& path, float aspect) {
     }
     engine::Scene scene;
     try {
-        scene = readScene(path);
+        scene = cli::readScene(path);
     } catch (const std::exception& e) {
         message_ = e.what();
         std::fprintf(stderr, "reflect-viewer: %s\n", e.what());
@@ -430,11 +430,7 @@ int Viewer::run() {
                     (unsigned long long)std::max<uint64_t>(frames.value_or(4) / 4, 1));
     }
     printSummary();
-    if (options_.scene.validate && context_->validationMessageCount() > 0) {
-        std::fprintf(stderr, "reflect-viewer: validation reported %u warning(s) or error(s)\n", context_->validationMessageCount());
-        return 3;
-    }
-    return 0;
+    return cli::validationExitStatus(*context_, options_.scene.validate, "reflect-viewer");
 }
 
 void Viewer::printSummary() const {

@@ -1,0 +1,38 @@
+#pragma once
+// How render and viewer open a scene, the same way: the file the command line
+// names or the default scene; loaded, with its warnings said; uploaded, with
+// its probes chosen (and said when some objects get none); and what a run
+// with --validate that saw validation messages exits with.
+
+#include <filesystem>
+#include <memory>
+
+#include "common/scene_options.h"
+#include "engine/gpu_scene.h"
+#include "engine/probe_sites.h"
+#include "engine/scene.h"
+
+namespace engine {
+class Context;
+class Renderer;
+}  // namespace engine
+
+namespace cli {
+
+// The scene the options name, else the project's default scene.
+std::filesystem::path scenePath(const SceneOptions& options);
+
+// Loads a scene; its warnings go to stderr, one "warning: ..." line each.
+engine::Scene readScene(const std::filesystem::path& path);
+
+// Uploads a loaded scene and gives `renderer` its probes; when more objects
+// want one than there can be, says so on stderr. Warming up is the caller's.
+std::unique_ptr<engine::GpuScene> uploadScene(const engine::Context& context, engine::Renderer& renderer,
+                                              engine::Scene scene, float anisotropy,
+                                              const engine::ProbeOptions& probes);
+
+// 3, after one line on stderr, when validation was asked for and saw
+// warnings or errors; else 0.
+int validationExitStatus(const engine::Context& context, bool validate, const char* program);
+
+}  // namespace cli
