@@ -14,10 +14,7 @@ quickstart_render() {
     tee /tmp/quickstart.log
   [ "$(cat /tmp/quickstart.rc)" -eq 0 ]
   [ -s default.png ] || { echo "ci: the quick start wrote no default.png" >&2; return 1; }
-  if grep -n "CMake Warning\|CMake Deprecation Warning\|CMake Error" /tmp/quickstart.log; then
-    echo "ci: configure printed CMake warnings (above)" >&2
-    return 1
-  fi
+  no_cmake_warnings /tmp/quickstart.log
 }
 
 make_packages() {

@@ -35,10 +35,7 @@ minimal_build_with_makefiles() {
   cmake -S . -B /tmp/build-make -DREFLECT_BUILD_TESTS=OFF -DREFLECT_BUILD_VIEWER=OFF \
     -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/tmp/configure.log 2>&1 || { cat /tmp/configure.log; return 1; }
   cat /tmp/configure.log
-  if grep -n "CMake Warning\|CMake Deprecation Warning" /tmp/configure.log; then
-    echo "ci: configure printed CMake warnings (above)" >&2
-    return 1
-  fi
+  no_cmake_warnings /tmp/configure.log
   cmake --build /tmp/build-make -j2
   /tmp/build-make/bin/reflect-render -o /tmp/make.png
   [ -s /tmp/make.png ]
