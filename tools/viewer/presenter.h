@@ -29,7 +29,7 @@
 
 namespace viewer {
 
-using Semaphore = engine::DeviceObject<VkSemaphore, vkDestroySemaphore>;
+using engine::Semaphore;
 using RenderPass = engine::DeviceObject<VkRenderPass, vkDestroyRenderPass>;
 using Framebuffer = engine::DeviceObject<VkFramebuffer, vkDestroyFramebuffer>;
 

@@ -101,6 +101,7 @@ using DescriptorSetLayout = DeviceObject<VkDescriptorSetLayout, vkDestroyDescrip
 using DescriptorPool = DeviceObject<VkDescriptorPool, vkDestroyDescriptorPool>;
 using CommandPool = DeviceObject<VkCommandPool, vkDestroyCommandPool>;
 using Fence = DeviceObject<VkFence, vkDestroyFence>;
+using Semaphore = DeviceObject<VkSemaphore, vkDestroySemaphore>;
 using ImageView = DeviceObject<VkImageView, vkDestroyImageView>;
 using QueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
 
