@@ -27,5 +27,6 @@ foreach(src IN LISTS SHADER_SOURCES)
 endforeach()
 add_custom_target(shader_headers DEPENDS ${SHADER_HEADERS})
 add_library(shaders INTERFACE)
-target_include_directories(shaders INTERFACE ${CMAKE_CURRENT_BINARY_DIR})
+# The engine compiles the shader interface (include/shader_interface.h) too.
+target_include_directories(shaders INTERFACE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 add_dependencies(shaders shader_headers)

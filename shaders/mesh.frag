@@ -1,27 +1,25 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-#include "frame.glsl"
-#include "draw.glsl"
-#include "material.glsl"
 #include "brdf.glsl"
-#include "lights.glsl"
-#include "environment.glsl"
-#include "tonemap.glsl"
-#include "surface.glsl"
-#include "mesh_varyings.glsl"
 #include "debug_views.glsl"
+#include "environment.glsl"
+#include "frame.glsl"
+#include "lights.glsl"
+#include "material.glsl"
+#include "mesh_varyings.glsl"
+#include "surface.glsl"
+#include "tonemap.glsl"
 
 layout(location = 0) out vec4 outColor;
 
 void main() {
     // Interpolation shortens unit vectors: renormalise the frame.
     mat3 worldFrame = mat3(normalize(vWorldTangent), normalize(vWorldBitangent), normalize(vWorldNormal));
-    bool backFace = material.modes.y != 0 && !gl_FrontFacing;
+    bool backFace = material.doubleSided != 0 && !gl_FrontFacing;
     Surface s = evaluateSurface(vUv0, vUv1, vColor, worldFrame, backFace);
 
-    int alphaMode = material.modes.x;
-    if (alphaMode == ALPHA_MASK && s.baseColor.a < material.emissive.w) discard;
-    float alpha = alphaMode == ALPHA_BLEND ? clamp(s.baseColor.a, 0.0, 1.0) : 1.0;
+    if (material.alphaMode == kAlphaMask && s.baseColor.a < material.alphaCutoff) discard;
+    float alpha = material.alphaMode == kAlphaBlend ? clamp(s.baseColor.a, 0.0, 1.0) : 1.0;
 
     SurfacePoint sp;
     sp.diffuseColor = s.baseColor.rgb * (1.0 - s.metallic);
@@ -34,7 +32,7 @@ void main() {
     vec3 v = normalize(vViewTangentSpace);
     vec3 color = vec3(0.0);
     vec3 lambert = vec3(0.0);  // the diffuse term alone, for its debug view
-    for (int i = 0; i < frame.modes.x; ++i) {
+    for (int i = 0; i < frame.lightCount; ++i) {
         vec3 l = normalize(vLightTangentSpace[i]);
         vec3 radiance = incidentRadiance(frame.lights[i], vWorldPosition);
         color += shadePunctual(sp, n, v, l, radiance);
@@ -54,13 +52,13 @@ void main() {
     color += ambient * s.occlusion;
     color += s.emissive;
 
-    int debugView = frame.modes.z;
-    if (debugView != 0) {
-        vec3 firstLight = frame.modes.x > 0 ? normalize(vLightTangentSpace[0]) : vec3(0.0);
-        vec3 debug = debugView == DEBUG_REFLECTION ? displayTransform(specularLight, frame.params.x, frame.modes.y)
+    int debugView = frame.debugView;
+    if (debugView != kDebugNone) {
+        vec3 firstLight = frame.lightCount > 0 ? normalize(vLightTangentSpace[0]) : vec3(0.0);
+        vec3 debug = debugView == kDebugReflection ? displayTransform(specularLight, frame.exposure, frame.tonemap)
                                                    : debugColor(debugView, s, vUv0, firstLight, lambert);
         outColor = vec4(debug, 1.0);
         return;
     }
-    outColor = vec4(displayTransform(color, frame.params.x, frame.modes.y), alpha);
+    outColor = vec4(displayTransform(color, frame.exposure, frame.tonemap), alpha);
 }

@@ -1,8 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #define VERTEX_SHADER
-#include "frame.glsl"
 #include "draw.glsl"
+#include "frame.glsl"
 #include "mesh_varyings.glsl"
 
 layout(location = 0) in vec3 inPosition;
@@ -33,7 +33,7 @@ void main() {
     vec3 t = mat3(draw.model) * inTangent.xyz;
     t -= n * dot(n, t);
     t = inTangent.w != 0.0 && dot(t, t) > 1e-20 ? normalize(t) : perpendicular(n);
-    float handedness = (inTangent.w < 0.0 ? -1.0 : 1.0) * determinantSign();
+    float handedness = (inTangent.w < 0.0 ? -1.0 : 1.0) * draw.determinantSign;
     vec3 b = cross(n, t) * handedness;
     vWorldNormal = n;
     vWorldTangent = t;
@@ -41,12 +41,12 @@ void main() {
 
     // The inverse of an orthonormal frame is its transpose.
     mat3 toTangent = transpose(mat3(t, b, n));
-    vec3 toEye = frame.cameraPosition.w > 0.5 ? frame.cameraPosition.xyz - world.xyz : -frame.cameraForward.xyz;
+    vec3 toEye = frame.perspective != 0 ? frame.eye - world.xyz : -frame.forward;
     vViewTangentSpace = toTangent * toEye;
-    for (int i = 0; i < MAX_LIGHTS; ++i) {
+    for (int i = 0; i < kMaxLights; ++i) {
         Light light = frame.lights[i];
-        vec3 toLight = int(light.position.w) == LIGHT_DIRECTIONAL ? -light.direction.xyz : light.position.xyz - world.xyz;
-        vLightTangentSpace[i] = i < frame.modes.x ? toTangent * toLight : vec3(0.0);
+        vec3 toLight = light.type == kLightDirectional ? -light.direction : light.position - world.xyz;
+        vLightTangentSpace[i] = i < frame.lightCount ? toTangent * toLight : vec3(0.0);
     }
 
     vUv0 = inUv0;

@@ -6,6 +6,7 @@
 #include "engine/camera.h"
 #include "engine/context.h"
 #include "engine/gpu_scene.h"
+#include "engine/live_scene.h"
 #include "engine/headless.h"
 #include "engine/image_io.h"
 #include "engine/render_target.h"
@@ -29,10 +30,10 @@ int main(int argc, char** argv) {
         const engine::View view = scene.cameraInstances.empty()
                                       ? engine::viewFramingBounds(scene.bounds, 0.785f, aspect)
                                       : engine::viewFromSceneCamera(scene, scene.cameraInstances.front(), aspect);
-        engine::GpuScene gpuScene(context, std::move(scene), renderer.materialSetLayout());
-        renderer.setProbes(gpuScene, {});  // a probe for each mirror-like object
+        // A probe for each mirror-like object.
+        engine::LiveScene liveScene(context, engine::GpuScene(context, std::move(scene)), engine::ProbeOptions{});
 
-        const engine::Pixels pixels = engine::renderToPixels(context, renderer, gpuScene, target, view, {});
+        const engine::Pixels pixels = engine::renderToPixels(context, renderer, liveScene, target, view, {});
         engine::writeImage(argv[2], pixels);
         std::printf("%s: %ux%u on %s\n", argv[2], pixels.width, pixels.height, context.deviceName().c_str());
         return 0;

@@ -2,11 +2,13 @@
 // static one (a panorama or the sky gradient), which is also the background,
 // or the live capture of an object's probe. The static environment's
 // irradiance comes as spherical harmonics (engine/src/gpu/environment_map.cpp).
-// Needs frame.glsl and draw.glsl.
 #ifndef ENVIRONMENT_GLSL
 #define ENVIRONMENT_GLSL
 
-layout(set = 2, binding = 0) uniform samplerCube environmentMap;  // linear radiance, with a mip chain
+#include "draw.glsl"
+#include "frame.glsl"
+
+layout(set = kEnvironmentSet, binding = kEnvironmentBinding) uniform samplerCube environmentMap;  // linear radiance, with a mip chain
 
 // Radiance arriving from `direction`, blurred as much as `roughness` asks:
 // as much as level roughness * 8 of a 256-texel cube (0: the sharpest, 1: a
@@ -15,7 +17,7 @@ layout(set = 2, binding = 0) uniform samplerCube environmentMap;  // linear radi
 vec3 environmentRadiance(vec3 direction, float roughness) {
     float lastLevel = float(textureQueryLevels(environmentMap) - 1);
     float lod = roughness * 8.0 + log2(float(textureSize(environmentMap, 0).x)) - 8.0;
-    return textureLod(environmentMap, direction, clamp(lod, 0.0, lastLevel)).rgb * draw.environment.x;
+    return textureLod(environmentMap, direction, clamp(lod, 0.0, lastLevel)).rgb * draw.environmentScale;
 }
 
 // Cosine-convolved environment divided by pi: the diffuse light a surface
@@ -30,7 +32,7 @@ vec3 irradiance(vec3 n) {
     r += frame.irradianceSH[6].rgb * (3.0 * n.z * n.z - 1.0);
     r += frame.irradianceSH[7].rgb * (n.x * n.z);
     r += frame.irradianceSH[8].rgb * (n.x * n.x - n.y * n.y);
-    return max(r, vec3(0.0)) * frame.params.y;
+    return max(r, vec3(0.0)) * frame.irradianceScale;
 }
 
 #endif

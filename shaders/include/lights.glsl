@@ -4,23 +4,24 @@
 #ifndef LIGHTS_GLSL
 #define LIGHTS_GLSL
 
+#include "shader_interface.h"
+
 vec3 incidentRadiance(Light light, vec3 position) {
-    int type = int(light.position.w);
-    if (type == LIGHT_DIRECTIONAL) return light.color.rgb;
-    vec3 offset = light.position.xyz - position;
+    if (light.type == kLightDirectional) return light.radiance;
+    vec3 offset = light.position - position;
     float distanceSquared = max(dot(offset, offset), 1e-8);
     float attenuation = 1.0 / distanceSquared;
-    float range = light.direction.w;
+    float range = light.range;
     if (range > 0.0) {
         float ratio = distanceSquared / (range * range);
         attenuation *= clamp(1.0 - ratio * ratio, 0.0, 1.0);
     }
-    if (type == LIGHT_SPOT) {
-        float cd = dot(light.direction.xyz, -offset * inversesqrt(distanceSquared));
-        float cone = clamp(cd * light.spot.x + light.spot.y, 0.0, 1.0);
+    if (light.type == kLightSpot) {
+        float cd = dot(light.direction, -offset * inversesqrt(distanceSquared));
+        float cone = clamp(cd * light.spotScale + light.spotOffset, 0.0, 1.0);
         attenuation *= cone * cone;
     }
-    return light.color.rgb * attenuation;
+    return light.radiance * attenuation;
 }
 
 #endif

@@ -7,6 +7,8 @@
 #ifndef MESH_VARYINGS_GLSL
 #define MESH_VARYINGS_GLSL
 
+#include "shader_interface.h"
+
 #ifdef VERTEX_SHADER
 #define VARYING out
 #else
@@ -21,6 +23,6 @@ layout(location = 4) VARYING vec2 vUv0;
 layout(location = 5) VARYING vec2 vUv1;
 layout(location = 6) VARYING vec4 vColor;
 layout(location = 7) VARYING vec3 vViewTangentSpace;  // toward the eye, unnormalised
-layout(location = 8) VARYING vec3 vLightTangentSpace[MAX_LIGHTS];  // toward each light, unnormalised
+layout(location = 8) VARYING vec3 vLightTangentSpace[kMaxLights];  // toward each light, unnormalised
 
 #endif

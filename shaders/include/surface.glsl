@@ -3,6 +3,9 @@
 #ifndef SURFACE_GLSL
 #define SURFACE_GLSL
 
+#include "frame.glsl"
+#include "material.glsl"
+
 struct Surface {
     vec4 baseColor;
     float metallic;
@@ -18,14 +21,14 @@ struct Surface {
 Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool backFace) {
     Surface s;
     s.baseColor = material.baseColorFactor * color;
-    if (hasTexture(TEX_BASE_COLOR))
-        s.baseColor *= texture(baseColorTexture, textureUv(TEX_BASE_COLOR, material.texCoords.x, uv0, uv1));
+    if (hasTexture(kTexBaseColor))
+        s.baseColor *= texture(baseColorTexture, textureUv(kTexBaseColor, material.baseColorTexCoord, uv0, uv1));
 
-    s.metallic = material.factors.x;
-    s.roughness = material.factors.y;
-    if (hasTexture(TEX_METALLIC_ROUGHNESS)) {
+    s.metallic = material.metallic;
+    s.roughness = material.roughness;
+    if (hasTexture(kTexMetallicRoughness)) {
         vec4 mr = texture(metallicRoughnessTexture,
-                          textureUv(TEX_METALLIC_ROUGHNESS, material.texCoords.y, uv0, uv1));
+                          textureUv(kTexMetallicRoughness, material.metallicRoughnessTexCoord, uv0, uv1));
         s.roughness *= mr.g;
         s.metallic *= mr.b;
     }
@@ -33,24 +36,23 @@ Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool ba
     s.roughness = clamp(s.roughness, 0.03, 1.0);  // a perfect mirror's highlight has no area
 
     s.occlusion = 1.0;
-    if (hasTexture(TEX_OCCLUSION)) {
-        float ao = texture(occlusionTexture, textureUv(TEX_OCCLUSION, material.texCoords.w, uv0, uv1)).r;
-        s.occlusion = 1.0 + material.factors.w * (ao - 1.0);
+    if (hasTexture(kTexOcclusion)) {
+        float ao = texture(occlusionTexture, textureUv(kTexOcclusion, material.occlusionTexCoord, uv0, uv1)).r;
+        s.occlusion = 1.0 + material.occlusionStrength * (ao - 1.0);
     }
 
-    s.emissive = material.emissive.rgb;
-    if (hasTexture(TEX_EMISSIVE))
-        s.emissive *= texture(emissiveTexture, textureUv(TEX_EMISSIVE, material.texCoords2.x, uv0, uv1)).rgb;
+    s.emissive = material.emissive;
+    if (hasTexture(kTexEmissive))
+        s.emissive *= texture(emissiveTexture, textureUv(kTexEmissive, material.emissiveTexCoord, uv0, uv1)).rgb;
 
     // glTF normal maps: +X toward +u, +Y toward the image's top (the
     // bitangent), scaled in X and Y by normalTexture.scale.
     s.normalTexel = vec3(0.5, 0.5, 1.0);
     vec3 n = vec3(0.0, 0.0, 1.0);
-    bool normalMaps = (frame.modes.w & FLAG_NORMAL_MAPS) != 0;
-    if (normalMaps && hasTexture(TEX_NORMAL)) {
-        s.normalTexel = texture(normalTexture, textureUv(TEX_NORMAL, material.texCoords.z, uv0, uv1)).xyz;
+    if (frame.normalMaps != 0 && hasTexture(kTexNormal)) {
+        s.normalTexel = texture(normalTexture, textureUv(kTexNormal, material.normalTexCoord, uv0, uv1)).xyz;
         n = s.normalTexel * 2.0 - 1.0;
-        n.xy *= material.factors.z;
+        n.xy *= material.normalScale;
         n = dot(n, n) > 1e-12 ? normalize(n) : vec3(0.0, 0.0, 1.0);
     }
     // The back of a double-sided surface is the same surface turned round:

@@ -3,6 +3,8 @@
 #ifndef TONEMAP_GLSL
 #define TONEMAP_GLSL
 
+#include "shader_interface.h"
+
 // Khronos PBR Neutral: keeps base colours faithful up to 0.76, then
 // compresses highlights toward white.
 vec3 tonemapNeutral(vec3 color) {
@@ -37,9 +39,9 @@ vec3 captureRadiance(vec3 color) {
 
 vec3 displayTransform(vec3 color, float exposure, int mode) {
     color *= exposure;
-    if (mode == TONEMAP_CAPTURE) return captureRadiance(color);
-    if (mode == TONEMAP_NEUTRAL) color = tonemapNeutral(color);
-    else if (mode == TONEMAP_ACES) color = tonemapAces(color);
+    if (mode == kTonemapCapture) return captureRadiance(color);
+    if (mode == kTonemapNeutral) color = tonemapNeutral(color);
+    else if (mode == kTonemapAces) color = tonemapAces(color);
     return clamp(color, 0.0, 1.0);
 }
 

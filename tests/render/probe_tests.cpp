@@ -167,9 +167,9 @@ TEST(Probes, EachFaceShowsTheSceneInItsDirections) {
     owner.reflective = true;
     ProbeScene s = makeProbeScene(axisBalls(), owner);
     test::FrameRenderer renderer(s.builder.build(), probeRequest(64));
-    ASSERT_EQ(renderer.renderer().probeCount(), 1u);
+    ASSERT_EQ(renderer.scene().probeCount(), 1u);
     renderer.frame(engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
-    const engine::CubeFaces cube = renderer.renderer().readProbe(0);
+    const engine::CubeFaces cube = renderer.scene().readProbe(0);
     engine::writeImage(test::outputDir("probe_faces") / "cross.png", engine::cubeCross(cube));
     expectCaptureMatchesScene(cube, s.balls, glm::vec3(0.0f));
 }
@@ -190,7 +190,7 @@ TEST(Probes, CapturesCullBackFacesLikeTheMainPass) {
     b.addNoLight();
     test::FrameRenderer renderer(b.build(), probeRequest(32));
     renderer.frame(engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
-    const engine::CubeFaces cube = renderer.renderer().readProbe(0);
+    const engine::CubeFaces cube = renderer.scene().readProbe(0);
     EXPECT_LT(glm::length(texel(cube, 0, 16, 16) - colour), 0.03f) << "+X should show the quad's front";
     EXPECT_LT(glm::length(texel(cube, 1, 16, 16)), 0.03f) << "-X should not show the quad's back";
 }
@@ -202,7 +202,7 @@ TEST(Probes, LightBeyondHalfFloatRangeKeepsItsHue) {
     ProbeScene s = makeProbeScene(balls, mirrorMaterial());
     test::FrameRenderer renderer(s.builder.build(), probeRequest(16));
     renderer.frame(engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
-    const glm::vec3 t = texel(renderer.renderer().readProbe(0), 0, 8, 8);
+    const glm::vec3 t = texel(renderer.scene().readProbe(0), 0, 8, 8);
     ASSERT_TRUE(std::isfinite(t.r) && std::isfinite(t.g) && std::isfinite(t.b)) << t.r << "," << t.g << "," << t.b;
     EXPECT_GT(t.r, 60000.0f);
     EXPECT_NEAR(t.g / t.r, 0.5f, 0.01f);
@@ -222,7 +222,7 @@ TEST(Probes, OwnerNeverAppearsInItsOwnCapture) {
     test::RenderRequest request = probeRequest(32);
     request.probes->add = {scene.nodes[scene.meshInstances[s.ballInstances[0]].node].name};
     test::FrameRenderer renderer(scene, request);
-    ASSERT_EQ(renderer.renderer().probeCount(), 2u);
+    ASSERT_EQ(renderer.scene().probeCount(), 2u);
     renderer.frame(engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
     auto ownerTexels = [&](const engine::CubeFaces& cube) {
         int count = 0;
@@ -231,8 +231,8 @@ TEST(Probes, OwnerNeverAppearsInItsOwnCapture) {
         return count;
     };
     // Probes follow instance order: the ball's comes first.
-    const engine::CubeFaces fromBall = renderer.renderer().readProbe(0);
-    const engine::CubeFaces fromOwner = renderer.renderer().readProbe(1);
+    const engine::CubeFaces fromBall = renderer.scene().readProbe(0);
+    const engine::CubeFaces fromOwner = renderer.scene().readProbe(1);
     EXPECT_GT(ownerTexels(fromBall), 20) << "the ball's probe should see the owner";
     EXPECT_EQ(ownerTexels(fromOwner), 0) << "the owner appears in its own capture";
 }
@@ -282,16 +282,16 @@ TEST(Probes, CaptureFollowsAMovingObjectInTheNextFrame) {
     test::FrameRenderer renderer(s.builder.build(), probeRequest(32));
     const engine::View view = engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f);
     renderer.frame(view);
-    const glm::vec3 before = texel(renderer.renderer().readProbe(0), 0, 16, 16);
+    const glm::vec3 before = texel(renderer.scene().readProbe(0), 0, 16, 16);
     EXPECT_LT(glm::length(before - s.balls[0].colour), 0.03f) << "the +X face should show the +X ball";
 
     // The +X ball moves in front of the -Z ball: gone from +X, and -Z's
     // centre shows it instead.
-    engine::MeshInstance& ball = renderer.gpuScene().scene().meshInstances[s.ballInstances[0]];
+    engine::MeshInstance& ball = renderer.scene().scene().meshInstances[s.ballInstances[0]];
     ball.world = placed({0.0f, 0.0f, -1.8f}, 0.8f);
     s.balls[0].centre = {0.0f, 0.0f, -1.8f};
     renderer.frame(view);
-    const engine::CubeFaces after = renderer.renderer().readProbe(0);
+    const engine::CubeFaces after = renderer.scene().readProbe(0);
     EXPECT_LT(glm::length(texel(after, 0, 16, 16)), 0.03f) << "+X should now see the black sky";
     EXPECT_LT(glm::length(texel(after, 5, 16, 16) - s.balls[0].colour), 0.03f)
         << "-Z should now see the moved ball in front of its own";
@@ -310,7 +310,7 @@ TEST(Probes, CapturesHoldThePanoramaAsBackground) {
     request.panorama = test::directionPanorama(512);
     test::FrameRenderer renderer(b.build(), request);
     renderer.frame(engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
-    const engine::CubeFaces cube = renderer.renderer().readProbe(0);
+    const engine::CubeFaces cube = renderer.scene().readProbe(0);
     for (int face = 0; face < 6; ++face)
         for (uint32_t y = 1; y < 32; y += 5)
             for (uint32_t x = 1; x < 32; x += 5) {
@@ -410,12 +410,12 @@ TEST(Probes, FramesInFlightKeepSynchronisationValidationSilent) {
                 EXPECT_EQ(timings->probes, 1u);
             }
         }
-        frames.gpuScene().scene().meshInstances[s.ballInstances[0]].world =
+        frames.scene().scene().meshInstances[s.ballInstances[0]].world =
             placed({3.0f, 0.2f * float(frame), 0.0f}, 0.8f);
         VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
         begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
         ASSERT_EQ(vkBeginCommandBuffer(commands[slot], &begin), VK_SUCCESS);
-        frames.renderer().record(commands[slot], slot, target, frames.gpuScene(), view, frames.request().settings);
+        frames.renderer().record(commands[slot], slot, target, frames.scene(), view, frames.request().settings);
         ASSERT_EQ(vkEndCommandBuffer(commands[slot]), VK_SUCCESS);
         VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
         submit.commandBufferCount = 1;

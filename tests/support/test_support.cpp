@@ -69,22 +69,23 @@ FrameRenderer::FrameRenderer(const engine::Scene& scene, const RenderRequest& re
     const VkSampleCountFlagBits samples = engine::supportedSampleCount(context_, request.samples);
     renderer_ = std::make_unique<engine::Renderer>(context_, samples);
     if (request.panorama) renderer_->setPanorama(engine::radianceFromSrgb(*request.panorama));
-    gpuScene_ = std::make_unique<engine::GpuScene>(context_, scene, renderer_->materialSetLayout());
-    if (request.probes) renderer_->setProbes(*gpuScene_, *request.probes);
-    renderer_->warmUp(*gpuScene_);
+    engine::GpuScene gpuScene(context_, scene);
+    scene_ = request.probes ? std::make_unique<engine::LiveScene>(context_, std::move(gpuScene), *request.probes)
+                            : std::make_unique<engine::LiveScene>(context_, std::move(gpuScene));
+    renderer_->warmUp(*scene_);
     target_ = std::make_unique<engine::RenderTarget>(context_, request.width, request.height, samples);
 }
 
 FrameRenderer::~FrameRenderer() {
     vkDeviceWaitIdle(context_.device());
     target_.reset();
-    gpuScene_.reset();
+    scene_.reset();
     renderer_.reset();
     EXPECT_EQ(context_.validationMessageCount(), messagesBefore_) << "validation reported problems (see stderr)";
 }
 
 engine::Pixels FrameRenderer::frame(const engine::View& view) {
-    return engine::renderToPixels(context_, *renderer_, *gpuScene_, *target_, view, request_.settings);
+    return engine::renderToPixels(context_, *renderer_, *scene_, *target_, view, request_.settings);
 }
 
 engine::Pixels render(const engine::Scene& scene, const engine::View& view, const RenderRequest& request) {

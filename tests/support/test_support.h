@@ -12,7 +12,7 @@
 
 #include "engine/camera.h"
 #include "engine/context.h"
-#include "engine/gpu_scene.h"
+#include "engine/live_scene.h"
 #include "engine/image_io.h"
 #include "engine/probe_sites.h"
 #include "engine/render_target.h"
@@ -52,7 +52,7 @@ public:
     // Renders one frame and reads it back; the GPU is idle on return.
     engine::Pixels frame(const engine::View& view);
     engine::Renderer& renderer() { return *renderer_; }
-    engine::GpuScene& gpuScene() { return *gpuScene_; }
+    engine::LiveScene& scene() { return *scene_; }
     engine::Context& context() { return context_; }
     RenderRequest& request() { return request_; }
 
@@ -61,7 +61,7 @@ private:
     uint32_t messagesBefore_;
     RenderRequest request_;
     std::unique_ptr<engine::Renderer> renderer_;
-    std::unique_ptr<engine::GpuScene> gpuScene_;
+    std::unique_ptr<engine::LiveScene> scene_;
     std::unique_ptr<engine::RenderTarget> target_;
 };
 

@@ -5,7 +5,6 @@
 #include "common/data_files.h"
 #include "common/tool_io.h"
 #include "engine/context.h"
-#include "engine/renderer.h"
 #include "engine/scene_loader.h"
 
 namespace cli {
@@ -20,15 +19,14 @@ engine::Scene readScene(const std::filesystem::path& path) {
     return scene;
 }
 
-std::unique_ptr<engine::GpuScene> uploadScene(const engine::Context& context, engine::Renderer& renderer,
-                                              engine::Scene scene, float anisotropy,
-                                              const engine::ProbeOptions& probes) {
-    auto gpu = std::make_unique<engine::GpuScene>(context, std::move(scene), renderer.materialSetLayout(),
-                                                  engine::GpuSceneOptions{anisotropy});
-    if (const size_t left = renderer.setProbes(*gpu, probes))
+std::unique_ptr<engine::LiveScene> uploadScene(const engine::Context& context, engine::Scene scene, float anisotropy,
+                                               const engine::ProbeOptions& probes) {
+    auto live = std::make_unique<engine::LiveScene>(
+        context, engine::GpuScene(context, std::move(scene), engine::GpuSceneOptions{anisotropy}), probes);
+    if (const size_t left = live->probesLeftOut())
         std::fprintf(stderr, "warning: %zu more objects want a probe; the first %zu have one (--no-probe chooses)\n",
                      left, engine::kMaxProbes);
-    return gpu;
+    return live;
 }
 
 int validationExitStatus(const engine::Context& context, bool validate, const char* program) {

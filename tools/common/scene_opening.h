@@ -8,13 +8,12 @@
 #include <memory>
 
 #include "common/scene_options.h"
-#include "engine/gpu_scene.h"
+#include "engine/live_scene.h"
 #include "engine/probe_sites.h"
 #include "engine/scene.h"
 
 namespace engine {
 class Context;
-class Renderer;
 }  // namespace engine
 
 namespace cli {
@@ -25,11 +24,10 @@ std::filesystem::path scenePath(const SceneOptions& options);
 // Loads a scene; its warnings go to stderr, one "warning: ..." line each.
 engine::Scene readScene(const std::filesystem::path& path);
 
-// Uploads a loaded scene and gives `renderer` its probes; when more objects
-// want one than there can be, says so on stderr. Warming up is the caller's.
-std::unique_ptr<engine::GpuScene> uploadScene(const engine::Context& context, engine::Renderer& renderer,
-                                              engine::Scene scene, float anisotropy,
-                                              const engine::ProbeOptions& probes);
+// Uploads a loaded scene and chooses its probes; when more objects want one
+// than there can be, says so on stderr. Warming up is the caller's.
+std::unique_ptr<engine::LiveScene> uploadScene(const engine::Context& context, engine::Scene scene, float anisotropy,
+                                               const engine::ProbeOptions& probes);
 
 // 3, after one line on stderr, when validation was asked for and saw
 // warnings or errors; else 0.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "common/cli_values.h"
 
@@ -22,26 +23,39 @@ std::string lookUpName(const std::vector<std::pair<std::string, Enum>>& names, E
     return "?";
 }
 
+// "--debug VIEW" and every view's name, with what it shows where the name
+// alone does not say, wrapped into the usage's description column.
+std::string debugViewUsage() {
+    std::vector<std::string> words = {"show", "one", "shading", "input:"};
+    for (size_t i = 1; i < engine::kDebugViewNames.size(); ++i) {
+        const engine::DebugViewName& v = engine::kDebugViewNames[i];
+        std::istringstream item(std::string(v.name) + (*v.shows ? std::string(" (") + v.shows + ")" : "") +
+                                (i + 1 < engine::kDebugViewNames.size() ? "," : ""));
+        for (std::string word; item >> word;) words.push_back(word);
+    }
+    constexpr size_t kDescriptionColumn = 25, kWidth = 80;
+    std::string text = "  --debug VIEW";
+    text.resize(kDescriptionColumn - 1, ' ');
+    size_t column = text.size();
+    for (const std::string& word : words) {
+        if (column + 1 + word.size() > kWidth) {
+            text += "\n" + std::string(kDescriptionColumn - 1, ' ');
+            column = kDescriptionColumn - 1;
+        }
+        text += " " + word;
+        column += 1 + word.size();
+    }
+    return text + "\n";
+}
+
 }  // namespace
 
 const std::vector<std::pair<std::string, engine::DebugView>>& debugViewNames() {
-    using engine::DebugView;
-    static const std::vector<std::pair<std::string, DebugView>> names = {
-        {"none", DebugView::None},
-        {"basecolor", DebugView::BaseColor},
-        {"normal", DebugView::Normal},
-        {"geometric-normal", DebugView::GeometricNormal},
-        {"tangent", DebugView::Tangent},
-        {"bitangent", DebugView::Bitangent},
-        {"uv", DebugView::Uv},
-        {"normal-texel", DebugView::NormalTexel},
-        {"tangent-light", DebugView::TangentSpaceLight},
-        {"diffuse", DebugView::Diffuse},
-        {"metallic-roughness", DebugView::MetallicRoughness},
-        {"occlusion", DebugView::Occlusion},
-        {"emissive", DebugView::Emissive},
-        {"reflection", DebugView::Reflection},
-    };
+    static const std::vector<std::pair<std::string, engine::DebugView>> names = [] {
+        std::vector<std::pair<std::string, engine::DebugView>> list;
+        for (const engine::DebugViewName& v : engine::kDebugViewNames) list.emplace_back(v.name, v.view);
+        return list;
+    }();
     return names;
 }
 
@@ -54,8 +68,8 @@ const std::vector<std::pair<std::string, engine::Tonemap>>& tonemapNames() {
 std::string nameOf(engine::DebugView view) { return lookUpName(debugViewNames(), view); }
 std::string nameOf(engine::Tonemap tonemap) { return lookUpName(tonemapNames(), tonemap); }
 
-const char* sceneOptionsUsage() {
-    return R"(  --camera N             use the scene's camera N (default: its first camera;
+const std::string& sceneOptionsUsage() {
+    static const std::string usage = std::string(R"(  --camera N             use the scene's camera N (default: its first camera;
                          scenes without one are framed automatically)
   --eye X,Y,Z            place the camera explicitly, looking at --target
   --target X,Y,Z         (default 0,0,0), with --up (default 0,1,0) and
@@ -70,13 +84,7 @@ const char* sceneOptionsUsage() {
   --anisotropy N         anisotropic texture filtering, 1 to 16 (default 1)
   --tonemap MODE         neutral (default), aces or none
   --exposure EV          exposure in stops (default 0)
-  --debug VIEW           show one shading input: basecolor, normal (shading
-                         normal), geometric-normal, tangent, bitangent, uv,
-                         normal-texel, tangent-light (the first light in the
-                         tangent frame), diffuse (Lambert term of the lights),
-                         metallic-roughness, occlusion, emissive, reflection
-                         (what each surface reflects, alone)
-  --no-normal-maps       ignore normal textures
+)") + debugViewUsage() + R"(  --no-normal-maps       ignore normal textures
   --no-environment       a black background and no environment light
 
 Live reflections: objects whose material says extras.reflective, or is a
@@ -92,6 +100,7 @@ scene around them (without themselves) into a cube map every frame.
                          reports any warning or error
   --device N             use Vulkan device N (default: the best one)
 )";
+    return usage;
 }
 
 bool SceneOptionParser::parse(const std::string& arg, const std::function<std::string()>& value) {

@@ -57,7 +57,7 @@ private:
 
 // The --help lines for the shared options (without --width/--height, whose
 // wording differs between an image and a window).
-const char* sceneOptionsUsage();
+const std::string& sceneOptionsUsage();
 
 // Names as the command line and the viewer's overlay spell them.
 const std::vector<std::pair<std::string, engine::DebugView>>& debugViewNames();  // "none" first

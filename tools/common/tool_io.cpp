@@ -5,7 +5,7 @@
 
 #include "engine/error.h"
 #include "engine/image_io.h"
-#include "engine/renderer.h"
+#include "engine/render_settings.h"
 
 namespace cli {
 
@@ -19,9 +19,9 @@ void requireWritableImage(const std::filesystem::path& path) {
 
 void printSceneWarnings(const engine::Scene& scene) {
     for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
-    if (scene.lightInstances.size() > engine::Renderer::kMaxLights)
+    if (scene.lightInstances.size() > engine::kMaxLights)
         std::fprintf(stderr, "warning: the scene has %zu lights; the first %u are used\n", scene.lightInstances.size(),
-                     engine::Renderer::kMaxLights);
+                     engine::kMaxLights);
 }
 
 }  // namespace cli

@@ -45,13 +45,13 @@ double millisecondsSince(Clock::time_point& start) {
 // environment hold after the frame, as labelled crosses, at the frame's
 // exposure. The static cube is stored at unit intensity (the shaders scale
 // it), so its dump is scaled as the frame saw it; probes hold what they saw.
-void writeCubeDumps(const RenderOptions& options, const engine::Renderer& renderer) {
+void writeCubeDumps(const RenderOptions& options, const engine::Renderer& renderer, const engine::LiveScene& scene) {
     const engine::RenderSettings& settings = options.scene.settings;
     const float exposure = std::exp2(settings.exposure);
     const float environmentExposure = exposure * (settings.environment ? settings.sky.intensity : 0.0f);
     if (!options.dumpProbe.empty()) {
-        const bool liveProbe = renderer.probeCount() > 0 && settings.reflections;
-        engine::writeImage(options.dumpProbe, liveProbe ? engine::cubeCross(renderer.readProbe(0), exposure)
+        const bool liveProbe = scene.probeCount() > 0 && settings.reflections;
+        engine::writeImage(options.dumpProbe, liveProbe ? engine::cubeCross(scene.readProbe(0), exposure)
                                                         : engine::cubeCross(renderer.readEnvironment(), environmentExposure));
     }
     if (!options.dumpEnvironment.empty())
@@ -106,18 +106,17 @@ int run(const RenderOptions& options) {
     Device device = deviceReady.get();
     const engine::Context& context = *device.context;
     const double waitMs = millisecondsSince(t);
-    const std::unique_ptr<engine::GpuScene> uploaded =
-        cli::uploadScene(context, *device.renderer, std::move(scene), options.scene.anisotropy, options.scene.probes);
-    const engine::GpuScene& gpuScene = *uploaded;
+    const std::unique_ptr<engine::LiveScene> liveScene =
+        cli::uploadScene(context, std::move(scene), options.scene.anisotropy, options.scene.probes);
     const double uploadMs = millisecondsSince(t);
-    device.renderer->warmUp(gpuScene);
+    device.renderer->warmUp(*liveScene);
     const double warmMs = millisecondsSince(t);
 
     engine::Pixels pixels =
-        engine::renderToPixels(context, *device.renderer, gpuScene, *device.target, view, options.scene.settings);
+        engine::renderToPixels(context, *device.renderer, *liveScene, *device.target, view, options.scene.settings);
     const double renderMs = millisecondsSince(t);
     engine::writeImage(output, pixels);
-    writeCubeDumps(options, *device.renderer);
+    writeCubeDumps(options, *device.renderer, *liveScene);
     const double encodeMs = millisecondsSince(t);
 
     std::printf("%s: %ux%u on %s | load %.0f ms, device %.0f ms (alongside load, then waited %.0f ms), upload %.0f ms, "
@@ -128,7 +127,7 @@ int run(const RenderOptions& options) {
     if (const std::optional<engine::FrameTimings> gpu = device.renderer->timings(0)) {
         if (gpu->probes > 0)
             std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms (%.1f ms each), main pass %.1f ms\n", gpu->probes,
-                        device.renderer->probeSize(), device.renderer->probeSize(), gpu->probeMs,
+                        liveScene->probeSize(), liveScene->probeSize(), gpu->probeMs,
                         gpu->probeMs / gpu->probes, gpu->mainMs);
         else
             std::printf("  GPU: no probes, main pass %.1f ms\n", gpu->mainMs);

@@ -25,13 +25,12 @@ LoadedScene uploadScene(const engine::Context& context, engine::Renderer& render
                         const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes) {
     LoadedScene loaded;
     loaded.path = path;
-    loaded.probes = probes;
     for (const engine::MeshInstance& instance : scene.meshInstances)
         for (const engine::Primitive& primitive : scene.meshes[size_t(instance.mesh)].primitives)
             loaded.triangles += primitive.indexCount / 3;
     loaded.animated = !scene.animations.empty();
-    loaded.gpu = cli::uploadScene(context, renderer, std::move(scene), anisotropy, probes);
-    renderer.warmUp(*loaded.gpu);
+    loaded.live = cli::uploadScene(context, std::move(scene), anisotropy, probes);
+    renderer.warmUp(*loaded.live);
     return loaded;
 }
 

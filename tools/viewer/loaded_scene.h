@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "engine/gpu_scene.h"
+#include "engine/live_scene.h"
 #include "engine/probe_sites.h"
 #include "engine/scene.h"
 
@@ -21,10 +21,9 @@ namespace viewer {
 
 struct LoadedScene {
     std::filesystem::path path;
-    std::unique_ptr<engine::GpuScene> gpu;
+    std::unique_ptr<engine::LiveScene> live;
     size_t triangles = 0;  // drawn per frame, over all instances
     bool animated = false;
-    engine::ProbeOptions probes;  // what its probes were chosen with
 };
 
 // Whether a dropped file looks like something to open (.gltf or .glb).
@@ -35,9 +34,7 @@ bool isGltfPath(const std::filesystem::path& path);
 // the first scene's (another scene lacking them is no reason to refuse it).
 engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLine);
 // The GPU half of opening (the CPU half is cli::readScene). The device must
-// be idle: warming up uses the renderer's first frame slot. Should it fail, the renderer's probes may name the
-// failed scene: setProbes() again, with its LoadedScene::probes, for the
-// scene kept.
+// be idle: warming up waits for it.
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
                         const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes);
 

@@ -158,14 +158,14 @@ Viewer::Viewer(const ViewerOptions& options)
     scene_ = uploadScene(*context_, *renderer_, std::move(initialScene_), scenePath_, options.scene.anisotropy,
                          options.scene.probes);
     const glm::uvec2 size = window_.framebufferSize();
-    camera_.reset(scene_.gpu->scene(), &options.scene, size.y ? float(size.x) / float(size.y) : 1.0f);
+    camera_.reset(scene_.live->scene(), &options.scene, size.y ? float(size.x) / float(size.y) : 1.0f);
     // Paused without --time: the rest pose, as render shows without --time.
     if (paused_ && !options.scene.time) posedAt_ = sceneTime_;
 }
 
 void Viewer::pose() {
     if (!scene_.animated || (posedAt_ && *posedAt_ == sceneTime_)) return;
-    engine::animateScene(scene_.gpu->scene(), float(sceneTime_));
+    engine::animateScene(scene_.live->scene(), float(sceneTime_));
     posedAt_ = sceneTime_;
     restPose_ = false;
 }
@@ -192,11 +192,10 @@ void Viewer::open(const fs::path& path, float aspect) {
     } catch (const std::exception& e) {
         message_ = e.what();
         std::fprintf(stderr, "reflect-viewer: %s\n", e.what());
-        renderer_->setProbes(*scene_.gpu, scene_.probes);  // they may name the scene that failed
         return;
     }
     message_.clear();
-    camera_.reset(scene_.gpu->scene(), nullptr, aspect);
+    camera_.reset(scene_.live->scene(), nullptr, aspect);
     sceneTime_ = 0.0;
     posedAt_.reset();
     restPose_ = true;
@@ -204,7 +203,7 @@ void Viewer::open(const fs::path& path, float aspect) {
 }
 
 void Viewer::act(Action action, float aspect) {
-    const engine::Scene& scene = scene_.gpu->scene();
+    const engine::Scene& scene = scene_.live->scene();
     const auto& views = cli::debugViewNames();
     auto stepDebugView = [&](int step) {  // through all of them, "none" included, and round
         const int count = int(views.size());
@@ -255,7 +254,7 @@ void Viewer::handleInput(float seconds, float aspect) {
     }
     camera.seconds = seconds;
     camera.viewportHeight = float(std::max(presenter_->extent().height, 1u));
-    camera_.update(camera, scene_.gpu->scene(), aspect);
+    camera_.update(camera, scene_.live->scene(), aspect);
     window_.clearInput();
 }
 
@@ -263,14 +262,14 @@ OverlayModel Viewer::overlayModel(const ProbeStatus& probes, VkExtent2D size) {
     OverlayModel model;
     model.scene = scene_.path.filename().string();
     model.triangles = scene_.triangles;
-    model.camera = camera_.describe(scene_.gpu->scene());
+    model.camera = camera_.describe(scene_.live->scene());
     model.device = context_->deviceName();
     model.size = size;
     model.frameMs = frameStats_.last();
     model.medianMs = frameStats_.median();
     model.graph = &frameStats_.graph();
     model.probes = probes;
-    describeLight(scene_.gpu->scene(), model);
+    describeLight(scene_.live->scene(), model);
     model.sceneTime = sceneTime_;
     model.animated = scene_.animated;
     model.restPose = restPose_;
@@ -380,7 +379,7 @@ int Viewer::run() {
         firstFrame = false;
 
         // Of the frame this slot drew before, whose fence begin() waited for.
-        const ProbeStatus probes{renderer_->probeCount(), renderer_->probeSize(), renderer_->timings(frame->slot)};
+        const ProbeStatus probes{scene_.live->probeCount(), scene_.live->probeSize(), renderer_->timings(frame->slot)};
         if (probes.timings && presented_ >= Presenter::kFramesInFlight) {
             probeStats_.add(probes.timings->probeMs);
             mainStats_.add(probes.timings->mainMs);
@@ -389,11 +388,11 @@ int Viewer::run() {
         pose();
         const VkExtent2D size{frame->target.width(), frame->target.height()};
         const float frameAspect = float(size.width) / float(size.height);
-        const engine::View view = camera_.view(scene_.gpu->scene(), frameAspect);
+        const engine::View view = camera_.view(scene_.live->scene(), frameAspect);
 
         overlay_->build(overlayModel(probes, size), showPanel_, showHelp_);
 
-        renderer_->record(frame->cmd, frame->slot, frame->target, *scene_.gpu, view, settings_);
+        renderer_->record(frame->cmd, frame->slot, frame->target, *scene_.live, view, settings_);
 
         const bool lastFrame = frames && counted_ + 1 == *frames;
         ScreenshotRequest shot;

@@ -1,9 +1,11 @@
 #pragma once
 // A Scene's data on the GPU: one vertex and one index buffer, its textures
-// with full mip chains, samplers, and a descriptor set per material. It owns
+// with full mip chains, samplers, and a descriptor set per material
+// (written as the material model, gpu/material_model.h, lays them out). It owns
 // the Scene; the decoded pixels of its images are released once uploaded
 // (their sizes stay).
 
+#include <memory>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -14,6 +16,7 @@
 namespace engine {
 
 class Context;
+class MaterialSets;
 
 struct GpuSceneOptions {
     float maxAnisotropy = 1.0f;  // 1: trilinear only
@@ -21,9 +24,9 @@ struct GpuSceneOptions {
 
 class GpuScene {
 public:
-    // materialLayout: the renderer's layout for descriptor set 1.
-    GpuScene(const Context& context, Scene scene, VkDescriptorSetLayout materialLayout,
-             const GpuSceneOptions& options = {});
+    GpuScene(const Context& context, Scene scene, const GpuSceneOptions& options = {});
+    ~GpuScene();
+    GpuScene(GpuScene&&) noexcept;
 
     VkBuffer vertexBuffer() const { return vertices_.handle(); }
     VkBuffer indexBuffer() const { return indices_.handle(); }
@@ -43,7 +46,7 @@ private:
     };
     void uploadBuffersAndImages(const Context& context);
     void createSamplers(const Context& context, const GpuSceneOptions& options);
-    void createMaterials(const Context& context, VkDescriptorSetLayout materialLayout);
+    void createMaterials(const Context& context);
     int gpuImageFor(int image, bool srgb) const;
 
     Scene scene_;
@@ -52,9 +55,7 @@ private:
     std::vector<ImageKey> imageKeys_;   // what each of images_ holds
     std::vector<GpuImage> images_;          // the last one is a 1x1 white fallback
     std::vector<GpuSampler> samplers_;      // scene samplers, then the glTF default sampler
-    Buffer materialUniforms_;
-    DescriptorPool descriptorPool_;
-    std::vector<VkDescriptorSet> materialSets_;  // scene materials, then the default material
+    std::unique_ptr<MaterialSets> materialSets_;  // scene materials, then the default material
 };
 
 }  // namespace engine

@@ -9,11 +9,11 @@
 namespace engine {
 
 class Context;
-class GpuScene;
+class LiveScene;
 class Renderer;
 class RenderTarget;
 
-Pixels renderToPixels(const Context& context, Renderer& renderer, const GpuScene& scene, const RenderTarget& target,
+Pixels renderToPixels(const Context& context, Renderer& renderer, LiveScene& scene, const RenderTarget& target,
                       const View& view, const RenderSettings& settings);
 
 }  // namespace engine

@@ -16,6 +16,12 @@ struct ShaderCode {
     size_t bytes;
 };
 
+// The SPIR-V of a shader compiled in (spirv/*.h).
+template <size_t N>
+ShaderCode shaderCode(const uint32_t (&words)[N]) {
+    return {words, sizeof(words)};
+}
+
 ShaderModule createShaderModule(VkDevice device, ShaderCode code);
 
 struct GraphicsPipelineDesc {

@@ -1,29 +1,60 @@
 #pragma once
 // What a user can change about how a frame is drawn.
 
+#include <array>
+#include <cstdint>
+
 #include <glm/glm.hpp>
 
 namespace engine {
 
+// Punctual lights shaded per frame; a scene's further lights are ignored.
+inline constexpr uint32_t kMaxLights = 8;
+
 enum class Tonemap { None = 0, Neutral = 1, Aces = 2 };
 
-// Keep in step with shaders/include/debug_views.glsl.
+// Views of one shading input at a time; the shaders know each by its value
+// (kDebug* in shaders/include/shader_interface.h, asserted to match).
 enum class DebugView {
     None = 0,
     BaseColor,
-    Normal,             // the shading (normal-mapped) normal, world space
-    GeometricNormal,    // the interpolated vertex normal, world space
-    Tangent,            // world space
-    Bitangent,          // world space, w * cross(normal, tangent)
-    Uv,                 // fract(uv0) in red and green
-    NormalTexel,        // the normal map's texel as stored
-    TangentSpaceLight,  // the first light's direction in the tangent frame
-    Diffuse,            // the Lambert term of the punctual lights alone
+    Normal,
+    GeometricNormal,
+    Tangent,
+    Bitangent,
+    Uv,
+    NormalTexel,
+    TangentSpaceLight,
+    Diffuse,
     MetallicRoughness,
     Occlusion,
     Emissive,
-    Reflection,         // the reflected environment (a probe's or the static one) alone
+    Reflection,
 };
+
+// Every debug view in value order, with the name the tools know it by and
+// what it shows where the name alone does not say.
+struct DebugViewName {
+    DebugView view;
+    const char* name;
+    const char* shows;
+};
+inline constexpr std::array<DebugViewName, 14> kDebugViewNames = {{
+    {DebugView::None, "none", ""},
+    {DebugView::BaseColor, "basecolor", ""},
+    {DebugView::Normal, "normal", "shading normal"},
+    {DebugView::GeometricNormal, "geometric-normal", ""},
+    {DebugView::Tangent, "tangent", ""},
+    {DebugView::Bitangent, "bitangent", ""},
+    {DebugView::Uv, "uv", ""},
+    {DebugView::NormalTexel, "normal-texel", ""},
+    {DebugView::TangentSpaceLight, "tangent-light", "the first light in the tangent frame"},
+    {DebugView::Diffuse, "diffuse", "Lambert term of the lights"},
+    {DebugView::MetallicRoughness, "metallic-roughness", ""},
+    {DebugView::Occlusion, "occlusion", ""},
+    {DebugView::Emissive, "emissive", ""},
+    {DebugView::Reflection, "reflection", "what each surface reflects, alone"},
+}};
 
 // The environment until panoramas arrive: a vertical gradient, in linear
 // radiance, that is both the background and the ambient light.

@@ -1,6 +1,6 @@
 #pragma once
-// Descriptor set 2 of the mesh and background pipelines: the one cube map a
-// draw reflects (the static environment, or an object's probe).
+// Descriptor set kEnvironmentSet of the mesh and background pipelines: the
+// one cube map a draw reflects (the static environment, or an object's probe).
 
 #include <vulkan/vulkan.h>
 
@@ -10,15 +10,11 @@ namespace engine {
 
 class Context;
 
+// Layouts made by this call are identically defined, and so compatible.
 DescriptorSetLayout createEnvironmentSetLayout(VkDevice device);
-
-// A pool holding exactly one set of `layout`, whose one binding has `type`.
-DescriptorPool allocateSingleSet(VkDevice device, VkDescriptorType type, VkDescriptorSetLayout layout,
-                                 VkDescriptorSet& set);
 
 class EnvironmentBinding {
 public:
-    EnvironmentBinding() = default;
     EnvironmentBinding(const Context& context, VkDescriptorSetLayout layout);
 
     // Only while no submitted frame still reads the set.

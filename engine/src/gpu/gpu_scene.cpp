@@ -7,8 +7,8 @@
 #include "engine/commands.h"
 #include "engine/context.h"
 #include "engine/mip_chain.h"
-#include "gpu/gpu_types.h"
-#include "engine/vk_check.h"
+#include "gpu/material_model.h"
+#include "engine/object_creation.h"
 
 namespace engine {
 namespace {
@@ -23,7 +23,7 @@ VkSamplerAddressMode toVk(Wrap w) {
     }
 }
 
-GpuSampler createSampler(const Context& context, const engine::Sampler& s, float maxAnisotropy) {
+GpuSampler samplerFor(const Context& context, const engine::Sampler& s, float maxAnisotropy) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = toVk(s.magFilter);
     info.minFilter = toVk(s.minFilter);
@@ -37,50 +37,12 @@ GpuSampler createSampler(const Context& context, const engine::Sampler& s, float
     bool anisotropic = maxAnisotropy > 1.0f && context.anisotropySupported() && s.mipmapMode != MipmapMode::None;
     info.anisotropyEnable = anisotropic;
     info.maxAnisotropy = anisotropic ? std::min(maxAnisotropy, context.properties().limits.maxSamplerAnisotropy) : 1.0f;
-    VkSampler sampler;
-    VK_CHECK(vkCreateSampler(context.device(), &info, nullptr, &sampler));
-    return GpuSampler(context.device(), sampler);
-}
-
-// A material's textures in shader slot order (gpu::TextureSlot), each with
-// whether it holds colour (sRGB) or data (linear).
-struct SlotTexture {
-    const TextureRef* ref;
-    bool srgb;
-};
-std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& m) {
-    return {{{&m.baseColorTexture, true},
-             {&m.metallicRoughnessTexture, false},
-             {&m.normalTexture, false},
-             {&m.occlusionTexture, false},
-             {&m.emissiveTexture, true}}};
-}
-
-gpu::MaterialUniforms packMaterial(const Material& m) {
-    gpu::MaterialUniforms u{};
-    u.baseColorFactor = m.baseColorFactor;
-    u.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, m.alphaCutoff);
-    u.factors = {m.metallicFactor, m.roughnessFactor, m.normalScale, m.occlusionStrength};
-    const auto slots = slotTextures(m);
-    int mask = 0;
-    for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
-        if (slots[slot].ref->present()) mask |= 1 << slot;
-        const glm::mat3& t = slots[slot].ref->transform;  // column-major: t[column][row]
-        u.uvTransform[2 * slot] = {t[0][0], t[1][0], t[2][0], 0.0f};
-        u.uvTransform[2 * slot + 1] = {t[0][1], t[1][1], t[2][1], 0.0f};
-    }
-    u.modes = {int(m.alphaMode), m.doubleSided ? 1 : 0, mask, 0};
-    u.texCoords = {m.baseColorTexture.texCoord, m.metallicRoughnessTexture.texCoord, m.normalTexture.texCoord,
-                   m.occlusionTexture.texCoord};
-    u.texCoords2 = {m.emissiveTexture.texCoord, 0, 0, 0};
-    return u;
+    return createSampler(context.device(), info);
 }
 
 }  // namespace
 
-GpuScene::GpuScene(const Context& context, Scene scene, VkDescriptorSetLayout materialLayout,
-                   const GpuSceneOptions& options)
-    : scene_(std::move(scene)) {
+GpuScene::GpuScene(const Context& context, Scene scene, const GpuSceneOptions& options) : scene_(std::move(scene)) {
     // Which decoded images are needed, and in which colour space.
     auto want = [&](const TextureRef& ref, bool srgb) {
         if (!ref.present()) return;
@@ -97,8 +59,11 @@ GpuScene::GpuScene(const Context& context, Scene scene, VkDescriptorSetLayout ma
             std::vector<uint8_t>().swap(scene_.images[i].rgba8);
     uploadBuffersAndImages(context);
     createSamplers(context, options);
-    createMaterials(context, materialLayout);
+    createMaterials(context);
 }
+
+GpuScene::~GpuScene() = default;
+GpuScene::GpuScene(GpuScene&&) noexcept = default;
 
 int GpuScene::gpuImageFor(int image, bool srgb) const {
     auto it = std::find(imageKeys_.begin(), imageKeys_.end(), ImageKey{image, srgb});
@@ -200,77 +165,26 @@ void GpuScene::uploadBuffersAndImages(const Context& context) {
 }
 
 void GpuScene::createSamplers(const Context& context, const GpuSceneOptions& options) {
-    for (const engine::Sampler& s : scene_.samplers) samplers_.push_back(createSampler(context, s, options.maxAnisotropy));
-    samplers_.push_back(createSampler(context, engine::Sampler{}, options.maxAnisotropy));
+    for (const engine::Sampler& s : scene_.samplers) samplers_.push_back(samplerFor(context, s, options.maxAnisotropy));
+    samplers_.push_back(samplerFor(context, engine::Sampler{}, options.maxAnisotropy));
 }
 
-void GpuScene::createMaterials(const Context& context, VkDescriptorSetLayout materialLayout) {
-    VkDevice device = context.device();
+void GpuScene::createMaterials(const Context& context) {
     std::vector<const Material*> materials;
     for (const Material& m : scene_.materials) materials.push_back(&m);
     materials.push_back(&scene_.defaultMaterial);
-
-    const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
-    const VkDeviceSize stride = (sizeof(gpu::MaterialUniforms) + alignment - 1) / alignment * alignment;
-    materialUniforms_ = Buffer(context, stride * materials.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
-    for (size_t i = 0; i < materials.size(); ++i) {
-        gpu::MaterialUniforms u = packMaterial(*materials[i]);
-        std::memcpy(static_cast<uint8_t*>(materialUniforms_.mapped()) + i * stride, &u, sizeof(u));
-    }
-
-    const uint32_t count = uint32_t(materials.size());
-    std::array<VkDescriptorPoolSize, 2> sizes = {{{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
-                                                  {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * gpu::kTextureSlots}}};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = count;
-    poolInfo.poolSizeCount = uint32_t(sizes.size());
-    poolInfo.pPoolSizes = sizes.data();
-    VkDescriptorPool pool;
-    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    descriptorPool_ = DescriptorPool(device, pool);
-
-    std::vector<VkDescriptorSetLayout> layouts(count, materialLayout);
-    VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocInfo.descriptorPool = pool;
-    allocInfo.descriptorSetCount = count;
-    allocInfo.pSetLayouts = layouts.data();
-    materialSets_.resize(count);
-    VK_CHECK(vkAllocateDescriptorSets(device, &allocInfo, materialSets_.data()));
-
-    const VkSampler defaultSampler = samplers_.back().get();
-    const VkImageView whiteView = images_.back().view();
-    for (uint32_t i = 0; i < count; ++i) {
-        const Material& m = *materials[i];
-        VkDescriptorBufferInfo bufferInfo{materialUniforms_.handle(), i * stride, sizeof(gpu::MaterialUniforms)};
-        const auto slots = slotTextures(m);
-        std::array<VkDescriptorImageInfo, gpu::kTextureSlots> imageInfos;
-        for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
-            const TextureRef& ref = *slots[slot].ref;
-            imageInfos[slot] = {defaultSampler, whiteView, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-            if (!ref.present()) continue;
-            const Texture& texture = scene_.textures[ref.texture];
-            imageInfos[slot].imageView = images_[gpuImageFor(texture.image, slots[slot].srgb)].view();
-            if (texture.sampler >= 0) imageInfos[slot].sampler = samplers_[texture.sampler].get();
-        }
-        std::array<VkWriteDescriptorSet, 2> writes{};
-        writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        writes[0].dstSet = materialSets_[i];
-        writes[0].dstBinding = 0;
-        writes[0].descriptorCount = 1;
-        writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        writes[0].pBufferInfo = &bufferInfo;
-        writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        writes[1].dstSet = materialSets_[i];
-        writes[1].dstBinding = 1;
-        writes[1].descriptorCount = gpu::kTextureSlots;  // bindings 1..5 are consecutive, so one write fills them
-        writes[1].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        writes[1].pImageInfo = imageInfos.data();
-        vkUpdateDescriptorSets(device, uint32_t(writes.size()), writes.data(), 0, nullptr);
-    }
+    auto imageOf = [&](const TextureRef& ref, bool srgb) {
+        const Texture& texture = scene_.textures[ref.texture];
+        return SlotImage{images_[gpuImageFor(texture.image, srgb)].view(),
+                         samplers_[texture.sampler >= 0 ? size_t(texture.sampler) : samplers_.size() - 1].get()};
+    };
+    materialSets_ = std::make_unique<MaterialSets>(context, materials, imageOf,
+                                                   SlotImage{images_.back().view(), samplers_.back().get()});
 }
 
 VkDescriptorSet GpuScene::materialSet(int material) const {
-    return material >= 0 && material < int(scene_.materials.size()) ? materialSets_[material] : materialSets_.back();
+    return materialSets_->set(material >= 0 && material < int(scene_.materials.size()) ? size_t(material)
+                                                                                      : scene_.materials.size());
 }
 
 }  // namespace engine

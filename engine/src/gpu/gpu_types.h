@@ -1,66 +1,57 @@
 #pragma once
-// C++ mirrors of the structs the shaders read (shaders/include/*.glsl), in
-// std140/std430 layout. Each size is asserted so that a change on one side
-// without the other fails to compile.
+// The shader interface (shaders/include/shader_interface.h) as C++, with
+// every field's offset asserted against its std140/std430 place, so that a
+// field that C++ would lay out elsewhere than GLSL fails to compile.
 
-#include <cstdint>
+#include <cstddef>
 
-#include <glm/glm.hpp>
+#include "engine/render_settings.h"
+#include "engine/scene.h"
+#include "shader_interface.h"
 
 namespace engine::gpu {
 
-constexpr uint32_t kMaxLights = 8;  // MAX_LIGHTS in shaders/include/frame.glsl
+// The engine's limits and enumerations are the shaders' constants.
+static_assert(engine::kMaxLights == uint32_t(kMaxLights));
+static_assert(int(Tonemap::None) == kTonemapNone && int(Tonemap::Neutral) == kTonemapNeutral &&
+              int(Tonemap::Aces) == kTonemapAces);
+static_assert(int(AlphaMode::Opaque) == kAlphaOpaque && int(AlphaMode::Mask) == kAlphaMask &&
+              int(AlphaMode::Blend) == kAlphaBlend);
+static_assert(kDebugViewNames.size() == kDebugViewCount && int(DebugView::BaseColor) == kDebugBaseColor &&
+              int(DebugView::Normal) == kDebugNormal && int(DebugView::GeometricNormal) == kDebugGeometricNormal &&
+              int(DebugView::Tangent) == kDebugTangent && int(DebugView::Bitangent) == kDebugBitangent &&
+              int(DebugView::Uv) == kDebugUv && int(DebugView::NormalTexel) == kDebugNormalTexel &&
+              int(DebugView::TangentSpaceLight) == kDebugTangentLight && int(DebugView::Diffuse) == kDebugDiffuse &&
+              int(DebugView::MetallicRoughness) == kDebugMetallicRoughness &&
+              int(DebugView::Occlusion) == kDebugOcclusion && int(DebugView::Emissive) == kDebugEmissive &&
+              int(DebugView::Reflection) == kDebugReflection);
+constexpr bool debugViewNamesInOrder() {
+    for (size_t i = 0; i < kDebugViewNames.size(); ++i)
+        if (int(kDebugViewNames[i].view) != int(i)) return false;
+    return true;
+}
+static_assert(debugViewNamesInOrder());
 
-enum LightType : int32_t { kLightDirectional = 0, kLightPoint = 1, kLightSpot = 2 };
-enum FrameFlags : int32_t { kFlagNormalMaps = 1 };
-constexpr int32_t kTonemapCapture = 3;  // TONEMAP_CAPTURE: probe faces keep scene-linear radiance
-enum TextureSlot : uint32_t {
-    kTexBaseColor = 0,
-    kTexMetallicRoughness = 1,
-    kTexNormal = 2,
-    kTexOcclusion = 3,
-    kTexEmissive = 4,
-    kTextureSlots = 5
-};
+static_assert(offsetof(Light, type) == 12 && offsetof(Light, direction) == 16 && offsetof(Light, range) == 28 &&
+              offsetof(Light, radiance) == 32 && offsetof(Light, spotScale) == 44 &&
+              offsetof(Light, spotOffset) == 48 && sizeof(Light) == 64);
 
-struct Light {
-    glm::vec4 position;   // xyz, w type
-    glm::vec4 direction;  // xyz travel direction, w range
-    glm::vec4 color;      // rgb colour * intensity
-    glm::vec4 spot;       // x angle scale, y angle offset
-};
-static_assert(sizeof(Light) == 64);
+static_assert(offsetof(FrameUniforms, eye) == 256 && offsetof(FrameUniforms, perspective) == 268 &&
+              offsetof(FrameUniforms, forward) == 272 && offsetof(FrameUniforms, exposure) == 284 &&
+              offsetof(FrameUniforms, irradianceSH) == 288 && offsetof(FrameUniforms, irradianceScale) == 432 &&
+              offsetof(FrameUniforms, lightCount) == 436 && offsetof(FrameUniforms, tonemap) == 440 &&
+              offsetof(FrameUniforms, debugView) == 444 && offsetof(FrameUniforms, normalMaps) == 448 &&
+              offsetof(FrameUniforms, lights) == 464 && sizeof(FrameUniforms) == 464 + kMaxLights * 64);
 
-struct FrameUniforms {
-    glm::mat4 view;
-    glm::mat4 projection;
-    glm::mat4 viewProjection;
-    glm::mat4 inverseViewProjection;
-    glm::vec4 cameraPosition;
-    glm::vec4 cameraForward;
-    glm::vec4 irradianceSH[9];
-    glm::vec4 params;
-    glm::ivec4 modes;
-    Light lights[kMaxLights];
-};
-static_assert(sizeof(FrameUniforms) == 4 * 64 + 2 * 16 + 9 * 16 + 2 * 16 + kMaxLights * 64);
+static_assert(offsetof(MaterialUniforms, emissive) == 16 && offsetof(MaterialUniforms, alphaCutoff) == 28 &&
+              offsetof(MaterialUniforms, metallic) == 32 && offsetof(MaterialUniforms, occlusionStrength) == 44 &&
+              offsetof(MaterialUniforms, alphaMode) == 48 && offsetof(MaterialUniforms, textureMask) == 56 &&
+              offsetof(MaterialUniforms, baseColorTexCoord) == 60 &&
+              offsetof(MaterialUniforms, emissiveTexCoord) == 76 && offsetof(MaterialUniforms, uvTransform) == 80 &&
+              sizeof(MaterialUniforms) == 80 + 2 * kTextureSlots * 16);
 
-struct MaterialUniforms {
-    glm::vec4 baseColorFactor;
-    glm::vec4 emissive;
-    glm::vec4 factors;
-    glm::ivec4 modes;
-    glm::ivec4 texCoords;
-    glm::ivec4 texCoords2;
-    glm::vec4 uvTransform[2 * kTextureSlots];
-};
-static_assert(sizeof(MaterialUniforms) == 6 * 16 + 10 * 16);
-
-struct DrawConstants {
-    glm::mat4 model;
-    glm::vec4 normalColumns[3];  // normalColumns[0].w holds the sign of the model matrix's determinant
-    glm::vec4 environment;       // x: factor on the bound environment map
-};
-static_assert(sizeof(DrawConstants) == 128);
+static_assert(offsetof(DrawConstants, normalColumn0) == 64 && offsetof(DrawConstants, determinantSign) == 76 &&
+              offsetof(DrawConstants, normalColumn1) == 80 && offsetof(DrawConstants, environmentScale) == 92 &&
+              offsetof(DrawConstants, normalColumn2) == 96 && sizeof(DrawConstants) == 112);
 
 }  // namespace engine::gpu

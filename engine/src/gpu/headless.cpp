@@ -7,7 +7,7 @@
 
 namespace engine {
 
-Pixels renderToPixels(const Context& context, Renderer& renderer, const GpuScene& scene, const RenderTarget& target,
+Pixels renderToPixels(const Context& context, Renderer& renderer, LiveScene& scene, const RenderTarget& target,
                       const View& view, const RenderSettings& settings) {
     Readback readback(context, target.width(), target.height());
     OneShotCommands commands(context);

@@ -1,0 +1,146 @@
+// The interface between the engine and its shaders, compiled as C++ and as
+// GLSL: the constants, the descriptor set and binding numbers, and the
+// structs the shaders read (uniforms in std140, push constants in std430).
+// Each group of 16 bytes is a vec4, a mat4's column, a vec3 and a 4-byte
+// scalar, or four 4-byte scalars, so that C++ lays every field out where
+// GLSL does; engine/src/gpu/gpu_types.h asserts each offset.
+#ifndef SHADER_INTERFACE_H
+#define SHADER_INTERFACE_H
+
+#ifdef __cplusplus
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+namespace engine::gpu {
+using vec3 = glm::vec3;
+using vec4 = glm::vec4;
+using mat4 = glm::mat4;
+#define SHADER_CONSTANT(name, value) constexpr int32_t name = value
+#else
+#define SHADER_CONSTANT(name, value) const int name = value
+#endif
+
+// Descriptor sets and their bindings.
+SHADER_CONSTANT(kFrameSet, 0);  // FrameUniforms, one per pass, chosen by a dynamic offset
+SHADER_CONSTANT(kFrameBinding, 0);
+SHADER_CONSTANT(kMaterialSet, 1);
+SHADER_CONSTANT(kMaterialUniformBinding, 0);  // MaterialUniforms
+SHADER_CONSTANT(kMaterialTextureBinding, 1);  // the first of kTextureSlots consecutive samplers
+SHADER_CONSTANT(kEnvironmentSet, 2);          // the one cube map a draw reflects
+SHADER_CONSTANT(kEnvironmentBinding, 0);
+
+// Punctual lights shaded per pass; each carries a tangent-space vector from
+// the vertex to the fragment shader. A scene's further lights are ignored.
+SHADER_CONSTANT(kMaxLights, 8);
+SHADER_CONSTANT(kLightDirectional, 0);
+SHADER_CONSTANT(kLightPoint, 1);
+SHADER_CONSTANT(kLightSpot, 2);
+
+// Display transforms (engine::Tonemap), and the capture mode of probe
+// faces: scene-linear radiance, unclamped, for an HDR target.
+SHADER_CONSTANT(kTonemapNone, 0);
+SHADER_CONSTANT(kTonemapNeutral, 1);
+SHADER_CONSTANT(kTonemapAces, 2);
+SHADER_CONSTANT(kTonemapCapture, 3);
+
+// Views of one shading input at a time (engine::DebugView).
+SHADER_CONSTANT(kDebugNone, 0);
+SHADER_CONSTANT(kDebugBaseColor, 1);
+SHADER_CONSTANT(kDebugNormal, 2);           // the shading (normal-mapped) normal, world space
+SHADER_CONSTANT(kDebugGeometricNormal, 3);  // the interpolated vertex normal, world space
+SHADER_CONSTANT(kDebugTangent, 4);          // world space
+SHADER_CONSTANT(kDebugBitangent, 5);        // world space, w * cross(normal, tangent)
+SHADER_CONSTANT(kDebugUv, 6);               // fract(uv0) in red and green
+SHADER_CONSTANT(kDebugNormalTexel, 7);      // the normal map's texel as stored
+SHADER_CONSTANT(kDebugTangentLight, 8);     // the first light's direction in the tangent frame
+SHADER_CONSTANT(kDebugDiffuse, 9);          // the Lambert term of the punctual lights alone
+SHADER_CONSTANT(kDebugMetallicRoughness, 10);
+SHADER_CONSTANT(kDebugOcclusion, 11);
+SHADER_CONSTANT(kDebugEmissive, 12);
+SHADER_CONSTANT(kDebugReflection, 13);  // the reflected environment (a probe's or the static one) alone
+SHADER_CONSTANT(kDebugViewCount, 14);
+
+// glTF alpha modes (engine::AlphaMode).
+SHADER_CONSTANT(kAlphaOpaque, 0);
+SHADER_CONSTANT(kAlphaMask, 1);
+SHADER_CONSTANT(kAlphaBlend, 2);
+
+// A material's texture slots, in binding order from kMaterialTextureBinding.
+SHADER_CONSTANT(kTexBaseColor, 0);
+SHADER_CONSTANT(kTexMetallicRoughness, 1);
+SHADER_CONSTANT(kTexNormal, 2);
+SHADER_CONSTANT(kTexOcclusion, 3);
+SHADER_CONSTANT(kTexEmissive, 4);
+SHADER_CONSTANT(kTextureSlots, 5);
+
+struct Light {
+    vec3 position;
+    int type;  // kLight*
+    vec3 direction;  // the direction the light travels (unit)
+    float range;     // 0: infinite
+    vec3 radiance;   // colour * intensity
+    // KHR_lights_punctual's smooth cone: clamp(cos(angle) * scale + offset, 0, 1).
+    float spotScale;
+    float spotOffset;
+    float padding0, padding1, padding2;
+};
+
+struct FrameUniforms {
+    mat4 view;
+    mat4 projection;
+    mat4 viewProjection;
+    mat4 inverseViewProjection;
+    vec3 eye;
+    int perspective;  // 0: orthographic, looking along `forward`
+    vec3 forward;
+    float exposure;        // the multiplier on radiance (2^EV; 1 in probe captures)
+    vec4 irradianceSH[9];  // rgb: L2 spherical harmonics of the environment's irradiance / pi
+    float irradianceScale;  // 0: the environment is off
+    int lightCount;
+    int tonemap;    // kTonemap*
+    int debugView;  // kDebug*
+    int normalMaps;  // 0: normal textures are ignored
+    int padding0, padding1, padding2;
+    Light lights[kMaxLights];
+};
+
+struct MaterialUniforms {
+    vec4 baseColorFactor;
+    vec3 emissive;  // factor * KHR_materials_emissive_strength
+    float alphaCutoff;
+    float metallic;
+    float roughness;
+    float normalScale;
+    float occlusionStrength;
+    int alphaMode;  // kAlpha*
+    int doubleSided;
+    int textureMask;  // bit kTex* set: that texture is present
+    int baseColorTexCoord;
+    int metallicRoughnessTexCoord;
+    int normalTexCoord;
+    int occlusionTexCoord;
+    int emissiveTexCoord;
+    // Rows 0 and 1 of each slot's KHR_texture_transform, slot by slot.
+    vec4 uvTransform[2 * kTextureSlots];
+};
+
+struct DrawConstants {
+    mat4 model;
+    // The inverse transpose of the model matrix's upper 3x3, by columns.
+    vec3 normalColumn0;
+    float determinantSign;  // of the model matrix: -1 mirrors
+    vec3 normalColumn1;
+    // The factor on the bound environment map's radiance: the sky's
+    // intensity for the static environment, 1 for a probe's capture.
+    float environmentScale;
+    vec3 normalColumn2;
+    float padding0;
+};
+
+#undef SHADER_CONSTANT
+#ifdef __cplusplus
+}  // namespace engine::gpu
+#endif
+
+#endif
