@@ -4,27 +4,26 @@
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY $<1:${REFLECT_BUILD_BINDIR}>)
 
 # What the command-line tools share: option values, the scene and camera
-# options render and viewer both take, how they pick the first view, and
-# where their data is.
+# options render and viewer both take, how they pick the first view, where
+# their data is, and what they say about their files and scenes. CPU only, so
+# that the viewer's tested core does without Vulkan.
 add_library(tool_common STATIC
-  common/cli_values.cpp common/scene_options.cpp common/scene_view.cpp common/data_files.cpp)
+  common/cli_values.cpp common/scene_options.cpp common/scene_view.cpp common/data_files.cpp common/tool_io.cpp)
 target_include_directories(tool_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tool_common PUBLIC engine_scene)
 target_compile_definitions(tool_common PRIVATE REFLECT_DATA_FROM_BINDIR="${REFLECT_DATA_FROM_BINDIR}")
 reflect_compile_options(tool_common)
 
-# tool_io: how both tools open a scene, and what they say about their files
-# and scenes. Apart from tool_common because it needs the renderer (and
-# Vulkan), which the viewer's tested core does without.
-add_library(tool_io STATIC common/tool_io.cpp common/scene_opening.cpp)
-target_link_libraries(tool_io PUBLIC tool_common engine)
-reflect_compile_options(tool_io)
+# How both tools open a scene: loaded, warned about, uploaded, given its probes.
+add_library(tool_scene_opening STATIC common/scene_opening.cpp)
+target_link_libraries(tool_scene_opening PUBLIC tool_common engine)
+reflect_compile_options(tool_scene_opening)
 
 # The installed programs carry the project's name, so that none collides
 # with another program on a user's PATH.
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 add_executable(reflect-render ${RENDER_SOURCES})
-target_link_libraries(reflect-render PRIVATE engine tool_common tool_io)
+target_link_libraries(reflect-render PRIVATE engine tool_scene_opening)
 target_compile_definitions(reflect-render PRIVATE REFLECT_VERSION="${PROJECT_VERSION}")
 reflect_compile_options(reflect-render)
 

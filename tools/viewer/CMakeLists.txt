@@ -21,7 +21,7 @@ reflect_compile_options(viewer_core)
 add_executable(reflect-viewer
   main.cpp viewer_app.cpp loaded_scene.cpp window.cpp swapchain.cpp presenter.cpp overlay.cpp)
 target_include_directories(reflect-viewer SYSTEM PRIVATE ${IMGUI_BACKENDS_DIR})
-target_link_libraries(reflect-viewer PRIVATE viewer_core tool_io engine PkgConfig::IMGUI glfw Vulkan::Vulkan)
+target_link_libraries(reflect-viewer PRIVATE viewer_core tool_scene_opening engine PkgConfig::IMGUI glfw Vulkan::Vulkan)
 target_compile_definitions(reflect-viewer PRIVATE REFLECT_VERSION="${PROJECT_VERSION}")
 reflect_compile_options(reflect-viewer)
 
