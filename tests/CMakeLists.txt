@@ -21,13 +21,13 @@ set(TEST_DEFINITIONS
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(test_support PUBLIC support)
-target_link_libraries(test_support PUBLIC engine GTest::gtest OpenImageIO::OpenImageIO)
+target_link_libraries(test_support PUBLIC engine GTest::gtest OpenImageIO::OpenImageIO PRIVATE gltf_writer)
 target_compile_definitions(test_support PUBLIC ${TEST_DEFINITIONS})
 reflect_compile_options(test_support)
 
 file(GLOB loader_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loader/*.cpp)
 add_executable(loader_tests ${loader_sources})
-target_link_libraries(loader_tests PRIVATE engine_scene GTest::gtest_main)
+target_link_libraries(loader_tests PRIVATE engine_scene gltf_writer GTest::gtest_main)
 # Unit tests of the loader's internal pieces (tangent generation) see its sources.
 target_include_directories(loader_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(loader_tests PRIVATE ${TEST_DEFINITIONS})

@@ -110,24 +110,6 @@ std::filesystem::path TempDir::write(const std::string& name, const std::vector<
     return file;
 }
 
-std::string base64(const std::vector<uint8_t>& bytes) {
-    static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < bytes.size(); i += 3) {
-        const uint32_t chunk = (uint32_t{bytes[i]} << 16) | (i + 1 < bytes.size() ? uint32_t{bytes[i + 1]} << 8 : 0) |
-                               (i + 2 < bytes.size() ? uint32_t{bytes[i + 2]} : 0);
-        out += kAlphabet[(chunk >> 18) & 63];
-        out += kAlphabet[(chunk >> 12) & 63];
-        out += i + 1 < bytes.size() ? kAlphabet[(chunk >> 6) & 63] : '=';
-        out += i + 2 < bytes.size() ? kAlphabet[chunk & 63] : '=';
-    }
-    return out;
-}
-
-std::string dataUri(const std::vector<uint8_t>& bytes, const std::string& mime) {
-    return "data:" + mime + ";base64," + base64(bytes);
-}
-
 size_t BufferBuilder::appendBytes(const void* data, size_t size, size_t alignment) {
     while (bytes_.size() % std::max<size_t>(alignment, 4) != 0) bytes_.push_back(0);
     const size_t offset = bytes_.size();

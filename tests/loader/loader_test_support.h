@@ -14,6 +14,7 @@
 #include "engine/error.h"
 #include "engine/scene.h"
 #include "engine/scene_loader.h"
+#include "gltf_writer.h"
 
 namespace loader_test {
 
@@ -41,8 +42,7 @@ private:
     std::filesystem::path path_;
 };
 
-std::string base64(const std::vector<uint8_t>& bytes);
-std::string dataUri(const std::vector<uint8_t>& bytes, const std::string& mime = "application/octet-stream");
+using gltf::dataUri;
 
 // Little-endian binary data, each append aligned to its element size.
 class BufferBuilder {

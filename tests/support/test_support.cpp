@@ -97,22 +97,6 @@ std::filesystem::path writeGltf(const std::filesystem::path& dir, const std::str
     return path;
 }
 
-std::string base64(const void* data, size_t size) {
-    static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    const auto* bytes = static_cast<const uint8_t*>(data);
-    std::string out;
-    for (size_t i = 0; i < size; i += 3) {
-        uint32_t chunk = uint32_t(bytes[i]) << 16;
-        if (i + 1 < size) chunk |= uint32_t(bytes[i + 1]) << 8;
-        if (i + 2 < size) chunk |= bytes[i + 2];
-        out += alphabet[(chunk >> 18) & 63];
-        out += alphabet[(chunk >> 12) & 63];
-        out += i + 1 < size ? alphabet[(chunk >> 6) & 63] : '=';
-        out += i + 2 < size ? alphabet[chunk & 63] : '=';
-    }
-    return out;
-}
-
 const char* const kTriangleGltf = R"({"asset":{"version":"2.0"},
   "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
   "bufferViews":[{"buffer":0,"byteLength":36}],

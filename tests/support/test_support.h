@@ -71,7 +71,6 @@ engine::Pixels render(const engine::Scene& scene, const engine::View& view, cons
 // Writes `json` as name.gltf in dir (with any extra files the caller wrote
 // there) and returns its path.
 std::filesystem::path writeGltf(const std::filesystem::path& dir, const std::string& name, const std::string& json);
-std::string base64(const void* data, size_t size);
 
 // A valid glTF of one triangle (no camera, no light), for tests that need
 // any scene at all.

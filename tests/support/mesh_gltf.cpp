@@ -1,9 +1,10 @@
-#include "gltf_writer.h"
+#include "mesh_gltf.h"
 
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
+#include "gltf_writer.h"
 #include "test_support.h"
 
 namespace test {
@@ -37,7 +38,7 @@ std::filesystem::path writeMeshGltf(const std::filesystem::path& dir, const std:
     const size_t n = mesh.vertices.size();
     std::ostringstream j;
     j << R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":)" << bytes.size()
-      << R"(,"uri":"data:application/octet-stream;base64,)" << base64(bytes.data(), bytes.size()) << R"("}],)";
+      << R"(,"uri":")" << gltf::dataUri(bytes) << R"("}],)";
     j << R"("bufferViews":[)";
     for (size_t i = 0; i < views.size(); ++i)
         j << (i ? "," : "") << R"({"buffer":0,"byteOffset":)" << views[i].first << R"(,"byteLength":)" << views[i].second << "}";
