@@ -21,7 +21,7 @@ set(TEST_DEFINITIONS
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(test_support PUBLIC support)
-target_link_libraries(test_support PUBLIC engine GTest::gtest OpenImageIO::OpenImageIO PRIVATE gltf_writer)
+target_link_libraries(test_support PUBLIC engine GTest::gtest OpenImageIO::OpenImageIO gltf_writer)
 target_compile_definitions(test_support PUBLIC ${TEST_DEFINITIONS})
 reflect_compile_options(test_support)
 

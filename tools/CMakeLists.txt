@@ -38,8 +38,8 @@ reflect_compile_options(reflect-normalmap)
 install(TARGETS reflect-render reflect-benchmark reflect-normalmap
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
-# gltf_writer: what writing glTF files takes (data URIs), for every test
-# suite that writes glTF.
+# gltf_writer: glTF documents from JSON fragments, the one writer of glTF in
+# the project: the default scene's generator and the tests write with it.
 add_library(gltf_writer STATIC gltf_writer/gltf_writer.cpp)
 target_include_directories(gltf_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gltf_writer)
 reflect_compile_options(gltf_writer)
@@ -47,7 +47,7 @@ reflect_compile_options(gltf_writer)
 # The default scene's generator, a tool of the project's own (not installed).
 file(GLOB MAKE_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_default_scene/*.cpp)
 add_executable(make_default_scene ${MAKE_SCENE_SOURCES})
-target_link_libraries(make_default_scene PRIVATE engine TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
+target_link_libraries(make_default_scene PRIVATE engine gltf_writer TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
 reflect_compile_options(make_default_scene)
 
 if(REFLECT_BUILD_VIEWER)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <limits>
 #include <utility>
@@ -13,6 +12,7 @@
 
 #include "engine/image_io.h"
 #include "engine/probe_sites.h"
+#include "gltf_files.h"
 #include "run_tool.h"
 #include "test_support.h"
 
@@ -140,7 +140,7 @@ TEST_P(RenderCliBadInput, ExitsOneWithOneLineAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Inputs, RenderCliBadInput,
     testing::Values(BadInput{"missing", "nothing-here.gltf", "", "nothing-here.gltf"},
-                    BadInput{"truncated", "truncated.gltf", std::string(test::kTriangleGltf).substr(0, 120), "truncated.gltf"},
+                    BadInput{"truncated", "truncated.gltf", test::triangleGltf().substr(0, 120), "truncated.gltf"},
                     BadInput{"not_gltf", "garbage.glb", "this is not a glb file at all", "garbage.glb"},
                     BadInput{"required_extension", "ext.gltf",
                              std::string(R"({"asset":{"version":"2.0"},"extensionsRequired":["KHR_draco_mesh_compression"],)"
@@ -156,7 +156,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(RenderCli, UnwritableOutputIsAnError) {
     fs::path dir = test::outputDir("cli_unwritable");
     fs::path scene = dir / "triangle.gltf";
-    std::ofstream(scene) << test::kTriangleGltf;
+    std::ofstream(scene) << test::triangleGltf();
     auto result = render("'" + scene.string() + "' -o /nonexistent-directory/out.png --width 16 --height 16");
     EXPECT_EQ(result.exitCode, 1);
     EXPECT_EQ(lineCount(result.err), 1u) << result.err;
@@ -181,19 +181,16 @@ TEST(RenderCli, AFailedWriteLeavesNoFileBehind) {
 
 TEST(RenderCli, LightsBeyondTheLimitAreNamedInAWarning) {
     fs::path dir = test::outputDir("cli_many_lights");
-    std::string json = test::kTriangleGltf;
-    std::string lights, lightNodes;
+    gltf::GltfBuilder g = test::triangleDocument();
+    std::string lights;
     for (int i = 0; i < 9; ++i) {
         lights += std::string(i ? "," : "") + R"({"type":"directional","intensity":0.1})";
-        lightNodes += R"(,{"extensions":{"KHR_lights_punctual":{"light":)" + std::to_string(i) + "}}}";
+        g.nodes.push_back(R"({"extensions":{"KHR_lights_punctual":{"light":)" + std::to_string(i) + "}}}");
     }
-    json.replace(json.find(R"("nodes":[{"mesh":0}])"), std::strlen(R"("nodes":[{"mesh":0}])"),
-                 R"("nodes":[{"mesh":0})" + lightNodes + "]");
-    json.replace(json.find(R"("scenes":[{"nodes":[0]}])"), std::strlen(R"("scenes":[{"nodes":[0]}])"),
-                 R"("scenes":[{"nodes":[0,1,2,3,4,5,6,7,8,9]}])");
-    json.insert(1, R"("extensionsUsed":["KHR_lights_punctual"],"extensions":{"KHR_lights_punctual":{"lights":[)" +
-                       lights + "]}},");
-    std::ofstream(dir / "lights.gltf") << json;
+    g.scenes = {R"({"nodes":[0,1,2,3,4,5,6,7,8,9]})"};
+    g.extraMembers += R"(,"extensionsUsed":["KHR_lights_punctual"],"extensions":{"KHR_lights_punctual":{"lights":[)" +
+                      lights + "]}}";
+    std::ofstream(dir / "lights.gltf") << g.json();
     auto result = render("'" + (dir / "lights.gltf").string() + "' -o '" + (dir / "out.png").string() +
                          "' --width 16 --height 16");
     EXPECT_EQ(result.exitCode, 0) << result.err;
@@ -236,7 +233,7 @@ TEST(RenderCli, TimeMovesTheDefaultScenesAnimation) {
 TEST(RenderCli, CameraIndexOutOfRangeIsAnError) {
     fs::path dir = test::outputDir("cli_camera");
     fs::path scene = dir / "triangle.gltf";
-    std::ofstream(scene) << test::kTriangleGltf;
+    std::ofstream(scene) << test::triangleGltf();
     auto result = render("'" + scene.string() + "' -o '" + (dir / "out.png").string() + "' --camera 3");
     EXPECT_EQ(result.exitCode, 1);
     EXPECT_NE(result.err.find("camera"), std::string::npos) << result.err;
@@ -290,7 +287,7 @@ TEST(RenderCli, HighDynamicRangePanoramasKeepTheirFullRange) {
     // without tone mapping, is 0.5 in linear light; NaN and infinite texels
     // in the file must not spread.
     const fs::path dir = test::outputDir("cli_hdr_panorama");
-    std::ofstream(dir / "triangle.gltf") << test::kTriangleGltf;
+    std::ofstream(dir / "triangle.gltf") << test::triangleGltf();
     for (const char* name : {"bright.exr", "bright.hdr"}) {
         const int width = 64, height = 32;
         std::vector<float> texels(size_t(width) * height * 3, 4.0f);

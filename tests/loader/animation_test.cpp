@@ -20,9 +20,9 @@ std::string animatedScene(const std::string& path, const std::vector<float>& tim
     g.scenes = {R"({"nodes": [1]})"};
     const int input = g.addAccessor(times, "SCALAR", kFloat);
     const int output = g.addAccessor(values, path == "rotation" ? "VEC4" : "VEC3", kFloat);
-    g.extraMembers = R"("animations": [{"name": "move", "samplers": [{"input": )" + std::to_string(input) +
-                     R"(, "output": )" + std::to_string(output) + R"(, "interpolation": ")" + interpolation +
-                     R"("}], "channels": [{"sampler": 0, "target": {"node": 0, "path": ")" + path + R"("}}]}])";
+    g.animations = {R"({"name": "move", "samplers": [{"input": )" + std::to_string(input) + R"(, "output": )" +
+                    std::to_string(output) + R"(, "interpolation": ")" + interpolation +
+                    R"("}], "channels": [{"sampler": 0, "target": {"node": 0, "path": ")" + path + R"("}}]})"};
     return g.json();
 }
 

@@ -11,7 +11,7 @@
 #include "engine/camera.h"
 #include "engine/height_to_normal.h"
 #include "engine/scene_loader.h"
-#include "mesh_gltf.h"
+#include "gltf_files.h"
 #include "scene_builder.h"
 #include "test_support.h"
 

@@ -3,7 +3,6 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 
 #include "engine/environment_map.h"
 #include "engine/gpu_scene.h"
@@ -89,34 +88,6 @@ engine::Pixels FrameRenderer::frame(const engine::View& view) {
 
 engine::Pixels render(const engine::Scene& scene, const engine::View& view, const RenderRequest& request) {
     return FrameRenderer(scene, request).frame(view);
-}
-
-std::filesystem::path writeGltf(const std::filesystem::path& dir, const std::string& name, const std::string& json) {
-    std::filesystem::path path = dir / (name + ".gltf");
-    std::ofstream(path, std::ios::binary) << json;
-    return path;
-}
-
-const char* const kTriangleGltf = R"({"asset":{"version":"2.0"},
-  "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
-  "bufferViews":[{"buffer":0,"byteLength":36}],
-  "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
-  "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
-  "nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})";
-
-std::string mirrorTrianglesGltf(size_t count) {
-    std::string nodes, roots;
-    for (size_t i = 0; i < count; ++i) {
-        nodes += std::string(i ? "," : "") + R"({"mesh":0,"translation":[)" + std::to_string(1.5 * double(i)) + ",0,0]}";
-        roots += std::string(i ? "," : "") + std::to_string(i);
-    }
-    return R"({"asset":{"version":"2.0"},
-  "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
-  "bufferViews":[{"buffer":0,"byteLength":36}],
-  "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
-  "materials":[{"pbrMetallicRoughness":{"metallicFactor":1,"roughnessFactor":0}}],
-  "meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],
-  "nodes":[)" + nodes + R"(],"scenes":[{"nodes":[)" + roots + R"(]}],"scene":0})";
 }
 
 float srgbToLinear(float byteValue) {

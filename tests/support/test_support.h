@@ -1,6 +1,6 @@
 #pragma once
 // What the render and CLI tests share: paths from the build, a validated
-// Vulkan context on lavapipe, scenes written from JSON, pixel helpers.
+// Vulkan context on lavapipe, pixel helpers.
 
 #include <filesystem>
 #include <memory>
@@ -67,17 +67,6 @@ private:
 
 // Renders a scene with a view once (FrameRenderer).
 engine::Pixels render(const engine::Scene& scene, const engine::View& view, const RenderRequest& request);
-
-// Writes `json` as name.gltf in dir (with any extra files the caller wrote
-// there) and returns its path.
-std::filesystem::path writeGltf(const std::filesystem::path& dir, const std::string& name, const std::string& json);
-
-// A valid glTF of one triangle (no camera, no light), for tests that need
-// any scene at all.
-extern const char* const kTriangleGltf;
-// That triangle as `count` mirrors side by side (metallic 1, roughness 0),
-// each of which wants a live probe.
-std::string mirrorTrianglesGltf(size_t count);
 
 glm::vec3 pixelLinear(const engine::Pixels& p, uint32_t x, uint32_t y);  // sRGB bytes decoded to linear
 glm::vec3 pixelBytes(const engine::Pixels& p, uint32_t x, uint32_t y);   // raw 0..255

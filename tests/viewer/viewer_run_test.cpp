@@ -11,6 +11,7 @@
 
 #include "engine/image_io.h"
 #include "engine/probe_sites.h"
+#include "gltf_files.h"
 #include "image_compare.h"
 #include "run_viewer.h"
 #include "test_support.h"
@@ -116,7 +117,7 @@ TEST(ViewerRun, DroppedFilesOpenOrLeaveTheSceneAsItWas) {
     const fs::path dir = test::outputDir("viewer_drop");
     std::ofstream(dir / "broken.gltf") << "{ this is not json";
     std::ofstream(dir / "notes.txt") << "not a scene";
-    std::ofstream(dir / "triangle.gltf") << test::kTriangleGltf;
+    std::ofstream(dir / "triangle.gltf") << test::triangleGltf();
     const std::string common = " --frames 24 --pause --no-overlay --width 160 --height 120 --probe-size 16 --validate";
 
     const test::ToolResult plain = test::runViewer("--screenshot " + quoted(dir / "plain.png") + common);
@@ -143,7 +144,7 @@ TEST(ViewerRun, DroppedFilesOpenOrLeaveTheSceneAsItWas) {
 TEST(ViewerRun, ProbeNodesOfTheFirstSceneDoNotStopADrop) {
     REQUIRE_XVFB();
     const fs::path dir = test::outputDir("viewer_drop_probes");
-    std::ofstream(dir / "triangle.gltf") << test::kTriangleGltf;
+    std::ofstream(dir / "triangle.gltf") << test::triangleGltf();
     const std::string common = " --frames 16 --pause --no-overlay --width 160 --height 120 --probe-size 16 --validate"
                                " --script-drop " + quoted(dir / "triangle.gltf");
 

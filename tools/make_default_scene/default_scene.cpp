@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <string>
-#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -30,14 +29,14 @@ glm::quat facing(const glm::vec3& direction) {
     return glm::quatLookAtRH(glm::normalize(direction), glm::vec3(0.0f, 1.0f, 0.0f));
 }
 
-int addImageTexture(GltfBuilder& builder, const TextureImage& image, int sampler) {
+int addImageTexture(DocumentBuilder& builder, const TextureImage& image, int sampler) {
     const std::string name = image.fileName.substr(0, image.fileName.rfind('.'));
     return builder.addTexture(name, builder.addImage(name, image.fileName), sampler);
 }
 
-MaterialTextures addTextures(GltfBuilder& builder, const DefaultSceneImages& images) {
-    const int repeat = builder.addSampler("repeat_trilinear", kLinearMipmapLinear, kLinear, kRepeat, kRepeat);
-    const int clamp = builder.addSampler("clamp_trilinear", kLinearMipmapLinear, kLinear, kClampToEdge, kClampToEdge);
+MaterialTextures addTextures(DocumentBuilder& builder, const DefaultSceneImages& images) {
+    const int repeat = builder.addSampler(kLinearMipmapLinear, kLinear, kRepeat, kRepeat);
+    const int clamp = builder.addSampler(kLinearMipmapLinear, kLinear, kClampToEdge, kClampToEdge);
     MaterialTextures t;
     t.floorBaseColor = addImageTexture(builder, images.floorBaseColor, repeat);
     t.brickBaseColor = addImageTexture(builder, images.brick.baseColor, repeat);
@@ -63,7 +62,7 @@ MeshData makeRoomWalls() {
     return walls;
 }
 
-int addMeshNode(GltfBuilder& builder, const std::string& name, const Transform& transform, int mesh) {
+int addMeshNode(DocumentBuilder& builder, const std::string& name, const Transform& transform, int mesh) {
     const int node = builder.addNode(name, transform);
     builder.setMesh(node, mesh);
     return node;
@@ -73,7 +72,7 @@ int addMeshNode(GltfBuilder& builder, const std::string& name, const Transform& 
 // low front step, gold on the high back step, so that both rows stay in view
 // over the mirror sphere. Each row is a group scaled to the sphere radius
 // holding unit spheres.
-int addSphereShowcase(GltfBuilder& builder, const Geometry& unitSphere, const DefaultMaterials& materials) {
+int addSphereShowcase(DocumentBuilder& builder, const Geometry& unitSphere, const DefaultMaterials& materials) {
     constexpr float kRadius = 0.4f;
     constexpr float kSpacing = 2.5f;  // in sphere radii: 1 m centre to centre
     constexpr float kStepWidth = 5.0f;
@@ -111,53 +110,46 @@ int addSphereShowcase(GltfBuilder& builder, const Geometry& unitSphere, const De
     return showcase;
 }
 
+// A KHR_lights_punctual light; `more` holds its range and, for a spot, its
+// cone, each member after a comma.
+std::string light(const std::string& name, const std::string& type, const glm::vec3& color, double intensity,
+                  const std::string& more = "") {
+    return R"({"name":")" + name + R"(","type":")" + type + R"(","color":)" + roundedArray(color) +
+           R"(,"intensity":)" + gltf::number(intensity) + more + "}";
+}
+
 struct SpotDesc {
     std::string name;
     glm::vec3 color;
     double candela, range, innerConeAngle, outerConeAngle;
 };
 
-void addSpotLight(GltfBuilder& builder, const SpotDesc& desc, const glm::vec3& position, const glm::vec3& target) {
-    tinygltf::Light spot;
-    spot.name = desc.name;
-    spot.type = "spot";
-    spot.color = rounded(desc.color);
-    spot.intensity = desc.candela;
-    spot.range = desc.range;
-    spot.spot.innerConeAngle = desc.innerConeAngle;
-    spot.spot.outerConeAngle = desc.outerConeAngle;
+void addSpotLight(DocumentBuilder& builder, const SpotDesc& desc, const glm::vec3& position, const glm::vec3& target) {
+    const std::string cone = R"(,"range":)" + gltf::number(desc.range) + R"(,"spot":{"innerConeAngle":)" +
+                             gltf::number(desc.innerConeAngle) + R"(,"outerConeAngle":)" +
+                             gltf::number(desc.outerConeAngle) + "}";
     const int node = builder.addNode(desc.name + "_light", {position, facing(target - position)});
-    builder.setLight(node, builder.addLight(std::move(spot)));
+    builder.setLight(node, builder.addLight(light(desc.name, "spot", desc.color, desc.candela, cone)));
     builder.addRootNode(node);
 }
 
-void addLights(GltfBuilder& builder) {
+void addLights(DocumentBuilder& builder) {
     {
         // Key light from the front left, 30 degrees above the horizon: low
         // enough to rake across the bricks and the tiles.
-        tinygltf::Light sun;
-        sun.name = "key_sun";
-        sun.type = "directional";
-        sun.color = rounded(glm::vec3(1.0f, 0.96f, 0.9f));
-        sun.intensity = 3.0;  // lux
         const float elevation = glm::radians(30.0f);
         const float azimuth = glm::radians(-40.0f);  // from +Z toward -X
         const glm::vec3 towardSun{std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
                                   std::cos(azimuth) * std::cos(elevation)};
         const int node = builder.addNode("key_sun", {glm::vec3(0.0f, 6.0f, 0.0f), facing(-towardSun)});
-        builder.setLight(node, builder.addLight(std::move(sun)));
+        builder.setLight(node, builder.addLight(light("key_sun", "directional", {1.0f, 0.96f, 0.9f}, 3.0)));  // lux
         builder.addRootNode(node);
     }
     {
         // Warm fill above the crate and the glowing ring, on the left.
-        tinygltf::Light point;
-        point.name = "warm_point";
-        point.type = "point";
-        point.color = rounded(glm::vec3(1.0f, 0.62f, 0.3f));
-        point.intensity = 30.0;  // candela
-        point.range = 9.0;
         const int node = builder.addNode("warm_point_light", {{-2.2f, 2.4f, 1.6f}});
-        builder.setLight(node, builder.addLight(std::move(point)));
+        builder.setLight(node, builder.addLight(light("warm_point", "point", {1.0f, 0.62f, 0.3f}, 30.0,  // candela
+                                                      R"(,"range":9.0)")));
         builder.addRootNode(node);
     }
     // Cool spot from high front right onto the glass sphere and the painted
@@ -171,18 +163,13 @@ void addLights(GltfBuilder& builder) {
                  {0.0f, 3.5f, -kRoomSize * 0.5f + 0.3f}, {0.0f, 2.0f, -kRoomSize * 0.5f});
 }
 
-void addCamera(GltfBuilder& builder) {
-    tinygltf::Camera camera;
-    camera.name = "main_camera";
-    camera.type = "perspective";
-    camera.perspective.yfov = 0.7;
-    camera.perspective.aspectRatio = round6(16.0 / 9.0);
-    camera.perspective.znear = 0.1;
-    camera.perspective.zfar = 100.0;
+void addCamera(DocumentBuilder& builder) {
+    const std::string camera = R"({"name":"main_camera","type":"perspective","perspective":{"yfov":0.7,"aspectRatio":)" +
+                               gltf::number(round6(16.0 / 9.0)) + R"(,"znear":0.1,"zfar":100.0}})";
     const glm::vec3 eye{0.0f, 2.9f, 6.0f};
     const glm::vec3 target{0.0f, 0.75f, -0.6f};
     const int node = builder.addNode("main_camera", {eye, facing(target - eye)});
-    builder.setCamera(node, builder.addCamera(std::move(camera)));
+    builder.setCamera(node, builder.addCamera(camera));
     builder.addRootNode(node);
 }
 
@@ -203,7 +190,7 @@ DefaultSceneImages makeDefaultSceneImages() {
     return images;
 }
 
-void buildDefaultScene(GltfBuilder& builder, const DefaultSceneImages& images) {
+void buildDefaultScene(DocumentBuilder& builder, const DefaultSceneImages& images) {
     const DefaultMaterials materials = addDefaultMaterials(builder, addTextures(builder, images));
     const Geometry unitSphere = builder.addGeometry("unit_sphere", makeSphere(1.0f, 64, 32));
 

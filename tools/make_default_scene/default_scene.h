@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "gltf_builder.h"
+#include "document_builder.h"
 #include "procedural_textures.h"
 
 namespace scenegen {
@@ -25,6 +25,6 @@ struct DefaultSceneImages {
 DefaultSceneImages makeDefaultSceneImages();
 
 // Adds everything to `builder`; the images are referenced by file name.
-void buildDefaultScene(GltfBuilder& builder, const DefaultSceneImages& images);
+void buildDefaultScene(DocumentBuilder& builder, const DefaultSceneImages& images);
 
 }  // namespace scenegen

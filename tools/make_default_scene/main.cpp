@@ -12,7 +12,7 @@
 #include <system_error>
 
 #include "default_scene.h"
-#include "gltf_builder.h"
+#include "document_builder.h"
 #include "png_writer.h"
 #include "verify.h"
 
@@ -32,14 +32,11 @@ void run(const std::filesystem::path& outDir) {
         scenegen::writePng(*image, outDir / image->fileName);
     }
 
-    scenegen::GltfBuilder builder(kGenerator);
+    scenegen::DocumentBuilder builder(kGenerator);
     scenegen::buildDefaultScene(builder, images);
     const std::filesystem::path gltfPath = outDir / "default.gltf";
     builder.write(gltfPath, "default.bin");
-
-    const tinygltf::Model& model = builder.model();
-    scenegen::verifyWrittenScene(gltfPath, {model.nodes.size(), model.meshes.size(), model.materials.size(),
-                                            model.images.size(), model.lights.size(), model.cameras.size()});
+    scenegen::verifyWrittenScene(gltfPath, builder.contents());
 }
 
 }  // namespace

@@ -2,24 +2,29 @@
 
 #include <cstdio>
 #include <string>
-#include <utility>
 
 namespace scenegen {
 namespace {
 
-tinygltf::Value textureTransformScale(double u, double v) {
-    tinygltf::Value::Object transform;
-    transform["scale"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(u), tinygltf::Value(v)});
-    return tinygltf::Value(std::move(transform));
+// JSON members here are written each after a comma, so that optional ones
+// simply follow one another.
+
+// A textureInfo object: the texture and more members in `extra`.
+std::string textureInfo(int index, const std::string& extra = "") {
+    return R"({"index":)" + std::to_string(index) + extra + "}";
 }
 
-tinygltf::Material pbr(const std::string& name, const glm::vec4& baseColor, double metallic, double roughness) {
-    tinygltf::Material m;
-    m.name = name;
-    m.pbrMetallicRoughness.baseColorFactor = rounded(baseColor);
-    m.pbrMetallicRoughness.metallicFactor = round6(metallic);
-    m.pbrMetallicRoughness.roughnessFactor = round6(roughness);
-    return m;
+std::string textureTransformScale(double u, double v) {
+    return R"(,"extensions":{"KHR_texture_transform":{"scale":[)" + gltf::number(u) + "," + gltf::number(v) + "]}}";
+}
+
+// A metallic-roughness material, with more members of pbrMetallicRoughness
+// in `pbrExtra` and of the material in `extra`.
+std::string pbr(const std::string& name, const glm::vec4& baseColor, double metallic, double roughness,
+                const std::string& pbrExtra = "", const std::string& extra = "") {
+    return R"({"name":")" + name + R"(","pbrMetallicRoughness":{"baseColorFactor":)" + roundedArray(baseColor) +
+           R"(,"metallicFactor":)" + gltf::number(round6(metallic)) + R"(,"roughnessFactor":)" +
+           gltf::number(round6(roughness)) + pbrExtra + "}" + extra + "}";
 }
 
 }  // namespace
@@ -30,35 +35,23 @@ std::string roughnessLabel(double roughness) {
     return text;
 }
 
-DefaultMaterials addDefaultMaterials(GltfBuilder& builder, const MaterialTextures& textures) {
+DefaultMaterials addDefaultMaterials(DocumentBuilder& builder, const MaterialTextures& textures) {
     DefaultMaterials out;
 
+    out.floorTiles = builder.addMaterial(pbr(
+        "floor_tiles", glm::vec4(1.0f), 0.0, 0.6,
+        R"(,"baseColorTexture":)" +
+            textureInfo(textures.floorBaseColor, textureTransformScale(kFloorTextureRepeats, kFloorTextureRepeats))));
     {
-        tinygltf::Material m = pbr("floor_tiles", glm::vec4(1.0f), 0.0, 0.6);
-        m.pbrMetallicRoughness.baseColorTexture.index = textures.floorBaseColor;
-        m.pbrMetallicRoughness.baseColorTexture.extensions["KHR_texture_transform"] =
-            textureTransformScale(kFloorTextureRepeats, kFloorTextureRepeats);
-        out.floorTiles = builder.addMaterial(std::move(m));
+        const std::string repeat = textureTransformScale(kWallTextureRepeatsU, kWallTextureRepeatsV);
+        out.brickWall = builder.addMaterial(
+            pbr("brick_wall", glm::vec4(1.0f), 0.0, 0.85,
+                R"(,"baseColorTexture":)" + textureInfo(textures.brickBaseColor, repeat),
+                R"(,"normalTexture":)" + textureInfo(textures.brickNormal, R"(,"scale":1.0)" + repeat)));
     }
-    {
-        tinygltf::Material m = pbr("brick_wall", glm::vec4(1.0f), 0.0, 0.85);
-        m.pbrMetallicRoughness.baseColorTexture.index = textures.brickBaseColor;
-        m.pbrMetallicRoughness.baseColorTexture.extensions["KHR_texture_transform"] =
-            textureTransformScale(kWallTextureRepeatsU, kWallTextureRepeatsV);
-        m.normalTexture.index = textures.brickNormal;
-        m.normalTexture.scale = 1.0;
-        m.normalTexture.extensions["KHR_texture_transform"] =
-            textureTransformScale(kWallTextureRepeatsU, kWallTextureRepeatsV);
-        out.brickWall = builder.addMaterial(std::move(m));
-    }
-    {
-        tinygltf::Material m = pbr("mirror_chrome", glm::vec4(0.95f, 0.95f, 0.95f, 1.0f), 1.0, 0.02);
-        // Marks the material for a live reflection probe.
-        tinygltf::Value::Object extras;
-        extras["reflective"] = tinygltf::Value(true);
-        m.extras = tinygltf::Value(std::move(extras));
-        out.mirror = builder.addMaterial(std::move(m));
-    }
+    // Marks the material for a live reflection probe.
+    out.mirror = builder.addMaterial(
+        pbr("mirror_chrome", glm::vec4(0.95f, 0.95f, 0.95f, 1.0f), 1.0, 0.02, "", R"(,"extras":{"reflective":true})"));
     for (size_t i = 0; i < kRowRoughness.size(); ++i) {
         const std::string label = roughnessLabel(kRowRoughness[i]);
         out.plastic[i] = builder.addMaterial(
@@ -68,56 +61,31 @@ DefaultMaterials addDefaultMaterials(GltfBuilder& builder, const MaterialTexture
             pbr("gold_rough_" + label, glm::vec4(1.0f, 0.766f, 0.336f, 1.0f), 1.0, kRowRoughness[i]));
     }
     out.plinth = builder.addMaterial(pbr("plinth_slate", glm::vec4(0.09f, 0.09f, 0.1f, 1.0f), 0.0, 0.7));
-    {
-        // The factors are 1 so the textures alone decide metal and roughness.
-        tinygltf::Material m = pbr("riveted_crate", glm::vec4(1.0f), 1.0, 1.0);
-        m.pbrMetallicRoughness.baseColorTexture.index = textures.crateBaseColor;
-        m.pbrMetallicRoughness.metallicRoughnessTexture.index = textures.crateMetalRoughness;
-        m.occlusionTexture.index = textures.crateOcclusion;
-        m.occlusionTexture.strength = 1.0;
-        m.normalTexture.index = textures.crateNormal;
-        m.normalTexture.scale = 1.0;
-        out.crate = builder.addMaterial(std::move(m));
-    }
-    {
-        tinygltf::Material m = pbr("tinted_glass", glm::vec4(0.55f, 0.8f, 0.95f, 0.4f), 0.0, 0.05);
-        m.alphaMode = "BLEND";
-        m.doubleSided = true;
-        out.glass = builder.addMaterial(std::move(m));
-    }
-    {
-        tinygltf::Material m = pbr("lacquered_lattice", glm::vec4(1.0f), 0.0, 0.45);
-        m.pbrMetallicRoughness.baseColorTexture.index = textures.latticeBaseColor;
-        m.alphaMode = "MASK";
-        m.alphaCutoff = 0.5;
-        m.doubleSided = true;
-        out.lattice = builder.addMaterial(std::move(m));
-    }
-    {
-        tinygltf::Material m = pbr("ember_glow", glm::vec4(0.06f, 0.03f, 0.02f, 1.0f), 0.0, 0.4);
-        m.emissiveFactor = rounded(glm::vec3(1.0f, 0.45f, 0.12f));
-        tinygltf::Value::Object strength;
-        strength["emissiveStrength"] = tinygltf::Value(3.0);
-        m.extensions["KHR_materials_emissive_strength"] = tinygltf::Value(std::move(strength));
-        out.ember = builder.addMaterial(std::move(m));
-    }
+    // The factors are 1 so the textures alone decide metal and roughness.
+    out.crate =
+        builder.addMaterial(pbr("riveted_crate", glm::vec4(1.0f), 1.0, 1.0,
+                                R"(,"baseColorTexture":)" + textureInfo(textures.crateBaseColor) +
+                                    R"(,"metallicRoughnessTexture":)" + textureInfo(textures.crateMetalRoughness),
+                                R"(,"occlusionTexture":)" + textureInfo(textures.crateOcclusion, R"(,"strength":1.0)") +
+                                    R"(,"normalTexture":)" + textureInfo(textures.crateNormal, R"(,"scale":1.0)")));
+    out.glass = builder.addMaterial(pbr("tinted_glass", glm::vec4(0.55f, 0.8f, 0.95f, 0.4f), 0.0, 0.05, "",
+                                        R"(,"alphaMode":"BLEND","doubleSided":true)"));
+    out.lattice = builder.addMaterial(pbr("lacquered_lattice", glm::vec4(1.0f), 0.0, 0.45,
+                                          R"(,"baseColorTexture":)" + textureInfo(textures.latticeBaseColor),
+                                          R"(,"alphaMode":"MASK","alphaCutoff":0.5,"doubleSided":true)"));
+    out.ember =
+        builder.addMaterial(pbr("ember_glow", glm::vec4(0.06f, 0.03f, 0.02f, 1.0f), 0.0, 0.4, "",
+                                R"(,"emissiveFactor":)" + roundedArray(glm::vec3(1.0f, 0.45f, 0.12f)) +
+                                    R"(,"extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":3.0}})"));
     // White, so that COLOR_0 alone gives each face its colour.
     out.paintedBlock = builder.addMaterial(pbr("vertex_color_paint", glm::vec4(1.0f), 0.0, 0.45));
     out.orbitingBall = builder.addMaterial(pbr("teal_gloss", glm::vec4(0.02f, 0.55f, 0.45f, 1.0f), 0.0, 0.3));
-
-    {
-        // Bronze bump-mapped from a height map alone: the renderer derives
-        // the normal map (extras.heightTexture, strength in texels of height
-        // per unit of the map).
-        tinygltf::Material m = pbr("bronze_relief", glm::vec4(0.62f, 0.43f, 0.26f, 1.0f), 0.6, 0.45);
-        tinygltf::Value::Object height;
-        height["index"] = tinygltf::Value(textures.reliefHeight);
-        height["strength"] = tinygltf::Value(12.0);
-        tinygltf::Value::Object extras;
-        extras["heightTexture"] = tinygltf::Value(std::move(height));
-        m.extras = tinygltf::Value(std::move(extras));
-        out.relief = builder.addMaterial(std::move(m));
-    }
+    // Bronze bump-mapped from a height map alone: the renderer derives the
+    // normal map (extras.heightTexture, strength in texels of height per unit
+    // of the map).
+    out.relief = builder.addMaterial(pbr(
+        "bronze_relief", glm::vec4(0.62f, 0.43f, 0.26f, 1.0f), 0.6, 0.45, "",
+        R"(,"extras":{"heightTexture":{"index":)" + std::to_string(textures.reliefHeight) + R"(,"strength":12.0}})"));
 
     builder.useExtension("KHR_texture_transform");
     builder.useExtension("KHR_materials_emissive_strength");

@@ -4,7 +4,7 @@
 #include <array>
 #include <string>
 
-#include "gltf_builder.h"
+#include "document_builder.h"
 
 namespace scenegen {
 
@@ -47,7 +47,7 @@ inline constexpr double kFloorTextureRepeats = 8.0;
 inline constexpr double kWallTextureRepeatsU = 12.0;
 inline constexpr double kWallTextureRepeatsV = 4.0;
 
-DefaultMaterials addDefaultMaterials(GltfBuilder& builder, const MaterialTextures& textures);
+DefaultMaterials addDefaultMaterials(DocumentBuilder& builder, const MaterialTextures& textures);
 
 // "0.05" for 0.05, "1" for 1.0: roughness as it appears in names.
 std::string roughnessLabel(double roughness);

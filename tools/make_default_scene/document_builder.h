@@ -1,8 +1,9 @@
 #pragma once
-// Assembles a tinygltf::Model: packs mesh data into one binary buffer and
-// hands out indices for the objects it adds. Numbers that describe the scene
-// (transforms, factors) are rounded to six decimals on the way in so that the
-// JSON stays short and readable.
+// The default scene as a glTF document (gltf_writer): packs mesh data into
+// one binary buffer, hands out indices for the objects it adds and keeps the
+// node tree, which grows children after its nodes are made, until it is
+// written. Numbers that describe the scene (transforms, factors) are rounded
+// to six decimals on the way in so that the JSON stays short and readable.
 
 #include <filesystem>
 #include <string>
@@ -10,15 +11,17 @@
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
-#include <tiny_gltf.h>
 
+#include "gltf_writer.h"
 #include "mesh_data.h"
+#include "verify.h"
 
 namespace scenegen {
 
 double round6(double value);
-std::vector<double> rounded(const glm::vec3& v);
-std::vector<double> rounded(const glm::vec4& v);
+// Rounded, as a JSON array.
+std::string roundedArray(const glm::vec3& v);
+std::string roundedArray(const glm::vec4& v);
 
 struct Transform {
     glm::vec3 translation{0.0f};
@@ -37,24 +40,24 @@ struct Geometry {
     int indices = -1;
 };
 
-class GltfBuilder {
+class DocumentBuilder {
 public:
-    explicit GltfBuilder(std::string generator);
+    explicit DocumentBuilder(const std::string& generator);
 
     Geometry addGeometry(const std::string& name, const MeshData& mesh);
     int addMesh(const std::string& name, const Geometry& geometry, int material);
 
-    int addSampler(const std::string& name, int minFilter, int magFilter, int wrapS, int wrapT);
+    int addSampler(int minFilter, int magFilter, int wrapS, int wrapT);
     int addImage(const std::string& name, const std::string& uri);
     int addTexture(const std::string& name, int image, int sampler);
-    int addMaterial(tinygltf::Material material);
-    int addCamera(tinygltf::Camera camera);
-    int addLight(tinygltf::Light light);
+    // Materials, cameras and KHR_lights_punctual lights as glTF JSON objects.
+    int addMaterial(const std::string& json);
+    int addCamera(const std::string& json);
+    int addLight(const std::string& json);
 
     // Nodes: TRS (identity parts left out of the file) or a matrix.
     int addNode(const std::string& name, const Transform& transform);
     int addMatrixNode(const std::string& name, const glm::mat4& matrix);
-    tinygltf::Node& node(int index) { return model_.nodes.at(static_cast<size_t>(index)); }
     void setMesh(int node, int mesh);
     void setCamera(int node, int camera);
     void setLight(int node, int light);
@@ -70,21 +73,36 @@ public:
     void addTranslationAnimation(const std::string& name, int node, const std::vector<float>& times,
                                  const std::vector<glm::vec3>& translations);
 
-    const tinygltf::Model& model() const { return model_; }
+    // What the file must hold when read back.
+    ExpectedContents contents() const;
 
     // Writes gltfPath and, next to it, binFileName with the binary buffer.
     // Throws std::runtime_error on failure.
-    void write(const std::filesystem::path& gltfPath, const std::string& binFileName);
+    void write(const std::filesystem::path& gltfPath, const std::string& binFileName) const;
 
 private:
-    int addBufferView(const std::string& name, const void* data, size_t byteLength, int target);
+    struct Node {
+        std::string name;
+        std::string placement;  // the transform's members, JSON
+        int mesh = -1;
+        int camera = -1;
+        int light = -1;
+        std::vector<int> children;
+    };
+
+    int addNode(Node node);
     template <typename T>
-    int addAccessor(const std::string& name, const std::vector<T>& values, int type, int target);
+    int addAccessor(const std::string& name, const std::vector<T>& values, const std::string& type, int target,
+                    const std::string& extra = "");
     void addAnimation(const std::string& name, int node, const std::string& path, const std::vector<float>& times,
                       int output);
+    std::string json() const;
 
-    tinygltf::Model model_;
-    std::vector<unsigned char> bin_;
+    gltf::GltfBuilder document_;
+    std::vector<Node> nodes_;
+    std::vector<int> roots_;
+    std::vector<std::string> lights_;
+    std::vector<std::string> extensionsUsed_;
 };
 
 }  // namespace scenegen
