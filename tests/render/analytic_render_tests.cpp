@@ -10,6 +10,7 @@
 #include "engine/camera.h"
 #include "scene_builder.h"
 #include "test_support.h"
+#include "validation.h"
 
 namespace {
 
@@ -68,6 +69,7 @@ TEST(AnalyticRender, EmissiveQuadFillsItsFootprintWithItsColour) {
                 ASSERT_EQ(c, glm::vec3(0.0f)) << x << "," << y;
             }
         }
+    EXPECT_VALIDATION_SILENT();
 }
 
 // The glTF BRDF for a white dielectric with roughness 1, seen along its
@@ -98,6 +100,7 @@ TEST(AnalyticRender, LambertPlaneFollowsTheCosineLaw) {
         glm::vec3 c = test::pixelLinear(p, 16, 16);
         for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i], expected, byteStep(expected)) << degrees << " degrees";
     }
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(AnalyticRender, PointLightFallsOffWithTheInverseSquare) {
@@ -124,6 +127,7 @@ TEST(AnalyticRender, PointLightFallsOffWithTheInverseSquare) {
         glm::vec3 c = test::pixelLinear(p, x, 31);
         EXPECT_NEAR(c.g, expected, byteStep(expected) + 0.002f) << "d = " << d;
     }
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(AnalyticRender, CameraPutsAKnownPointAtAKnownPixel) {
@@ -143,6 +147,7 @@ TEST(AnalyticRender, CameraPutsAKnownPointAtAKnownPixel) {
     // At aspect 2 the horizontal half-extent is 2 tan(45) = 2: x NDC = 1 / (5 * 2).
     EXPECT_NEAR(centre->x, (0.1 + 1) / 2 * w, 0.25);
     EXPECT_NEAR(centre->y, (1 - 0.2) / 2 * h, 0.25);
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(AnalyticRender, SceneCameraNodeLooksDownItsLocalMinusZ) {
@@ -164,6 +169,7 @@ TEST(AnalyticRender, SceneCameraNodeLooksDownItsLocalMinusZ) {
     ASSERT_TRUE(centre);
     EXPECT_NEAR(centre->x, 60.0, 0.25);
     EXPECT_NEAR(centre->y, 40.0, 0.25);
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(AnalyticRender, OrthographicSceneCameraKeepsYmagAndFitsXToTheOutput) {
@@ -191,6 +197,7 @@ TEST(AnalyticRender, OrthographicSceneCameraKeepsYmagAndFitsXToTheOutput) {
     ASSERT_TRUE(centre);
     EXPECT_NEAR(centre->x, 150.0, 0.25);
     EXPECT_NEAR(centre->y, 25.0, 0.25);
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(AnalyticRender, MirroringTransformKeepsFrontFacesVisible) {
@@ -202,6 +209,7 @@ TEST(AnalyticRender, MirroringTransformKeepsFrontFacesVisible) {
     b.addNoLight();
     engine::Pixels p = test::render(b.build(), frontView(), exactRequest(32));
     EXPECT_NEAR(test::pixelLinear(p, 16, 16).r, 1.0f, 0.01f);
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(AnalyticRender, SingleSidedQuadIsCulledFromBehindAndDoubleSidedIsNot) {
@@ -214,6 +222,7 @@ TEST(AnalyticRender, SingleSidedQuadIsCulledFromBehindAndDoubleSidedIsNot) {
         engine::Pixels p = test::render(b.build(), frontView(), exactRequest(32));
         EXPECT_NEAR(test::pixelLinear(p, 16, 16).r, doubleSided ? 1.0f : 0.0f, 0.01f) << doubleSided;
     }
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(AnalyticRender, AlphaBlendAndMaskFollowTheMaterial) {
@@ -234,6 +243,7 @@ TEST(AnalyticRender, AlphaBlendAndMaskFollowTheMaterial) {
         engine::Pixels p = test::render(b.build(), frontView(), exactRequest(32));
         EXPECT_NEAR(test::pixelLinear(p, 16, 16).r, c.expected, byteStep(c.expected)) << int(c.mode) << " " << c.alpha;
     }
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(AnalyticRender, SrgbTextureRoundTripsThroughTheBaseColourView) {
@@ -255,6 +265,7 @@ TEST(AnalyticRender, SrgbTextureRoundTripsThroughTheBaseColourView) {
     glm::vec3 bytes = test::pixelBytes(p, 16, 16);
     EXPECT_NEAR(bytes.r, 128.0f, 1.0f);
     EXPECT_NEAR(bytes.g, 128.0f, 1.0f);
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(AnalyticRender, BackgroundShowsTheSkyGradientByDirection) {
@@ -271,6 +282,7 @@ TEST(AnalyticRender, BackgroundShowsTheSkyGradientByDirection) {
         EXPECT_NEAR(zenith[i], request.settings.sky.zenith[i], byteStep(request.settings.sky.zenith[i]));
         EXPECT_NEAR(ground[i], request.settings.sky.ground[i], byteStep(request.settings.sky.ground[i]));
     }
+    EXPECT_VALIDATION_SILENT();
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "analytic_scenes.h"
 #include "scene_builder.h"
 #include "test_support.h"
+#include "validation.h"
 
 namespace {
 
@@ -79,6 +80,7 @@ TEST(Environment, PanoramaBackgroundShowsEachDirectionsOwnColour) {
                     << "looking along " << axis.x << "," << axis.y << "," << axis.z << " at pixel " << x << "," << y;
             }
     }
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(Environment, MirrorSphereReflectsWhereTheReflectedRayPoints) {
@@ -114,6 +116,7 @@ TEST(Environment, MirrorSphereReflectsWhereTheReflectedRayPoints) {
             ++checked;
         }
     EXPECT_GT(checked, 40);
+    EXPECT_VALIDATION_SILENT();
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "gltf_files.h"
 #include "scene_builder.h"
 #include "test_support.h"
+#include "validation.h"
 
 namespace {
 
@@ -88,6 +89,7 @@ TEST(NormalMapping, ConstantTiltedNormalFollowsTheCosineLaw) {
         EXPECT_NEAR(test::pixelLinear(p, 8, 8).g, expected, std::max(0.004f, expected * 0.02f))
             << "texel " << int(c.texel.r) << "," << int(c.texel.g) << "," << int(c.texel.b);
     }
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(NormalMapping, NormalScaleTiltsTheNormalFurther) {
@@ -104,6 +106,7 @@ TEST(NormalMapping, NormalScaleTiltsTheNormalFurther) {
     n.y *= 2.0f;
     float expected = 2.5f / kPi * glm::normalize(n).z;
     EXPECT_NEAR(test::pixelLinear(p, 8, 8).g, expected, expected * 0.02f);
+    EXPECT_VALIDATION_SILENT();
 }
 
 // Two unit squares side by side, x in [-1, 0] and [0, 1]; the right one's u
@@ -179,6 +182,7 @@ TEST(NormalMapping, BumpsFaceTheLightOnBothHalvesOfMirroredUvsWithSuppliedTangen
     int material = b.addMaterial(normalMapped(b.addTexture(bumpNormalMap())));
     b.addMesh(mirroredQuadVertices(true), kMirroredQuadIndices, material);
     expectBumpsFaceTheLight(b.build(), "mirrored_bumps_supplied");
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(NormalMapping, BumpsFaceTheLightUnderAMirroringNodeTransform) {
@@ -189,6 +193,7 @@ TEST(NormalMapping, BumpsFaceTheLightUnderAMirroringNodeTransform) {
     int material = b.addMaterial(normalMapped(b.addTexture(bumpNormalMap())));
     b.addMesh(mirroredQuadVertices(true), kMirroredQuadIndices, material, glm::scale(glm::mat4(1.0f), {-1, 1, 1}));
     expectBumpsFaceTheLight(b.build(), "mirrored_bumps_mirroring_node");
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(NormalMapping, BumpsFaceTheLightOnBothHalvesOfMirroredUvsWithGeneratedTangents) {
@@ -205,6 +210,7 @@ TEST(NormalMapping, BumpsFaceTheLightOnBothHalvesOfMirroredUvsWithGeneratedTange
     engine::Scene scene = engine::loadScene(test::writeMeshGltf(dir, "mirrored", mesh));
     for (const engine::Vertex& v : scene.vertices) ASSERT_NE(v.tangent.w, 0.0f) << "tangents were not generated";
     expectBumpsFaceTheLight(scene, "mirrored_bumps_generated");
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(NormalMapping, HeightMapMaterialRendersAsTheToolsNormalMap) {
@@ -240,6 +246,7 @@ TEST(NormalMapping, HeightMapMaterialRendersAsTheToolsNormalMap) {
     // And the bumps are there: the image is not flat.
     auto [lo, hi] = std::minmax_element(a.rgba.begin(), a.rgba.end());
     EXPECT_GT(int(*hi) - int(*lo), 60);
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(NormalMapping, DiffuseTermDoesNotDependOnTheCamera) {
@@ -261,6 +268,7 @@ TEST(NormalMapping, DiffuseTermDoesNotDependOnTheCamera) {
     }
     EXPECT_GT(atCentre[0], 0.05f);
     EXPECT_NEAR(atCentre[0], atCentre[1], 0.01f);
+    EXPECT_VALIDATION_SILENT();
 }
 
 }  // namespace

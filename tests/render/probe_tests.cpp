@@ -18,6 +18,7 @@
 #include "engine/environment_map.h"
 #include "scene_builder.h"
 #include "test_support.h"
+#include "validation.h"
 
 namespace {
 
@@ -172,6 +173,7 @@ TEST(Probes, EachFaceShowsTheSceneInItsDirections) {
     const engine::CubeFaces cube = renderer.renderer().readProbe(0);
     engine::writeImage(test::outputDir("probe_faces") / "cross.png", engine::cubeCross(cube));
     expectCaptureMatchesScene(cube, s.balls, glm::vec3(0.0f));
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(Probes, CapturesCullBackFacesLikeTheMainPass) {
@@ -193,6 +195,7 @@ TEST(Probes, CapturesCullBackFacesLikeTheMainPass) {
     const engine::CubeFaces cube = renderer.renderer().readProbe(0);
     EXPECT_LT(glm::length(texel(cube, 0, 16, 16) - colour), 0.03f) << "+X should show the quad's front";
     EXPECT_LT(glm::length(texel(cube, 1, 16, 16)), 0.03f) << "-X should not show the quad's back";
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(Probes, LightBeyondHalfFloatRangeKeepsItsHue) {
@@ -207,6 +210,7 @@ TEST(Probes, LightBeyondHalfFloatRangeKeepsItsHue) {
     EXPECT_GT(t.r, 60000.0f);
     EXPECT_NEAR(t.g / t.r, 0.5f, 0.01f);
     EXPECT_NEAR(t.b / t.r, 0.1f, 0.01f);
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(Probes, OwnerNeverAppearsInItsOwnCapture) {
@@ -235,6 +239,7 @@ TEST(Probes, OwnerNeverAppearsInItsOwnCapture) {
     const engine::CubeFaces fromOwner = renderer.renderer().readProbe(1);
     EXPECT_GT(ownerTexels(fromBall), 20) << "the ball's probe should see the owner";
     EXPECT_EQ(ownerTexels(fromOwner), 0) << "the owner appears in its own capture";
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(Probes, MirrorSphereShowsWhatItsReflectedRaysHit) {
@@ -275,6 +280,7 @@ TEST(Probes, MirrorSphereShowsWhatItsReflectedRaysHit) {
         }
     EXPECT_GT(checked, 300);
     EXPECT_GT(coloured, 40) << "the mirror should show some balls";
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(Probes, CaptureFollowsAMovingObjectInTheNextFrame) {
@@ -296,6 +302,7 @@ TEST(Probes, CaptureFollowsAMovingObjectInTheNextFrame) {
     EXPECT_LT(glm::length(texel(after, 5, 16, 16) - s.balls[0].colour), 0.03f)
         << "-Z should now see the moved ball in front of its own";
     expectCaptureMatchesScene(after, s.balls, glm::vec3(0.0f));
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(Probes, CapturesHoldThePanoramaAsBackground) {
@@ -318,6 +325,7 @@ TEST(Probes, CapturesHoldThePanoramaAsBackground) {
                 EXPECT_LT(glm::length(texel(cube, face, x, y) - expected), 0.04f)
                     << "face " << face << " texel " << x << "," << y;
             }
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(Probes, NormalMapDisturbsTheReflectionOnlyWhereItIsNotFlat) {
@@ -366,6 +374,7 @@ TEST(Probes, NormalMapDisturbsTheReflectionOnlyWhereItIsNotFlat) {
     // degrees: about a byte of difference, and no more.
     EXPECT_LT(leftDifference / left, 2.5) << "the flat half should reflect as the unmapped mirror";
     EXPECT_GT(rightDifference / right, 15.0) << "the rippled half should bend the reflection";
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(Probes, FramesInFlightKeepSynchronisationValidationSilent) {

@@ -10,6 +10,7 @@
 #include "engine/scene_loader.h"
 #include "image_compare.h"
 #include "test_support.h"
+#include "validation.h"
 
 namespace {
 
@@ -32,6 +33,7 @@ TEST(SceneRender, DefaultSceneMatchesItsReferenceImage) {
     tolerance.maxDifferingFraction = 0.005;
     tolerance.maxMeanDifference = 1.0;
     EXPECT_TRUE(test::matchesGolden(pixels, "default_scene", test::outputDir("default_scene"), tolerance));
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(SceneRender, DamagedHelmetRendersWithItsTextures) {
@@ -57,6 +59,7 @@ TEST(SceneRender, DamagedHelmetRendersWithItsTextures) {
         }
     EXPECT_GT(covered, 256u * 256u / 5) << "the helmet should fill a good part of the frame";
     EXPECT_GT(emissive, 30u) << "the emissive texture should show";
+    EXPECT_VALIDATION_SILENT();
 }
 
 TEST(SceneRender, DamagedHelmetNormalMapShowsWhereTheMapHasDetail) {
@@ -107,6 +110,7 @@ TEST(SceneRender, DamagedHelmetNormalMapShowsWhereTheMapHasDetail) {
     RecordProperty("difference_where_flat", std::to_string(flatMean));
     EXPECT_GT(detail, 12.0) << "the normal map barely changes the shading where it has detail";
     EXPECT_GT(detail, 3.0 * flatMean) << "the shading changes as much where the map is flat";
+    EXPECT_VALIDATION_SILENT();
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "engine/headless.h"
 #include "engine/render_target.h"
 #include "engine/renderer.h"
+#include "validation.h"
 
 namespace test {
 namespace {
@@ -45,26 +46,8 @@ std::filesystem::path outputDir(const std::string& name) {
     return dir;
 }
 
-std::unique_ptr<engine::Context> makeValidatedContext() {
-    engine::ContextOptions options;
-    options.validation = true;
-    options.synchronizationValidation = true;
-    return std::make_unique<engine::Context>(options);
-}
-
-namespace {
-
-// One context for the whole test program: creating one with validation
-// costs far more than a small render.
-engine::Context& sharedContext() {
-    static std::unique_ptr<engine::Context> context = makeValidatedContext();
-    return *context;
-}
-
-}  // namespace
-
 FrameRenderer::FrameRenderer(const engine::Scene& scene, const RenderRequest& request)
-    : context_(sharedContext()), messagesBefore_(context_.validationMessageCount()), request_(request) {
+    : context_(sharedContext()), request_(request) {
     const VkSampleCountFlagBits samples = engine::supportedSampleCount(context_, request.samples);
     renderer_ = std::make_unique<engine::Renderer>(context_, samples);
     if (request.panorama) renderer_->setPanorama(engine::radianceFromSrgb(*request.panorama));
@@ -75,11 +58,8 @@ FrameRenderer::FrameRenderer(const engine::Scene& scene, const RenderRequest& re
 }
 
 FrameRenderer::~FrameRenderer() {
+    // The members go only once the GPU is done with them.
     vkDeviceWaitIdle(context_.device());
-    target_.reset();
-    gpuScene_.reset();
-    renderer_.reset();
-    EXPECT_EQ(context_.validationMessageCount(), messagesBefore_) << "validation reported problems (see stderr)";
 }
 
 engine::Pixels FrameRenderer::frame(const engine::View& view) {

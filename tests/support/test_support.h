@@ -1,6 +1,6 @@
 #pragma once
-// What the render and CLI tests share: paths from the build, a validated
-// Vulkan context on lavapipe, pixel helpers.
+// What the render and CLI tests share: paths from the build, rendering on
+// the validated Vulkan context on lavapipe (validation.h), pixel helpers.
 
 #include <filesystem>
 #include <memory>
@@ -28,10 +28,6 @@ std::filesystem::path sharedAssetsDir();  // may not exist
 std::filesystem::path outputDir(const std::string& name);
 std::string envOr(const char* name, const std::string& fallback);
 
-// A context with core and synchronisation validation; tests assert that its
-// message count stays zero.
-std::unique_ptr<engine::Context> makeValidatedContext();
-
 struct RenderRequest {
     uint32_t width = 64;
     uint32_t height = 64;
@@ -42,8 +38,8 @@ struct RenderRequest {
 };
 
 // One scene on the GPU with its renderer and target, on the shared validated
-// context, for tests that render several frames or look into probes. Fails
-// the test on any validation message, checked on destruction.
+// context, for tests that render several frames or look into probes. Tests
+// check validation themselves (validation.h).
 class FrameRenderer {
 public:
     FrameRenderer(const engine::Scene& scene, const RenderRequest& request);
@@ -58,7 +54,6 @@ public:
 
 private:
     engine::Context& context_;
-    uint32_t messagesBefore_;
     RenderRequest request_;
     std::unique_ptr<engine::Renderer> renderer_;
     std::unique_ptr<engine::GpuScene> gpuScene_;
