@@ -3,13 +3,13 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 
 #include "engine/environment_map.h"
 #include "engine/gpu_scene.h"
 #include "engine/headless.h"
 #include "engine/render_target.h"
 #include "engine/renderer.h"
+#include "validation.h"
 
 namespace test {
 namespace {
@@ -46,26 +46,8 @@ std::filesystem::path outputDir(const std::string& name) {
     return dir;
 }
 
-std::unique_ptr<engine::Context> makeValidatedContext() {
-    engine::ContextOptions options;
-    options.validation = true;
-    options.synchronizationValidation = true;
-    return std::make_unique<engine::Context>(options);
-}
-
-namespace {
-
-// One context for the whole test program: creating one with validation
-// costs far more than a small render.
-engine::Context& sharedContext() {
-    static std::unique_ptr<engine::Context> context = makeValidatedContext();
-    return *context;
-}
-
-}  // namespace
-
 FrameRenderer::FrameRenderer(const engine::Scene& scene, const RenderRequest& request)
-    : context_(sharedContext()), messagesBefore_(context_.validationMessageCount()), request_(request) {
+    : context_(sharedContext()), request_(request) {
     const VkSampleCountFlagBits samples = engine::supportedSampleCount(context_, request.samples);
     renderer_ = std::make_unique<engine::Renderer>(context_, samples);
     if (request.panorama) renderer_->setPanorama(engine::radianceFromSrgb(*request.panorama));
@@ -77,11 +59,8 @@ FrameRenderer::FrameRenderer(const engine::Scene& scene, const RenderRequest& re
 }
 
 FrameRenderer::~FrameRenderer() {
+    // The members go only once the GPU is done with them.
     vkDeviceWaitIdle(context_.device());
-    target_.reset();
-    scene_.reset();
-    renderer_.reset();
-    EXPECT_EQ(context_.validationMessageCount(), messagesBefore_) << "validation reported problems (see stderr)";
 }
 
 engine::Pixels FrameRenderer::frame(const engine::View& view) {
@@ -90,50 +69,6 @@ engine::Pixels FrameRenderer::frame(const engine::View& view) {
 
 engine::Pixels render(const engine::Scene& scene, const engine::View& view, const RenderRequest& request) {
     return FrameRenderer(scene, request).frame(view);
-}
-
-std::filesystem::path writeGltf(const std::filesystem::path& dir, const std::string& name, const std::string& json) {
-    std::filesystem::path path = dir / (name + ".gltf");
-    std::ofstream(path, std::ios::binary) << json;
-    return path;
-}
-
-std::string base64(const void* data, size_t size) {
-    static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    const auto* bytes = static_cast<const uint8_t*>(data);
-    std::string out;
-    for (size_t i = 0; i < size; i += 3) {
-        uint32_t chunk = uint32_t(bytes[i]) << 16;
-        if (i + 1 < size) chunk |= uint32_t(bytes[i + 1]) << 8;
-        if (i + 2 < size) chunk |= bytes[i + 2];
-        out += alphabet[(chunk >> 18) & 63];
-        out += alphabet[(chunk >> 12) & 63];
-        out += i + 1 < size ? alphabet[(chunk >> 6) & 63] : '=';
-        out += i + 2 < size ? alphabet[chunk & 63] : '=';
-    }
-    return out;
-}
-
-const char* const kTriangleGltf = R"({"asset":{"version":"2.0"},
-  "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
-  "bufferViews":[{"buffer":0,"byteLength":36}],
-  "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
-  "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
-  "nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})";
-
-std::string mirrorTrianglesGltf(size_t count) {
-    std::string nodes, roots;
-    for (size_t i = 0; i < count; ++i) {
-        nodes += std::string(i ? "," : "") + R"({"mesh":0,"translation":[)" + std::to_string(1.5 * double(i)) + ",0,0]}";
-        roots += std::string(i ? "," : "") + std::to_string(i);
-    }
-    return R"({"asset":{"version":"2.0"},
-  "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
-  "bufferViews":[{"buffer":0,"byteLength":36}],
-  "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
-  "materials":[{"pbrMetallicRoughness":{"metallicFactor":1,"roughnessFactor":0}}],
-  "meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],
-  "nodes":[)" + nodes + R"(],"scenes":[{"nodes":[)" + roots + R"(]}],"scene":0})";
 }
 
 float srgbToLinear(float byteValue) {
