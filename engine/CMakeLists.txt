@@ -1,4 +1,5 @@
-# engine_scene: CPU only (glTF loading, image files, camera maths); no Vulkan in it.
+# engine_scene: CPU only (glTF loading, image files, camera maths, the memory
+# allocator's range bookkeeping); no Vulkan in it.
 file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp src/view/*.cpp src/util/*.cpp)
 add_library(engine_scene STATIC ${SCENE_SOURCES})
 target_include_directories(engine_scene

@@ -5,10 +5,13 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <vulkan/vulkan.h>
+
+#include "engine/memory_allocator.h"
 
 namespace engine {
 
@@ -43,10 +46,8 @@ public:
     // info messages are not counted).
     uint32_t validationMessageCount() const { return validationMessages_.load(); }
 
-    uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
-    VkMemoryPropertyFlags memoryTypeFlags(uint32_t typeIndex) const {
-        return memoryProperties_.memoryTypes[typeIndex].propertyFlags;
-    }
+    // Where buffers and images get their memory.
+    MemoryAllocator& memoryAllocator() const { return *memoryAllocator_; }
 
 private:
     static VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -62,8 +63,8 @@ private:
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties_{};
-    VkPhysicalDeviceMemoryProperties memoryProperties_{};
     VkDevice device_ = VK_NULL_HANDLE;
+    std::unique_ptr<MemoryAllocator> memoryAllocator_;
     VkQueue queue_ = VK_NULL_HANDLE;
     uint32_t queueFamily_ = 0;
     bool anisotropy_ = false;

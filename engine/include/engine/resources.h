@@ -1,70 +1,19 @@
 #pragma once
-// Move-only owners of GPU memory objects: a buffer, an image with its view,
-// and the handles destroyed by a plain vkDestroyX call. Each frees what it holds in its destructor.
+// Move-only owners of Vulkan objects: the handles destroyed by a plain
+// vkDestroyX call, a buffer, and an image with its view. Buffers and images
+// take their memory from the context's MemoryAllocator. Each frees what it
+// holds in its destructor.
 
 #include <cstdint>
 #include <utility>
 
 #include <vulkan/vulkan.h>
 
+#include "engine/memory_allocator.h"
+
 namespace engine {
 
 class Context;
-
-class Buffer {
-public:
-    Buffer() = default;
-    // hostVisible: mapped for the buffer's lifetime (host-coherent memory).
-    Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible);
-    ~Buffer();
-    Buffer(Buffer&& other) noexcept { *this = std::move(other); }
-    Buffer& operator=(Buffer&& other) noexcept;
-
-    VkBuffer handle() const { return buffer_; }
-    VkDeviceSize size() const { return size_; }
-    void* mapped() const { return mapped_; }
-
-private:
-    void release();
-
-    VkDevice device_ = VK_NULL_HANDLE;
-    VkBuffer buffer_ = VK_NULL_HANDLE;
-    VkDeviceMemory memory_ = VK_NULL_HANDLE;
-    VkDeviceSize size_ = 0;
-    void* mapped_ = nullptr;
-};
-
-struct ImageDesc {
-    VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
-    uint32_t width = 1, height = 1;
-    uint32_t mipLevels = 1;
-    bool cube = false;  // six layers, cube-compatible, viewed as a cube
-    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-    VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
-    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
-};
-
-class GpuImage {
-public:
-    GpuImage() = default;
-    GpuImage(const Context& context, const ImageDesc& desc);
-    ~GpuImage();
-    GpuImage(GpuImage&& other) noexcept { *this = std::move(other); }
-    GpuImage& operator=(GpuImage&& other) noexcept;
-
-    VkImage handle() const { return image_; }
-    VkImageView view() const { return view_; }  // all mip levels (and faces, as a cube)
-    const ImageDesc& desc() const { return desc_; }
-
-private:
-    void release();
-
-    VkDevice device_ = VK_NULL_HANDLE;
-    VkImage image_ = VK_NULL_HANDLE;
-    VkDeviceMemory memory_ = VK_NULL_HANDLE;
-    VkImageView view_ = VK_NULL_HANDLE;
-    ImageDesc desc_;
-};
 
 // Owns any handle destroyed by vkDestroyX(device, handle, nullptr).
 template <typename Handle, void (*Destroy)(VkDevice, Handle, const VkAllocationCallbacks*)>
@@ -104,5 +53,64 @@ using Fence = DeviceObject<VkFence, vkDestroyFence>;
 using Semaphore = DeviceObject<VkSemaphore, vkDestroySemaphore>;
 using ImageView = DeviceObject<VkImageView, vkDestroyImageView>;
 using QueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
+
+class Buffer {
+public:
+    Buffer() = default;
+    // hostVisible: mapped for the buffer's lifetime (host-coherent memory).
+    Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible);
+    ~Buffer();
+    Buffer(Buffer&& other) noexcept { *this = std::move(other); }
+    Buffer& operator=(Buffer&& other) noexcept;
+
+    VkBuffer handle() const { return buffer_; }
+    VkDeviceSize size() const { return size_; }
+    void* mapped() const { return mapped_; }
+    const MemoryAllocation& memory() const { return memory_; }
+
+private:
+    void release();
+
+    VkDevice device_ = VK_NULL_HANDLE;
+    MemoryAllocator* allocator_ = nullptr;
+    VkBuffer buffer_ = VK_NULL_HANDLE;
+    MemoryAllocation memory_;
+    VkDeviceSize size_ = 0;
+    void* mapped_ = nullptr;
+};
+
+struct ImageDesc {
+    VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+    uint32_t width = 1, height = 1;
+    uint32_t mipLevels = 1;
+    bool cube = false;  // six layers, cube-compatible, viewed as a cube
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+};
+
+class GpuImage {
+public:
+    GpuImage() = default;
+    GpuImage(const Context& context, const ImageDesc& desc);
+    ~GpuImage();
+    GpuImage(GpuImage&& other) noexcept { *this = std::move(other); }
+    GpuImage& operator=(GpuImage&& other) noexcept;
+
+    VkImage handle() const { return image_; }
+    VkImageView view() const { return view_.get(); }  // all mip levels (and faces, as a cube)
+    const ImageDesc& desc() const { return desc_; }
+    const MemoryAllocation& memory() const { return memory_; }
+
+private:
+    void release();
+
+    VkDevice device_ = VK_NULL_HANDLE;
+    MemoryAllocator* allocator_ = nullptr;
+    VkImage image_ = VK_NULL_HANDLE;
+    MemoryAllocation memory_;
+    ImageView view_;
+    ImageDesc desc_;
+};
 
 }  // namespace engine

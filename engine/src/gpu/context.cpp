@@ -66,6 +66,7 @@ Context::Context(const ContextOptions& options) : printMessages_(options.printVa
 Context::~Context() { destroy(); }
 
 void Context::destroy() {
+    memoryAllocator_.reset();
     if (device_) vkDestroyDevice(device_, nullptr);
     if (messenger_) {
         auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
@@ -180,7 +181,6 @@ void Context::pickPhysicalDevice(const ContextOptions& options) {
             throw Error("no Vulkan device offers Vulkan 1.3 with dynamic rendering and synchronization2");
     }
     vkGetPhysicalDeviceProperties(physicalDevice_, &properties_);
-    vkGetPhysicalDeviceMemoryProperties(physicalDevice_, &memoryProperties_);
 }
 
 void Context::createDevice(const ContextOptions& options) {
@@ -209,13 +209,10 @@ void Context::createDevice(const ContextOptions& options) {
     info.ppEnabledExtensionNames = extensions.data();
     VK_CHECK(vkCreateDevice(physicalDevice_, &info, nullptr, &device_));
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
-}
 
-uint32_t Context::findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {
-    for (uint32_t i = 0; i < memoryProperties_.memoryTypeCount; ++i)
-        if ((typeBits & (1u << i)) && (memoryProperties_.memoryTypes[i].propertyFlags & required) == required)
-            return i;
-    throw Error("no Vulkan memory type with the properties needed");
+    VkPhysicalDeviceMemoryProperties memoryProperties;
+    vkGetPhysicalDeviceMemoryProperties(physicalDevice_, &memoryProperties);
+    memoryAllocator_ = std::make_unique<MemoryAllocator>(device_, memoryProperties);
 }
 
 }  // namespace engine

@@ -1,0 +1,89 @@
+#pragma once
+// Device memory for buffers and images, carved out of a few large blocks
+// instead of one vkAllocateMemory per resource: drivers cap the number of
+// allocations (maxMemoryAllocationCount may be 4096) and each one is a trip
+// into the driver. Blocks belong to one memory type and hold either buffers
+// or optimal-tiling images, never both, so that bufferImageGranularity needs
+// no thought; a resource too large to share a block gets memory of its own.
+// Host-visible memory is mapped once, when it is made. Thread-safe: a scene
+// may upload while another thread makes the device's other resources.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace engine {
+
+// What a block holds: buffers (linear) or optimal-tiling images.
+enum class ResourceTiling { Linear, Optimal };
+
+struct MemoryBlock;
+
+// Where one resource's memory lies.
+struct MemoryAllocation {
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize offset = 0;       // to bind at
+    VkDeviceSize size = 0;
+    void* mapped = nullptr;        // the memory at `offset`, where its type is host-visible
+    MemoryBlock* block = nullptr;  // the block it shares; null for memory of its own
+};
+
+// What the allocator holds at one moment.
+struct MemoryUse {
+    uint32_t blocks = 0;          // shared blocks, an empty spare included
+    uint32_t dedicated = 0;       // allocations of a single resource
+    VkDeviceSize blockBytes = 0;  // the shared blocks together
+    VkDeviceSize usedBytes = 0;   // of those, what resources asked for
+};
+
+class MemoryAllocator {
+public:
+    // Each memory type's first block is small, so that a small scene stays
+    // small; the next ones double up to the largest size.
+    static constexpr VkDeviceSize kFirstBlockSize = VkDeviceSize(8) << 20;
+    static constexpr VkDeviceSize kLargestBlockSize = VkDeviceSize(64) << 20;
+    // Above this, sharing a block would waste most of one.
+    static constexpr VkDeviceSize kDedicatedAbove = kLargestBlockSize / 2;
+
+    MemoryAllocator(VkDevice device, const VkPhysicalDeviceMemoryProperties& properties);
+    // Frees the blocks; every resource must have been destroyed before.
+    ~MemoryAllocator();
+    MemoryAllocator(const MemoryAllocator&) = delete;
+    MemoryAllocator& operator=(const MemoryAllocator&) = delete;
+
+    // Memory of the first type that `requirements` allows and that has all
+    // of `properties`. Throws Error when there is none, or the driver's when
+    // the device is out of memory.
+    MemoryAllocation allocate(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags properties,
+                              ResourceTiling tiling);
+    // Gives back what allocate() returned; the resource bound to it must
+    // already be destroyed. An emptied block is kept as its pool's one spare
+    // or released.
+    void free(const MemoryAllocation& allocation);
+
+    MemoryUse use() const;
+
+private:
+    // The blocks of one memory type and tiling.
+    struct Pool {
+        std::vector<std::unique_ptr<MemoryBlock>> blocks;
+    };
+    uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags properties) const;
+    MemoryAllocation allocateDedicated(uint32_t type, VkDeviceSize size);
+    MemoryBlock& addBlock(uint32_t type, uint32_t pool, VkDeviceSize atLeast);
+    // vkAllocateMemory, mapped where the type is host-visible.
+    VkDeviceMemory allocateMemory(uint32_t type, VkDeviceSize size, void** mapped);
+
+    VkDevice device_;
+    VkPhysicalDeviceMemoryProperties properties_;
+    mutable std::mutex mutex_;
+    std::array<Pool, 2 * VK_MAX_MEMORY_TYPES> pools_;  // [type * 2 + tiling]
+    uint32_t dedicated_ = 0;
+    VkDeviceSize usedBytes_ = 0;
+};
+
+}  // namespace engine
