@@ -16,6 +16,7 @@
 #include "engine/cube_cross.h"
 #include "engine/render_target.h"
 #include "engine/environment_map.h"
+#include "engine/frames_in_flight.h"
 #include "scene_builder.h"
 #include "test_support.h"
 
@@ -376,34 +377,13 @@ TEST(Probes, FramesInFlightKeepSynchronisationValidationSilent) {
     engine::Context& context = frames.context();
     VkDevice device = context.device();
     engine::RenderTarget target(context, 64, 64, VK_SAMPLE_COUNT_1_BIT);
-
-    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    poolInfo.queueFamilyIndex = context.queueFamily();
-    VkCommandPool rawPool;
-    ASSERT_EQ(vkCreateCommandPool(device, &poolInfo, nullptr, &rawPool), VK_SUCCESS);
-    const engine::CommandPool pool(device, rawPool);
-    VkCommandBuffer commands[engine::Renderer::kFramesInFlight];
-    VkCommandBufferAllocateInfo allocInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    allocInfo.commandPool = rawPool;
-    allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    allocInfo.commandBufferCount = engine::Renderer::kFramesInFlight;
-    ASSERT_EQ(vkAllocateCommandBuffers(device, &allocInfo, commands), VK_SUCCESS);
-    std::vector<engine::Fence> fences;
-    for (uint32_t i = 0; i < engine::Renderer::kFramesInFlight; ++i) {
-        VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-        VkFence fence;
-        ASSERT_EQ(vkCreateFence(device, &fenceInfo, nullptr, &fence), VK_SUCCESS);
-        fences.emplace_back(device, fence);
-    }
+    engine::FramesInFlight inFlight(context);
 
     const engine::View view = engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f);
     for (uint32_t frame = 0; frame < 6; ++frame) {
-        const uint32_t slot = frame % engine::Renderer::kFramesInFlight;
-        VkFence fence = fences[slot].get();
-        ASSERT_EQ(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX), VK_SUCCESS);
-        ASSERT_EQ(vkResetFences(device, 1, &fence), VK_SUCCESS);
+        const uint32_t slot = inFlight.slot();
+        ASSERT_EQ(slot, frame % engine::Renderer::kFramesInFlight);
+        VkCommandBuffer cmd = inFlight.begin();
         if (frame >= engine::Renderer::kFramesInFlight) {
             const std::optional<engine::FrameTimings> timings = frames.renderer().timings(slot);
             if (timings) {
@@ -412,15 +392,8 @@ TEST(Probes, FramesInFlightKeepSynchronisationValidationSilent) {
         }
         frames.gpuScene().scene().meshInstances[s.ballInstances[0]].world =
             placed({3.0f, 0.2f * float(frame), 0.0f}, 0.8f);
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        ASSERT_EQ(vkBeginCommandBuffer(commands[slot], &begin), VK_SUCCESS);
-        frames.renderer().record(commands[slot], slot, target, frames.gpuScene(), view, frames.request().settings);
-        ASSERT_EQ(vkEndCommandBuffer(commands[slot]), VK_SUCCESS);
-        VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-        submit.commandBufferCount = 1;
-        submit.pCommandBuffers = &commands[slot];
-        ASSERT_EQ(vkQueueSubmit(context.queue(), 1, &submit, fence), VK_SUCCESS);
+        frames.renderer().record(cmd, slot, target, frames.gpuScene(), view, frames.request().settings);
+        inFlight.submit();
     }
     ASSERT_EQ(vkDeviceWaitIdle(device), VK_SUCCESS);
 }

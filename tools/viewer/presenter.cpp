@@ -5,6 +5,7 @@
 #include "engine/commands.h"
 #include "engine/context.h"
 #include "engine/error.h"
+#include "engine/object_creation.h"
 #include "engine/vk_check.h"
 
 namespace viewer {
@@ -26,37 +27,13 @@ bool hasFeature(const engine::Context& context, VkFormat format, VkFormatFeature
 
 Presenter::Presenter(const engine::Context& context, Window& window, PresentMode mode, VkSampleCountFlagBits samples)
     : context_(context), window_(window), samples_(samples),
-      swapchain_(context, window.createSurface(context.instance()), mode) {
+      swapchain_(context, window.createSurface(context.instance()), mode), frames_(context, kFramesInFlight) {
     if (swapchain_.format() != engine::kColorFormat &&
         !(hasFeature(context, engine::kColorFormat, VK_FORMAT_FEATURE_BLIT_SRC_BIT) &&
           hasFeature(context, swapchain_.format(), VK_FORMAT_FEATURE_BLIT_DST_BIT)))
         throw engine::Error("the device cannot blit the rendered image to the window's swapchain format");
     createRenderPass();
-    VkDevice device = context.device();
-    for (Slot& slot : slots_) {
-        VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
-        poolInfo.queueFamilyIndex = context.queueFamily();
-        VkCommandPool pool;
-        VK_CHECK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
-        slot.pool = engine::CommandPool(device, pool);
-        VkCommandBufferAllocateInfo allocInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        allocInfo.commandPool = pool;
-        allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        allocInfo.commandBufferCount = 1;
-        VK_CHECK(vkAllocateCommandBuffers(device, &allocInfo, &slot.cmd));
-
-        VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT;  // the first wait finds the slot free
-        VkFence fence;
-        VK_CHECK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
-        slot.fence = engine::Fence(device, fence);
-
-        VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VkSemaphore semaphore;
-        VK_CHECK(vkCreateSemaphore(device, &semaphoreInfo, nullptr, &semaphore));
-        slot.acquired = Semaphore(device, semaphore);
-    }
+    for (Slot& slot : slots_) slot.acquired = engine::createSemaphore(context.device());
 }
 
 Presenter::~Presenter() {
@@ -94,7 +71,7 @@ void Presenter::createRenderPass() {
 void Presenter::waitIdle() {
     VK_CHECK(vkDeviceWaitIdle(context_.device()));
     // Oldest submission first: the slot recorded next is the one submitted longest ago.
-    for (uint32_t i = 0; i < kFramesInFlight; ++i) collectReadback(slots_[(current_ + i) % kFramesInFlight]);
+    for (uint32_t i = 0; i < kFramesInFlight; ++i) collectReadback(slots_[(frames_.slot() + i) % kFramesInFlight]);
 }
 
 void Presenter::collectReadback(Slot& slot) {
@@ -132,12 +109,7 @@ bool Presenter::recreate() {
         framebuffers_.emplace_back(device, framebuffer);
     }
     // After waiting for the device, no present still waits on these.
-    while (rendered_.size() < swapchain_.imageCount()) {
-        VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VkSemaphore semaphore;
-        VK_CHECK(vkCreateSemaphore(device, &info, nullptr, &semaphore));
-        rendered_.emplace_back(device, semaphore);
-    }
+    while (rendered_.size() < swapchain_.imageCount()) rendered_.push_back(engine::createSemaphore(device));
     for (Slot& slot : slots_)
         slot.target = std::make_unique<engine::RenderTarget>(context_, extent.width, extent.height, samples_);
     stale_ = false;
@@ -147,9 +119,8 @@ bool Presenter::recreate() {
 
 std::optional<Presenter::Frame> Presenter::begin() {
     if (stale_ && !recreate()) return std::nullopt;
-    Slot& slot = slots_[current_];
-    VkFence fence = slot.fence.get();
-    VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+    frames_.wait();
+    Slot& slot = slots_[frames_.slot()];
     collectReadback(slot);
 
     const SwapStatus status = swapchain_.acquire(slot.acquired.get(), imageIndex_);
@@ -161,17 +132,12 @@ std::optional<Presenter::Frame> Presenter::begin() {
     // Suboptimal: this image can still be presented; a new swapchain follows.
     if (status == SwapStatus::Suboptimal) stale_ = true;
 
-    VK_CHECK(vkResetFences(context_.device(), 1, &fence));
-    VK_CHECK(vkResetCommandPool(context_.device(), slot.pool.get(), 0));
-    VkCommandBufferBeginInfo beginInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    beginInfo.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(slot.cmd, &beginInfo));
-    return Frame{slot.cmd, current_, *slot.target};
+    return Frame{frames_.begin(), frames_.slot(), *slot.target};
 }
 
 void Presenter::end(const std::function<void(VkCommandBuffer)>& overlay, bool readBack) {
-    Slot& slot = slots_[current_];
-    VkCommandBuffer cmd = slot.cmd;
+    Slot& slot = slots_[frames_.slot()];
+    VkCommandBuffer cmd = frames_.commandBuffer();
     const VkImage image = swapchain_.image(imageIndex_);
     const VkExtent2D extent = swapchain_.extent();
     const engine::RenderTarget& target = *slot.target;
@@ -233,31 +199,15 @@ void Presenter::end(const std::function<void(VkCommandBuffer)>& overlay, bool re
     // are this barrier's second scope.
     engine::imageBarrier(cmd, {image, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, stage, access, kImageStages,
                                VK_ACCESS_2_NONE});
-    VK_CHECK(vkEndCommandBuffer(cmd));
-
-    VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-    wait.semaphore = slot.acquired.get();
-    wait.stageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-    VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-    signal.semaphore = rendered_[imageIndex_].get();
-    signal.stageMask = kImageStages;
-    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cmdInfo.commandBuffer = cmd;
-    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    submit.waitSemaphoreInfoCount = 1;
-    submit.pWaitSemaphoreInfos = &wait;
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &cmdInfo;
-    submit.signalSemaphoreInfoCount = 1;
-    submit.pSignalSemaphoreInfos = &signal;
-    VK_CHECK(vkQueueSubmit2(context_.queue(), 1, &submit, slot.fence.get()));
+    const engine::SemaphoreAtStages acquired{slot.acquired.get(), VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT};
+    const engine::SemaphoreAtStages rendered{rendered_[imageIndex_].get(), kImageStages};
+    frames_.submit({&acquired, 1}, {&rendered, 1});
 
     const SwapStatus status = swapchain_.present(rendered_[imageIndex_].get(), imageIndex_);
     // A new window size is noticed here too: not every platform reports it
     // as out of date. (Against the size the swapchain was made for, not its
     // extent, which the surface may fix at something else.)
     if (status != SwapStatus::Ok || window_.framebufferSize() != sizeAtRecreation_) stale_ = true;
-    current_ = (current_ + 1) % kFramesInFlight;
 }
 
 }  // namespace viewer

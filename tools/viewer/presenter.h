@@ -1,6 +1,7 @@
 #pragma once
 // Frames in flight between the renderer and the window. Each frame slot has
-// its own command buffer, fence, acquire semaphore and offscreen target; the
+// its own command buffer and fence (engine::FramesInFlight), acquire
+// semaphore and offscreen target; the
 // renderer draws into the target, which is blitted to the acquired
 // swapchain image, the overlay is drawn over it in a render pass, and the
 // image is presented. What the window shows is therefore the renderer's
@@ -19,6 +20,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "engine/frames_in_flight.h"
 #include "engine/image_io.h"
 #include "engine/readback.h"
 #include "engine/render_target.h"
@@ -68,9 +70,6 @@ public:
 
 private:
     struct Slot {
-        engine::CommandPool pool;
-        VkCommandBuffer cmd = VK_NULL_HANDLE;
-        engine::Fence fence;
         Semaphore acquired;
         std::unique_ptr<engine::RenderTarget> target;
         std::unique_ptr<engine::Readback> readback;  // pending until the fence signals
@@ -86,8 +85,8 @@ private:
     RenderPass renderPass_;
     std::vector<Framebuffer> framebuffers_;  // per swapchain image
     std::vector<Semaphore> rendered_;        // per swapchain image: the present waits on it
-    std::array<Slot, kFramesInFlight> slots_;
-    uint32_t current_ = 0;       // the slot being recorded
+    engine::FramesInFlight frames_;
+    std::array<Slot, kFramesInFlight> slots_;  // what else each of frames_'s slots has
     uint32_t imageIndex_ = 0;    // the image acquired for it
     bool stale_ = true;          // the swapchain must be made (anew) before the next frame
     uint64_t recreations_ = 0;

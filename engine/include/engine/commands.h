@@ -6,7 +6,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "engine/resources.h"
+#include "engine/fenced_commands.h"
 
 namespace engine {
 
@@ -14,23 +14,17 @@ class Context;
 
 // Records commands with `record`, submits them and waits for completion;
 // or, split in two, submits and lets the caller wait later, so that the CPU
-// can prepare the next batch meanwhile.
+// can prepare the next batch meanwhile. Destruction waits for a pending
+// submission.
 class OneShotCommands {
 public:
-    explicit OneShotCommands(const Context& context);
-    // Waits for a pending submission, so that unwinding after an error never
-    // frees what the device still uses.
-    ~OneShotCommands();
-    OneShotCommands(OneShotCommands&&) = default;
+    explicit OneShotCommands(const Context& context) : commands_(context) {}
     void run(const std::function<void(VkCommandBuffer)>& record);
     void submit(const std::function<void(VkCommandBuffer)>& record);
-    void wait();  // for the last submit(); returns at once when none is pending
+    void wait() { commands_.wait(); }  // for the last submit(); returns at once when none is pending
 
 private:
-    const Context& context_;
-    CommandPool pool_;
-    Fence fence_;
-    VkCommandBuffer pending_ = VK_NULL_HANDLE;
+    FencedCommands commands_;
 };
 
 struct ImageBarrier {
