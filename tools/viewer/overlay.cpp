@@ -11,6 +11,7 @@
 #include "controls.h"
 #include "engine/commands.h"
 #include "engine/context.h"
+#include "engine/object_creation.h"
 #include "engine/vk_check.h"
 
 namespace viewer {
@@ -55,13 +56,9 @@ Overlay::Overlay(const engine::Context& context, const Window& window, VkRenderP
     ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
 
     // One set for the font texture is all the backend allocates.
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
-    VK_CHECK(vkCreateDescriptorPool(context.device(), &poolInfo, nullptr, &pool_));
+    const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
+    pool_ = engine::createDescriptorPool(context.device(), 1, {&size, 1},
+                                         VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT);
 
     ImGui_ImplVulkan_InitInfo info{};
     info.Instance = context.instance();
@@ -69,7 +66,7 @@ Overlay::Overlay(const engine::Context& context, const Window& window, VkRenderP
     info.Device = context.device();
     info.QueueFamily = context.queueFamily();
     info.Queue = context.queue();
-    info.DescriptorPool = pool_;
+    info.DescriptorPool = pool_.get();
     info.Subpass = 0;
     // ImageCount sizes the backend's ring of vertex buffers, one used per
     // frame: it must cover the frames in flight (whose fences are waited
@@ -90,7 +87,6 @@ Overlay::~Overlay() {
     ImGui_ImplVulkan_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
-    vkDestroyDescriptorPool(context_.device(), pool_, nullptr);
 }
 
 bool Overlay::wantsMouse() const { return shown_ && ImGui::GetIO().WantCaptureMouse; }

@@ -14,6 +14,7 @@
 
 #include "engine/render_settings.h"
 #include "engine/renderer.h"
+#include "engine/resources.h"
 #include "window.h"
 
 namespace engine {
@@ -69,7 +70,7 @@ private:
     void drawHelp();
 
     const engine::Context& context_;
-    VkDescriptorPool pool_ = VK_NULL_HANDLE;
+    engine::DescriptorPool pool_;  // destroyed after the destructor has shut the backend down
     bool shown_ = false;
 };
 

@@ -5,6 +5,7 @@
 
 #include "engine/context.h"
 #include "engine/error.h"
+#include "engine/object_creation.h"
 #include "engine/vk_check.h"
 
 namespace viewer {
@@ -77,7 +78,6 @@ Swapchain::~Swapchain() {
 }
 
 void Swapchain::destroyViews() {
-    for (VkImageView view : views_) vkDestroyImageView(context_.device(), view, nullptr);
     views_.clear();
     images_.clear();
 }
@@ -148,9 +148,7 @@ bool Swapchain::recreate(glm::uvec2 fallback) {
         viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
         viewInfo.format = format_;
         viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        VkImageView view = VK_NULL_HANDLE;
-        VK_CHECK(vkCreateImageView(device, &viewInfo, nullptr, &view));
-        views_.push_back(view);
+        views_.push_back(engine::createImageView(device, viewInfo));
     }
     return true;
 }

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
+#include "engine/resources.h"
 #include "viewer_options.h"
 
 namespace engine {
@@ -41,7 +42,7 @@ public:
     VkExtent2D extent() const { return extent_; }
     uint32_t imageCount() const { return uint32_t(images_.size()); }
     VkImage image(uint32_t i) const { return images_[i]; }
-    VkImageView view(uint32_t i) const { return views_[i]; }
+    VkImageView view(uint32_t i) const { return views_[i].get(); }
     bool readable() const { return readable_; }  // images can be transfer sources
 
 private:
@@ -56,7 +57,7 @@ private:
     VkExtent2D extent_{0, 0};
     bool readable_ = false;
     std::vector<VkImage> images_;
-    std::vector<VkImageView> views_;
+    std::vector<engine::ImageView> views_;
 };
 
 }  // namespace viewer

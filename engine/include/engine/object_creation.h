@@ -15,7 +15,8 @@ namespace engine {
 DescriptorSetLayout createDescriptorSetLayout(VkDevice device, std::span<const VkDescriptorSetLayoutBinding> bindings);
 PipelineLayout createPipelineLayout(VkDevice device, std::span<const VkDescriptorSetLayout> setLayouts,
                                     std::span<const VkPushConstantRange> pushConstants);
-DescriptorPool createDescriptorPool(VkDevice device, uint32_t maxSets, std::span<const VkDescriptorPoolSize> sizes);
+DescriptorPool createDescriptorPool(VkDevice device, uint32_t maxSets, std::span<const VkDescriptorPoolSize> sizes,
+                                    VkDescriptorPoolCreateFlags flags = 0);
 // One set per layout, from `pool`; they live as long as the pool.
 std::vector<VkDescriptorSet> allocateDescriptorSets(VkDevice device, VkDescriptorPool pool,
                                                     std::span<const VkDescriptorSetLayout> layouts);

@@ -6,8 +6,8 @@
 #include "engine/context.h"
 #include "engine/gpu_environment.h"
 #include "engine/mip_chain.h"
+#include "engine/object_creation.h"
 #include "engine/render_target.h"
-#include "engine/vk_check.h"
 
 namespace engine {
 
@@ -34,9 +34,7 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size) {
         info.viewType = VK_IMAGE_VIEW_TYPE_2D;
         info.format = kProbeColorFormat;
         info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, uint32_t(face), 1};
-        VkImageView view;
-        VK_CHECK(vkCreateImageView(context.device(), &info, nullptr, &view));
-        faceViews_[face] = ImageView(context.device(), view);
+        faceViews_[face] = createImageView(context.device(), info);
     }
     sampler_ = createEnvironmentSampler(context);
 

@@ -8,7 +8,7 @@
 #include "engine/context.h"
 #include "engine/error.h"
 #include "engine/mip_chain.h"
-#include "engine/vk_check.h"
+#include "engine/object_creation.h"
 
 namespace engine {
 namespace {
@@ -79,9 +79,7 @@ GpuSampler createEnvironmentSampler(const Context& context) {
     info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
     info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     info.maxLod = VK_LOD_CLAMP_NONE;
-    VkSampler sampler;
-    VK_CHECK(vkCreateSampler(context.device(), &info, nullptr, &sampler));
-    return GpuSampler(context.device(), sampler);
+    return createSampler(context.device(), info);
 }
 
 }  // namespace engine

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "engine/context.h"
+#include "engine/object_creation.h"
 #include "engine/vk_check.h"
 
 namespace engine {
@@ -18,12 +19,7 @@ GpuTimer::GpuTimer(const Context& context, uint32_t slots, uint32_t marksPerSlot
     if (validBits == 0) return;
     validMask_ = validBits >= 64 ? ~uint64_t(0) : (uint64_t(1) << validBits) - 1;
 
-    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    info.queryCount = slots * marksPerSlot;
-    VkQueryPool pool;
-    VK_CHECK(vkCreateQueryPool(device_, &info, nullptr, &pool));
-    pool_ = QueryPool(device_, pool);
+    pool_ = createQueryPool(device_, VK_QUERY_TYPE_TIMESTAMP, slots * marksPerSlot);
 }
 
 void GpuTimer::reset(VkCommandBuffer cmd, uint32_t slot) {

@@ -25,8 +25,10 @@ PipelineLayout createPipelineLayout(VkDevice device, std::span<const VkDescripto
     return PipelineLayout(device, layout);
 }
 
-DescriptorPool createDescriptorPool(VkDevice device, uint32_t maxSets, std::span<const VkDescriptorPoolSize> sizes) {
+DescriptorPool createDescriptorPool(VkDevice device, uint32_t maxSets, std::span<const VkDescriptorPoolSize> sizes,
+                                    VkDescriptorPoolCreateFlags flags) {
     VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    info.flags = flags;
     info.maxSets = maxSets;
     info.poolSizeCount = uint32_t(sizes.size());
     info.pPoolSizes = sizes.data();
