@@ -8,6 +8,9 @@
 
 #include "engine/camera.h"
 #include "engine/environment_map.h"
+#include "engine/frames_in_flight.h"
+#include "engine/readback.h"
+#include "engine/render_target.h"
 #include "analytic_scenes.h"
 #include "scene_builder.h"
 #include "test_support.h"
@@ -116,6 +119,37 @@ TEST(Environment, MirrorSphereReflectsWhereTheReflectedRayPoints) {
             ++checked;
         }
     EXPECT_GT(checked, 40);
+    EXPECT_VALIDATION_SILENT();
+}
+
+TEST(Environment, SkyChangesWhileFramesAreInFlightShowAtOnceAndRaceNothing) {
+    // As the viewer's sky colours change: each frame a new zenith colour, so
+    // each frame a new cube map, while the frame before still reads the old
+    // one. Synchronisation validation stays silent, and the last frame shows
+    // the last colour straight up.
+    test::RenderRequest request;
+    request.settings.tonemap = engine::Tonemap::None;
+    test::FrameRenderer frames(engine::Scene{}, request);
+    engine::Context& context = frames.context();
+    const uint32_t size = 16;
+    engine::RenderTarget target(context, size, size, VK_SAMPLE_COUNT_1_BIT);
+    engine::Readback readback(context, size, size);
+    engine::FramesInFlight inFlight(context);
+    const engine::View view = engine::viewLookAt({0, 0, 0}, {0, 1, 0}, {0, 0, -1}, glm::radians(20.0f), 1.0f, 0.1f);
+    engine::RenderSettings settings = request.settings;
+    const int frameCount = 6;
+    for (int frame = 0; frame < frameCount; ++frame) {
+        settings.sky.zenith = glm::vec3(0.1f + 0.1f * float(frame), 0.5f, 0.2f);
+        const uint32_t slot = inFlight.slot();
+        VkCommandBuffer cmd = inFlight.begin();
+        frames.renderer().record(cmd, slot, target, frames.scene(), view, settings);
+        if (frame == frameCount - 1) readback.record(cmd, target.color().handle());
+        inFlight.submit();
+    }
+    ASSERT_EQ(vkDeviceWaitIdle(context.device()), VK_SUCCESS);
+    const glm::vec3 centre = test::pixelLinear(readback.pixels(), size / 2, size / 2);
+    EXPECT_LT(glm::length(centre - settings.sky.zenith), 0.02f)
+        << centre.r << "," << centre.g << "," << centre.b;
     EXPECT_VALIDATION_SILENT();
 }
 

@@ -39,13 +39,17 @@ const bool kListenerInstalled = [] {
 
 }  // namespace
 
+std::unique_ptr<engine::Context> makeValidatedContext() {
+    engine::ContextOptions options;
+    options.validation = true;
+    options.synchronizationValidation = true;
+    return std::make_unique<engine::Context>(options);
+}
+
 engine::Context& sharedContext() {
     std::unique_ptr<engine::Context>& context = sharedContextSlot();
     if (!context) {
-        engine::ContextOptions options;
-        options.validation = true;
-        options.synchronizationValidation = true;
-        context = std::make_unique<engine::Context>(options);
+        context = makeValidatedContext();
         // What making the context reported comes from the machine's Vulkan
         // installation, not from the test that happened to make it first.
         countAtTestStart = countAtLastCheck = context->validationMessageCount();

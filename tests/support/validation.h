@@ -5,6 +5,8 @@
 // listener is the safety net: it fails any test in which validation spoke
 // after the test's last EXPECT_VALIDATION_SILENT(), or in a test without one.
 
+#include <memory>
+
 #include <gtest/gtest.h>
 
 #include "engine/context.h"
@@ -14,6 +16,9 @@ namespace test {
 // The one validated context of the test program, made on first use: creating
 // one with validation costs far more than a small render.
 engine::Context& sharedContext();
+// A context of its own, for a test that must see the device from nothing
+// (an allocator's blocks, say); the test checks its message count itself.
+std::unique_ptr<engine::Context> makeValidatedContext();
 
 // Success when validation reported nothing during the current test (since
 // the shared context was made, when the test made it); otherwise a failure
