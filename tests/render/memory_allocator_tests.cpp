@@ -170,8 +170,8 @@ TEST(MemoryAllocator, FreedRangesAndBlocksAreUsedAgain) {
 TEST(MemoryAllocator, EmptiedBlocksAreReleasedButOneSpare) {
     const std::unique_ptr<engine::Context> context = test::makeValidatedContext();
     engine::MemoryAllocator& allocator = context->memoryAllocator();
-    // Three megabytes each: more than the first block holds, so that the
-    // pool grows to several blocks.
+    // Three MiB each, small enough to share: eight are more than the first
+    // block holds, so that the pool grows to several blocks.
     constexpr VkDeviceSize kSize = VkDeviceSize(3) << 20;
     std::vector<engine::Buffer> buffers;
     for (int i = 0; i < 8; ++i) buffers.emplace_back(*context, kSize, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);

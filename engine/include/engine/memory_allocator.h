@@ -1,12 +1,13 @@
 #pragma once
 // Device memory for buffers and images, carved out of a few large blocks
 // instead of one vkAllocateMemory per resource: drivers cap the number of
-// allocations (maxMemoryAllocationCount may be 4096) and each one is a trip
-// into the driver. Blocks belong to one memory type and hold either buffers
-// or optimal-tiling images, never both, so that bufferImageGranularity needs
-// no thought; a resource too large to share a block gets memory of its own.
-// Host-visible memory is mapped once, when it is made. Thread-safe: a scene
-// may upload while another thread makes the device's other resources.
+// allocations (maxMemoryAllocationCount may be as low as 4096) and each is a
+// trip into the driver. Blocks belong to one memory type and hold either
+// buffers or optimal-tiling images, never both, so that
+// bufferImageGranularity needs no thought; a large resource gets memory of
+// its own (kDedicatedAbove). Host-visible memory is mapped once, when it is
+// made. Thread-safe: a scene may upload while another thread makes the
+// device's other resources.
 
 #include <array>
 #include <cstdint>
@@ -42,12 +43,18 @@ struct MemoryUse {
 
 class MemoryAllocator {
 public:
-    // Each memory type's first block is small, so that a small scene stays
-    // small; the next ones double up to the largest size.
+    // The first block of a memory type and tiling is small, so that a small
+    // scene stays small; the next ones double up to the largest size.
     static constexpr VkDeviceSize kFirstBlockSize = VkDeviceSize(8) << 20;
     static constexpr VkDeviceSize kLargestBlockSize = VkDeviceSize(64) << 20;
-    // Above this, sharing a block would waste most of one.
-    static constexpr VkDeviceSize kDedicatedAbove = kLargestBlockSize / 2;
+    // Resources larger than this get memory of their own. Where device
+    // memory is host memory (lavapipe), such an allocation comes from and
+    // returns to the process's heap, which hands it pages freed a moment
+    // before (decoded pixels, a staging buffer) already touched; blocks of
+    // textures kept those apart, which raised the peak resident memory of a
+    // scene of five 2048x2048 textures by some 60 MB and slowed its upload.
+    static constexpr VkDeviceSize kDedicatedAbove = VkDeviceSize(4) << 20;
+    static_assert(kDedicatedAbove <= kFirstBlockSize, "whatever a block may hold fits a fresh one");
 
     MemoryAllocator(VkDevice device, const VkPhysicalDeviceMemoryProperties& properties);
     // Frees the blocks; every resource must have been destroyed before.
@@ -74,7 +81,7 @@ private:
     };
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags properties) const;
     MemoryAllocation allocateDedicated(uint32_t type, VkDeviceSize size);
-    MemoryBlock& addBlock(uint32_t type, uint32_t pool, VkDeviceSize atLeast);
+    MemoryBlock& addBlock(uint32_t type, uint32_t pool);
     // vkAllocateMemory, mapped where the type is host-visible.
     VkDeviceMemory allocateMemory(uint32_t type, VkDeviceSize size, void** mapped);
 

@@ -17,15 +17,6 @@ struct MemoryBlock {
     RangeAllocator ranges;
 };
 
-namespace {
-
-// Where device memory is host memory (lavapipe, integrated GPUs), a fresh
-// mapping this large asks for huge pages before anything touches it: the
-// first touches of uploads then fault 512 times less often.
-constexpr VkDeviceSize kHugePagesFrom = VkDeviceSize(4) << 20;
-
-}  // namespace
-
 MemoryAllocator::MemoryAllocator(VkDevice device, const VkPhysicalDeviceMemoryProperties& properties)
     : device_(device), properties_(properties) {}
 
@@ -53,7 +44,11 @@ VkDeviceMemory MemoryAllocator::allocateMemory(uint32_t type, VkDeviceSize size,
             vkFreeMemory(device_, memory, nullptr);
             VK_CHECK(result);
         }
-        if (size >= kHugePagesFrom) adviseHugePages(*mapped, size);
+        // Where device memory is host memory (lavapipe, integrated GPUs),
+        // huge pages are asked for before anything touches them, so that
+        // uploads fault 512 times less often. Every allocation made here is
+        // large enough for that: a block, or a resource above kDedicatedAbove.
+        adviseHugePages(*mapped, size);
     }
     return memory;
 }
@@ -75,8 +70,8 @@ MemoryAllocation MemoryAllocator::allocate(const VkMemoryRequirements& requireme
         }
     }
     if (!home) {
-        home = &addBlock(type, poolIndex, requirements.size);
-        offset = home->ranges.allocate(requirements.size, requirements.alignment);  // at 0: always fits
+        home = &addBlock(type, poolIndex);
+        offset = home->ranges.allocate(requirements.size, requirements.alignment);  // at 0, and it fits
     }
     usedBytes_ += requirements.size;
     void* mapped = home->mapped ? static_cast<uint8_t*>(home->mapped) + *offset : nullptr;
@@ -90,11 +85,9 @@ MemoryAllocation MemoryAllocator::allocateDedicated(uint32_t type, VkDeviceSize 
     return {memory, 0, size, mapped, nullptr};
 }
 
-MemoryBlock& MemoryAllocator::addBlock(uint32_t type, uint32_t poolIndex, VkDeviceSize atLeast) {
+MemoryBlock& MemoryAllocator::addBlock(uint32_t type, uint32_t poolIndex) {
     Pool& pool = pools_[poolIndex];
-    VkDeviceSize size = kFirstBlockSize << std::min<size_t>(pool.blocks.size(), 3);
-    size = std::min(size, kLargestBlockSize);
-    while (size < atLeast) size *= 2;
+    const VkDeviceSize size = std::min(kFirstBlockSize << std::min<size_t>(pool.blocks.size(), 3), kLargestBlockSize);
     void* mapped = nullptr;
     VkDeviceMemory memory = allocateMemory(type, size, &mapped);
     pool.blocks.push_back(std::make_unique<MemoryBlock>(MemoryBlock{memory, mapped, poolIndex, RangeAllocator(size)}));
