@@ -1,9 +1,13 @@
-# engine_scene: CPU only (glTF loading, image files, camera maths, the memory
-# allocator's range bookkeeping); no Vulkan in it.
-file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp src/io/*.cpp src/view/*.cpp src/util/*.cpp)
+# Each folder of src/ (and of include/reflect/) is one step of a frame's data
+# flow; see the README's layout section.
+# engine_scene: the CPU steps, glTF -> Scene (load/), what is worked out from
+# the scene each frame (scene/), environment maps (environment/), image files
+# and mip chains (image/), and errors and memory helpers (base/); no Vulkan in it.
+file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS
+  src/load/*.cpp src/scene/*.cpp src/environment/*.cpp src/image/*.cpp src/base/*.cpp)
 add_library(engine_scene STATIC ${SCENE_SOURCES})
 target_include_directories(engine_scene
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/reflect>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src)
 target_compile_definitions(engine_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 # The public headers are C++20 (defaulted comparisons), and so is every user.
@@ -11,8 +15,10 @@ target_compile_features(engine_scene PUBLIC cxx_std_20)
 target_link_libraries(engine_scene PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
 reflect_compile_options(engine_scene)
 
-# engine: the Vulkan renderer both tools drive.
-file(GLOB GPU_SOURCES CONFIGURE_DEPENDS src/gpu/*.cpp)
+# engine: the Vulkan steps both tools drive: the device (vulkan/), Scene ->
+# GpuScene (upload/), the frame's passes (passes/) and reading results back
+# (output/).
+file(GLOB GPU_SOURCES CONFIGURE_DEPENDS src/vulkan/*.cpp src/upload/*.cpp src/passes/*.cpp src/output/*.cpp)
 add_library(engine STATIC ${GPU_SOURCES})
 target_include_directories(engine PRIVATE src)
 # The embedded SPIR-V is compiled in: nothing of it is installed.
@@ -22,10 +28,9 @@ reflect_compile_options(engine)
 # Position-independent, so that a user may link them into a shared library.
 set_target_properties(engine_scene engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Installed as libreflect_scene.a and libreflect_engine.a, imported as
-# reflect::scene and reflect::engine, headers as <engine/...> under
-# include/reflect.
+# reflect::scene and reflect::engine, headers as <reflect/STEP/...>.
 set_target_properties(engine_scene PROPERTIES OUTPUT_NAME reflect_scene EXPORT_NAME scene)
 set_target_properties(engine PROPERTIES OUTPUT_NAME reflect_engine EXPORT_NAME engine)
 install(TARGETS engine_scene engine EXPORT reflectTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
-install(DIRECTORY include/engine DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/reflect COMPONENT development)
+install(DIRECTORY include/reflect DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)

@@ -25,14 +25,14 @@ target_link_libraries(test_support PUBLIC engine GTest::gtest OpenImageIO::OpenI
 target_compile_definitions(test_support PUBLIC ${TEST_DEFINITIONS})
 reflect_compile_options(test_support)
 
-file(GLOB loader_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loader/*.cpp)
-add_executable(loader_tests ${loader_sources})
-target_link_libraries(loader_tests PRIVATE engine_scene gltf_writer GTest::gtest_main)
+file(GLOB cpu_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpu/*.cpp)
+add_executable(cpu_tests ${cpu_sources})
+target_link_libraries(cpu_tests PRIVATE engine_scene gltf_writer GTest::gtest_main)
 # Unit tests of the loader's internal pieces (tangent generation) see its sources.
-target_include_directories(loader_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
-target_compile_definitions(loader_tests PRIVATE ${TEST_DEFINITIONS})
-reflect_compile_options(loader_tests)
-gtest_discover_tests(loader_tests PROPERTIES TIMEOUT 120)
+target_include_directories(cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+target_compile_definitions(cpu_tests PRIVATE ${TEST_DEFINITIONS})
+reflect_compile_options(cpu_tests)
+gtest_discover_tests(cpu_tests PROPERTIES TIMEOUT 120)
 
 foreach(suite render cli)
   file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)

@@ -3,15 +3,15 @@
 #include <cstdio>
 #include <exception>
 
-#include "engine/camera.h"
-#include "engine/context.h"
-#include "engine/gpu_scene.h"
-#include "engine/live_scene.h"
-#include "engine/headless.h"
-#include "engine/image_io.h"
-#include "engine/render_target.h"
-#include "engine/renderer.h"
-#include "engine/scene_loader.h"
+#include "reflect/scene/camera.h"
+#include "reflect/vulkan/context.h"
+#include "reflect/upload/gpu_scene.h"
+#include "reflect/passes/live_scene.h"
+#include "reflect/output/headless.h"
+#include "reflect/image/image_io.h"
+#include "reflect/passes/render_target.h"
+#include "reflect/passes/renderer.h"
+#include "reflect/load/scene_loader.h"
 
 int main(int argc, char** argv) {
     if (argc != 3) {

@@ -1,7 +1,7 @@
 // The environment: a cube map of linear radiance bound per draw, either the
 // static one (a panorama or the sky gradient), which is also the background,
 // or the live capture of an object's probe. The static environment's
-// irradiance comes as spherical harmonics (engine/src/gpu/environment_map.cpp).
+// irradiance comes as spherical harmonics (engine/src/environment/environment_map.cpp).
 #ifndef ENVIRONMENT_GLSL
 #define ENVIRONMENT_GLSL
 

@@ -3,7 +3,7 @@
 // structs the shaders read (uniforms in std140, push constants in std430).
 // Each group of 16 bytes is a vec4, a mat4's column, a vec3 and a 4-byte
 // scalar, or four 4-byte scalars, so that C++ lays every field out where
-// GLSL does; engine/src/gpu/gpu_types.h asserts each offset.
+// GLSL does; engine/src/upload/shader_types.h asserts each offset.
 #ifndef SHADER_INTERFACE_H
 #define SHADER_INTERFACE_H
 

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/image_io.h"
+#include "reflect/image/image_io.h"
 #include "image_compare.h"
 #include "run_tool.h"
 #include "test_support.h"
@@ -48,7 +48,7 @@ TEST(InstalledTree, ProgramsFindTheirDataAndAConsumerProjectRendersThroughTheLib
     }
     const fs::path scene = prefix / "share/reflect/scenes/default/default.gltf";
     EXPECT_TRUE(fs::is_regular_file(scene)) << scene;
-    EXPECT_TRUE(fs::is_regular_file(prefix / "include/reflect/engine/renderer.h"));
+    EXPECT_TRUE(fs::is_regular_file(prefix / "include/reflect/passes/renderer.h"));
     EXPECT_TRUE(fs::is_regular_file(prefix / REFLECT_INSTALL_LIBDIR / "cmake/reflect/reflectConfig.cmake"));
 
     // The installed render tool finds the installed default scene by itself.

@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
 
-#include "engine/image_io.h"
-#include "engine/probe_sites.h"
+#include "reflect/image/image_io.h"
+#include "reflect/scene/probe_sites.h"
 #include "gltf_files.h"
 #include "run_tool.h"
 #include "test_support.h"

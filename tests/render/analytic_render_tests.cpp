@@ -7,7 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 
-#include "engine/camera.h"
+#include "reflect/scene/camera.h"
 #include "scene_builder.h"
 #include "test_support.h"
 #include "validation.h"

@@ -6,11 +6,11 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/camera.h"
-#include "engine/environment_map.h"
-#include "engine/frames_in_flight.h"
-#include "engine/readback.h"
-#include "engine/render_target.h"
+#include "reflect/scene/camera.h"
+#include "reflect/environment/environment_map.h"
+#include "reflect/passes/frames_in_flight.h"
+#include "reflect/output/readback.h"
+#include "reflect/passes/render_target.h"
 #include "analytic_scenes.h"
 #include "scene_builder.h"
 #include "test_support.h"

@@ -12,11 +12,11 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/commands.h"
-#include "engine/context.h"
-#include "engine/memory_allocator.h"
-#include "engine/readback.h"
-#include "engine/resources.h"
+#include "reflect/vulkan/commands.h"
+#include "reflect/vulkan/context.h"
+#include "reflect/vulkan/memory_allocator.h"
+#include "reflect/output/readback.h"
+#include "reflect/vulkan/resources.h"
 #include "test_support.h"
 #include "validation.h"
 

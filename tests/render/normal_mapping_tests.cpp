@@ -8,9 +8,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "engine/camera.h"
-#include "engine/height_to_normal.h"
-#include "engine/scene_loader.h"
+#include "reflect/scene/camera.h"
+#include "reflect/load/height_to_normal.h"
+#include "reflect/load/scene_loader.h"
 #include "gltf_files.h"
 #include "scene_builder.h"
 #include "test_support.h"

@@ -13,10 +13,10 @@
 #include <gtest/gtest.h>
 
 #include "analytic_scenes.h"
-#include "engine/cube_cross.h"
-#include "engine/render_target.h"
-#include "engine/environment_map.h"
-#include "engine/frames_in_flight.h"
+#include "reflect/environment/cube_cross.h"
+#include "reflect/passes/render_target.h"
+#include "reflect/environment/environment_map.h"
+#include "reflect/passes/frames_in_flight.h"
 #include "scene_builder.h"
 #include "test_support.h"
 #include "validation.h"

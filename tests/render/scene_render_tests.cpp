@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/camera.h"
-#include "engine/scene_loader.h"
+#include "reflect/scene/camera.h"
+#include "reflect/load/scene_loader.h"
 #include "image_compare.h"
 #include "test_support.h"
 #include "validation.h"

@@ -8,8 +8,8 @@
 
 #include <glm/glm.hpp>
 
-#include "engine/camera.h"
-#include "engine/scene.h"
+#include "reflect/scene/camera.h"
+#include "reflect/scene/scene.h"
 
 namespace test {
 

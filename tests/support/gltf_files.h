@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/scene.h"
+#include "reflect/scene/scene.h"
 #include "gltf_writer.h"
 
 namespace test {

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/image_io.h"
+#include "reflect/image/image_io.h"
 
 namespace test {
 

@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-#include "engine/scene.h"
+#include "reflect/scene/scene.h"
 
 namespace test {
 

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "engine/environment_map.h"
-#include "engine/gpu_scene.h"
-#include "engine/headless.h"
-#include "engine/render_target.h"
-#include "engine/renderer.h"
+#include "reflect/environment/environment_map.h"
+#include "reflect/upload/gpu_scene.h"
+#include "reflect/output/headless.h"
+#include "reflect/passes/render_target.h"
+#include "reflect/passes/renderer.h"
 #include "validation.h"
 
 namespace test {

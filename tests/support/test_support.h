@@ -10,15 +10,15 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
-#include "engine/camera.h"
-#include "engine/context.h"
-#include "engine/live_scene.h"
-#include "engine/image_io.h"
-#include "engine/probe_sites.h"
-#include "engine/render_target.h"
-#include "engine/renderer.h"
-#include "engine/render_settings.h"
-#include "engine/scene.h"
+#include "reflect/scene/camera.h"
+#include "reflect/vulkan/context.h"
+#include "reflect/passes/live_scene.h"
+#include "reflect/image/image_io.h"
+#include "reflect/scene/probe_sites.h"
+#include "reflect/passes/render_target.h"
+#include "reflect/passes/renderer.h"
+#include "reflect/scene/render_settings.h"
+#include "reflect/scene/scene.h"
 
 namespace test {
 

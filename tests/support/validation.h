@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/context.h"
+#include "reflect/vulkan/context.h"
 
 namespace test {
 

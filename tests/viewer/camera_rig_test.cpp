@@ -7,7 +7,7 @@
 
 #include "camera_rig.h"
 #include "common/scene_view.h"
-#include "engine/error.h"
+#include "reflect/base/error.h"
 
 namespace {
 

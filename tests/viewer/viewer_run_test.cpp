@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/image_io.h"
-#include "engine/probe_sites.h"
+#include "reflect/image/image_io.h"
+#include "reflect/scene/probe_sites.h"
 #include "gltf_files.h"
 #include "image_compare.h"
 #include "run_viewer.h"

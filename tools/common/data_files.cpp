@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <system_error>
 
-#include "engine/error.h"
+#include "reflect/base/error.h"
 
 namespace cli {
 

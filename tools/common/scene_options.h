@@ -12,8 +12,8 @@
 
 #include <glm/glm.hpp>
 
-#include "engine/probe_sites.h"
-#include "engine/render_settings.h"
+#include "reflect/scene/probe_sites.h"
+#include "reflect/scene/render_settings.h"
 
 namespace cli {
 

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "engine/error.h"
+#include "reflect/base/error.h"
 
 namespace cli {
 

@@ -4,8 +4,8 @@
 // scene's bounds.
 
 #include "common/scene_options.h"
-#include "engine/camera.h"
-#include "engine/scene.h"
+#include "reflect/scene/camera.h"
+#include "reflect/scene/scene.h"
 
 namespace cli {
 

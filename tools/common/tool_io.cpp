@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <string>
 
-#include "engine/error.h"
-#include "engine/image_io.h"
-#include "engine/render_settings.h"
+#include "reflect/base/error.h"
+#include "reflect/image/image_io.h"
+#include "reflect/scene/render_settings.h"
 
 namespace cli {
 

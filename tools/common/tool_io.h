@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "engine/scene.h"
+#include "reflect/scene/scene.h"
 
 namespace cli {
 

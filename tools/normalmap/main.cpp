@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/error.h"
-#include "engine/height_to_normal.h"
-#include "engine/image_io.h"
+#include "reflect/base/error.h"
+#include "reflect/load/height_to_normal.h"
+#include "reflect/image/image_io.h"
 
 namespace {
 

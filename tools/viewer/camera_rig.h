@@ -10,8 +10,8 @@
 #include <glm/glm.hpp>
 
 #include "common/scene_options.h"
-#include "engine/camera.h"
-#include "engine/scene.h"
+#include "reflect/scene/camera.h"
+#include "reflect/scene/scene.h"
 #include "orbit_camera.h"
 
 namespace viewer {

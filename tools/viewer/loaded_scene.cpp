@@ -4,7 +4,7 @@
 #include <cctype>
 
 #include "common/scene_opening.h"
-#include "engine/renderer.h"
+#include "reflect/passes/renderer.h"
 
 namespace viewer {
 

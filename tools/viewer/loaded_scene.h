@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "engine/live_scene.h"
-#include "engine/probe_sites.h"
-#include "engine/scene.h"
+#include "reflect/passes/live_scene.h"
+#include "reflect/scene/probe_sites.h"
+#include "reflect/scene/scene.h"
 
 namespace engine {
 class Context;

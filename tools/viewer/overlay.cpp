@@ -9,10 +9,10 @@
 
 #include "common/scene_options.h"
 #include "controls.h"
-#include "engine/commands.h"
-#include "engine/context.h"
-#include "engine/object_creation.h"
-#include "engine/vk_check.h"
+#include "reflect/vulkan/commands.h"
+#include "reflect/vulkan/context.h"
+#include "reflect/vulkan/object_creation.h"
+#include "reflect/vulkan/vk_check.h"
 
 namespace viewer {
 namespace {

@@ -12,9 +12,9 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
-#include "engine/render_settings.h"
-#include "engine/renderer.h"
-#include "engine/resources.h"
+#include "reflect/scene/render_settings.h"
+#include "reflect/passes/renderer.h"
+#include "reflect/vulkan/resources.h"
 #include "window.h"
 
 namespace engine {

@@ -20,12 +20,12 @@
 
 #include <vulkan/vulkan.h>
 
-#include "engine/frames_in_flight.h"
-#include "engine/image_io.h"
-#include "engine/readback.h"
-#include "engine/render_target.h"
-#include "engine/renderer.h"
-#include "engine/resources.h"
+#include "reflect/passes/frames_in_flight.h"
+#include "reflect/image/image_io.h"
+#include "reflect/output/readback.h"
+#include "reflect/passes/render_target.h"
+#include "reflect/passes/renderer.h"
+#include "reflect/vulkan/resources.h"
 #include "swapchain.h"
 #include "window.h"
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <string>
 
-#include "engine/context.h"
-#include "engine/error.h"
-#include "engine/object_creation.h"
-#include "engine/vk_check.h"
+#include "reflect/vulkan/context.h"
+#include "reflect/base/error.h"
+#include "reflect/vulkan/object_creation.h"
+#include "reflect/vulkan/vk_check.h"
 
 namespace viewer {
 namespace {

@@ -10,7 +10,7 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
-#include "engine/resources.h"
+#include "reflect/vulkan/resources.h"
 #include "viewer_options.h"
 
 namespace engine {

@@ -6,8 +6,8 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
-#include "engine/error.h"
-#include "engine/vk_check.h"
+#include "reflect/base/error.h"
+#include "reflect/vulkan/vk_check.h"
 
 namespace viewer {
 namespace {

@@ -1,4 +1,4 @@
-#include "engine/scene.h"
+#include "reflect/scene/scene.h"
 
 namespace engine {
 

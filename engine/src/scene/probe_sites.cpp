@@ -1,8 +1,8 @@
-#include "engine/probe_sites.h"
+#include "reflect/scene/probe_sites.h"
 
 #include <algorithm>
 
-#include "engine/error.h"
+#include "reflect/base/error.h"
 
 namespace engine {
 namespace {

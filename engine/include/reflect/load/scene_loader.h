@@ -1,0 +1,19 @@
+#pragma once
+// glTF 2.0 (.gltf with external files or data URIs, and .glb) -> Scene.
+// Every malformed or hostile input ends in engine::Error with a one-line
+// message naming the file and what is wrong; nothing is trusted.
+
+#include <filesystem>
+
+#include "reflect/scene/scene.h"
+
+namespace engine {
+
+struct LoadOptions {
+    int maxNodeDepth = 256;               // deeper hierarchies are rejected
+    uint32_t maxImageDimension = 16384;   // per side, in pixels
+};
+
+Scene loadScene(const std::filesystem::path& path, const LoadOptions& options = {});
+
+}  // namespace engine

@@ -1,0 +1,16 @@
+#pragma once
+// Reads level 0 of an RGBA16F cube map back to the host, for tests and for
+// looking at what a probe saw (reflect-render --dump-probe).
+
+#include "reflect/environment/environment_map.h"
+#include "reflect/vulkan/resources.h"
+
+namespace engine {
+
+class Context;
+
+// `cube` must be idle on the device and in SHADER_READ_ONLY_OPTIMAL, where it
+// is left; the result is in linear radiance.
+CubeFaces readCubeFaces(const Context& context, const GpuImage& cube);
+
+}  // namespace engine

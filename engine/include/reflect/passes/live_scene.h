@@ -1,0 +1,72 @@
+#pragma once
+// A scene as the renderer draws it: its GpuScene and what belongs to that
+// scene alone, the live probes chosen in it (their cube maps, their
+// bindings, the mesh instance each belongs to) and the uniforms of its
+// passes. It owns its GpuScene, so its probes can only be drawn with it.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include "reflect/environment/environment_map.h"
+#include "reflect/upload/gpu_scene.h"
+#include "reflect/scene/probe_sites.h"
+
+namespace engine {
+
+class Context;
+class EnvironmentBinding;
+class EnvironmentProbe;
+class PassUniforms;
+
+class LiveScene {
+public:
+    // Chooses the scene's probes (chooseProbeSites) and makes their images.
+    // Throws Error for bad options.
+    LiveScene(const Context& context, GpuScene scene, const ProbeOptions& probes);
+    // Without probes: every surface reflects the static environment.
+    LiveScene(const Context& context, GpuScene scene);
+    ~LiveScene();
+    LiveScene(const LiveScene&) = delete;
+    LiveScene& operator=(const LiveScene&) = delete;
+
+    const GpuScene& gpu() const { return gpu_; }
+    const Scene& scene() const { return gpu_.scene(); }
+    // For posing (animateScene) between frames: transforms may change, the
+    // meshes, materials and textures on the GPU may not.
+    Scene& scene() { return gpu_.scene(); }
+
+    uint32_t probeCount() const { return uint32_t(probes_.size()); }
+    uint32_t probeSize() const { return options_.size; }
+    // How many objects wanted a probe beyond kMaxProbes (and have none).
+    size_t probesLeftOut() const { return probesLeftOut_; }
+    const EnvironmentProbe& probe(uint32_t probe) const { return *probes_[probe]; }
+    int probeOwner(uint32_t probe) const { return sites_[probe].instance; }
+    // Where a probe captures from, as the scene is posed now.
+    glm::vec3 probeCentre(uint32_t probe) const;
+    // The set of the probe a mesh instance reflects; VK_NULL_HANDLE for none.
+    VkDescriptorSet probeEnvironment(uint32_t instance) const;
+    PassUniforms& uniforms() { return *uniforms_; }
+    const PassUniforms& uniforms() const { return *uniforms_; }
+
+    // Level 0 of a probe's last capture; waits for the device to be idle.
+    CubeFaces readProbe(uint32_t probe) const;
+
+private:
+    LiveScene(const Context& context, GpuScene scene, const ProbeOptions& probes, bool withProbes);
+
+    const Context& context_;
+    GpuScene gpu_;
+    ProbeOptions options_;
+    size_t probesLeftOut_ = 0;
+    std::vector<ProbeSite> sites_;
+    std::vector<std::unique_ptr<EnvironmentProbe>> probes_;
+    std::vector<std::unique_ptr<EnvironmentBinding>> bindings_;
+    std::vector<int> probeOfInstance_;  // per mesh instance: its probe, or -1
+    std::unique_ptr<PassUniforms> uniforms_;
+};
+
+}  // namespace engine

@@ -1,0 +1,88 @@
+#pragma once
+// The forward renderer: what every scene shares (the pipelines, the static
+// environment, the GPU timer) and the recording of one frame into an
+// offscreen target: first the live environment probes of the scene (six
+// passes each, into cube maps), then the main pass (background, opaque and
+// masked surfaces, then blended surfaces back to front), where each probe's
+// owner reflects its probe's capture and every other surface the static
+// environment.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include <vulkan/vulkan.h>
+
+#include "reflect/scene/camera.h"
+#include "reflect/environment/environment_map.h"
+#include "reflect/scene/render_settings.h"
+#include "reflect/vulkan/resources.h"
+
+namespace engine {
+
+class Context;
+class GpuTimer;
+class LiveScene;
+class MainPass;
+class ProbeCapturePass;
+class RenderTarget;
+class StaticEnvironment;
+struct FrameInputs;
+
+// GPU time of one frame, split into the probe updates and the main pass.
+struct FrameTimings {
+    uint32_t probes = 0;  // probes updated in that frame
+    double probeMs = 0.0;
+    double mainMs = 0.0;
+};
+
+class Renderer {
+public:
+    static constexpr uint32_t kFramesInFlight = 2;
+
+    Renderer(const Context& context, VkSampleCountFlagBits samples);
+    ~Renderer();
+
+    // The environment (background, reflections, ambient light) becomes this
+    // equirectangular panorama instead of RenderSettings::sky's gradient.
+    void setPanorama(const RadianceImage& panorama, uint32_t cubeSize = 256);
+
+    // lavapipe compiles shaders at their first draw, specialised for the
+    // textures and samplers bound: draw every material once into tiny
+    // targets (and through a tiny probe, when the scene has probes) so that
+    // the first real frame pays nothing. Waits for the device.
+    void warmUp(LiveScene& scene);
+
+    // Records one frame into `target`; frameSlot (< kFramesInFlight) picks the
+    // scene's uniforms, which the GPU must not be reading any more, and says
+    // that every frame recorded before the slot's last use has completed. On
+    // return the target's colour image is in TRANSFER_SRC_OPTIMAL.
+    void record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, LiveScene& scene,
+                const View& view, const RenderSettings& settings);
+
+    // The GPU times of the frame last recorded in `frameSlot`, once it has
+    // completed; none where the device has no timestamps.
+    std::optional<FrameTimings> timings(uint32_t frameSlot) const;
+
+    // Level 0 of the static environment; waits for the device to be idle.
+    CubeFaces readEnvironment() const;
+
+private:
+    FrameInputs frameInputs(uint32_t slot, const View& view, const RenderSettings& settings) const;
+    const ProbeCapturePass& probePass();
+
+    const Context& context_;
+    VkSampleCountFlagBits samples_;
+    DescriptorSetLayout frameLayout_;
+    DescriptorSetLayout materialLayout_;
+    DescriptorSetLayout environmentLayout_;
+    PipelineLayout pipelineLayout_;
+    std::unique_ptr<MainPass> mainPass_;
+    std::unique_ptr<ProbeCapturePass> probePass_;  // made for the first scene with probes
+    std::unique_ptr<StaticEnvironment> environment_;
+    std::unique_ptr<GpuTimer> timer_;
+    std::array<uint32_t, kFramesInFlight> probesInSlot_{};
+};
+
+}  // namespace engine

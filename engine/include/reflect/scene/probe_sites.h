@@ -1,0 +1,47 @@
+#pragma once
+// Which objects get a live environment probe, and where it sits.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "reflect/scene/scene.h"
+
+namespace engine {
+
+struct ProbeOptions {
+    uint32_t size = 256;               // texels along a face's side, kMinProbeSize..kMaxProbeSize
+    std::vector<std::string> add;      // node names that get a probe whatever their material
+    std::vector<std::string> remove;   // node names that never get one
+    std::optional<glm::vec3> position; // where every probe sits; none: the centre of its object's bounds
+};
+
+constexpr uint32_t kMinProbeSize = 16;
+constexpr uint32_t kMaxProbeSize = 2048;
+constexpr size_t kMaxProbes = 16;
+
+// Mirror-like: what a material must be, by its factors, to get a probe when
+// it does not say (extras.reflective).
+constexpr float kMirrorMetallic = 0.9f;
+constexpr float kMirrorRoughness = 0.1f;
+bool wantsProbe(const Material& material);
+
+struct ProbeSite {
+    int instance = -1;  // into Scene::meshInstances; the probe's owner, left out of its captures
+    std::string name;   // the owner's node name, for messages
+};
+
+// The mesh instances that get a probe: those with a primitive whose material
+// wants one, plus options.add, minus options.remove, in instance order, the
+// first kMaxProbes of them (`left` counts the others). Throws Error for a
+// name no mesh node has or a size out of range.
+std::vector<ProbeSite> chooseProbeSites(const Scene& scene, const ProbeOptions& options, size_t* left = nullptr);
+
+// The centre of an instance's world-space bounds, where its probe sits
+// unless ProbeOptions::position says otherwise.
+glm::vec3 instanceCentre(const Scene& scene, const MeshInstance& instance);
+
+}  // namespace engine

@@ -1,0 +1,61 @@
+#pragma once
+// A Scene's data on the GPU: one vertex and one index buffer, its textures
+// with full mip chains, samplers, and a descriptor set per material
+// (written as the material model, upload/material_model.h, lays them out). It owns
+// the Scene; the decoded pixels of its images are released once uploaded
+// (their sizes stay).
+
+#include <memory>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "reflect/vulkan/resources.h"
+#include "reflect/scene/scene.h"
+
+namespace engine {
+
+class Context;
+class MaterialSets;
+
+struct GpuSceneOptions {
+    float maxAnisotropy = 1.0f;  // 1: trilinear only
+};
+
+class GpuScene {
+public:
+    GpuScene(const Context& context, Scene scene, const GpuSceneOptions& options = {});
+    ~GpuScene();
+    GpuScene(GpuScene&&) noexcept;
+
+    VkBuffer vertexBuffer() const { return vertices_.handle(); }
+    VkBuffer indexBuffer() const { return indices_.handle(); }
+    // material -1 is the glTF default material.
+    VkDescriptorSet materialSet(int material) const;
+
+    const Scene& scene() const { return scene_; }
+    // For posing (animateScene) between frames: transforms may change, the
+    // meshes, materials and textures on the GPU may not.
+    Scene& scene() { return scene_; }
+
+private:
+    struct ImageKey {
+        int image;
+        bool srgb;
+        bool operator==(const ImageKey&) const = default;
+    };
+    void uploadBuffersAndImages(const Context& context);
+    void createSamplers(const Context& context, const GpuSceneOptions& options);
+    void createMaterials(const Context& context);
+    int gpuImageFor(int image, bool srgb) const;
+
+    Scene scene_;
+    Buffer vertices_;
+    Buffer indices_;
+    std::vector<ImageKey> imageKeys_;   // what each of images_ holds
+    std::vector<GpuImage> images_;          // the last one is a 1x1 white fallback
+    std::vector<GpuSampler> samplers_;      // scene samplers, then the glTF default sampler
+    std::unique_ptr<MaterialSets> materialSets_;  // scene materials, then the default material
+};
+
+}  // namespace engine

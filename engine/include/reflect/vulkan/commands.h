@@ -1,0 +1,47 @@
+#pragma once
+// Command recording helpers: one-shot submission and image barriers that
+// name their real stages and accesses (synchronization2).
+
+#include <functional>
+
+#include <vulkan/vulkan.h>
+
+#include "reflect/vulkan/fenced_commands.h"
+
+namespace engine {
+
+class Context;
+
+// Records commands with `record`, submits them and waits for completion;
+// or, split in two, submits and lets the caller wait later, so that the CPU
+// can prepare the next batch meanwhile. Destruction waits for a pending
+// submission.
+class OneShotCommands {
+public:
+    explicit OneShotCommands(const Context& context) : commands_(context) {}
+    void run(const std::function<void(VkCommandBuffer)>& record);
+    void submit(const std::function<void(VkCommandBuffer)>& record);
+    void wait() { commands_.wait(); }  // for the last submit(); returns at once when none is pending
+
+private:
+    FencedCommands commands_;
+};
+
+struct ImageBarrier {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageLayout oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImageLayout newLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkPipelineStageFlags2 srcStage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 srcAccess = VK_ACCESS_2_NONE;
+    VkPipelineStageFlags2 dstStage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 dstAccess = VK_ACCESS_2_NONE;
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, VK_REMAINING_MIP_LEVELS, 0,
+                                  VK_REMAINING_ARRAY_LAYERS};
+};
+
+void imageBarrier(VkCommandBuffer cmd, const ImageBarrier& barrier);
+
+// Copies into `buffer` become visible to the host once the submission completes.
+void copiedToHostBarrier(VkCommandBuffer cmd, VkBuffer buffer);
+
+}  // namespace engine

@@ -1,0 +1,251 @@
+#include "load/gltf_document.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+namespace engine::gltf {
+
+namespace {
+
+// tinygltf recurses once per JSON nesting level and overflows the stack at a
+// few tens of thousands; real glTF files stay below ten.
+constexpr int kMaxJsonNesting = 128;
+
+// tinygltf takes buffer lengths as unsigned int.
+constexpr uintmax_t kMaxFileSize = std::numeric_limits<unsigned int>::max();
+
+constexpr size_t kGlbHeaderSize = 20;  // file header (12) + JSON chunk header (8)
+
+bool readWholeFile(const std::string& path, std::vector<unsigned char>& out, std::string& err) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) {
+        err = "no such file";
+        return false;
+    }
+    // Directories, FIFOs and devices would fail or block in the read below.
+    if (!std::filesystem::is_regular_file(status)) {
+        err = "not a regular file";
+        return false;
+    }
+    const uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) {
+        err = ec.message();
+        return false;
+    }
+    if (size > kMaxFileSize) {
+        err = "larger than 4 GiB";
+        return false;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        err = "cannot open";
+        return false;
+    }
+    out.resize(static_cast<size_t>(size));
+    in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(size));
+    if (static_cast<uintmax_t>(in.gcount()) != size) {
+        err = "read error";
+        return false;
+    }
+    return true;
+}
+
+// Where tinygltf may look for external files: only inside the glTF file's
+// folder (tinygltf also tries the working directory, which would make a
+// missing file depend on where the program runs).
+// Paths are compared after resolving "..", "." and links, so that a URI like
+// "../../etc/passwd" stays outside.
+struct FileAccess {
+    std::filesystem::path baseDir;  // canonical
+};
+
+bool insideBaseDir(const std::filesystem::path& baseDir, const std::string& path) {
+    std::error_code ec;
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
+    if (ec) return false;
+    auto base = baseDir.begin(), candidate = resolved.begin();
+    for (; base != baseDir.end(); ++base, ++candidate)
+        if (candidate == resolved.end() || *candidate != *base) return false;
+    return candidate != resolved.end();
+}
+
+bool fileExists(const std::string& path, void* user) {
+    const auto* access = static_cast<const FileAccess*>(user);
+    if (!insideBaseDir(access->baseDir, path)) return false;
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec);
+}
+
+std::string expandFilePath(const std::string& path, void*) { return path; }
+
+bool readFileForTinygltf(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+    std::string reason;
+    if (readWholeFile(path, *out, reason)) return true;
+    if (err) *err += reason;
+    return false;
+}
+
+bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+    image->as_is = true;
+    // For a bufferView image tinygltf passes an unchecked pointer into the
+    // buffer: leave it alone, the bytes are read later through a checked view.
+    if (image->bufferView < 0 && bytes != nullptr && size > 0) image->image.assign(bytes, bytes + size);
+    return true;
+}
+
+bool hasGlbMagic(const std::vector<unsigned char>& bytes) {
+    return bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+}
+
+// Deepest nesting of arrays and objects, counting only until `limit` is passed.
+int jsonNesting(std::string_view json, int limit) {
+    int depth = 0;
+    int deepest = 0;
+    bool inString = false;
+    bool escaped = false;
+    for (char c : json) {
+        if (inString) {
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                inString = false;
+            continue;
+        }
+        if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > deepest) {
+                deepest = depth;
+                if (deepest > limit) break;
+            }
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+std::string_view jsonText(const std::vector<unsigned char>& bytes, bool binary) {
+    const char* chars = reinterpret_cast<const char*>(bytes.data());
+    if (!binary) return {chars, bytes.size()};
+    if (bytes.size() < kGlbHeaderSize) return {};
+    uint32_t chunkLength = 0;
+    std::memcpy(&chunkLength, bytes.data() + 12, 4);
+    const size_t available = bytes.size() - kGlbHeaderSize;
+    return {chars + kGlbHeaderSize, std::min<size_t>(chunkLength, available)};
+}
+
+// "MAJOR.MINOR", as the specification writes versions; false for anything else.
+bool parseVersion(const std::string& text, unsigned& major, unsigned& minor) {
+    const size_t dot = text.find('.');
+    if (dot == 0 || dot == std::string::npos || dot + 1 == text.size()) return false;
+    const auto digits = [](std::string_view part) {
+        return part.size() <= 6 && std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    const std::string_view all(text);
+    if (!digits(all.substr(0, dot)) || !digits(all.substr(dot + 1))) return false;
+    major = static_cast<unsigned>(std::stoul(text.substr(0, dot)));
+    minor = static_cast<unsigned>(std::stoul(text.substr(dot + 1)));
+    return true;
+}
+
+// This reader reads glTF 2.x: a later minor version may add what it ignores,
+// but a file whose minVersion is above 2.0 says it needs what it lacks.
+void checkVersion(const tinygltf::Asset& asset, Diagnostics& diag) {
+    unsigned major = 0, minor = 0;
+    if (!parseVersion(asset.version, major, minor))
+        diag.fail("asset.version " + gltf::quoted(asset.version) + " is not a glTF version (MAJOR.MINOR)");
+    if (major == 1)
+        diag.fail("is glTF " + asset.version +
+                  ", which is not supported: convert it to glTF 2.0 (for example with gltf-pipeline)");
+    if (major != 2) diag.fail("is glTF " + asset.version + ", which is not supported (only glTF 2.x is)");
+    if (asset.minVersion.empty()) return;
+    if (!parseVersion(asset.minVersion, major, minor))
+        diag.fail("asset.minVersion " + gltf::quoted(asset.minVersion) + " is not a glTF version (MAJOR.MINOR)");
+    if (major > 2 || (major == 2 && minor > 0))
+        diag.fail("needs glTF " + asset.minVersion + " (asset.minVersion), and only glTF 2.0 is supported");
+}
+
+// tinygltf does not read a GLB header's version: a glTF 1.0 binary
+// (KHR_binary_glTF, container version 1) would fail with a bare "invalid".
+void checkGlbContainerVersion(const std::vector<unsigned char>& bytes, Diagnostics& diag) {
+    if (!hasGlbMagic(bytes) || bytes.size() < 8) return;
+    uint32_t version = 0;
+    std::memcpy(&version, bytes.data() + 4, 4);
+    if (version == 1)
+        diag.fail("is a glTF 1.0 binary, which is not supported: convert it to glTF 2.0 (for example with gltf-pipeline)");
+    if (version != 2)
+        diag.fail("is a GLB of container version " + std::to_string(version) + ", which is not supported (only 2 is)");
+}
+
+bool hasGlbExtension(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".glb";
+}
+
+}  // namespace
+
+tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& diag) {
+    std::vector<unsigned char> bytes;
+    std::string readError;
+    if (!readWholeFile(path.string(), bytes, readError)) diag.fail("cannot read file: " + readError);
+
+    const bool binary = hasGlbMagic(bytes) || hasGlbExtension(path);
+    checkGlbContainerVersion(bytes, diag);
+    if (jsonNesting(jsonText(bytes, binary), kMaxJsonNesting) > kMaxJsonNesting)
+        diag.fail("JSON nesting is deeper than " + std::to_string(kMaxJsonNesting) + " levels");
+
+    const std::string baseDir = path.has_parent_path() ? path.parent_path().string() : std::string(".");
+    std::error_code canonicalError;
+    FileAccess access{std::filesystem::canonical(baseDir, canonicalError)};
+    if (canonicalError) diag.fail("cannot resolve its folder: " + canonicalError.message());
+
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(keepEncodedImage, nullptr);
+    loader.SetFsCallbacks({fileExists, expandFilePath, readFileForTinygltf, nullptr, &access});
+
+    tinygltf::Model model;
+    std::string err;
+    std::string warn;
+    bool ok = false;
+    try {
+        const auto size = static_cast<unsigned int>(bytes.size());
+        ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), size, baseDir)
+                    : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()), size,
+                                                 baseDir);
+    } catch (const std::exception& e) {
+        diag.fail(std::string("glTF parser failed: ") + e.what());
+    }
+
+    size_t start = 0;
+    while (start < warn.size()) {
+        size_t end = warn.find('\n', start);
+        if (end == std::string::npos) end = warn.size();
+        if (end > start) diag.warn(warn.substr(start, end - start));
+        start = end + 1;
+    }
+    // A file of another version fails tinygltf's 2.0 checks for reasons that
+    // would only confuse: its version is the error, when it was read.
+    if (ok || model.asset.version != tinygltf::Asset().version) checkVersion(model.asset, diag);
+    if (!ok || !err.empty()) {
+        // tinygltf sometimes fails with only a warning to say why.
+        const std::string reason = !err.empty() ? err : warn;
+        diag.fail(std::string(binary ? "invalid GLB: " : "invalid glTF: ") +
+                  (reason.empty() ? "unknown error" : reason));
+    }
+    return model;
+}
+
+}  // namespace engine::gltf

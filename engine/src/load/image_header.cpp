@@ -1,0 +1,100 @@
+#include "load/image_header.h"
+
+#include <cctype>
+#include <cstring>
+#include <optional>
+#include <string_view>
+
+namespace engine::gltf {
+
+namespace {
+
+std::optional<ImageFormat> formatFromBytes(const uint8_t* data, size_t size) {
+    static constexpr uint8_t kPng[] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
+    static constexpr uint8_t kJpeg[] = {0xff, 0xd8, 0xff};
+    if (size >= sizeof(kPng) && std::memcmp(data, kPng, sizeof(kPng)) == 0) return ImageFormat::Png;
+    if (size >= sizeof(kJpeg) && std::memcmp(data, kJpeg, sizeof(kJpeg)) == 0) return ImageFormat::Jpeg;
+    return std::nullopt;
+}
+
+std::string lowercase(std::string_view text) {
+    std::string out(text);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
+std::optional<ImageFormat> formatFromHints(const std::string& mimeType, const std::string& uri) {
+    const std::string mime = lowercase(mimeType);
+    if (mime == "image/png") return ImageFormat::Png;
+    if (mime == "image/jpeg") return ImageFormat::Jpeg;
+    const std::string path = lowercase(uri.substr(0, uri.find_first_of("?#")));
+    const auto endsWith = [&](std::string_view suffix) {
+        return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    if (endsWith(".png")) return ImageFormat::Png;
+    if (endsWith(".jpg") || endsWith(".jpeg")) return ImageFormat::Jpeg;
+    return std::nullopt;
+}
+
+uint32_t bigEndian(const uint8_t* p, int bytes) {
+    uint32_t value = 0;
+    for (int i = 0; i < bytes; ++i) value = (value << 8) | p[i];
+    return value;
+}
+
+// PNG: the signature, then IHDR (length, type, width, height) as the first chunk.
+void readPngSize(const uint8_t* data, size_t size, ImageHeader& header) {
+    if (size < 24 || std::memcmp(data + 12, "IHDR", 4) != 0) throw ImageDecodeError("cannot be decoded: no PNG header");
+    header.width = bigEndian(data + 16, 4);
+    header.height = bigEndian(data + 20, 4);
+}
+
+// JPEG: segments (0xFF, marker, big-endian length counting itself) up to a
+// start-of-frame marker, which holds precision, height, width.
+void readJpegSize(const uint8_t* data, size_t size, ImageHeader& header) {
+    size_t pos = 2;  // after SOI
+    while (pos + 4 <= size) {
+        if (data[pos] != 0xff) break;
+        const uint8_t marker = data[pos + 1];
+        if (marker == 0xff) {  // fill byte before a marker
+            ++pos;
+            continue;
+        }
+        if (marker == 0xd8 || marker == 0x01 || (marker >= 0xd0 && marker <= 0xd7)) {  // no length
+            pos += 2;
+            continue;
+        }
+        if (marker == 0xd9 || marker == 0xda) break;  // end of image, start of scan: no frame
+        const uint32_t length = bigEndian(data + pos + 2, 2);
+        if (length < 2) break;
+        const bool startOfFrame =
+            marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc;
+        if (startOfFrame) {
+            if (length < 7 || pos + 9 > size) break;
+            header.height = bigEndian(data + pos + 5, 2);
+            header.width = bigEndian(data + pos + 7, 2);
+            return;
+        }
+        pos += 2 + length;
+    }
+    throw ImageDecodeError("cannot be decoded: no JPEG frame header");
+}
+
+}  // namespace
+
+ImageHeader readImageHeader(const EncodedImage& encoded) {
+    if (encoded.data == nullptr || encoded.size == 0) throw ImageDecodeError("has no image data");
+    std::optional<ImageFormat> format = formatFromBytes(encoded.data, encoded.size);
+    if (!format) format = formatFromHints(encoded.mimeType, encoded.uri);
+    if (!format) throw ImageDecodeError("is not a PNG or JPEG image");
+    ImageHeader header;
+    header.format = *format;
+    if (header.format == ImageFormat::Png)
+        readPngSize(encoded.data, encoded.size, header);
+    else
+        readJpegSize(encoded.data, encoded.size, header);
+    if (header.width == 0 || header.height == 0) throw ImageDecodeError("has a zero width or height");
+    return header;
+}
+
+}  // namespace engine::gltf

@@ -1,0 +1,131 @@
+#include "load/materials.h"
+
+#include <cmath>
+#include <optional>
+
+#include "load/gltf_values.h"
+
+namespace engine::gltf {
+
+namespace {
+
+constexpr int kSupportedTexCoords = 2;  // Vertex has uv0 and uv1
+
+// The KHR_texture_transform matrix T * R * S, for uv' = M * vec3(uv, 1).
+glm::mat3 textureTransform(glm::vec2 offset, float rotation, glm::vec2 scale) {
+    // KHR_texture_transform: rotation turns the UVs counter-clockwise, i.e.
+    // u' = cos(r) u + sin(r) v, v' = -sin(r) u + cos(r) v (glm is column-major).
+    const float c = std::cos(rotation);
+    const float s = std::sin(rotation);
+    const glm::mat3 translation(1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, offset.x, offset.y, 1.0f);
+    const glm::mat3 rotationMatrix(c, -s, 0.0f, s, c, 0.0f, 0.0f, 0.0f, 1.0f);
+    const glm::mat3 scaleMatrix(scale.x, 0.0f, 0.0f, 0.0f, scale.y, 0.0f, 0.0f, 0.0f, 1.0f);
+    return translation * rotationMatrix * scaleMatrix;
+}
+
+TextureRef textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions, size_t textureCount,
+                      Diagnostics& diag, const std::string& what) {
+    TextureRef ref;
+    ref.texture = checkIndex(index, textureCount, diag, what, "texture");
+    if (!ref.present()) return ref;
+
+    if (const tinygltf::Value* transform = findExtension(extensions, "KHR_texture_transform", diag, what)) {
+        const std::string where = what + " KHR_texture_transform";
+        const glm::vec2 offset = vec2Member(*transform, "offset", diag, where).value_or(glm::vec2(0.0f));
+        const float rotation =
+            toFloat(numberMember(*transform, "rotation", diag, where).value_or(0.0), diag, where + " rotation");
+        const glm::vec2 scale = vec2Member(*transform, "scale", diag, where).value_or(glm::vec2(1.0f));
+        ref.transform = textureTransform(offset, rotation, scale);
+        texCoord = intMember(*transform, "texCoord", diag, where).value_or(texCoord);
+    }
+    if (texCoord < 0) diag.fail(what + " has a negative texCoord");
+    if (texCoord >= kSupportedTexCoords) {
+        diag.warn(what + " uses TEXCOORD_" + std::to_string(texCoord) +
+                  "; only TEXCOORD_0 and TEXCOORD_1 are supported, using TEXCOORD_0");
+        texCoord = 0;
+    }
+    ref.texCoord = texCoord;
+    return ref;
+}
+
+AlphaMode alphaMode(const std::string& mode, const Diagnostics& diag, const std::string& what) {
+    if (mode == "OPAQUE") return AlphaMode::Opaque;
+    if (mode == "MASK") return AlphaMode::Mask;
+    if (mode == "BLEND") return AlphaMode::Blend;
+    diag.fail(what + " has an invalid alphaMode " + quoted(mode));
+}
+
+// extras: {"heightTexture": {"index": N, "texCoord": 0, "strength": 2}}: a
+// bump map for materials authored from height maps alone.
+void readHeightTexture(const tinygltf::Value& extras, size_t textureCount, Diagnostics& diag, const std::string& what,
+                       Material& out) {
+    if (!extras.IsObject() || !extras.Has("heightTexture")) return;
+    const std::string where = what + " extras.heightTexture";
+    const tinygltf::Value& height = extras.Get("heightTexture");
+    if (!height.IsObject()) diag.fail(where + " is not an object");
+    const std::optional<int> index = intMember(height, "index", diag, where);
+    if (!index) diag.fail(where + " has no index");
+    out.heightTexture = textureRef(*index, intMember(height, "texCoord", diag, where).value_or(0), {}, textureCount,
+                                   diag, where);
+    out.heightStrength = toFloat(numberMember(height, "strength", diag, where).value_or(2.0), diag, where + " strength");
+    if (out.normalTexture.present()) {
+        diag.warn(what + " has both a normalTexture and a heightTexture; the normalTexture is used");
+        out.heightTexture = TextureRef{};
+    }
+}
+
+Material convertMaterial(const tinygltf::Material& in, size_t textureCount, Diagnostics& diag,
+                         const std::string& what) {
+    Material out;
+    out.name = in.name;
+    const tinygltf::PbrMetallicRoughness& pbr = in.pbrMetallicRoughness;
+    out.baseColorFactor = toVec4(pbr.baseColorFactor, glm::vec4(1.0f), diag, what + " baseColorFactor");
+    out.baseColorTexture = textureRef(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                                      pbr.baseColorTexture.extensions, textureCount, diag, what + " baseColorTexture");
+    out.metallicFactor = toFloat(pbr.metallicFactor, diag, what + " metallicFactor");
+    out.roughnessFactor = toFloat(pbr.roughnessFactor, diag, what + " roughnessFactor");
+    out.metallicRoughnessTexture =
+        textureRef(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                   pbr.metallicRoughnessTexture.extensions, textureCount, diag, what + " metallicRoughnessTexture");
+
+    out.normalTexture = textureRef(in.normalTexture.index, in.normalTexture.texCoord, in.normalTexture.extensions,
+                                   textureCount, diag, what + " normalTexture");
+    out.normalScale = toFloat(in.normalTexture.scale, diag, what + " normalTexture scale");
+    out.occlusionTexture = textureRef(in.occlusionTexture.index, in.occlusionTexture.texCoord,
+                                      in.occlusionTexture.extensions, textureCount, diag, what + " occlusionTexture");
+    out.occlusionStrength = toFloat(in.occlusionTexture.strength, diag, what + " occlusionTexture strength");
+    out.emissiveTexture = textureRef(in.emissiveTexture.index, in.emissiveTexture.texCoord,
+                                     in.emissiveTexture.extensions, textureCount, diag, what + " emissiveTexture");
+    out.emissiveFactor = toVec3(in.emissiveFactor, glm::vec3(0.0f), diag, what + " emissiveFactor");
+
+    if (const tinygltf::Value* strength = findExtension(in.extensions, "KHR_materials_emissive_strength", diag, what)) {
+        const std::string where = what + " KHR_materials_emissive_strength";
+        out.emissiveStrength =
+            toFloat(numberMember(*strength, "emissiveStrength", diag, where).value_or(1.0), diag, where);
+        if (out.emissiveStrength < 0.0f) diag.fail(where + " is negative");
+    }
+
+    readHeightTexture(in.extras, textureCount, diag, what, out);
+    if (in.extras.IsObject() && in.extras.Has("reflective")) {
+        const tinygltf::Value& reflective = in.extras.Get("reflective");
+        if (!reflective.IsBool()) diag.fail(what + " extras.reflective is not true or false");
+        out.reflective = reflective.Get<bool>();
+    }
+
+    out.alphaMode = alphaMode(in.alphaMode, diag, what);
+    out.alphaCutoff = toFloat(in.alphaCutoff, diag, what + " alphaCutoff");
+    if (out.alphaCutoff < 0.0f) diag.fail(what + " has a negative alphaCutoff");
+    out.doubleSided = in.doubleSided;
+    return out;
+}
+
+}  // namespace
+
+void buildMaterials(const tinygltf::Model& model, Diagnostics& diag, Scene& scene) {
+    scene.materials.reserve(model.materials.size());
+    for (size_t i = 0; i < model.materials.size(); ++i)
+        scene.materials.push_back(convertMaterial(model.materials[i], scene.textures.size(), diag,
+                                                  describe("material", i, model.materials[i].name)));
+}
+
+}  // namespace engine::gltf

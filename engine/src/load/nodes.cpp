@@ -1,0 +1,200 @@
+#include "load/nodes.h"
+
+#include <cmath>
+#include <utility>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "load/gltf_values.h"
+
+namespace engine::gltf {
+
+namespace {
+
+// Fills the node's rest pose and returns its local matrix.
+glm::mat4 localTransform(const tinygltf::Node& node, const Diagnostics& diag, const std::string& what, Node& out) {
+    out.hasMatrix = !node.matrix.empty();
+    if (!node.matrix.empty()) {
+        if (node.matrix.size() != 16)
+            diag.fail(what + " has a matrix of " + std::to_string(node.matrix.size()) + " numbers, expected 16");
+        glm::mat4 m;
+        for (int column = 0; column < 4; ++column)
+            for (int row = 0; row < 4; ++row)
+                m[column][row] = toFloat(node.matrix[static_cast<size_t>(column * 4 + row)], diag, what + " matrix");
+        return m;
+    }
+    const glm::vec3 translation = toVec3(node.translation, glm::vec3(0.0f), diag, what + " translation");
+    const glm::vec4 rotation = toVec4(node.rotation, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), diag, what + " rotation");
+    const glm::vec3 scale = toVec3(node.scale, glm::vec3(1.0f), diag, what + " scale");
+    // glTF requires unit quaternions; exporters round, so normalize.
+    const float length = glm::length(rotation);
+    if (!std::isfinite(length) || length == 0.0f) diag.fail(what + " has a zero rotation quaternion");
+    const glm::vec4 unit = rotation / length;
+    const glm::quat q(unit.w, unit.x, unit.y, unit.z);  // glm takes w first, glTF stores it last
+    out.translation = translation;
+    out.rotation = q;
+    out.scale = scale;
+    return glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(q) * glm::scale(glm::mat4(1.0f), scale);
+}
+
+int nodeLight(const tinygltf::Node& node, size_t lightCount, const Diagnostics& diag, const std::string& what) {
+    const tinygltf::Value* extension = findExtension(node.extensions, "KHR_lights_punctual", diag, what);
+    if (extension == nullptr) return -1;
+    const std::optional<int> light = intMember(*extension, "light", diag, what + " KHR_lights_punctual");
+    if (!light) diag.fail(what + " KHR_lights_punctual names no light");
+    return static_cast<int>(requireIndex(*light, lightCount, diag, what, "light"));
+}
+
+bool isFinite(const glm::mat4& m) {
+    for (int column = 0; column < 4; ++column)
+        for (int row = 0; row < 4; ++row)
+            if (!std::isfinite(m[column][row])) return false;
+    return true;
+}
+
+class NodeGraph {
+public:
+    NodeGraph(const tinygltf::Model& model, const Diagnostics& diag, Scene& scene)
+        : model_(model), diag_(diag), nodes_(scene.nodes) {}
+
+    std::string name(size_t i) const { return describe("node", i, model_.nodes[i].name); }
+
+    void convertNodes(const Scene& scene) {
+        nodes_.resize(model_.nodes.size());
+        for (size_t i = 0; i < model_.nodes.size(); ++i) {
+            const tinygltf::Node& in = model_.nodes[i];
+            Node& out = nodes_[i];
+            const std::string what = name(i);
+            out.name = in.name;
+            out.local = localTransform(in, diag_, what, out);
+            out.mesh = checkIndex(in.mesh, scene.meshes.size(), diag_, what, "mesh");
+            out.camera = checkIndex(in.camera, scene.cameras.size(), diag_, what, "camera");
+            out.light = nodeLight(in, scene.lights.size(), diag_, what);
+            linkChildren(i);
+        }
+    }
+
+    // World transforms, walking down from every root with an explicit stack.
+    void computeWorld(int maxDepth) {
+        std::vector<bool> reached(nodes_.size(), false);
+        std::vector<std::pair<size_t, int>> stack;
+        for (size_t i = 0; i < nodes_.size(); ++i)
+            if (nodes_[i].parent == -1) stack.emplace_back(i, 1);
+        while (!stack.empty()) {
+            const auto [i, depth] = stack.back();
+            stack.pop_back();
+            if (depth > maxDepth)
+                diag_.fail(name(i) + " is " + std::to_string(depth) +
+                           " levels deep in the node hierarchy, more than the " + std::to_string(maxDepth) +
+                           " allowed");
+            Node& node = nodes_[i];
+            node.world = node.parent == -1 ? node.local : nodes_[static_cast<size_t>(node.parent)].world * node.local;
+            if (!isFinite(node.world)) diag_.fail(name(i) + " has a world transform that is not finite");
+            reached[i] = true;
+            for (int child : node.children) stack.emplace_back(static_cast<size_t>(child), depth + 1);
+        }
+        for (size_t i = 0; i < nodes_.size(); ++i)
+            if (!reached[i]) failCycle(i);
+    }
+
+    // The roots of the scene to display: glTF's `scene`, else scene 0, else
+    // (a file without scenes) every root node.
+    std::vector<int> sceneRoots() const {
+        std::vector<int> roots;
+        if (model_.scenes.empty()) {
+            for (size_t i = 0; i < nodes_.size(); ++i)
+                if (nodes_[i].parent == -1) roots.push_back(static_cast<int>(i));
+            return roots;
+        }
+        const int chosenIndex = model_.defaultScene == -1 ? 0 : model_.defaultScene;
+        if (chosenIndex < 0 || static_cast<size_t>(chosenIndex) >= model_.scenes.size())
+            diag_.fail("the default scene " + std::to_string(chosenIndex) + " is out of range (the file has " +
+                       std::to_string(model_.scenes.size()) + ")");
+        const auto index = static_cast<size_t>(chosenIndex);
+        const tinygltf::Scene& chosen = model_.scenes[index];
+        const std::string what = describe("scene", index, chosen.name);
+        std::vector<bool> listed(nodes_.size(), false);
+        for (int root : chosen.nodes) {
+            const size_t r = requireIndex(root, nodes_.size(), diag_, what, "node");
+            if (nodes_[r].parent != -1)
+                diag_.fail(what + " lists " + name(r) + ", which is not a root node (its parent is " +
+                           name(static_cast<size_t>(nodes_[r].parent)) + ")");
+            if (listed[r]) diag_.fail(what + " lists " + name(r) + " twice");
+            listed[r] = true;
+            roots.push_back(root);
+        }
+        return roots;
+    }
+
+    // Marks the nodes under `roots`, the roots included.
+    std::vector<bool> reachableFrom(const std::vector<int>& roots) const {
+        std::vector<bool> reachable(nodes_.size(), false);
+        std::vector<int> stack(roots);
+        while (!stack.empty()) {
+            const auto i = static_cast<size_t>(stack.back());
+            stack.pop_back();
+            reachable[i] = true;
+            stack.insert(stack.end(), nodes_[i].children.begin(), nodes_[i].children.end());
+        }
+        return reachable;
+    }
+
+private:
+    void linkChildren(size_t parent) {
+        const std::vector<int>& children = model_.nodes[parent].children;
+        nodes_[parent].children.reserve(children.size());
+        for (int child : children) {
+            const size_t c = requireIndex(child, nodes_.size(), diag_, name(parent), "child node");
+            if (c == parent) diag_.fail(name(parent) + " is its own child, a cycle in the node hierarchy");
+            Node& node = nodes_[c];
+            if (node.parent == static_cast<int>(parent))
+                diag_.fail(name(parent) + " lists " + name(c) + " twice as a child");
+            if (node.parent != -1)
+                diag_.fail(name(c) + " has two parents, " + name(static_cast<size_t>(node.parent)) + " and " +
+                           name(parent));
+            node.parent = static_cast<int>(parent);
+            nodes_[parent].children.push_back(child);
+        }
+    }
+
+    // A node no root reaches has, with one parent per node, a cycle above it:
+    // climb until a node repeats.
+    [[noreturn]] void failCycle(size_t start) const {
+        std::vector<bool> seen(nodes_.size(), false);
+        size_t i = start;
+        while (!seen[i]) {
+            seen[i] = true;
+            i = static_cast<size_t>(nodes_[i].parent);
+        }
+        diag_.fail("the node hierarchy has a cycle: " + name(i) + " is its own ancestor");
+    }
+
+    const tinygltf::Model& model_;
+    const Diagnostics& diag_;
+    std::vector<Node>& nodes_;
+};
+
+}  // namespace
+
+void buildNodes(const tinygltf::Model& model, const LoadOptions& options, const Diagnostics& diag, Scene& scene) {
+    NodeGraph graph(model, diag, scene);
+    graph.convertNodes(scene);
+    graph.computeWorld(options.maxNodeDepth);
+    const std::vector<bool> reachable = graph.reachableFrom(graph.sceneRoots());
+
+    for (size_t i = 0; i < scene.nodes.size(); ++i) {
+        if (!reachable[i]) continue;
+        const Node& node = scene.nodes[i];
+        const int index = static_cast<int>(i);
+        if (node.mesh >= 0) {
+            scene.meshInstances.push_back({index, node.mesh, node.world});
+            for (const Primitive& primitive : scene.meshes[static_cast<size_t>(node.mesh)].primitives)
+                scene.bounds.extend(primitive.bounds.transformed(node.world));
+        }
+        if (node.camera >= 0) scene.cameraInstances.push_back({index, node.camera, node.world});
+        if (node.light >= 0) scene.lightInstances.push_back({index, node.light, node.world});
+    }
+}
+
+}  // namespace engine::gltf

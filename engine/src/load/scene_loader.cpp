@@ -1,0 +1,71 @@
+#include "reflect/load/scene_loader.h"
+
+#include <algorithm>
+#include <array>
+#include <exception>
+#include <string_view>
+
+#include "reflect/base/error.h"
+#include "load/animation_channels.h"
+#include "load/cameras_lights.h"
+#include "load/diagnostics.h"
+#include "load/gltf_document.h"
+#include "load/height_maps.h"
+#include "load/image_batch.h"
+#include "load/materials.h"
+#include "load/meshes.h"
+#include "load/nodes.h"
+#include "load/textures.h"
+
+namespace engine {
+
+namespace {
+
+constexpr std::array<std::string_view, 4> kSupportedExtensions = {
+    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_lights_punctual", "KHR_mesh_quantization"};
+
+bool isSupported(const std::string& extension) {
+    return std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), extension) != kSupportedExtensions.end();
+}
+
+void checkExtensions(const tinygltf::Model& model, gltf::Diagnostics& diag) {
+    for (const std::string& extension : model.extensionsRequired)
+        if (!isSupported(extension)) diag.fail("requires unsupported extension " + gltf::quoted(extension));
+    for (const std::string& extension : model.extensionsUsed)
+        if (!isSupported(extension)) diag.warn("uses extension " + gltf::quoted(extension) + ", which is ignored");
+}
+
+Scene load(const std::filesystem::path& path, const LoadOptions& options, gltf::Diagnostics& diag) {
+    const tinygltf::Model model = gltf::parseDocument(path, diag);
+    checkExtensions(model, diag);
+
+    Scene scene;
+    // The images decode on worker threads while the rest is built here.
+    gltf::ImageBatch images(gltf::buildTextures(model, diag, scene), options.maxImageDimension, diag);
+    gltf::buildMaterials(model, diag, scene);
+    gltf::buildMeshes(model, diag, scene);
+    gltf::buildCameras(model, diag, scene);
+    gltf::buildLights(model, diag, scene);
+    gltf::buildNodes(model, options, diag, scene);
+    gltf::buildAnimations(model, diag, scene);
+    scene.images = images.wait(diag);
+    gltf::convertHeightMaps(scene);
+    scene.warnings = diag.takeWarnings();
+    return scene;
+}
+
+}  // namespace
+
+Scene loadScene(const std::filesystem::path& path, const LoadOptions& options) {
+    gltf::Diagnostics diag(path.string());
+    try {
+        return load(path, options, diag);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& e) {
+        // Out of memory and the like: still one engine::Error naming the file.
+        diag.fail(std::string("cannot be loaded: ") + e.what());
+    }
+}
+
+}  // namespace engine

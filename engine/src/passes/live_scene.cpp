@@ -1,0 +1,51 @@
+#include "reflect/passes/live_scene.h"
+
+#include "reflect/vulkan/context.h"
+#include "reflect/output/cube_readback.h"
+#include "reflect/passes/environment_probe.h"
+#include "reflect/base/error.h"
+#include "reflect/passes/renderer.h"
+#include "reflect/vulkan/vk_check.h"
+#include "passes/environment_binding.h"
+#include "passes/pass_uniforms.h"
+
+namespace engine {
+
+LiveScene::LiveScene(const Context& context, GpuScene scene) : LiveScene(context, std::move(scene), {}, false) {}
+
+LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions& probes)
+    : LiveScene(context, std::move(scene), probes, true) {}
+
+LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions& probes, bool withProbes)
+    : context_(context), gpu_(std::move(scene)), options_(probes) {
+    if (withProbes) sites_ = chooseProbeSites(gpu_.scene(), options_, &probesLeftOut_);
+    const DescriptorSetLayout layout = createEnvironmentSetLayout(context.device());
+    probeOfInstance_.assign(gpu_.scene().meshInstances.size(), -1);
+    for (size_t i = 0; i < sites_.size(); ++i) {
+        probes_.push_back(std::make_unique<EnvironmentProbe>(context, options_.size));
+        bindings_.push_back(std::make_unique<EnvironmentBinding>(context, layout.get()));
+        bindings_.back()->bind(context.device(), probes_.back()->cube().view(), probes_.back()->sampler());
+        probeOfInstance_[sites_[i].instance] = int(i);
+    }
+    uniforms_ = std::make_unique<PassUniforms>(context, Renderer::kFramesInFlight, probeCount());
+}
+
+LiveScene::~LiveScene() = default;
+
+glm::vec3 LiveScene::probeCentre(uint32_t probe) const {
+    const Scene& s = gpu_.scene();
+    return options_.position.value_or(instanceCentre(s, s.meshInstances[sites_[probe].instance]));
+}
+
+VkDescriptorSet LiveScene::probeEnvironment(uint32_t instance) const {
+    const int probe = probeOfInstance_[instance];
+    return probe >= 0 ? bindings_[probe]->set() : VK_NULL_HANDLE;
+}
+
+CubeFaces LiveScene::readProbe(uint32_t probe) const {
+    if (probe >= probes_.size()) throw Error("probe " + std::to_string(probe) + " does not exist");
+    VK_CHECK(vkDeviceWaitIdle(context_.device()));
+    return readCubeFaces(context_, probes_[probe]->cube());
+}
+
+}  // namespace engine

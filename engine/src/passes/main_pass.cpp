@@ -1,0 +1,63 @@
+#include "passes/main_pass.h"
+
+#include "reflect/vulkan/commands.h"
+#include "reflect/passes/live_scene.h"
+#include "reflect/passes/render_target.h"
+#include "passes/pass_uniforms.h"
+
+namespace engine {
+namespace {
+
+// Earlier reads of the result (readback, blit) finish before it is written
+// again; the other attachments' contents are not kept between frames.
+void beginAttachments(VkCommandBuffer cmd, const RenderTarget& target) {
+    imageBarrier(cmd, {target.color().handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT});
+    if (target.samples() != VK_SAMPLE_COUNT_1_BIT)
+        imageBarrier(cmd, {target.multisampled().handle(), VK_IMAGE_LAYOUT_UNDEFINED,
+                           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT});
+    imageBarrier(cmd, {target.depth().handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
+                       {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1}});
+}
+
+}  // namespace
+
+MainPass::MainPass(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkSampleCountFlagBits samples)
+    : pipelines_(createPassPipelines(device, layout, colorFormat, samples)) {}
+
+void MainPass::record(VkCommandBuffer cmd, const FrameInputs& frame, const RenderTarget& target, LiveScene& scene,
+                      bool probeReflections, const DrawPolicy& policy) const {
+    const View& view = *frame.view;
+    scene.uniforms().write(frame.slot, PassUniforms::kMainPass,
+                           frameUniforms(scene.scene(), view, view, *frame.settings, frame.environment, false));
+    const DrawList draws = buildDrawList(scene.scene(), view.projection * view.view, view.view, policy);
+
+    beginAttachments(cmd, target);
+    const bool msaa = target.samples() != VK_SAMPLE_COUNT_1_BIT;
+    ScenePass pass{};
+    pass.pipelines = &pipelines_;
+    pass.color = msaa ? target.multisampled().view() : target.color().view();
+    pass.resolve = msaa ? target.color().view() : VK_NULL_HANDLE;
+    pass.depth = target.depth().view();
+    pass.width = target.width();
+    pass.height = target.height();
+    pass.uniforms = PassUniforms::kMainPass;
+    pass.mirrored = false;
+    pass.probeReflections = probeReflections;
+    recordScenePass(cmd, frame, pass, draws, scene);
+
+    imageBarrier(cmd, {target.color().handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                       VK_ACCESS_2_TRANSFER_READ_BIT});
+}
+
+}  // namespace engine

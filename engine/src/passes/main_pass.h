@@ -1,0 +1,26 @@
+#pragma once
+// The main pass: the scene from the camera into a render target, multisampled
+// when the target is, resolved, and left ready to be read back or blitted.
+
+#include <vulkan/vulkan.h>
+
+#include "passes/scene_pass.h"
+
+namespace engine {
+
+class LiveScene;
+class RenderTarget;
+
+class MainPass {
+public:
+    MainPass(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkSampleCountFlagBits samples);
+
+    // On return the target's colour image is in TRANSFER_SRC_OPTIMAL.
+    void record(VkCommandBuffer cmd, const FrameInputs& frame, const RenderTarget& target, LiveScene& scene,
+                bool probeReflections, const DrawPolicy& policy) const;
+
+private:
+    PassPipelines pipelines_;
+};
+
+}  // namespace engine

@@ -1,0 +1,109 @@
+#include "reflect/passes/renderer.h"
+
+#include <string>
+
+#include "reflect/vulkan/commands.h"
+#include "reflect/vulkan/context.h"
+#include "reflect/output/cube_readback.h"
+#include "reflect/passes/environment_probe.h"
+#include "reflect/base/error.h"
+#include "reflect/passes/live_scene.h"
+#include "reflect/vulkan/object_creation.h"
+#include "reflect/passes/render_target.h"
+#include "reflect/vulkan/vk_check.h"
+#include "passes/environment_binding.h"
+#include "vulkan/gpu_timer.h"
+#include "passes/main_pass.h"
+#include "upload/material_model.h"
+#include "passes/pass_uniforms.h"
+#include "passes/probe_capture_pass.h"
+#include "passes/static_environment.h"
+
+namespace engine {
+namespace {
+
+// Timestamps: frame start, probes done, main pass done.
+constexpr uint32_t kTimerMarks = 3;
+
+}  // namespace
+
+Renderer::Renderer(const Context& context, VkSampleCountFlagBits samples)
+    : context_(context),
+      samples_(samples),
+      frameLayout_(createFrameSetLayout(context.device())),
+      materialLayout_(createMaterialSetLayout(context.device())),
+      environmentLayout_(createEnvironmentSetLayout(context.device())) {
+    static_assert(gpu::kFrameSet == 0 && gpu::kMaterialSet == 1 && gpu::kEnvironmentSet == 2);
+    const std::array<VkDescriptorSetLayout, 3> setLayouts = {frameLayout_.get(), materialLayout_.get(),
+                                                             environmentLayout_.get()};
+    const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                   sizeof(gpu::DrawConstants)};
+    pipelineLayout_ = createPipelineLayout(context.device(), setLayouts, {&push, 1});
+    mainPass_ = std::make_unique<MainPass>(context.device(), pipelineLayout_.get(), kColorFormat, samples_);
+    environment_ = std::make_unique<StaticEnvironment>(context, kFramesInFlight);
+    timer_ = std::make_unique<GpuTimer>(context, kFramesInFlight, kTimerMarks);
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::setPanorama(const RadianceImage& panorama, uint32_t cubeSize) {
+    environment_->setPanorama(panorama, cubeSize);
+}
+
+FrameInputs Renderer::frameInputs(uint32_t slot, const View& view, const RenderSettings& settings) const {
+    return {pipelineLayout_.get(), slot, &view, &settings, environment_->set(), environment_->light()};
+}
+
+const ProbeCapturePass& Renderer::probePass() {
+    if (!probePass_) probePass_ = std::make_unique<ProbeCapturePass>(context_.device(), pipelineLayout_.get());
+    return *probePass_;
+}
+
+void Renderer::warmUp(LiveScene& scene) {
+    RenderTarget target(context_, 8, 8, samples_);
+    const View view = viewFramingBounds(scene.scene().bounds, 0.8f, 1.0f);
+    const RenderSettings settings;
+    environment_->prepare(settings);
+    const FrameInputs frame = frameInputs(0, view, settings);
+    DrawPolicy policy;
+    policy.cull = false;
+    policy.onePerMaterial = true;
+    // A tiny probe goes through the probe pipelines and the mip blits.
+    std::unique_ptr<EnvironmentProbe> probe;
+    if (scene.probeCount() > 0) probe = std::make_unique<EnvironmentProbe>(context_, 8);
+    const ProbeCapturePass* probes = probe ? &probePass() : nullptr;
+    OneShotCommands commands(context_);
+    commands.run([&](VkCommandBuffer cmd) {
+        if (probes) probes->record(cmd, frame, scene, 0, *probe, view.eye, -1, policy);
+        mainPass_->record(cmd, frame, target, scene, probe != nullptr, policy);
+    });
+}
+
+void Renderer::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, LiveScene& scene,
+                      const View& view, const RenderSettings& settings) {
+    if (frameSlot >= kFramesInFlight) throw Error("frame slot " + std::to_string(frameSlot) + " does not exist");
+    environment_->releaseUnused();
+    environment_->prepare(settings);
+    const FrameInputs frame = frameInputs(frameSlot, view, settings);
+    timer_->reset(cmd, frameSlot);
+    timer_->mark(cmd, frameSlot, 0);
+    const bool liveProbes = settings.reflections && scene.probeCount() > 0;
+    probesInSlot_[frameSlot] = liveProbes ? scene.probeCount() : 0;
+    if (liveProbes) probePass().recordAll(cmd, frame, scene);
+    timer_->mark(cmd, frameSlot, 1);
+    mainPass_->record(cmd, frame, target, scene, liveProbes, DrawPolicy{});
+    timer_->mark(cmd, frameSlot, 2);
+}
+
+std::optional<FrameTimings> Renderer::timings(uint32_t frameSlot) const {
+    std::optional<std::vector<double>> ms = timer_->intervals(frameSlot);
+    if (!ms) return std::nullopt;
+    return FrameTimings{probesInSlot_[frameSlot], (*ms)[0], (*ms)[1]};
+}
+
+CubeFaces Renderer::readEnvironment() const {
+    VK_CHECK(vkDeviceWaitIdle(context_.device()));
+    return readCubeFaces(context_, environment_->environment().image());
+}
+
+}  // namespace engine

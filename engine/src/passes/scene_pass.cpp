@@ -1,0 +1,138 @@
+#include "passes/scene_pass.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "reflect/passes/live_scene.h"
+#include "reflect/vulkan/pipeline.h"
+#include "reflect/passes/render_target.h"
+#include "passes/pass_uniforms.h"
+
+#include "spirv/background_frag.h"
+#include "spirv/background_vert.h"
+
+namespace engine {
+namespace {
+
+constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
+void bindEnvironment(VkCommandBuffer cmd, VkPipelineLayout layout, VkDescriptorSet set) {
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, gpu::kEnvironmentSet, 1, &set, 0, nullptr);
+}
+
+void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass& pass, const DrawList& draws,
+                 const LiveScene& live) {
+    const Scene& scene = live.scene();
+    const GpuScene& gpuScene = live.gpu();
+    live.uniforms().bind(cmd, frame.layout, frame.slot, pass.uniforms);
+    bindEnvironment(cmd, frame.layout, frame.staticEnvironment);
+    VkDescriptorSet boundEnvironment = frame.staticEnvironment;
+
+    gpu::DrawConstants constants{};
+    constants.environmentScale = frame.environment.scale;
+    vkCmdPushConstants(cmd, frame.layout, kPushStages, 0, sizeof(constants), &constants);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->background.get());
+    vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
+    vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+
+    VkDeviceSize offset = 0;
+    VkBuffer vertexBuffer = gpuScene.vertexBuffer();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
+    vkCmdBindIndexBuffer(cmd, gpuScene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+
+    int boundMaterial = -2;
+    auto drawAll = [&](const std::vector<DrawItem>& items) {
+        for (const DrawItem& item : items) {
+            const int materialIndex = item.primitive->material;
+            const Material& material = materialIndex >= 0 ? scene.materials[materialIndex] : scene.defaultMaterial;
+            if (materialIndex != boundMaterial) {
+                VkDescriptorSet set = gpuScene.materialSet(materialIndex);
+                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, frame.layout, gpu::kMaterialSet, 1, &set,
+                                        0, nullptr);
+                vkCmdSetCullMode(cmd, material.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+                boundMaterial = materialIndex;
+            }
+            // A probe's owner reflects the probe's capture, already at scene
+            // radiance; everything else the static environment.
+            const VkDescriptorSet probe = pass.probeReflections ? live.probeEnvironment(item.instance) : VK_NULL_HANDLE;
+            const VkDescriptorSet environment = probe ? probe : frame.staticEnvironment;
+            if (environment != boundEnvironment) {
+                bindEnvironment(cmd, frame.layout, environment);
+                boundEnvironment = environment;
+            }
+            const glm::mat4& world = scene.meshInstances[item.instance].world;
+            const float determinant = glm::determinant(glm::mat3(world));
+            const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(world));
+            constants.model = world;
+            constants.normalColumn0 = normalMatrix[0];
+            constants.normalColumn1 = normalMatrix[1];
+            constants.normalColumn2 = normalMatrix[2];
+            constants.determinantSign = determinant < 0.0f ? -1.0f : 1.0f;
+            constants.environmentScale = probe ? 1.0f : frame.environment.scale;
+            // glTF: a mirroring transform turns the winding around; so does
+            // a cube face's projection.
+            const bool clockwise = (determinant < 0.0f) != pass.mirrored;
+            vkCmdSetFrontFace(cmd, clockwise ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+            vkCmdPushConstants(cmd, frame.layout, kPushStages, 0, sizeof(constants), &constants);
+            vkCmdDrawIndexed(cmd, item.primitive->indexCount, 1, item.primitive->firstIndex, 0, 0);
+        }
+    };
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->mesh.opaque.get());
+    drawAll(draws.opaque);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->mesh.blend.get());
+    drawAll(draws.blend);
+}
+
+}  // namespace
+
+PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
+                                  VkSampleCountFlagBits samples) {
+    ShaderModule vertexShader = createShaderModule(device, shaderCode(spirv_background_vert));
+    ShaderModule fragmentShader = createShaderModule(device, shaderCode(spirv_background_frag));
+    GraphicsPipelineDesc background;
+    background.layout = layout;
+    background.vertexShader = vertexShader.get();
+    background.fragmentShader = fragmentShader.get();
+    background.colorFormat = colorFormat;
+    background.depthFormat = kDepthFormat;
+    background.samples = samples;
+    background.depthTest = false;
+    background.depthWrite = false;
+    return {createMeshPipelines(device, layout, colorFormat, kDepthFormat, samples), createGraphicsPipeline(device, background)};
+}
+
+void recordScenePass(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass& pass, const DrawList& draws,
+                     const LiveScene& scene) {
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = pass.color;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the background covers every pixel
+    color.storeOp = pass.resolve ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+    if (pass.resolve) {
+        color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        color.resolveImageView = pass.resolve;
+        color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = pass.depth;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {0.0f, 0};  // reversed depth: 0 is the far plane
+
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, {pass.width, pass.height}};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &rendering);
+    VkViewport viewport{0.0f, 0.0f, float(pass.width), float(pass.height), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, {pass.width, pass.height}};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    recordDraws(cmd, frame, pass, draws, scene);
+    vkCmdEndRendering(cmd);
+}
+
+}  // namespace engine

@@ -1,0 +1,53 @@
+#pragma once
+// One dynamic-rendering pass of the scene, as the probe captures and the main
+// pass both record it: the background over the whole target, then a draw
+// list's opaque and blended surfaces, each reflecting its probe or the static
+// environment.
+
+#include <cstdint>
+
+#include <vulkan/vulkan.h>
+
+#include "reflect/scene/camera.h"
+#include "reflect/scene/render_settings.h"
+#include "reflect/vulkan/resources.h"
+#include "passes/frame_uniforms.h"
+#include "upload/material_model.h"
+#include "scene/draw_list.h"
+
+namespace engine {
+
+class LiveScene;
+
+struct PassPipelines {
+    MeshPipelines mesh;
+    Pipeline background;
+};
+PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
+                                  VkSampleCountFlagBits samples);
+
+// What every pass of one frame shares.
+struct FrameInputs {
+    VkPipelineLayout layout;
+    uint32_t slot;  // the frame slot whose uniforms the passes write
+    const View* view;  // the main camera
+    const RenderSettings* settings;
+    VkDescriptorSet staticEnvironment;
+    EnvironmentLight environment;
+};
+
+struct ScenePass {
+    const PassPipelines* pipelines;
+    VkImageView color;
+    VkImageView resolve;  // VK_NULL_HANDLE without multisampling
+    VkImageView depth;
+    uint32_t width, height;
+    uint32_t uniforms;      // the pass's PassUniforms
+    bool mirrored;          // cube faces: the projection flips the winding
+    bool probeReflections;  // owners reflect their probes (else everything the static environment)
+};
+
+void recordScenePass(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass& pass, const DrawList& draws,
+                     const LiveScene& scene);
+
+}  // namespace engine

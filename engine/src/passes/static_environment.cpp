@@ -1,0 +1,48 @@
+#include "passes/static_environment.h"
+
+#include <algorithm>
+
+#include "reflect/vulkan/context.h"
+
+namespace engine {
+
+StaticEnvironment::StaticEnvironment(const Context& context, uint32_t framesInFlight)
+    : context_(context), framesInFlight_(framesInFlight), layout_(createEnvironmentSetLayout(context.device())) {}
+
+void StaticEnvironment::setPanorama(const RadianceImage& panorama, uint32_t cubeSize) {
+    use(std::make_unique<GpuEnvironment>(context_, cubeFromPanorama(panorama, cubeSize)));
+    panorama_ = true;
+}
+
+void StaticEnvironment::prepare(const RenderSettings& settings) {
+    // The gradient's cube map is remade only when its colours change; its
+    // intensity scales the environment as the shaders sample it.
+    SkyGradient colours = settings.sky;
+    colours.intensity = 1.0f;
+    if (!panorama_ && (!current_.environment || !(sky_ == colours))) {
+        use(std::make_unique<GpuEnvironment>(context_, cubeFromSky(colours, 64)));
+        sky_ = colours;
+    }
+    scale_ = settings.environment ? settings.sky.intensity : 0.0f;
+}
+
+void StaticEnvironment::releaseUnused() {
+    for (Bound& bound : retired_) --bound.framesLeft;
+    std::erase_if(retired_, [](const Bound& bound) { return bound.framesLeft == 0; });
+}
+
+void StaticEnvironment::use(std::unique_ptr<GpuEnvironment> environment) {
+    Bound bound;
+    bound.binding = std::make_unique<EnvironmentBinding>(context_, layout_.get());
+    bound.binding->bind(context_.device(), environment->view(), environment->sampler());
+    bound.environment = std::move(environment);
+    // The frames in flight may read the old one until each of their slots
+    // has been recorded again.
+    if (current_.environment) {
+        current_.framesLeft = framesInFlight_;
+        retired_.push_back(std::move(current_));
+    }
+    current_ = std::move(bound);
+}
+
+}  // namespace engine

@@ -1,0 +1,60 @@
+#pragma once
+// The static environment: what every surface without a probe reflects, the
+// background and the ambient light. A panorama's cube map, or the sky
+// gradient's, remade only when its colours change. One that is replaced
+// stays alive until no frame in flight can still read it, so that changing
+// the environment never waits for the device.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "reflect/environment/environment_map.h"
+#include "reflect/upload/gpu_environment.h"
+#include "reflect/scene/render_settings.h"
+#include "reflect/vulkan/resources.h"
+#include "passes/environment_binding.h"
+#include "passes/frame_uniforms.h"
+
+namespace engine {
+
+class Context;
+
+class StaticEnvironment {
+public:
+    StaticEnvironment(const Context& context, uint32_t framesInFlight);
+
+    void setPanorama(const RadianceImage& panorama, uint32_t cubeSize);
+    // The sky gradient's cube map when there is no panorama, and the factor
+    // on its radiance, for the frames recorded from now on.
+    void prepare(const RenderSettings& settings);
+    // Once per frame recorded, when its slot is free again: frees the
+    // environments no frame in flight reads any more.
+    void releaseUnused();
+
+    const GpuEnvironment& environment() const { return *current_.environment; }
+    VkDescriptorSet set() const { return current_.binding->set(); }
+    EnvironmentLight light() const { return {&current_.environment->irradiance(), scale_}; }
+    float scale() const { return scale_; }
+
+private:
+    struct Bound {
+        std::unique_ptr<GpuEnvironment> environment;
+        std::unique_ptr<EnvironmentBinding> binding;
+        uint32_t framesLeft = 0;  // once retired: frames to be recorded before it may go
+    };
+    void use(std::unique_ptr<GpuEnvironment> environment);
+
+    const Context& context_;
+    uint32_t framesInFlight_;
+    DescriptorSetLayout layout_;
+    Bound current_;
+    std::vector<Bound> retired_;
+    bool panorama_ = false;
+    SkyGradient sky_;     // what current_ was made from, when not a panorama
+    float scale_ = 1.0f;  // on the environment's radiance
+};
+
+}  // namespace engine

@@ -1,0 +1,71 @@
+#include "scene/draw_list.h"
+
+#include <algorithm>
+
+namespace engine {
+namespace {
+
+// A box is invisible when all its corners lie outside one clip plane. The
+// planes are linear in homogeneous clip space, so the test holds whatever the
+// sign of w.
+bool outsideFrustum(const Bounds& bounds, const glm::mat4& clipFromObject) {
+    glm::vec4 corners[8];
+    for (int i = 0; i < 8; ++i) {
+        glm::vec3 p((i & 1) ? bounds.max.x : bounds.min.x, (i & 2) ? bounds.max.y : bounds.min.y,
+                    (i & 4) ? bounds.max.z : bounds.min.z);
+        corners[i] = clipFromObject * glm::vec4(p, 1.0f);
+    }
+    auto allOutside = [&](auto outside) {
+        for (const glm::vec4& c : corners)
+            if (!outside(c)) return false;
+        return true;
+    };
+    return allOutside([](const glm::vec4& c) { return c.x < -c.w; }) ||
+           allOutside([](const glm::vec4& c) { return c.x > c.w; }) ||
+           allOutside([](const glm::vec4& c) { return c.y < -c.w; }) ||
+           allOutside([](const glm::vec4& c) { return c.y > c.w; }) ||
+           allOutside([](const glm::vec4& c) { return c.z > c.w; }) ||  // nearer than the near plane
+           allOutside([](const glm::vec4& c) { return c.z < 0.0f; });   // beyond the far plane
+}
+
+// Keeps the first primitive of each material.
+void keepOnePerMaterial(std::vector<DrawItem>& items) {
+    std::vector<DrawItem> kept;
+    for (const DrawItem& item : items)
+        if (std::none_of(kept.begin(), kept.end(),
+                         [&](const DrawItem& k) { return k.primitive->material == item.primitive->material; }))
+            kept.push_back(item);
+    items = std::move(kept);
+}
+
+}  // namespace
+
+DrawList buildDrawList(const Scene& scene, const glm::mat4& viewProjection, const glm::mat4& view,
+                       const DrawPolicy& policy) {
+    DrawList list;
+    for (size_t i = 0; i < scene.meshInstances.size(); ++i) {
+        if (int(i) == policy.excludedInstance) continue;
+        const MeshInstance& instance = scene.meshInstances[i];
+        const glm::mat4 clipFromObject = viewProjection * instance.world;
+        for (const Primitive& primitive : scene.meshes[instance.mesh].primitives) {
+            if (primitive.indexCount == 0) continue;
+            if (policy.cull && outsideFrustum(primitive.bounds, clipFromObject)) continue;
+            const Material& material =
+                primitive.material >= 0 ? scene.materials[primitive.material] : scene.defaultMaterial;
+            glm::vec3 center = glm::vec3(view * instance.world * glm::vec4(primitive.bounds.center(), 1.0f));
+            DrawItem item{&primitive, uint32_t(i), -center.z};
+            (material.alphaMode == AlphaMode::Blend ? list.blend : list.opaque).push_back(item);
+        }
+    }
+    if (policy.onePerMaterial) {
+        keepOnePerMaterial(list.opaque);
+        keepOnePerMaterial(list.blend);
+    }
+    std::stable_sort(list.opaque.begin(), list.opaque.end(),
+                     [](const DrawItem& a, const DrawItem& b) { return a.primitive->material < b.primitive->material; });
+    std::stable_sort(list.blend.begin(), list.blend.end(),
+                     [](const DrawItem& a, const DrawItem& b) { return a.depth > b.depth; });
+    return list;
+}
+
+}  // namespace engine

@@ -1,0 +1,35 @@
+#pragma once
+// What one pass of the scene draws, chosen on the CPU: the primitives whose
+// bounds meet the view's frustum, opaque and masked ones grouped by material,
+// blended ones back to front.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "reflect/scene/scene.h"
+
+namespace engine {
+
+struct DrawItem {
+    const Primitive* primitive;
+    uint32_t instance;  // into Scene::meshInstances
+    float depth;        // view-space distance, for sorting blended surfaces
+};
+
+struct DrawList {
+    std::vector<DrawItem> opaque;  // opaque and alpha-masked, by material
+    std::vector<DrawItem> blend;   // farthest first
+};
+
+struct DrawPolicy {
+    bool cull = true;             // leave out primitives outside the frustum
+    bool onePerMaterial = false;  // only the first primitive of each material (pipeline warm-up)
+    int excludedInstance = -1;    // a probe's owner, which its own capture must not show
+};
+
+DrawList buildDrawList(const Scene& scene, const glm::mat4& viewProjection, const glm::mat4& view,
+                       const DrawPolicy& policy);
+
+}  // namespace engine

@@ -1,0 +1,190 @@
+#include "reflect/upload/gpu_scene.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+#include "reflect/vulkan/commands.h"
+#include "reflect/vulkan/context.h"
+#include "reflect/image/mip_chain.h"
+#include "upload/material_model.h"
+#include "reflect/vulkan/object_creation.h"
+
+namespace engine {
+namespace {
+
+VkFilter toVk(Filter f) { return f == Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
+
+VkSamplerAddressMode toVk(Wrap w) {
+    switch (w) {
+        case Wrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        case Wrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+        default: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    }
+}
+
+GpuSampler samplerFor(const Context& context, const engine::Sampler& s, float maxAnisotropy) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = toVk(s.magFilter);
+    info.minFilter = toVk(s.minFilter);
+    info.mipmapMode = s.mipmapMode == MipmapMode::Linear ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    info.addressModeU = toVk(s.wrapS);
+    info.addressModeV = toVk(s.wrapT);
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    // Without mipmapping, glTF samples level 0 only. A maxLod of 0.25 (not 0)
+    // keeps minification, and with it minFilter, distinct from magnification.
+    info.maxLod = s.mipmapMode == MipmapMode::None ? 0.25f : VK_LOD_CLAMP_NONE;
+    bool anisotropic = maxAnisotropy > 1.0f && context.anisotropySupported() && s.mipmapMode != MipmapMode::None;
+    info.anisotropyEnable = anisotropic;
+    info.maxAnisotropy = anisotropic ? std::min(maxAnisotropy, context.properties().limits.maxSamplerAnisotropy) : 1.0f;
+    return createSampler(context.device(), info);
+}
+
+}  // namespace
+
+GpuScene::GpuScene(const Context& context, Scene scene, const GpuSceneOptions& options) : scene_(std::move(scene)) {
+    // Which decoded images are needed, and in which colour space.
+    auto want = [&](const TextureRef& ref, bool srgb) {
+        if (!ref.present()) return;
+        ImageKey key{scene_.textures[ref.texture].image, srgb};
+        if (std::find(imageKeys_.begin(), imageKeys_.end(), key) == imageKeys_.end()) imageKeys_.push_back(key);
+    };
+    for (const Material& m : scene_.materials) {
+        for (const SlotTexture& slot : slotTextures(m)) want(*slot.ref, slot.srgb);
+    }
+    // Images no material samples (height maps, once turned into normal maps)
+    // are not needed at all.
+    for (size_t i = 0; i < scene_.images.size(); ++i)
+        if (std::none_of(imageKeys_.begin(), imageKeys_.end(), [&](const ImageKey& k) { return k.image == int(i); }))
+            std::vector<uint8_t>().swap(scene_.images[i].rgba8);
+    uploadBuffersAndImages(context);
+    createSamplers(context, options);
+    createMaterials(context);
+}
+
+GpuScene::~GpuScene() = default;
+GpuScene::GpuScene(GpuScene&&) noexcept = default;
+
+int GpuScene::gpuImageFor(int image, bool srgb) const {
+    auto it = std::find(imageKeys_.begin(), imageKeys_.end(), ImageKey{image, srgb});
+    return int(it - imageKeys_.begin());
+}
+
+void GpuScene::uploadBuffersAndImages(const Context& context) {
+    const VkDeviceSize vertexBytes = scene_.vertices.size() * sizeof(Vertex);
+    const VkDeviceSize indexBytes = scene_.indices.size() * sizeof(uint32_t);
+    vertices_ = Buffer(context, std::max<VkDeviceSize>(vertexBytes, 4),
+                       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    indices_ = Buffer(context, std::max<VkDeviceSize>(indexBytes, 4),
+                      VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+
+    // The images to upload: each scene image in each colour space it is used
+    // in, then a white texel that stands in for absent textures.
+    static const engine::Image white{"white", 1, 1, {255, 255, 255, 255}};
+    std::vector<const engine::Image*> sources;
+    for (const ImageKey& key : imageKeys_) sources.push_back(&scene_.images[key.image]);
+    sources.push_back(&white);
+    std::vector<std::vector<MipLevel>> layouts;
+    for (const engine::Image* image : sources) layouts.push_back(mipLayout(image->width, image->height));
+
+    // Two staging buffers, each as large as the largest single upload, take
+    // turns: the CPU builds one image's mip chain while the device copies
+    // the previous one. First touches of fresh memory are expensive (page
+    // faults), so two reused buffers beat one that holds everything.
+    VkDeviceSize largest = vertexBytes + indexBytes;
+    for (const auto& layout : layouts) largest = std::max<VkDeviceSize>(largest, mipChainBytes(layout));
+    std::array<Buffer, 2> staging;
+    std::array<OneShotCommands, 2> commands{OneShotCommands(context), OneShotCommands(context)};
+    for (Buffer& buffer : staging) buffer = Buffer(context, largest, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+
+    auto* bytes = static_cast<uint8_t*>(staging[0].mapped());
+    std::memcpy(bytes, scene_.vertices.data(), vertexBytes);
+    std::memcpy(bytes + vertexBytes, scene_.indices.data(), indexBytes);
+    commands[0].submit([&](VkCommandBuffer cmd) {
+        VkBufferCopy vertexCopy{0, 0, vertexBytes};
+        if (vertexBytes) vkCmdCopyBuffer(cmd, staging[0].handle(), vertices_.handle(), 1, &vertexCopy);
+        VkBufferCopy indexCopy{vertexBytes, 0, indexBytes};
+        if (indexBytes) vkCmdCopyBuffer(cmd, staging[0].handle(), indices_.handle(), 1, &indexCopy);
+        VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
+        barrier.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
+        VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dependency.memoryBarrierCount = 1;
+        dependency.pMemoryBarriers = &barrier;
+        vkCmdPipelineBarrier2(cmd, &dependency);
+    });
+
+    for (size_t i = 0; i < sources.size(); ++i) {
+        const size_t slot = (i + 1) % 2;
+        commands[slot].wait();
+        const bool srgb = i < imageKeys_.size() && imageKeys_[i].srgb;
+        writeMipChain(sources[i]->rgba8.data(), srgb, layouts[i], static_cast<uint8_t*>(staging[slot].mapped()));
+        // Decoded pixels are not needed once staged: freeing them now lets
+        // the allocator hand their pages to the next images.
+        if (i < imageKeys_.size()) {
+            const int sceneImage = imageKeys_[i].image;
+            bool usedLater = std::any_of(imageKeys_.begin() + long(i) + 1, imageKeys_.end(),
+                                         [&](const ImageKey& k) { return k.image == sceneImage; });
+            if (!usedLater) std::vector<uint8_t>().swap(scene_.images[sceneImage].rgba8);
+        }
+
+        ImageDesc desc;
+        desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+        desc.width = layouts[i][0].width;
+        desc.height = layouts[i][0].height;
+        desc.mipLevels = uint32_t(layouts[i].size());
+        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        images_.emplace_back(context, desc);
+        const GpuImage& image = images_.back();
+
+        commands[slot].submit([&](VkCommandBuffer cmd) {
+            imageBarrier(cmd, {image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                               VK_ACCESS_2_TRANSFER_WRITE_BIT});
+            std::vector<VkBufferImageCopy> regions;
+            for (uint32_t level = 0; level < desc.mipLevels; ++level) {
+                const MipLevel& m = layouts[i][level];
+                VkBufferImageCopy region{};
+                region.bufferOffset = m.offset;
+                region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+                region.imageExtent = {m.width, m.height, 1};
+                regions.push_back(region);
+            }
+            vkCmdCopyBufferToImage(cmd, staging[slot].handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                   uint32_t(regions.size()), regions.data());
+            imageBarrier(cmd, {image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                               VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+        });
+    }
+    commands[0].wait();
+    commands[1].wait();
+}
+
+void GpuScene::createSamplers(const Context& context, const GpuSceneOptions& options) {
+    for (const engine::Sampler& s : scene_.samplers) samplers_.push_back(samplerFor(context, s, options.maxAnisotropy));
+    samplers_.push_back(samplerFor(context, engine::Sampler{}, options.maxAnisotropy));
+}
+
+void GpuScene::createMaterials(const Context& context) {
+    std::vector<const Material*> materials;
+    for (const Material& m : scene_.materials) materials.push_back(&m);
+    materials.push_back(&scene_.defaultMaterial);
+    auto imageOf = [&](const TextureRef& ref, bool srgb) {
+        const Texture& texture = scene_.textures[ref.texture];
+        return SlotImage{images_[gpuImageFor(texture.image, srgb)].view(),
+                         samplers_[texture.sampler >= 0 ? size_t(texture.sampler) : samplers_.size() - 1].get()};
+    };
+    materialSets_ = std::make_unique<MaterialSets>(context, materials, imageOf,
+                                                   SlotImage{images_.back().view(), samplers_.back().get()});
+}
+
+VkDescriptorSet GpuScene::materialSet(int material) const {
+    return materialSets_->set(material >= 0 && material < int(scene_.materials.size()) ? size_t(material)
+                                                                                      : scene_.materials.size());
+}
+
+}  // namespace engine

@@ -1,0 +1,135 @@
+#include "upload/material_model.h"
+
+#include <cstring>
+
+#include "reflect/vulkan/context.h"
+#include "reflect/vulkan/object_creation.h"
+#include "reflect/vulkan/pipeline.h"
+
+#include "spirv/mesh_frag.h"
+#include "spirv/mesh_vert.h"
+
+namespace engine {
+namespace {
+
+gpu::MaterialUniforms packMaterial(const Material& m) {
+    gpu::MaterialUniforms u{};
+    u.baseColorFactor = m.baseColorFactor;
+    u.emissive = m.emissiveFactor * m.emissiveStrength;
+    u.alphaCutoff = m.alphaCutoff;
+    u.metallic = m.metallicFactor;
+    u.roughness = m.roughnessFactor;
+    u.normalScale = m.normalScale;
+    u.occlusionStrength = m.occlusionStrength;
+    const auto slots = slotTextures(m);
+    int mask = 0;
+    for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
+        if (slots[slot].ref->present()) mask |= 1 << slot;
+        const glm::mat3& t = slots[slot].ref->transform;  // column-major: t[column][row]
+        u.uvTransform[2 * slot] = {t[0][0], t[1][0], t[2][0], 0.0f};
+        u.uvTransform[2 * slot + 1] = {t[0][1], t[1][1], t[2][1], 0.0f};
+    }
+    u.alphaMode = int(m.alphaMode);
+    u.doubleSided = m.doubleSided ? 1 : 0;
+    u.textureMask = mask;
+    u.baseColorTexCoord = m.baseColorTexture.texCoord;
+    u.metallicRoughnessTexCoord = m.metallicRoughnessTexture.texCoord;
+    u.normalTexCoord = m.normalTexture.texCoord;
+    u.occlusionTexCoord = m.occlusionTexture.texCoord;
+    u.emissiveTexCoord = m.emissiveTexture.texCoord;
+    return u;
+}
+
+}  // namespace
+
+DescriptorSetLayout createMaterialSetLayout(VkDevice device) {
+    std::array<VkDescriptorSetLayoutBinding, 1 + gpu::kTextureSlots> bindings{};
+    bindings[0] = {gpu::kMaterialUniformBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+                   nullptr};
+    for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot)
+        bindings[1 + slot] = {gpu::kMaterialTextureBinding + slot, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                              VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    return createDescriptorSetLayout(device, bindings);
+}
+
+MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
+                                  VkSampleCountFlagBits samples) {
+    ShaderModule vertexShader = createShaderModule(device, shaderCode(spirv_mesh_vert));
+    ShaderModule fragmentShader = createShaderModule(device, shaderCode(spirv_mesh_frag));
+    GraphicsPipelineDesc mesh;
+    mesh.layout = layout;
+    mesh.vertexShader = vertexShader.get();
+    mesh.fragmentShader = fragmentShader.get();
+    mesh.vertexBindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    mesh.vertexAttributes = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+        {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
+        {3, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv0)},
+        {4, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv1)},
+        {5, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, color)},
+    };
+    mesh.colorFormat = colorFormat;
+    mesh.depthFormat = depthFormat;
+    mesh.samples = samples;
+
+    GraphicsPipelineDesc blend = mesh;
+    blend.depthWrite = false;
+    blend.alphaBlend = true;
+    return {createGraphicsPipeline(device, mesh), createGraphicsPipeline(device, blend)};
+}
+
+std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& m) {
+    return {{{&m.baseColorTexture, true},
+             {&m.metallicRoughnessTexture, false},
+             {&m.normalTexture, false},
+             {&m.occlusionTexture, false},
+             {&m.emissiveTexture, true}}};
+}
+
+MaterialSets::MaterialSets(const Context& context, std::span<const Material* const> materials, const ImageOf& imageOf,
+                           SlotImage fallback)
+    : layout_(createMaterialSetLayout(context.device())) {
+    VkDevice device = context.device();
+    const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
+    const VkDeviceSize stride = (sizeof(gpu::MaterialUniforms) + alignment - 1) / alignment * alignment;
+    uniforms_ = Buffer(context, stride * materials.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    for (size_t i = 0; i < materials.size(); ++i) {
+        gpu::MaterialUniforms u = packMaterial(*materials[i]);
+        std::memcpy(static_cast<uint8_t*>(uniforms_.mapped()) + i * stride, &u, sizeof(u));
+    }
+
+    const uint32_t count = uint32_t(materials.size());
+    const std::array<VkDescriptorPoolSize, 2> sizes = {
+        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
+         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * gpu::kTextureSlots}}};
+    pool_ = createDescriptorPool(device, count, sizes);
+    const std::vector<VkDescriptorSetLayout> layouts(count, layout_.get());
+    sets_ = allocateDescriptorSets(device, pool_.get(), layouts);
+
+    for (uint32_t i = 0; i < count; ++i) {
+        VkDescriptorBufferInfo bufferInfo{uniforms_.handle(), i * stride, sizeof(gpu::MaterialUniforms)};
+        const auto slots = slotTextures(*materials[i]);
+        std::array<VkDescriptorImageInfo, gpu::kTextureSlots> imageInfos;
+        for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
+            const SlotImage image = slots[slot].ref->present() ? imageOf(*slots[slot].ref, slots[slot].srgb) : fallback;
+            imageInfos[slot] = {image.sampler, image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        }
+        std::array<VkWriteDescriptorSet, 2> writes{};
+        writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[0].dstSet = sets_[i];
+        writes[0].dstBinding = gpu::kMaterialUniformBinding;
+        writes[0].descriptorCount = 1;
+        writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        writes[0].pBufferInfo = &bufferInfo;
+        writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[1].dstSet = sets_[i];
+        writes[1].dstBinding = gpu::kMaterialTextureBinding;
+        writes[1].descriptorCount = gpu::kTextureSlots;  // the slots' bindings are consecutive: one write fills them
+        writes[1].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        writes[1].pImageInfo = imageInfos.data();
+        vkUpdateDescriptorSets(device, uint32_t(writes.size()), writes.data(), 0, nullptr);
+    }
+}
+
+}  // namespace engine

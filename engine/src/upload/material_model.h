@@ -1,0 +1,64 @@
+#pragma once
+// The glTF metallic-roughness material as the mesh shaders see it, in one
+// place: descriptor set kMaterialSet's layout, the mesh pipelines that read
+// it, and a scene's material sets written against it.
+
+#include <array>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "reflect/vulkan/resources.h"
+#include "reflect/scene/scene.h"
+#include "upload/shader_types.h"
+
+namespace engine {
+
+class Context;
+
+// Layouts made by this call are identically defined, and so compatible: the
+// sets of any scene bind to the pipelines of any renderer.
+DescriptorSetLayout createMaterialSetLayout(VkDevice device);
+
+// Opaque and alpha-masked surfaces; blended surfaces ("over", no depth writes).
+struct MeshPipelines {
+    Pipeline opaque;
+    Pipeline blend;
+};
+MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
+                                  VkSampleCountFlagBits samples);
+
+// A material's textures in slot order (gpu::kTex*), each with whether it
+// holds colour (sampled as sRGB) or data (linear).
+struct SlotTexture {
+    const TextureRef* ref;
+    bool srgb;
+};
+std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& material);
+
+// What a present texture slot samples.
+struct SlotImage {
+    VkImageView view;
+    VkSampler sampler;
+};
+
+// One descriptor set per material: its uniforms and its five textures, the
+// absent ones bound to `fallback` (a white texel).
+class MaterialSets {
+public:
+    using ImageOf = std::function<SlotImage(const TextureRef& texture, bool srgb)>;
+    MaterialSets(const Context& context, std::span<const Material* const> materials, const ImageOf& imageOf,
+                 SlotImage fallback);
+
+    VkDescriptorSet set(size_t material) const { return sets_[material]; }
+
+private:
+    DescriptorSetLayout layout_;
+    Buffer uniforms_;
+    DescriptorPool pool_;
+    std::vector<VkDescriptorSet> sets_;
+};
+
+}  // namespace engine

@@ -1,0 +1,50 @@
+#include "reflect/vulkan/commands.h"
+
+namespace engine {
+
+void OneShotCommands::run(const std::function<void(VkCommandBuffer)>& record) {
+    submit(record);
+    wait();
+}
+
+void OneShotCommands::submit(const std::function<void(VkCommandBuffer)>& record) {
+    VkCommandBuffer cmd = commands_.begin();
+    record(cmd);
+    commands_.submit();
+}
+
+void imageBarrier(VkCommandBuffer cmd, const ImageBarrier& b) {
+    VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = b.srcStage;
+    barrier.srcAccessMask = b.srcAccess;
+    barrier.dstStageMask = b.dstStage;
+    barrier.dstAccessMask = b.dstAccess;
+    barrier.oldLayout = b.oldLayout;
+    barrier.newLayout = b.newLayout;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = b.image;
+    barrier.subresourceRange = b.range;
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.imageMemoryBarrierCount = 1;
+    dependency.pImageMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dependency);
+}
+
+void copiedToHostBarrier(VkCommandBuffer cmd, VkBuffer buffer) {
+    VkBufferMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+    barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    barrier.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    barrier.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.buffer = buffer;
+    barrier.size = VK_WHOLE_SIZE;
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.bufferMemoryBarrierCount = 1;
+    dependency.pBufferMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dependency);
+}
+
+}  // namespace engine
