@@ -3,15 +3,15 @@
 #include <cstdio>
 #include <exception>
 
-#include "reflect/scene/camera.h"
-#include "reflect/vulkan/context.h"
-#include "reflect/upload/gpu_scene.h"
-#include "reflect/passes/live_scene.h"
-#include "reflect/output/headless.h"
 #include "reflect/image/image_io.h"
+#include "reflect/load/scene_loader.h"
+#include "reflect/output/headless.h"
+#include "reflect/passes/live_scene.h"
 #include "reflect/passes/render_target.h"
 #include "reflect/passes/renderer.h"
-#include "reflect/load/scene_loader.h"
+#include "reflect/scene/camera.h"
+#include "reflect/upload/gpu_scene.h"
+#include "reflect/vulkan/context.h"
 
 int main(int argc, char** argv) {
     if (argc != 3) {

@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "reflect/image/image_io.h"
 #include "image_compare.h"
+#include "reflect/image/image_io.h"
 #include "run_tool.h"
 #include "test_support.h"
 

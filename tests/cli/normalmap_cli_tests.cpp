@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "reflect/load/height_to_normal.h"
 #include "reflect/image/image_io.h"
+#include "reflect/load/height_to_normal.h"
 #include "run_tool.h"
 #include "test_support.h"
 

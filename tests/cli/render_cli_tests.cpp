@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
 
+#include "gltf_files.h"
 #include "reflect/image/image_io.h"
 #include "reflect/scene/probe_sites.h"
-#include "gltf_files.h"
 #include "run_tool.h"
 #include "test_support.h"
 

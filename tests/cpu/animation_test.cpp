@@ -3,8 +3,8 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "reflect/scene/animate.h"
 #include "loader_test_support.h"
+#include "reflect/scene/animate.h"
 
 using namespace loader_test;
 

@@ -1,8 +1,8 @@
 // Materials authored from height maps: extras.heightTexture becomes a
 // derived normal map at load time.
 
-#include "reflect/load/height_to_normal.h"
 #include "loader_test_support.h"
+#include "reflect/load/height_to_normal.h"
 
 using namespace loader_test;
 

@@ -11,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
-#include "reflect/base/error.h"
-#include "reflect/scene/scene.h"
-#include "reflect/load/scene_loader.h"
 #include "gltf_writer.h"
+#include "reflect/base/error.h"
+#include "reflect/load/scene_loader.h"
+#include "reflect/scene/scene.h"
 
 namespace loader_test {
 

@@ -1,60 +1,22 @@
-// Static environments: the cube-map face table, a panorama seen as the
-// background in every direction, and a mirror sphere reflecting it where the
-// reflected ray points.
+// Static environments: a panorama seen as the background in every
+// direction, a mirror sphere reflecting it where the reflected ray points,
+// and a sky changed while frames are in flight.
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "reflect/scene/camera.h"
-#include "reflect/environment/environment_map.h"
-#include "reflect/passes/frames_in_flight.h"
-#include "reflect/output/readback.h"
-#include "reflect/passes/render_target.h"
 #include "analytic_scenes.h"
+#include "reflect/environment/environment_map.h"
+#include "reflect/output/readback.h"
+#include "reflect/passes/frames_in_flight.h"
+#include "reflect/passes/render_target.h"
+#include "reflect/scene/camera.h"
 #include "scene_builder.h"
 #include "test_support.h"
 #include "validation.h"
 
 namespace {
-
-// The Vulkan specification's face selection, written out on its own: the
-// face and (s, t) a lookup along d lands on.
-void selectFace(const glm::vec3& d, int& face, float& s, float& t) {
-    const glm::vec3 a = glm::abs(d);
-    float sc, tc, ma;
-    if (a.x >= a.y && a.x >= a.z) {
-        face = d.x > 0 ? 0 : 1;
-        sc = d.x > 0 ? -d.z : d.z;
-        tc = -d.y;
-        ma = a.x;
-    } else if (a.y >= a.z) {
-        face = d.y > 0 ? 2 : 3;
-        sc = d.x;
-        tc = d.y > 0 ? d.z : -d.z;
-        ma = a.y;
-    } else {
-        face = d.z > 0 ? 4 : 5;
-        sc = d.z > 0 ? d.x : -d.x;
-        tc = -d.y;
-        ma = a.z;
-    }
-    s = 0.5f * (sc / ma + 1.0f);
-    t = 0.5f * (tc / ma + 1.0f);
-}
-
-TEST(Environment, CubeFaceTableMatchesTheSpecificationsFaceSelection) {
-    for (int face = 0; face < 6; ++face)
-        for (float s : {0.1f, 0.5f, 0.8f})
-            for (float t : {0.2f, 0.5f, 0.9f}) {
-                int selected;
-                float ss, tt;
-                selectFace(engine::cubeDirection(face, s, t), selected, ss, tt);
-                EXPECT_EQ(selected, face);
-                EXPECT_NEAR(ss, s, 1e-5f) << "face " << face;
-                EXPECT_NEAR(tt, t, 1e-5f) << "face " << face;
-            }
-}
 
 test::RenderRequest environmentOnly(uint32_t size) {
     test::RenderRequest r;

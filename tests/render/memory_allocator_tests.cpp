@@ -12,10 +12,10 @@
 
 #include <gtest/gtest.h>
 
+#include "reflect/output/readback.h"
 #include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/memory_allocator.h"
-#include "reflect/output/readback.h"
 #include "reflect/vulkan/resources.h"
 #include "test_support.h"
 #include "validation.h"

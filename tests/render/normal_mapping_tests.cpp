@@ -8,10 +8,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "reflect/scene/camera.h"
+#include "gltf_files.h"
 #include "reflect/load/height_to_normal.h"
 #include "reflect/load/scene_loader.h"
-#include "gltf_files.h"
+#include "reflect/scene/camera.h"
 #include "scene_builder.h"
 #include "test_support.h"
 #include "validation.h"

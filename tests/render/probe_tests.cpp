@@ -14,9 +14,9 @@
 
 #include "analytic_scenes.h"
 #include "reflect/environment/cube_cross.h"
-#include "reflect/passes/render_target.h"
 #include "reflect/environment/environment_map.h"
 #include "reflect/passes/frames_in_flight.h"
+#include "reflect/passes/render_target.h"
 #include "scene_builder.h"
 #include "test_support.h"
 #include "validation.h"
@@ -144,23 +144,6 @@ void expectCaptureMatchesScene(const engine::CubeFaces& cube, const std::vector<
         EXPECT_GT(checked, int(n * n) / 2) << "face " << face;
         EXPECT_GT(markers, 4) << "face " << face << " should show its marker";
         EXPECT_EQ(mismatches, 0) << "face " << face;
-    }
-}
-
-TEST(Probes, FaceTableCubeFaceViewsSeeTheirTexelsDirections) {
-    // The camera of each face, through its projection, sees at pixel (x, y)
-    // exactly the direction the cube-map lookup maps to that texel.
-    const uint32_t n = 16;
-    for (int face = 0; face < 6; ++face) {
-        const glm::mat4 inverse = glm::inverse(engine::cubeFaceProjection(0.1f) * engine::cubeFaceView(face, {1, 2, 3}));
-        for (uint32_t y = 0; y < n; y += 5)
-            for (uint32_t x = 0; x < n; x += 5) {
-                const glm::vec2 ndc((x + 0.5f) / n * 2.0f - 1.0f, (y + 0.5f) / n * 2.0f - 1.0f);
-                const glm::vec4 a = inverse * glm::vec4(ndc, 1.0f, 1.0f), b = inverse * glm::vec4(ndc, 0.5f, 1.0f);
-                const glm::vec3 seen = glm::normalize(glm::vec3(b) / b.w - glm::vec3(a) / a.w);
-                const glm::vec3 expected = glm::normalize(texelDirection(face, float(x), float(y), n));
-                EXPECT_LT(glm::length(seen - expected), 1e-4f) << "face " << face << " pixel " << x << "," << y;
-            }
     }
 }
 

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "reflect/scene/camera.h"
-#include "reflect/load/scene_loader.h"
 #include "image_compare.h"
+#include "reflect/load/scene_loader.h"
+#include "reflect/scene/camera.h"
 #include "test_support.h"
 #include "validation.h"
 

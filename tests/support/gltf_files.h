@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "reflect/scene/scene.h"
 #include "gltf_writer.h"
+#include "reflect/scene/scene.h"
 
 namespace test {
 

@@ -5,10 +5,10 @@
 #include <cstdlib>
 
 #include "reflect/environment/environment_map.h"
-#include "reflect/upload/gpu_scene.h"
 #include "reflect/output/headless.h"
 #include "reflect/passes/render_target.h"
 #include "reflect/passes/renderer.h"
+#include "reflect/upload/gpu_scene.h"
 #include "validation.h"
 
 namespace test {

@@ -10,15 +10,15 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
-#include "reflect/scene/camera.h"
-#include "reflect/vulkan/context.h"
-#include "reflect/passes/live_scene.h"
 #include "reflect/image/image_io.h"
-#include "reflect/scene/probe_sites.h"
+#include "reflect/passes/live_scene.h"
 #include "reflect/passes/render_target.h"
 #include "reflect/passes/renderer.h"
+#include "reflect/scene/camera.h"
+#include "reflect/scene/probe_sites.h"
 #include "reflect/scene/render_settings.h"
 #include "reflect/scene/scene.h"
+#include "reflect/vulkan/context.h"
 
 namespace test {
 

@@ -9,10 +9,10 @@
 
 #include <gtest/gtest.h>
 
-#include "reflect/image/image_io.h"
-#include "reflect/scene/probe_sites.h"
 #include "gltf_files.h"
 #include "image_compare.h"
+#include "reflect/image/image_io.h"
+#include "reflect/scene/probe_sites.h"
 #include "run_viewer.h"
 #include "test_support.h"
 

@@ -4,8 +4,8 @@
 
 #include "common/data_files.h"
 #include "common/tool_io.h"
-#include "reflect/vulkan/context.h"
 #include "reflect/load/scene_loader.h"
+#include "reflect/vulkan/context.h"
 
 namespace cli {
 

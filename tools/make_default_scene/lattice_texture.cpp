@@ -1,5 +1,5 @@
-#include "procedural_textures.h"
 #include "noise.h"
+#include "procedural_textures.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "reflect/base/error.h"
-#include "reflect/load/height_to_normal.h"
 #include "reflect/image/image_io.h"
+#include "reflect/load/height_to_normal.h"
 
 namespace {
 

@@ -14,21 +14,21 @@
 #include <cstdlib>
 #include <vector>
 
-#include "reflect/scene/animate.h"
-#include "reflect/scene/camera.h"
-#include "reflect/vulkan/context.h"
-#include "reflect/environment/cube_cross.h"
-#include "reflect/base/error.h"
-#include "reflect/upload/gpu_scene.h"
-#include "reflect/base/huge_pages.h"
-#include "reflect/output/headless.h"
-#include "reflect/image/image_io.h"
-#include "reflect/passes/render_target.h"
-#include "reflect/passes/renderer.h"
 #include "common/scene_opening.h"
 #include "common/scene_view.h"
 #include "common/tool_io.h"
 #include "options.h"
+#include "reflect/base/error.h"
+#include "reflect/base/huge_pages.h"
+#include "reflect/environment/cube_cross.h"
+#include "reflect/image/image_io.h"
+#include "reflect/output/headless.h"
+#include "reflect/passes/render_target.h"
+#include "reflect/passes/renderer.h"
+#include "reflect/scene/animate.h"
+#include "reflect/scene/camera.h"
+#include "reflect/upload/gpu_scene.h"
+#include "reflect/vulkan/context.h"
 
 namespace {
 

@@ -10,9 +10,9 @@
 #include <glm/glm.hpp>
 
 #include "common/scene_options.h"
+#include "orbit_camera.h"
 #include "reflect/scene/camera.h"
 #include "reflect/scene/scene.h"
-#include "orbit_camera.h"
 
 namespace viewer {
 

@@ -12,8 +12,8 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
-#include "reflect/scene/render_settings.h"
 #include "reflect/passes/renderer.h"
+#include "reflect/scene/render_settings.h"
 #include "reflect/vulkan/resources.h"
 #include "window.h"
 

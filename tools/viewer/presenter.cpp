@@ -2,9 +2,9 @@
 
 #include <utility>
 
+#include "reflect/base/error.h"
 #include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
-#include "reflect/base/error.h"
 #include "reflect/vulkan/object_creation.h"
 #include "reflect/vulkan/vk_check.h"
 

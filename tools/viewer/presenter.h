@@ -20,9 +20,9 @@
 
 #include <vulkan/vulkan.h>
 
-#include "reflect/passes/frames_in_flight.h"
 #include "reflect/image/image_io.h"
 #include "reflect/output/readback.h"
+#include "reflect/passes/frames_in_flight.h"
 #include "reflect/passes/render_target.h"
 #include "reflect/passes/renderer.h"
 #include "reflect/vulkan/resources.h"

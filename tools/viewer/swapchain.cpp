@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <string>
 
-#include "reflect/vulkan/context.h"
 #include "reflect/base/error.h"
+#include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
 #include "reflect/vulkan/vk_check.h"
 

@@ -5,8 +5,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "reflect/scene/camera.h"
 #include "environment/sky_gradient.h"
+#include "reflect/scene/camera.h"
 
 namespace engine {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <tiny_gltf.h>
 
-#include "reflect/scene/scene.h"
 #include "load/diagnostics.h"
+#include "reflect/scene/scene.h"
 
 namespace engine::gltf {
 

@@ -9,9 +9,9 @@
 #include <thread>
 #include <vector>
 
-#include "reflect/scene/scene.h"
 #include "load/diagnostics.h"
 #include "load/image_decode.h"
+#include "reflect/scene/scene.h"
 
 namespace engine::gltf {
 

@@ -2,8 +2,8 @@
 // Decodes one encoded PNG or JPEG image from memory into 8-bit RGBA with
 // OpenImageIO. Safe to call from several threads at once.
 
-#include "reflect/scene/scene.h"
 #include "load/image_header.h"
+#include "reflect/scene/scene.h"
 
 namespace engine::gltf {
 

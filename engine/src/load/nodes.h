@@ -5,9 +5,9 @@
 
 #include <tiny_gltf.h>
 
-#include "reflect/scene/scene.h"
-#include "reflect/load/scene_loader.h"
 #include "load/diagnostics.h"
+#include "reflect/load/scene_loader.h"
+#include "reflect/scene/scene.h"
 
 namespace engine::gltf {
 

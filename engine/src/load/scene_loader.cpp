@@ -5,7 +5,6 @@
 #include <exception>
 #include <string_view>
 
-#include "reflect/base/error.h"
 #include "load/animation_channels.h"
 #include "load/cameras_lights.h"
 #include "load/diagnostics.h"
@@ -16,6 +15,7 @@
 #include "load/meshes.h"
 #include "load/nodes.h"
 #include "load/textures.h"
+#include "reflect/base/error.h"
 
 namespace engine {
 

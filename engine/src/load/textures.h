@@ -6,9 +6,9 @@
 
 #include <tiny_gltf.h>
 
-#include "reflect/scene/scene.h"
 #include "load/diagnostics.h"
 #include "load/image_batch.h"
+#include "reflect/scene/scene.h"
 
 namespace engine::gltf {
 

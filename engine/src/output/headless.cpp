@@ -1,9 +1,9 @@
 #include "reflect/output/headless.h"
 
-#include "reflect/vulkan/commands.h"
 #include "reflect/output/readback.h"
 #include "reflect/passes/render_target.h"
 #include "reflect/passes/renderer.h"
+#include "reflect/vulkan/commands.h"
 
 namespace engine {
 

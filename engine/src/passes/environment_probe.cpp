@@ -2,12 +2,12 @@
 
 #include <algorithm>
 
+#include "reflect/image/mip_chain.h"
+#include "reflect/passes/render_target.h"
+#include "reflect/upload/gpu_environment.h"
 #include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
-#include "reflect/upload/gpu_environment.h"
-#include "reflect/image/mip_chain.h"
 #include "reflect/vulkan/object_creation.h"
-#include "reflect/passes/render_target.h"
 
 namespace engine {
 

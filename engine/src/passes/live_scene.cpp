@@ -1,13 +1,13 @@
 #include "reflect/passes/live_scene.h"
 
-#include "reflect/vulkan/context.h"
-#include "reflect/output/cube_readback.h"
-#include "reflect/passes/environment_probe.h"
-#include "reflect/base/error.h"
-#include "reflect/passes/renderer.h"
-#include "reflect/vulkan/vk_check.h"
 #include "passes/environment_binding.h"
 #include "passes/pass_uniforms.h"
+#include "reflect/base/error.h"
+#include "reflect/output/cube_readback.h"
+#include "reflect/passes/environment_probe.h"
+#include "reflect/passes/renderer.h"
+#include "reflect/vulkan/context.h"
+#include "reflect/vulkan/vk_check.h"
 
 namespace engine {
 

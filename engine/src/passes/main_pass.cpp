@@ -1,9 +1,9 @@
 #include "passes/main_pass.h"
 
-#include "reflect/vulkan/commands.h"
+#include "passes/pass_uniforms.h"
 #include "reflect/passes/live_scene.h"
 #include "reflect/passes/render_target.h"
-#include "passes/pass_uniforms.h"
+#include "reflect/vulkan/commands.h"
 
 namespace engine {
 namespace {

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
+#include "passes/pass_uniforms.h"
 #include "reflect/passes/environment_probe.h"
 #include "reflect/passes/live_scene.h"
-#include "passes/pass_uniforms.h"
 
 namespace engine {
 namespace {

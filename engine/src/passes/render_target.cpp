@@ -1,7 +1,7 @@
 #include "reflect/passes/render_target.h"
 
-#include "reflect/vulkan/context.h"
 #include "reflect/base/error.h"
+#include "reflect/vulkan/context.h"
 
 namespace engine {
 

@@ -2,22 +2,22 @@
 
 #include <string>
 
-#include "reflect/vulkan/commands.h"
-#include "reflect/vulkan/context.h"
-#include "reflect/output/cube_readback.h"
-#include "reflect/passes/environment_probe.h"
-#include "reflect/base/error.h"
-#include "reflect/passes/live_scene.h"
-#include "reflect/vulkan/object_creation.h"
-#include "reflect/passes/render_target.h"
-#include "reflect/vulkan/vk_check.h"
 #include "passes/environment_binding.h"
-#include "vulkan/gpu_timer.h"
 #include "passes/main_pass.h"
-#include "upload/material_model.h"
 #include "passes/pass_uniforms.h"
 #include "passes/probe_capture_pass.h"
 #include "passes/static_environment.h"
+#include "reflect/base/error.h"
+#include "reflect/output/cube_readback.h"
+#include "reflect/passes/environment_probe.h"
+#include "reflect/passes/live_scene.h"
+#include "reflect/passes/render_target.h"
+#include "reflect/vulkan/commands.h"
+#include "reflect/vulkan/context.h"
+#include "reflect/vulkan/object_creation.h"
+#include "reflect/vulkan/vk_check.h"
+#include "upload/material_model.h"
+#include "vulkan/gpu_timer.h"
 
 namespace engine {
 namespace {

@@ -2,10 +2,10 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "reflect/passes/live_scene.h"
-#include "reflect/vulkan/pipeline.h"
-#include "reflect/passes/render_target.h"
 #include "passes/pass_uniforms.h"
+#include "reflect/passes/live_scene.h"
+#include "reflect/passes/render_target.h"
+#include "reflect/vulkan/pipeline.h"
 
 #include "spirv/background_frag.h"
 #include "spirv/background_vert.h"

@@ -8,12 +8,12 @@
 
 #include <vulkan/vulkan.h>
 
+#include "passes/frame_uniforms.h"
 #include "reflect/scene/camera.h"
 #include "reflect/scene/render_settings.h"
 #include "reflect/vulkan/resources.h"
-#include "passes/frame_uniforms.h"
-#include "upload/material_model.h"
 #include "scene/draw_list.h"
+#include "upload/material_model.h"
 
 namespace engine {
 

@@ -11,12 +11,12 @@
 
 #include <vulkan/vulkan.h>
 
-#include "reflect/environment/environment_map.h"
-#include "reflect/upload/gpu_environment.h"
-#include "reflect/scene/render_settings.h"
-#include "reflect/vulkan/resources.h"
 #include "passes/environment_binding.h"
 #include "passes/frame_uniforms.h"
+#include "reflect/environment/environment_map.h"
+#include "reflect/scene/render_settings.h"
+#include "reflect/upload/gpu_environment.h"
+#include "reflect/vulkan/resources.h"
 
 namespace engine {
 

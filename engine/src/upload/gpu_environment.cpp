@@ -4,10 +4,10 @@
 
 #include <glm/gtc/packing.hpp>
 
-#include "reflect/vulkan/commands.h"
-#include "reflect/vulkan/context.h"
 #include "reflect/base/error.h"
 #include "reflect/image/mip_chain.h"
+#include "reflect/vulkan/commands.h"
+#include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
 
 namespace engine {

@@ -4,11 +4,11 @@
 #include <array>
 #include <cstring>
 
+#include "reflect/image/mip_chain.h"
 #include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
-#include "reflect/image/mip_chain.h"
-#include "upload/material_model.h"
 #include "reflect/vulkan/object_creation.h"
+#include "upload/material_model.h"
 
 namespace engine {
 namespace {

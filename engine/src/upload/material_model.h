@@ -10,8 +10,8 @@
 
 #include <vulkan/vulkan.h>
 
-#include "reflect/vulkan/resources.h"
 #include "reflect/scene/scene.h"
+#include "reflect/vulkan/resources.h"
 #include "upload/shader_types.h"
 
 namespace engine {

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <optional>
 
+#include "base/range_allocator.h"
 #include "reflect/base/error.h"
 #include "reflect/base/huge_pages.h"
 #include "reflect/vulkan/vk_check.h"
-#include "base/range_allocator.h"
 
 namespace engine {
 

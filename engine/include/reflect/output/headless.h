@@ -2,8 +2,8 @@
 // Rendering one frame offscreen and reading it back: what the CLI and the
 // tests do.
 
-#include "reflect/scene/camera.h"
 #include "reflect/image/image_io.h"
+#include "reflect/scene/camera.h"
 #include "reflect/scene/render_settings.h"
 
 namespace engine {

@@ -11,8 +11,8 @@
 
 #include <vulkan/vulkan.h>
 
-#include "reflect/vulkan/fenced_commands.h"
 #include "reflect/passes/renderer.h"
+#include "reflect/vulkan/fenced_commands.h"
 
 namespace engine {
 

@@ -12,8 +12,8 @@
 #include <vulkan/vulkan.h>
 
 #include "reflect/environment/environment_map.h"
-#include "reflect/upload/gpu_scene.h"
 #include "reflect/scene/probe_sites.h"
+#include "reflect/upload/gpu_scene.h"
 
 namespace engine {
 

@@ -14,8 +14,8 @@
 
 #include <vulkan/vulkan.h>
 
-#include "reflect/scene/camera.h"
 #include "reflect/environment/environment_map.h"
+#include "reflect/scene/camera.h"
 #include "reflect/scene/render_settings.h"
 #include "reflect/vulkan/resources.h"
 

@@ -1,17 +1,17 @@
 #pragma once
 // A Scene's data on the GPU: one vertex and one index buffer, its textures
-// with full mip chains, samplers, and a descriptor set per material
-// (written as the material model, upload/material_model.h, lays them out). It owns
-// the Scene; the decoded pixels of its images are released once uploaded
-// (their sizes stay).
+// with full mip chains, samplers, and a descriptor set per material (as the
+// material model, upload/material_model.h, lays them out). It owns the Scene;
+// the decoded pixels of its images are released once uploaded (their sizes
+// stay).
 
 #include <memory>
 #include <vector>
 
 #include <vulkan/vulkan.h>
 
-#include "reflect/vulkan/resources.h"
 #include "reflect/scene/scene.h"
+#include "reflect/vulkan/resources.h"
 
 namespace engine {
 
