@@ -19,11 +19,11 @@ LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions&
 LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions& probes, bool withProbes)
     : context_(context), gpu_(std::move(scene)), options_(probes) {
     if (withProbes) sites_ = chooseProbeSites(gpu_.scene(), options_, &probesLeftOut_);
-    const DescriptorSetLayout layout = createEnvironmentSetLayout(context.device());
+    probeLayout_ = createEnvironmentSetLayout(context.device());
     probeOfInstance_.assign(gpu_.scene().meshInstances.size(), -1);
     for (size_t i = 0; i < sites_.size(); ++i) {
         probes_.push_back(std::make_unique<EnvironmentProbe>(context, options_.size));
-        bindings_.push_back(std::make_unique<EnvironmentBinding>(context, layout.get()));
+        bindings_.push_back(std::make_unique<EnvironmentBinding>(context, probeLayout_.get()));
         bindings_.back()->bind(context.device(), probes_.back()->cube().view(), probes_.back()->sampler());
         probeOfInstance_[sites_[i].instance] = int(i);
     }

@@ -82,7 +82,7 @@ void Renderer::warmUp(LiveScene& scene) {
 void Renderer::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, LiveScene& scene,
                       const View& view, const RenderSettings& settings) {
     if (frameSlot >= kFramesInFlight) throw Error("frame slot " + std::to_string(frameSlot) + " does not exist");
-    environment_->releaseUnused();
+    environment_->releaseUnused(frameSlot);
     environment_->prepare(settings);
     const FrameInputs frame = frameInputs(frameSlot, view, settings);
     timer_->reset(cmd, frameSlot);
@@ -102,6 +102,7 @@ std::optional<FrameTimings> Renderer::timings(uint32_t frameSlot) const {
 }
 
 CubeFaces Renderer::readEnvironment() const {
+    if (!environment_->ready()) throw Error("the static environment is made with the first frame or panorama");
     VK_CHECK(vkDeviceWaitIdle(context_.device()));
     return readCubeFaces(context_, environment_->environment().image());
 }

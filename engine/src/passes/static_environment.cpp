@@ -26,9 +26,9 @@ void StaticEnvironment::prepare(const RenderSettings& settings) {
     scale_ = settings.environment ? settings.sky.intensity : 0.0f;
 }
 
-void StaticEnvironment::releaseUnused() {
-    for (Bound& bound : retired_) --bound.framesLeft;
-    std::erase_if(retired_, [](const Bound& bound) { return bound.framesLeft == 0; });
+void StaticEnvironment::releaseUnused(uint32_t slot) {
+    for (Bound& bound : retired_) bound.slotsToRecord &= ~(1u << slot);
+    std::erase_if(retired_, [](const Bound& bound) { return bound.slotsToRecord == 0; });
 }
 
 void StaticEnvironment::use(std::unique_ptr<GpuEnvironment> environment) {
@@ -39,7 +39,7 @@ void StaticEnvironment::use(std::unique_ptr<GpuEnvironment> environment) {
     // The frames in flight may read the old one until each of their slots
     // has been recorded again.
     if (current_.environment) {
-        current_.framesLeft = framesInFlight_;
+        current_.slotsToRecord = (1u << framesInFlight_) - 1;
         retired_.push_back(std::move(current_));
     }
     current_ = std::move(bound);

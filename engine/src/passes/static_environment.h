@@ -1,9 +1,10 @@
 #pragma once
 // The static environment: what every surface without a probe reflects, the
 // background and the ambient light. A panorama's cube map, or the sky
-// gradient's, remade only when its colours change. One that is replaced
-// stays alive until no frame in flight can still read it, so that changing
-// the environment never waits for the device.
+// gradient's, remade only when its colours change. Each has a descriptor set
+// of its own, so that no set a frame in flight reads is ever rewritten, and
+// one that is replaced stays alive until every frame slot has been recorded
+// again. (Making the new one waits for its own upload.)
 
 #include <cstdint>
 #include <memory>
@@ -30,9 +31,11 @@ public:
     // The sky gradient's cube map when there is no panorama, and the factor
     // on its radiance, for the frames recorded from now on.
     void prepare(const RenderSettings& settings);
-    // Once per frame recorded, when its slot is free again: frees the
-    // environments no frame in flight reads any more.
-    void releaseUnused();
+    // When frame slot `slot` is recorded again (its last frame, and so every
+    // earlier one, has completed): frees the environments no frame in flight
+    // reads any more.
+    void releaseUnused(uint32_t slot);
+    bool ready() const { return current_.environment != nullptr; }
 
     const GpuEnvironment& environment() const { return *current_.environment; }
     VkDescriptorSet set() const { return current_.binding->set(); }
@@ -43,7 +46,7 @@ private:
     struct Bound {
         std::unique_ptr<GpuEnvironment> environment;
         std::unique_ptr<EnvironmentBinding> binding;
-        uint32_t framesLeft = 0;  // once retired: frames to be recorded before it may go
+        uint32_t slotsToRecord = 0;  // once retired: a bit per frame slot to be recorded before it may go
     };
     void use(std::unique_ptr<GpuEnvironment> environment);
 

@@ -88,9 +88,11 @@ MemoryAllocation MemoryAllocator::allocateDedicated(uint32_t type, VkDeviceSize 
 MemoryBlock& MemoryAllocator::addBlock(uint32_t type, uint32_t poolIndex) {
     Pool& pool = pools_[poolIndex];
     const VkDeviceSize size = std::min(kFirstBlockSize << std::min<size_t>(pool.blocks.size(), 3), kLargestBlockSize);
-    void* mapped = nullptr;
-    VkDeviceMemory memory = allocateMemory(type, size, &mapped);
-    pool.blocks.push_back(std::make_unique<MemoryBlock>(MemoryBlock{memory, mapped, poolIndex, RangeAllocator(size)}));
+    // Whatever can throw comes before the memory, so that none leaks.
+    pool.blocks.reserve(pool.blocks.size() + 1);
+    auto block = std::make_unique<MemoryBlock>(MemoryBlock{VK_NULL_HANDLE, nullptr, poolIndex, RangeAllocator(size)});
+    block->memory = allocateMemory(type, size, &block->mapped);
+    pool.blocks.push_back(std::move(block));
     return *pool.blocks.back();
 }
 

@@ -20,7 +20,7 @@ class Context;
 
 class FramesInFlight {
 public:
-    // count >= 1.
+    // count: 1 to Renderer::kFramesInFlight (the slots Renderer::record has).
     explicit FramesInFlight(const Context& context, uint32_t count = Renderer::kFramesInFlight);
 
     uint32_t count() const { return uint32_t(slots_.size()); }

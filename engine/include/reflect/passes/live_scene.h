@@ -14,6 +14,7 @@
 #include "reflect/environment/environment_map.h"
 #include "reflect/scene/probe_sites.h"
 #include "reflect/upload/gpu_scene.h"
+#include "reflect/vulkan/resources.h"
 
 namespace engine {
 
@@ -29,7 +30,7 @@ public:
     LiveScene(const Context& context, GpuScene scene, const ProbeOptions& probes);
     // Without probes: every surface reflects the static environment.
     LiveScene(const Context& context, GpuScene scene);
-    ~LiveScene();
+    ~LiveScene();  // once the device no longer uses the scene
     LiveScene(const LiveScene&) = delete;
     LiveScene& operator=(const LiveScene&) = delete;
 
@@ -63,6 +64,7 @@ private:
     ProbeOptions options_;
     size_t probesLeftOut_ = 0;
     std::vector<ProbeSite> sites_;
+    DescriptorSetLayout probeLayout_;  // of the probes' sets, kept while they are
     std::vector<std::unique_ptr<EnvironmentProbe>> probes_;
     std::vector<std::unique_ptr<EnvironmentBinding>> bindings_;
     std::vector<int> probeOfInstance_;  // per mesh instance: its probe, or -1

@@ -42,7 +42,7 @@ public:
     static constexpr uint32_t kFramesInFlight = 2;
 
     Renderer(const Context& context, VkSampleCountFlagBits samples);
-    ~Renderer();
+    ~Renderer();  // once the device no longer uses what it made
 
     // The environment (background, reflections, ambient light) becomes this
     // equirectangular panorama instead of RenderSettings::sky's gradient.
@@ -55,9 +55,9 @@ public:
     void warmUp(LiveScene& scene);
 
     // Records one frame into `target`; frameSlot (< kFramesInFlight) picks the
-    // scene's uniforms, which the GPU must not be reading any more, and says
-    // that every frame recorded before the slot's last use has completed. On
-    // return the target's colour image is in TRANSFER_SRC_OPTIMAL.
+    // scene's uniforms. Once per slot per submission, and only when the
+    // slot's last frame, and so every earlier one, has completed. On return
+    // the target's colour image is in TRANSFER_SRC_OPTIMAL.
     void record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, LiveScene& scene,
                 const View& view, const RenderSettings& settings);
 

@@ -6,8 +6,9 @@
 // buffers or optimal-tiling images, never both, so that
 // bufferImageGranularity needs no thought; a large resource gets memory of
 // its own (kDedicatedAbove). Host-visible memory is mapped once, when it is
-// made. Thread-safe: a scene may upload while another thread makes the
-// device's other resources.
+// made. Allocating and freeing are thread-safe; submitting to the context's
+// one queue is not, so uploads from two threads at once need a lock of
+// their own.
 
 #include <array>
 #include <cstdint>
