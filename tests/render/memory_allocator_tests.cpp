@@ -89,15 +89,8 @@ TEST(MemoryAllocator, SmallBuffersAndImagesShareBlocksAndKeepTheirBytesApart) {
             const VkBufferCopy all{0, 0, bufferSize(i)};
             vkCmdCopyBuffer(cmd, sources[i].handle(), deviceCopies[i].handle(), 1, &all);
         }
-        VkMemoryBarrier2 copied{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-        copied.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        copied.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        copied.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        copied.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-        VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        dependency.memoryBarrierCount = 1;
-        dependency.pMemoryBarriers = &copied;
-        vkCmdPipelineBarrier2(cmd, &dependency);
+        engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                              VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
         for (uint32_t i = 0; i < kBuffers; ++i) {
             const VkBufferCopy all{0, 0, bufferSize(i)};
             vkCmdCopyBuffer(cmd, deviceCopies[i].handle(), results[i].handle(), 1, &all);

@@ -40,7 +40,6 @@ public:
     const GpuEnvironment& environment() const { return *current_.environment; }
     VkDescriptorSet set() const { return current_.binding->set(); }
     EnvironmentLight light() const { return {&current_.environment->irradiance(), scale_}; }
-    float scale() const { return scale_; }
 
 private:
     struct Bound {

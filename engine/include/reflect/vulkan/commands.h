@@ -44,4 +44,9 @@ void imageBarrier(VkCommandBuffer cmd, const ImageBarrier& barrier);
 // Copies into `buffer` become visible to the host once the submission completes.
 void copiedToHostBarrier(VkCommandBuffer cmd, VkBuffer buffer);
 
+// Every earlier `srcAccess` in `srcStage` is made visible to later `dstAccess`
+// in `dstStage`, for all resources.
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
 }  // namespace engine
