@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "environment.glsl"
 #include "frame.glsl"
+#include "pipeline_constants.glsl"
 #include "tonemap.glsl"
 
 layout(location = 0) in vec2 inNdc;
@@ -12,5 +13,5 @@ void main() {
     vec4 nearPoint = frame.inverseViewProjection * vec4(inNdc, 1.0, 1.0);
     vec4 midPoint = frame.inverseViewProjection * vec4(inNdc, 0.5, 1.0);
     vec3 direction = normalize(midPoint.xyz / midPoint.w - nearPoint.xyz / nearPoint.w);
-    outColor = vec4(displayTransform(environmentRadiance(direction, 0.0), frame.exposure, frame.tonemap), 1.0);
+    outColor = vec4(displayTransform(environmentRadiance(direction, 0.0), frame.exposure, pipelineTonemap), 1.0);
 }

@@ -7,19 +7,33 @@
 #include "lights.glsl"
 #include "material.glsl"
 #include "mesh_varyings.glsl"
+#include "pipeline_constants.glsl"
 #include "surface.glsl"
 #include "tonemap.glsl"
 
 layout(location = 0) out vec4 outColor;
 
-void main() {
-    // Interpolation shortens unit vectors: renormalise the frame.
-    mat3 worldFrame = mat3(normalize(vWorldTangent), normalize(vWorldBitangent), normalize(vWorldNormal));
-    bool backFace = material.doubleSided != 0 && !gl_FrontFacing;
-    Surface s = evaluateSurface(vUv0, vUv1, vColor, worldFrame, backFace);
+// The interpolated frame, made orthonormal again (interpolation shortens and
+// skews it), so that its transpose is its inverse.
+mat3 tangentFrame() {
+    vec3 n = normalize(vWorldNormal);
+    vec3 t = normalize(vWorldTangent.xyz - n * dot(n, vWorldTangent.xyz));
+    vec3 b = cross(n, t) * (vWorldTangent.w < 0.0 ? -1.0 : 1.0);
+    return mat3(t, b, n);
+}
 
-    if (material.alphaMode == kAlphaMask && s.baseColor.a < material.alphaCutoff) discard;
-    float alpha = material.alphaMode == kAlphaBlend ? clamp(s.baseColor.a, 0.0, 1.0) : 1.0;
+vec3 towardLight(Light light) {
+    return light.type == kLightDirectional ? -light.direction : light.position - vWorldPosition;
+}
+
+void main() {
+    mat3 worldFrame = tangentFrame();
+    mat3 toTangent = transpose(worldFrame);
+    bool backFace = material.doubleSided != 0 && !gl_FrontFacing;
+    Surface s = evaluateSurface(vUv.xy, vUv.zw, vColor, worldFrame, backFace);
+
+    if (pipelineAlphaMode == kAlphaMask && s.baseColor.a < material.alphaCutoff) discard;
+    float alpha = pipelineAlphaMode == kAlphaBlend ? clamp(s.baseColor.a, 0.0, 1.0) : 1.0;
 
     SurfacePoint sp;
     sp.diffuseColor = s.baseColor.rgb * (1.0 - s.metallic);
@@ -29,21 +43,22 @@ void main() {
 
     // Punctual lights, in the tangent frame.
     vec3 n = s.tangentNormal;
-    vec3 v = normalize(vViewTangentSpace);
+    vec3 toEye = frame.perspective != 0 ? frame.eye - vWorldPosition : -frame.forward;
+    vec3 v = normalize(toTangent * toEye);
     vec3 color = vec3(0.0);
     vec3 lambert = vec3(0.0);  // the diffuse term alone, for its debug view
     for (int i = 0; i < frame.lightCount; ++i) {
-        vec3 l = normalize(vLightTangentSpace[i]);
+        vec3 l = normalize(toTangent * towardLight(frame.lights[i]));
         vec3 radiance = incidentRadiance(frame.lights[i], vWorldPosition);
         color += shadePunctual(sp, n, v, l, radiance);
-        lambert += sp.diffuseColor / PI * radiance * max(dot(n, l), 0.0);
+        if (pipelineDebugView == kDebugDiffuse) lambert += sp.diffuseColor / PI * radiance * max(dot(n, l), 0.0);
     }
 
     // Environment light, looked up in world space: its irradiance for
     // diffuse; for specular, the environment along the reflected ray, from a
     // blurrier mip level the rougher the surface.
     vec3 nWorld = s.normal;
-    vec3 vWorld = normalize(worldFrame * v);  // v is in the front frame's coordinates
+    vec3 vWorld = worldFrame * v;  // v is in the front frame's coordinates
     float nDotV = clamp(dot(n, v), 1e-4, 1.0);
     vec3 r = reflect(-vWorld, nWorld);
     vec3 specularLight = environmentRadiance(r, s.roughness);
@@ -52,13 +67,13 @@ void main() {
     color += ambient * s.occlusion;
     color += s.emissive;
 
-    int debugView = frame.debugView;
-    if (debugView != kDebugNone) {
-        vec3 firstLight = frame.lightCount > 0 ? normalize(vLightTangentSpace[0]) : vec3(0.0);
-        vec3 debug = debugView == kDebugReflection ? displayTransform(specularLight, frame.exposure, frame.tonemap)
-                                                   : debugColor(debugView, s, vUv0, firstLight, lambert);
+    if (pipelineDebugView != kDebugNone) {
+        vec3 firstLight = frame.lightCount > 0 ? normalize(toTangent * towardLight(frame.lights[0])) : vec3(0.0);
+        vec3 debug = pipelineDebugView == kDebugReflection
+                         ? displayTransform(specularLight, frame.exposure, pipelineTonemap)
+                         : debugColor(pipelineDebugView, s, vUv.xy, firstLight, lambert);
         outColor = vec4(debug, 1.0);
         return;
     }
-    outColor = vec4(displayTransform(color, frame.exposure, frame.tonemap), alpha);
+    outColor = vec4(displayTransform(color, frame.exposure, pipelineTonemap), alpha);
 }

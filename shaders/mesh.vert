@@ -13,9 +13,9 @@ layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
 
 // A unit vector perpendicular to n, for surfaces without a tangent. The
-// light and view vectors are interpolated in each vertex's frame, so the
-// frame must turn smoothly across a surface: the horizontal direction around
-// world +Y does, except within a degree of straight up or down.
+// frame is interpolated, so it must turn smoothly across a surface: the
+// horizontal direction around world +Y does, except within a degree of
+// straight up or down.
 vec3 perpendicular(vec3 n) {
     vec3 t = cross(vec3(0, 1, 0), n);
     return dot(t, t) > 3e-4 ? normalize(t) : normalize(cross(n, vec3(0, 0, 1)));
@@ -34,23 +34,9 @@ void main() {
     t -= n * dot(n, t);
     t = inTangent.w != 0.0 && dot(t, t) > 1e-20 ? normalize(t) : perpendicular(n);
     float handedness = (inTangent.w < 0.0 ? -1.0 : 1.0) * draw.determinantSign;
-    vec3 b = cross(n, t) * handedness;
     vWorldNormal = n;
-    vWorldTangent = t;
-    vWorldBitangent = b;
-
-    // The inverse of an orthonormal frame is its transpose.
-    mat3 toTangent = transpose(mat3(t, b, n));
-    vec3 toEye = frame.perspective != 0 ? frame.eye - world.xyz : -frame.forward;
-    vViewTangentSpace = toTangent * toEye;
-    for (int i = 0; i < kMaxLights; ++i) {
-        Light light = frame.lights[i];
-        vec3 toLight = light.type == kLightDirectional ? -light.direction : light.position - world.xyz;
-        vLightTangentSpace[i] = i < frame.lightCount ? toTangent * toLight : vec3(0.0);
-    }
-
-    vUv0 = inUv0;
-    vUv1 = inUv1;
+    vWorldTangent = vec4(t, handedness);
+    vUv = vec4(inUv0, inUv1);
     vColor = inColor;
     gl_Position = frame.viewProjection * world;
 }

@@ -21,7 +21,9 @@ float visibilitySmithGgx(float nDotL, float nDotV, float alpha) {
 }
 
 vec3 fresnelSchlick(vec3 f0, float vDotH) {
-    return f0 + (1.0 - f0) * pow(clamp(1.0 - vDotH, 0.0, 1.0), 5.0);
+    float x = clamp(1.0 - vDotH, 0.0, 1.0);
+    float x2 = x * x;
+    return f0 + (1.0 - f0) * (x2 * x2 * x);  // pow() is exp2(log2()) on a CPU rasteriser
 }
 
 struct SurfacePoint {

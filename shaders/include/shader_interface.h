@@ -30,8 +30,7 @@ SHADER_CONSTANT(kMaterialTextureBinding, 1);  // the first of kTextureSlots cons
 SHADER_CONSTANT(kEnvironmentSet, 2);          // the one cube map a draw reflects
 SHADER_CONSTANT(kEnvironmentBinding, 0);
 
-// Punctual lights shaded per pass; each carries a tangent-space vector from
-// the vertex to the fragment shader. A scene's further lights are ignored.
+// Punctual lights shaded per pass; a scene's further lights are ignored.
 SHADER_CONSTANT(kMaxLights, 8);
 SHADER_CONSTANT(kLightDirectional, 0);
 SHADER_CONSTANT(kLightPoint, 1);
@@ -66,6 +65,12 @@ SHADER_CONSTANT(kAlphaOpaque, 0);
 SHADER_CONSTANT(kAlphaMask, 1);
 SHADER_CONSTANT(kAlphaBlend, 2);
 
+// Specialization constants of the scene pipelines: what would otherwise be
+// a branch in every fragment is decided when the pipeline is made.
+SHADER_CONSTANT(kSpecAlphaMode, 0);  // kAlpha*: opaque (no discard), mask or blend
+SHADER_CONSTANT(kSpecDebugView, 1);  // kDebug*
+SHADER_CONSTANT(kSpecTonemap, 2);    // kTonemap*
+
 // A material's texture slots, in binding order from kMaterialTextureBinding.
 SHADER_CONSTANT(kTexBaseColor, 0);
 SHADER_CONSTANT(kTexMetallicRoughness, 1);
@@ -98,10 +103,8 @@ struct FrameUniforms {
     vec4 irradianceSH[9];  // rgb: L2 spherical harmonics of the environment's irradiance / pi
     float irradianceScale;  // 0: the environment is off
     int lightCount;
-    int tonemap;    // kTonemap*
-    int debugView;  // kDebug*
     int normalMaps;  // 0: normal textures are ignored
-    int padding0, padding1, padding2;
+    int padding0, padding1, padding2, padding3, padding4;
     Light lights[kMaxLights];
 };
 
@@ -113,7 +116,7 @@ struct MaterialUniforms {
     float roughness;
     float normalScale;
     float occlusionStrength;
-    int alphaMode;  // kAlpha*
+    int padding0;
     int doubleSided;
     int textureMask;  // bit kTex* set: that texture is present
     int baseColorTexCoord;

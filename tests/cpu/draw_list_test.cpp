@@ -11,7 +11,7 @@
 namespace {
 
 // Unit cubes on the x axis at the given positions, seen from z = 5 looking
-// down -z: material 0 opaque, material 1 blended, material 2 opaque.
+// down -z: material 0 opaque, material 1 blended, material 2 alpha-masked.
 struct Row {
     engine::Scene scene;
     engine::View view = engine::viewLookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f);
@@ -22,6 +22,7 @@ Row cubesAt(const std::vector<std::pair<glm::vec3, int>>& cubes) {
     engine::Scene& s = row.scene;
     s.materials.resize(3);
     s.materials[1].alphaMode = engine::AlphaMode::Blend;
+    s.materials[2].alphaMode = engine::AlphaMode::Mask;
     for (const auto& [position, material] : cubes) {
         engine::Primitive primitive;
         primitive.indexCount = 36;
@@ -49,7 +50,7 @@ TEST(DrawList, LeavesOutWhatIsOutsideTheFrustumUnlessCullingIsOff) {
     EXPECT_EQ(instances(draw(row).opaque), (std::vector<uint32_t>{0}));
     engine::DrawPolicy everything;
     everything.cull = false;
-    EXPECT_EQ(instances(draw(row, everything).opaque), (std::vector<uint32_t>{0, 1, 2}));
+    EXPECT_EQ(instances(draw(row, everything).opaque), (std::vector<uint32_t>{1, 0, 2}));  // nearest first
 }
 
 TEST(DrawList, LeavesOutTheExcludedInstance) {
@@ -59,10 +60,14 @@ TEST(DrawList, LeavesOutTheExcludedInstance) {
     EXPECT_EQ(instances(draw(row, policy).opaque), (std::vector<uint32_t>{1}));
 }
 
-TEST(DrawList, GroupsOpaqueByMaterialAndSortsBlendedFarthestFirst) {
-    const Row row = cubesAt({{{-1, 0, 0}, 2}, {{0, 0, -3}, 1}, {{1, 0, 0}, 0}, {{0, 0, 1}, 1}, {{0, 1, 0}, 2}});
+// Opaque and masked surfaces nearest first, so that depth testing before
+// shading rejects what they hide; blended ones farthest first, for "over".
+TEST(DrawList, SortsOpaqueAndMaskedNearestFirstAndBlendedFarthestFirst) {
+    const Row row = cubesAt(
+        {{{-1, 0, -1}, 0}, {{0, 0, -3}, 1}, {{1, 0, 0}, 0}, {{0, 0, 1}, 1}, {{0, 1, -2}, 2}, {{0, -1, 0}, 2}});
     const engine::DrawList list = draw(row);
-    EXPECT_EQ(instances(list.opaque), (std::vector<uint32_t>{2, 0, 4}));  // material 0, then 2 in scene order
+    EXPECT_EQ(instances(list.opaque), (std::vector<uint32_t>{2, 0}));
+    EXPECT_EQ(instances(list.mask), (std::vector<uint32_t>{5, 4}));
     EXPECT_EQ(instances(list.blend), (std::vector<uint32_t>{1, 3}));
     EXPECT_GT(list.blend[0].depth, list.blend[1].depth);
     EXPECT_NEAR(list.blend[0].depth, 8.0f, 1e-4f);  // view-space distance of the centre
@@ -74,7 +79,8 @@ TEST(DrawList, WarmUpKeepsOnePrimitivePerMaterialEvenOutOfView) {
     warmUp.cull = false;
     warmUp.onePerMaterial = true;
     const engine::DrawList list = draw(row, warmUp);
-    EXPECT_EQ(instances(list.opaque), (std::vector<uint32_t>{0, 4}));
+    EXPECT_EQ(instances(list.opaque), (std::vector<uint32_t>{0}));
+    EXPECT_EQ(instances(list.mask), (std::vector<uint32_t>{4}));
     EXPECT_EQ(instances(list.blend), (std::vector<uint32_t>{2}));
 }
 

@@ -109,7 +109,7 @@ int run(const RenderOptions& options) {
     const std::unique_ptr<engine::LiveScene> liveScene =
         cli::uploadScene(context, std::move(scene), options.scene.anisotropy, options.scene.probes);
     const double uploadMs = millisecondsSince(t);
-    device.renderer->warmUp(*liveScene);
+    device.renderer->warmUp(*liveScene, options.scene.settings);
     const double warmMs = millisecondsSince(t);
 
     engine::Pixels pixels =

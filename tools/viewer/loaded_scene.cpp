@@ -22,7 +22,8 @@ engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLi
 }
 
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
-                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes) {
+                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes,
+                        const engine::RenderSettings& settings) {
     LoadedScene loaded;
     loaded.path = path;
     for (const engine::MeshInstance& instance : scene.meshInstances)
@@ -30,7 +31,7 @@ LoadedScene uploadScene(const engine::Context& context, engine::Renderer& render
             loaded.triangles += primitive.indexCount / 3;
     loaded.animated = !scene.animations.empty();
     loaded.live = cli::uploadScene(context, std::move(scene), anisotropy, probes);
-    renderer.warmUp(*loaded.live);
+    renderer.warmUp(*loaded.live, settings);
     return loaded;
 }
 

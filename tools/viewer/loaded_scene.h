@@ -10,6 +10,7 @@
 
 #include "reflect/passes/live_scene.h"
 #include "reflect/scene/probe_sites.h"
+#include "reflect/scene/render_settings.h"
 #include "reflect/scene/scene.h"
 
 namespace engine {
@@ -36,6 +37,7 @@ engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLi
 // The GPU half of opening (the CPU half is cli::readScene). The device must
 // be idle: warming up waits for it.
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
-                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes);
+                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes,
+                        const engine::RenderSettings& settings);
 
 }  // namespace viewer

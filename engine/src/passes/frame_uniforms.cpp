@@ -59,8 +59,6 @@ gpu::FrameUniforms frameUniforms(const Scene& scene, const View& view, const Vie
         u.lights[lightCount++] = packLight(key, world);
     }
     u.lightCount = int(lightCount);
-    u.tonemap = capture ? gpu::kTonemapCapture : int(settings.tonemap);
-    u.debugView = capture ? gpu::kDebugNone : int(settings.debugView);
     u.normalMaps = settings.normalMaps ? 1 : 0;
     return u;
 }

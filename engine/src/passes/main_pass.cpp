@@ -31,10 +31,18 @@ void beginAttachments(VkCommandBuffer cmd, const RenderTarget& target) {
 }  // namespace
 
 MainPass::MainPass(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkSampleCountFlagBits samples)
-    : pipelines_(createPassPipelines(device, layout, colorFormat, samples)) {}
+    : device_(device), layout_(layout), colorFormat_(colorFormat), samples_(samples) {}
+
+const PassPipelines& MainPass::pipelines(const RenderSettings& settings) {
+    const ShadingVariant variant{int32_t(settings.debugView), int32_t(settings.tonemap)};
+    auto found = pipelines_.find(variant);
+    if (found == pipelines_.end())
+        found = pipelines_.emplace(variant, createPassPipelines(device_, layout_, colorFormat_, samples_, variant)).first;
+    return found->second;
+}
 
 void MainPass::record(VkCommandBuffer cmd, const FrameInputs& frame, const RenderTarget& target, LiveScene& scene,
-                      bool probeReflections, const DrawPolicy& policy) const {
+                      bool probeReflections, const DrawPolicy& policy) {
     const View& view = *frame.view;
     scene.uniforms().write(frame.slot, PassUniforms::kMainPass,
                            frameUniforms(scene.scene(), view, view, *frame.settings, frame.environment, false));
@@ -43,7 +51,7 @@ void MainPass::record(VkCommandBuffer cmd, const FrameInputs& frame, const Rende
     beginAttachments(cmd, target);
     const bool msaa = target.samples() != VK_SAMPLE_COUNT_1_BIT;
     ScenePass pass{};
-    pass.pipelines = &pipelines_;
+    pass.pipelines = &pipelines(*frame.settings);
     pass.color = msaa ? target.multisampled().view() : target.color().view();
     pass.resolve = msaa ? target.color().view() : VK_NULL_HANDLE;
     pass.depth = target.depth().view();

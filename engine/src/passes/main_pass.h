@@ -1,6 +1,10 @@
 #pragma once
 // The main pass: the scene from the camera into a render target, multisampled
 // when the target is, resolved, and left ready to be read back or blitted.
+// Its pipelines are specialised for the debug view and display transform of
+// the settings, made the first time a combination is drawn.
+
+#include <map>
 
 #include <vulkan/vulkan.h>
 
@@ -17,10 +21,16 @@ public:
 
     // On return the target's colour image is in TRANSFER_SRC_OPTIMAL.
     void record(VkCommandBuffer cmd, const FrameInputs& frame, const RenderTarget& target, LiveScene& scene,
-                bool probeReflections, const DrawPolicy& policy) const;
+                bool probeReflections, const DrawPolicy& policy);
 
 private:
-    PassPipelines pipelines_;
+    const PassPipelines& pipelines(const RenderSettings& settings);
+
+    VkDevice device_;
+    VkPipelineLayout layout_;
+    VkFormat colorFormat_;
+    VkSampleCountFlagBits samples_;
+    std::map<ShadingVariant, PassPipelines> pipelines_;
 };
 
 }  // namespace engine

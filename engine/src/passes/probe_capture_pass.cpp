@@ -20,7 +20,8 @@ float probeNearPlane(const Bounds& sceneBounds) {
 }  // namespace
 
 ProbeCapturePass::ProbeCapturePass(VkDevice device, VkPipelineLayout layout)
-    : pipelines_(createPassPipelines(device, layout, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT)) {}
+    : pipelines_(createPassPipelines(device, layout, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT,
+                                     ShadingVariant{gpu::kDebugNone, gpu::kTonemapCapture})) {}
 
 void ProbeCapturePass::record(VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene, uint32_t probe,
                               const EnvironmentProbe& images, const glm::vec3& centre, int owner,

@@ -59,10 +59,9 @@ const ProbeCapturePass& Renderer::probePass() {
     return *probePass_;
 }
 
-void Renderer::warmUp(LiveScene& scene) {
+void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings) {
     RenderTarget target(context_, 8, 8, samples_);
     const View view = viewFramingBounds(scene.scene().bounds, 0.8f, 1.0f);
-    const RenderSettings settings;
     environment_->prepare(settings);
     const FrameInputs frame = frameInputs(0, view, settings);
     DrawPolicy policy;

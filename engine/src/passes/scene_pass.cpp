@@ -28,13 +28,6 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
     VkDescriptorSet boundEnvironment = frame.staticEnvironment;
 
     gpu::DrawConstants constants{};
-    constants.environmentScale = frame.environment.scale;
-    vkCmdPushConstants(cmd, frame.layout, kPushStages, 0, sizeof(constants), &constants);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->background.get());
-    vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
-    vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
-
     VkDeviceSize offset = 0;
     VkBuffer vertexBuffer = gpuScene.vertexBuffer();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
@@ -79,6 +72,21 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
     };
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->mesh.opaque.get());
     drawAll(draws.opaque);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->mesh.mask.get());
+    drawAll(draws.mask);
+
+    // The background only shades the pixels no surface covered.
+    if (boundEnvironment != frame.staticEnvironment) bindEnvironment(cmd, frame.layout, frame.staticEnvironment);
+    boundEnvironment = frame.staticEnvironment;
+    boundMaterial = -2;
+    constants = {};
+    constants.environmentScale = frame.environment.scale;
+    vkCmdPushConstants(cmd, frame.layout, kPushStages, 0, sizeof(constants), &constants);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->background.get());
+    vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
+    vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->mesh.blend.get());
     drawAll(draws.blend);
 }
@@ -86,7 +94,7 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
 }  // namespace
 
 PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
-                                  VkSampleCountFlagBits samples) {
+                                  VkSampleCountFlagBits samples, const ShadingVariant& variant) {
     ShaderModule vertexShader = createShaderModule(device, shaderCode(spirv_background_vert));
     ShaderModule fragmentShader = createShaderModule(device, shaderCode(spirv_background_frag));
     GraphicsPipelineDesc background;
@@ -96,9 +104,12 @@ PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFo
     background.colorFormat = colorFormat;
     background.depthFormat = kDepthFormat;
     background.samples = samples;
-    background.depthTest = false;
+    // At the far plane (depth 0, reversed), where the depth buffer is still clear.
+    background.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
     background.depthWrite = false;
-    return {createMeshPipelines(device, layout, colorFormat, kDepthFormat, samples), createGraphicsPipeline(device, background)};
+    background.fragmentConstants = specializationConstants(variant, gpu::kAlphaOpaque);
+    return {createMeshPipelines(device, layout, colorFormat, kDepthFormat, samples, variant),
+            createGraphicsPipeline(device, background)};
 }
 
 void recordScenePass(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass& pass, const DrawList& draws,
@@ -106,7 +117,7 @@ void recordScenePass(VkCommandBuffer cmd, const FrameInputs& frame, const SceneP
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     color.imageView = pass.color;
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the background covers every pixel
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // surfaces and background cover every pixel
     color.storeOp = pass.resolve ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
     if (pass.resolve) {
         color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;

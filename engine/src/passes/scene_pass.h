@@ -1,8 +1,8 @@
 #pragma once
 // One dynamic-rendering pass of the scene, as the probe captures and the main
-// pass both record it: the background over the whole target, then a draw
-// list's opaque and blended surfaces, each reflecting its probe or the static
-// environment.
+// pass both record it: a draw list's opaque and masked surfaces, then the
+// background at the far plane where they left pixels uncovered, then the
+// blended surfaces; each surface reflects its probe or the static environment.
 
 #include <cstdint>
 
@@ -24,7 +24,7 @@ struct PassPipelines {
     Pipeline background;
 };
 PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
-                                  VkSampleCountFlagBits samples);
+                                  VkSampleCountFlagBits samples, const ShadingVariant& variant);
 
 // What every pass of one frame shares.
 struct FrameInputs {

@@ -54,15 +54,20 @@ DrawList buildDrawList(const Scene& scene, const glm::mat4& viewProjection, cons
                 primitive.material >= 0 ? scene.materials[primitive.material] : scene.defaultMaterial;
             glm::vec3 center = glm::vec3(view * instance.world * glm::vec4(primitive.bounds.center(), 1.0f));
             DrawItem item{&primitive, uint32_t(i), -center.z};
-            (material.alphaMode == AlphaMode::Blend ? list.blend : list.opaque).push_back(item);
+            (material.alphaMode == AlphaMode::Blend  ? list.blend
+             : material.alphaMode == AlphaMode::Mask ? list.mask
+                                                     : list.opaque)
+                .push_back(item);
         }
     }
     if (policy.onePerMaterial) {
         keepOnePerMaterial(list.opaque);
+        keepOnePerMaterial(list.mask);
         keepOnePerMaterial(list.blend);
     }
-    std::stable_sort(list.opaque.begin(), list.opaque.end(),
-                     [](const DrawItem& a, const DrawItem& b) { return a.primitive->material < b.primitive->material; });
+    const auto nearer = [](const DrawItem& a, const DrawItem& b) { return a.depth < b.depth; };
+    std::stable_sort(list.opaque.begin(), list.opaque.end(), nearer);
+    std::stable_sort(list.mask.begin(), list.mask.end(), nearer);
     std::stable_sort(list.blend.begin(), list.blend.end(),
                      [](const DrawItem& a, const DrawItem& b) { return a.depth > b.depth; });
     return list;

@@ -1,7 +1,8 @@
 #pragma once
 // What one pass of the scene draws, chosen on the CPU: the primitives whose
-// bounds meet the view's frustum, opaque and masked ones grouped by material,
-// blended ones back to front.
+// bounds meet the view's frustum, opaque and masked ones front to back (so
+// that depth testing before shading rejects what is hidden), blended ones
+// back to front.
 
 #include <cstdint>
 #include <vector>
@@ -15,11 +16,12 @@ namespace engine {
 struct DrawItem {
     const Primitive* primitive;
     uint32_t instance;  // into Scene::meshInstances
-    float depth;        // view-space distance, for sorting blended surfaces
+    float depth;        // view-space distance of the bounds' centre, for sorting
 };
 
 struct DrawList {
-    std::vector<DrawItem> opaque;  // opaque and alpha-masked, by material
+    std::vector<DrawItem> opaque;  // nearest first
+    std::vector<DrawItem> mask;    // alpha-masked, nearest first
     std::vector<DrawItem> blend;   // farthest first
 };
 

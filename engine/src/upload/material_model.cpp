@@ -29,7 +29,6 @@ gpu::MaterialUniforms packMaterial(const Material& m) {
         u.uvTransform[2 * slot] = {t[0][0], t[1][0], t[2][0], 0.0f};
         u.uvTransform[2 * slot + 1] = {t[0][1], t[1][1], t[2][1], 0.0f};
     }
-    u.alphaMode = int(m.alphaMode);
     u.doubleSided = m.doubleSided ? 1 : 0;
     u.textureMask = mask;
     u.baseColorTexCoord = m.baseColorTexture.texCoord;
@@ -52,8 +51,13 @@ DescriptorSetLayout createMaterialSetLayout(VkDevice device) {
     return createDescriptorSetLayout(device, bindings);
 }
 
+std::vector<int32_t> specializationConstants(const ShadingVariant& variant, int32_t alphaMode) {
+    static_assert(gpu::kSpecAlphaMode == 0 && gpu::kSpecDebugView == 1 && gpu::kSpecTonemap == 2);
+    return {alphaMode, variant.debugView, variant.tonemap};
+}
+
 MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
-                                  VkSampleCountFlagBits samples) {
+                                  VkSampleCountFlagBits samples, const ShadingVariant& variant) {
     ShaderModule vertexShader = createShaderModule(device, shaderCode(spirv_mesh_vert));
     ShaderModule fragmentShader = createShaderModule(device, shaderCode(spirv_mesh_frag));
     GraphicsPipelineDesc mesh;
@@ -72,11 +76,16 @@ MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFo
     mesh.colorFormat = colorFormat;
     mesh.depthFormat = depthFormat;
     mesh.samples = samples;
+    mesh.fragmentConstants = specializationConstants(variant, gpu::kAlphaOpaque);
 
+    GraphicsPipelineDesc mask = mesh;
+    mask.fragmentConstants = specializationConstants(variant, gpu::kAlphaMask);
     GraphicsPipelineDesc blend = mesh;
     blend.depthWrite = false;
     blend.alphaBlend = true;
-    return {createGraphicsPipeline(device, mesh), createGraphicsPipeline(device, blend)};
+    blend.fragmentConstants = specializationConstants(variant, gpu::kAlphaBlend);
+    return {createGraphicsPipeline(device, mesh), createGraphicsPipeline(device, mask),
+            createGraphicsPipeline(device, blend)};
 }
 
 std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& m) {

@@ -22,13 +22,26 @@ class Context;
 // sets of any scene bind to the pipelines of any renderer.
 DescriptorSetLayout createMaterialSetLayout(VkDevice device);
 
-// Opaque and alpha-masked surfaces; blended surfaces ("over", no depth writes).
+// What a pass's pipelines are specialised for (shaders/include/pipeline_constants.glsl).
+struct ShadingVariant {
+    int32_t debugView = gpu::kDebugNone;
+    int32_t tonemap = gpu::kTonemapNeutral;
+    auto operator<=>(const ShadingVariant&) const = default;
+};
+
+// A pipeline per glTF alpha mode: opaque surfaces never discard, so the
+// rasteriser can test depth before shading; masked ones discard below their
+// cutoff; blended ones blend "over" without writing depth.
 struct MeshPipelines {
     Pipeline opaque;
+    Pipeline mask;
     Pipeline blend;
 };
 MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
-                                  VkSampleCountFlagBits samples);
+                                  VkSampleCountFlagBits samples, const ShadingVariant& variant);
+
+// The fragment specialization constants of `variant` for `alphaMode` (gpu::kAlpha*).
+std::vector<int32_t> specializationConstants(const ShadingVariant& variant, int32_t alphaMode);
 
 // A material's textures in slot order (gpu::kTex*), each with whether it
 // holds colour (sampled as sRGB) or data (linear).

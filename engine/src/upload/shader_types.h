@@ -39,13 +39,12 @@ static_assert(offsetof(Light, type) == 12 && offsetof(Light, direction) == 16 &&
 static_assert(offsetof(FrameUniforms, eye) == 256 && offsetof(FrameUniforms, perspective) == 268 &&
               offsetof(FrameUniforms, forward) == 272 && offsetof(FrameUniforms, exposure) == 284 &&
               offsetof(FrameUniforms, irradianceSH) == 288 && offsetof(FrameUniforms, irradianceScale) == 432 &&
-              offsetof(FrameUniforms, lightCount) == 436 && offsetof(FrameUniforms, tonemap) == 440 &&
-              offsetof(FrameUniforms, debugView) == 444 && offsetof(FrameUniforms, normalMaps) == 448 &&
+              offsetof(FrameUniforms, lightCount) == 436 && offsetof(FrameUniforms, normalMaps) == 440 &&
               offsetof(FrameUniforms, lights) == 464 && sizeof(FrameUniforms) == 464 + kMaxLights * 64);
 
 static_assert(offsetof(MaterialUniforms, emissive) == 16 && offsetof(MaterialUniforms, alphaCutoff) == 28 &&
               offsetof(MaterialUniforms, metallic) == 32 && offsetof(MaterialUniforms, occlusionStrength) == 44 &&
-              offsetof(MaterialUniforms, alphaMode) == 48 && offsetof(MaterialUniforms, textureMask) == 56 &&
+              offsetof(MaterialUniforms, doubleSided) == 52 && offsetof(MaterialUniforms, textureMask) == 56 &&
               offsetof(MaterialUniforms, baseColorTexCoord) == 60 &&
               offsetof(MaterialUniforms, emissiveTexCoord) == 76 && offsetof(MaterialUniforms, uvTransform) == 80 &&
               sizeof(MaterialUniforms) == 80 + 2 * kTextureSlots * 16);

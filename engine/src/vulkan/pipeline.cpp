@@ -25,6 +25,13 @@ Pipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& des
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = desc.fragmentShader;
     stages[1].pName = "main";
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t id = 0; id < desc.fragmentConstants.size(); ++id)
+        entries.push_back({id, uint32_t(id * sizeof(int32_t)), sizeof(int32_t)});
+    VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
+                                        desc.fragmentConstants.size() * sizeof(int32_t),
+                                        desc.fragmentConstants.data()};
+    if (!entries.empty()) stages[1].pSpecializationInfo = &specialization;
 
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertexInput.vertexBindingDescriptionCount = uint32_t(desc.vertexBindings.size());

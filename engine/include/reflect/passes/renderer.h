@@ -51,8 +51,8 @@ public:
     // lavapipe compiles shaders at their first draw, specialised for the
     // textures and samplers bound: draw every material once into tiny
     // targets (and through a tiny probe, when the scene has probes) so that
-    // the first real frame pays nothing. Waits for the device.
-    void warmUp(LiveScene& scene);
+    // the first real frame with `settings` pays nothing. Waits for the device.
+    void warmUp(LiveScene& scene, const RenderSettings& settings = {});
 
     // Records one frame into `target`; frameSlot (< kFramesInFlight) picks the
     // scene's uniforms. Once per slot per submission, and only when the

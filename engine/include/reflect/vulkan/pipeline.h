@@ -37,6 +37,9 @@ struct GraphicsPipelineDesc {
     bool depthWrite = true;
     VkCompareOp depthCompare = VK_COMPARE_OP_GREATER;  // reversed depth
     bool alphaBlend = false;                           // premultiplied-free "over" blending
+    // The fragment shader's 32-bit integer specialization constants, by
+    // constant_id: fragmentConstants[i] has id i.
+    std::vector<int32_t> fragmentConstants;
     // Viewport, scissor, cull mode and front face are always dynamic.
 };
 

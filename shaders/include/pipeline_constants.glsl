@@ -1,0 +1,13 @@
+// The specialization constants of the scene pipelines (their ids in
+// shader_interface.h): the alpha mode, debug view and display transform are
+// fixed per pipeline, so the compiler removes what a pipeline never runs.
+#ifndef PIPELINE_CONSTANTS_GLSL
+#define PIPELINE_CONSTANTS_GLSL
+
+#include "shader_interface.h"
+
+layout(constant_id = kSpecAlphaMode) const int pipelineAlphaMode = kAlphaOpaque;
+layout(constant_id = kSpecDebugView) const int pipelineDebugView = kDebugNone;
+layout(constant_id = kSpecTonemap) const int pipelineTonemap = kTonemapNeutral;
+
+#endif
