@@ -79,10 +79,16 @@ void GpuScene::uploadBuffersAndImages(const Context& context) {
                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
 
     // The images to upload: each scene image in each colour space it is used
-    // in, then a white texel that stands in for absent textures.
-    static const engine::Image white{"white", 1, 1, {255, 255, 255, 255}};
+    // in, then white, which stands in for absent textures, in both.
+    // lavapipe compiles a fragment shader for each combination of texture
+    // formats, mip-chain or not and power-of-two sizes or not that a draw
+    // binds: white is what a typical texture is in all three (2x2, two
+    // levels, the slot's format), so that materials without some texture
+    // share their shaders with those that have it.
+    static const engine::Image white{"white", 2, 2, std::vector<uint8_t>(2 * 2 * 4, 255)};
     std::vector<const engine::Image*> sources;
     for (const ImageKey& key : imageKeys_) sources.push_back(&scene_.images[key.image]);
+    sources.push_back(&white);
     sources.push_back(&white);
     std::vector<std::vector<MipLevel>> layouts;
     for (const engine::Image* image : sources) layouts.push_back(mipLayout(image->width, image->height));
@@ -113,7 +119,7 @@ void GpuScene::uploadBuffersAndImages(const Context& context) {
     for (size_t i = 0; i < sources.size(); ++i) {
         const size_t slot = (i + 1) % 2;
         commands[slot].wait();
-        const bool srgb = i < imageKeys_.size() && imageKeys_[i].srgb;
+        const bool srgb = i < imageKeys_.size() ? imageKeys_[i].srgb : i == imageKeys_.size() + 1;
         writeMipChain(sources[i]->rgba8.data(), srgb, layouts[i], static_cast<uint8_t*>(staging[slot].mapped()));
         // Decoded pixels are not needed once staged: freeing them now lets
         // the allocator hand their pages to the next images.
@@ -172,8 +178,10 @@ void GpuScene::createMaterials(const Context& context) {
         return SlotImage{images_[gpuImageFor(texture.image, srgb)].view(),
                          samplers_[texture.sampler >= 0 ? size_t(texture.sampler) : samplers_.size() - 1].get()};
     };
-    materialSets_ = std::make_unique<MaterialSets>(context, materials, imageOf,
-                                                   SlotImage{images_.back().view(), samplers_.back().get()});
+    auto white = [&](bool srgb) {
+        return SlotImage{images_[imageKeys_.size() + (srgb ? 1 : 0)].view(), samplers_.back().get()};
+    };
+    materialSets_ = std::make_unique<MaterialSets>(context, materials, imageOf, white);
 }
 
 VkDescriptorSet GpuScene::materialSet(int material) const {

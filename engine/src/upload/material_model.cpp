@@ -97,7 +97,7 @@ std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& m) {
 }
 
 MaterialSets::MaterialSets(const Context& context, std::span<const Material* const> materials, const ImageOf& imageOf,
-                           SlotImage fallback)
+                           const std::function<SlotImage(bool srgb)>& fallback)
     : layout_(createMaterialSetLayout(context.device())) {
     VkDevice device = context.device();
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
@@ -121,7 +121,8 @@ MaterialSets::MaterialSets(const Context& context, std::span<const Material* con
         const auto slots = slotTextures(*materials[i]);
         std::array<VkDescriptorImageInfo, gpu::kTextureSlots> imageInfos;
         for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
-            const SlotImage image = slots[slot].ref->present() ? imageOf(*slots[slot].ref, slots[slot].srgb) : fallback;
+            const SlotImage image = slots[slot].ref->present() ? imageOf(*slots[slot].ref, slots[slot].srgb)
+                                                                 : fallback(slots[slot].srgb);
             imageInfos[slot] = {image.sampler, image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         }
         std::array<VkWriteDescriptorSet, 2> writes{};

@@ -58,12 +58,12 @@ struct SlotImage {
 };
 
 // One descriptor set per material: its uniforms and its five textures, the
-// absent ones bound to `fallback` (a white texel).
+// absent ones bound to white: `fallback(srgb)` in the slot's colour space.
 class MaterialSets {
 public:
     using ImageOf = std::function<SlotImage(const TextureRef& texture, bool srgb)>;
     MaterialSets(const Context& context, std::span<const Material* const> materials, const ImageOf& imageOf,
-                 SlotImage fallback);
+                 const std::function<SlotImage(bool srgb)>& fallback);
 
     VkDescriptorSet set(size_t material) const { return sets_[material]; }
 

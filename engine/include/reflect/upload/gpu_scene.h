@@ -53,7 +53,7 @@ private:
     Buffer vertices_;
     Buffer indices_;
     std::vector<ImageKey> imageKeys_;   // what each of images_ holds
-    std::vector<GpuImage> images_;          // the last one is a 1x1 white fallback
+    std::vector<GpuImage> images_;          // then white, for absent textures: linear, then sRGB
     std::vector<GpuSampler> samplers_;      // scene samplers, then the glTF default sampler
     std::unique_ptr<MaterialSets> materialSets_;  // scene materials, then the default material
 };
