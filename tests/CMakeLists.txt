@@ -11,6 +11,7 @@ set(TEST_DEFINITIONS
   REFLECT_RENDER_TOOL="$<TARGET_FILE:reflect-render>"
   REFLECT_MAKE_SCENE_TOOL="$<TARGET_FILE:make_default_scene>"
   REFLECT_NORMALMAP_TOOL="$<TARGET_FILE:reflect-normalmap>"
+  REFLECT_FRAME_BENCHMARK_TOOL="$<TARGET_FILE:reflect-frame-benchmark>"
   REFLECT_BINARY_DIR="${CMAKE_BINARY_DIR}"
   REFLECT_CMAKE_COMMAND="${CMAKE_COMMAND}"
   REFLECT_CMAKE_GENERATOR="${CMAKE_GENERATOR}"
@@ -41,7 +42,7 @@ foreach(suite render cli)
   reflect_compile_options(${suite}_tests)
   gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
-add_dependencies(cli_tests reflect-render make_default_scene reflect-normalmap reflect-benchmark)
+add_dependencies(cli_tests reflect-render make_default_scene reflect-normalmap reflect-benchmark reflect-frame-benchmark)
 if(REFLECT_BUILD_VIEWER)
   add_dependencies(cli_tests reflect-viewer)
 endif()

@@ -30,6 +30,15 @@ reflect_compile_options(reflect-render)
 add_executable(reflect-benchmark benchmark/main.cpp)
 reflect_compile_options(reflect-benchmark)
 
+# The frame in one process, beside a minimal reference drawn in the same run.
+# A developer's tool, not installed: it looks for the shared assets beside
+# the source tree it was built from.
+file(GLOB FRAME_BENCHMARK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/frame_benchmark/*.cpp)
+add_executable(reflect-frame-benchmark ${FRAME_BENCHMARK_SOURCES})
+target_link_libraries(reflect-frame-benchmark PRIVATE engine tool_scene_opening)
+target_compile_definitions(reflect-frame-benchmark PRIVATE REFLECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+reflect_compile_options(reflect-frame-benchmark)
+
 add_executable(reflect-normalmap normalmap/main.cpp)
 target_link_libraries(reflect-normalmap PRIVATE engine_scene)
 reflect_compile_options(reflect-normalmap)

@@ -1,0 +1,90 @@
+#include "options.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace {
+
+// REFLECT_SHARED_ASSETS, else ../shared/assets beside the source tree, where
+// the tests look too. The program is a developer's tool, not installed, so
+// the source folder it was built from is where it looks.
+std::filesystem::path defaultAssets() {
+    if (const char* assets = std::getenv("REFLECT_SHARED_ASSETS"); assets && *assets) return assets;
+    return (std::filesystem::path(REFLECT_SOURCE_DIR) / ".." / "shared" / "assets").lexically_normal();
+}
+
+std::vector<std::string> parseSceneList(const std::string& option, const std::string& text) {
+    std::vector<std::string> wanted;
+    size_t start = 0;
+    while (start <= text.size()) {
+        const size_t comma = std::min(text.find(',', start), text.size());
+        const std::string name = text.substr(start, comma - start);
+        const auto& known = sceneNames();
+        if (std::find(known.begin(), known.end(), name) == known.end()) {
+            std::string names;
+            for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+            throw cli::UsageError(option + " expects scenes among " + names + ", not '" + name + "'");
+        }
+        wanted.push_back(name);
+        start = comma + 1;
+    }
+    // The fixed order, each scene once, whatever order the list gave.
+    std::vector<std::string> ordered;
+    for (const std::string& name : sceneNames())
+        if (std::find(wanted.begin(), wanted.end(), name) != wanted.end()) ordered.push_back(name);
+    return ordered;
+}
+
+}  // namespace
+
+const std::vector<std::string>& sceneNames() {
+    static const std::vector<std::string> names = {"default", "helmet", "mesh100k", "probes16"};
+    return names;
+}
+
+BenchmarkOptions parseOptions(int argc, char** argv) {
+    BenchmarkOptions o;
+    o.scenes = sceneNames();
+    o.assets = defaultAssets();
+    cli::forEachArgument(argc, argv, [&](const std::string& arg, const std::function<std::string()>& value) {
+        if (arg == "-h" || arg == "--help") o.help = true;
+        else if (arg == "--width") o.width = uint32_t(cli::parseInt(arg, value(), 16, 8192));
+        else if (arg == "--height") o.height = uint32_t(cli::parseInt(arg, value(), 16, 8192));
+        else if (arg == "--frames") o.frames = uint32_t(cli::parseInt(arg, value(), 1, 100000));
+        else if (arg == "--samples") o.samples = uint32_t(cli::parseInt(arg, value(), 1, 64));
+        else if (arg == "--scenes") o.scenes = parseSceneList(arg, value());
+        else if (arg == "--json") o.json = value();
+        else if (arg == "--images") o.images = value();
+        else if (arg == "--assets") o.assets = value();
+        else if (arg == "--validate") o.validate = true;
+        else return false;
+        return true;
+    });
+    return o;
+}
+
+const std::string& usageText() {
+    static const std::string text = R"(usage: reflect-frame-benchmark [--scenes a,b] [--frames N] [--width N --height N] [--json FILE]
+
+Renders each scene's frames in this one process, as reflect-render records
+them, and prints the median GPU time of each phase, the CPU time to record a
+frame, the frame from submission to fence, the time to the first frame and
+the memory, each beside a minimal reference drawn in the same run from the
+same draw lists (a constant colour; a naive shader with naive probe captures).
+
+  --scenes LIST          among default, helmet, mesh100k, probes16 (default: all;
+                         the helmet is skipped when the shared assets are absent)
+  --frames N             frames measured per scene (default 30)
+  --width N, --height N  frame size in pixels (default 1280x720)
+  --samples N            the renderer's multisampling (default 4; the reference
+                         draws one sample)
+  --json FILE            also write every figure to FILE as JSON
+  --images DIR           write each scene's last frame and its naive reference
+                         frame to DIR as PNG
+  --assets DIR           the shared assets folder (default: $REFLECT_SHARED_ASSETS,
+                         else ../shared/assets beside the source tree)
+  --validate             Vulkan validation on; exit 3 if it reported anything
+  -h, --help             this text
+)";
+    return text;
+}

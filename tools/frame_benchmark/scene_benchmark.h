@@ -1,0 +1,32 @@
+#pragma once
+// One scene's run: loaded, uploaded and warmed up, its first frame rendered
+// and read back as reflect-render does it, then frames recorded through
+// Renderer::record, each submitted and waited on a fence, interleaved with
+// the reference's frames so that both see the same machine load.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "figures.h"
+#include "reflect/scene/scene.h"
+
+namespace engine {
+class Context;
+}  // namespace engine
+
+struct BenchmarkScene {
+    std::string name;
+    std::function<engine::Scene()> load;
+    std::filesystem::path panorama;  // empty: the sky gradient
+};
+
+struct RunSettings {
+    uint32_t width = 0, height = 0;
+    uint32_t frames = 0;
+    uint32_t samples = 1;
+    std::filesystem::path images;  // empty: none written
+};
+
+SceneFigures benchmarkScene(const engine::Context& context, const BenchmarkScene& scene, const RunSettings& run);
