@@ -13,7 +13,7 @@ struct BenchmarkOptions {
     uint32_t height = 720;
     uint32_t frames = 30;
     uint32_t samples = 4;  // the renderer's, as the viewer and render construct it
-    std::vector<std::string> scenes;  // in the order of kSceneNames, each once
+    std::vector<std::string> scenes;  // in the order of sceneNames(), each once
     std::filesystem::path json;       // empty: no JSON
     std::filesystem::path images;     // empty: no images
     std::filesystem::path assets;     // the shared assets folder (the helmet and its panorama)
