@@ -173,6 +173,7 @@ void recordDraws(VkCommandBuffer cmd, const LiveScene& live, const DrawList& dra
     };
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, opaque);
     drawAll(draws.opaque);
+    drawAll(draws.mask);  // the same triangles, without the cutout
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blend);
     drawAll(draws.blend);
 }
