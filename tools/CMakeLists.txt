@@ -8,7 +8,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY $<1:${REFLECT_BUILD_BINDIR}>)
 # their data is, and what they say about their files and scenes. CPU only, so
 # that the viewer's tested core does without Vulkan.
 add_library(tool_common STATIC
-  common/cli_values.cpp common/scene_options.cpp common/scene_view.cpp common/data_files.cpp common/tool_io.cpp)
+  common/anti_aliasing.cpp common/cli_values.cpp common/scene_options.cpp common/scene_view.cpp common/data_files.cpp common/tool_io.cpp)
 target_include_directories(tool_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tool_common PUBLIC engine_scene)
 target_compile_definitions(tool_common PRIVATE REFLECT_DATA_FROM_BINDIR="${REFLECT_DATA_FROM_BINDIR}")

@@ -138,6 +138,16 @@ struct DrawConstants {
     float padding0;
 };
 
+// The post pass (post_aa.frag, downsample.frag): the main pass's image,
+// bound twice, and what the pass is asked to do.
+SHADER_CONSTANT(kPostSet, 0);
+SHADER_CONSTANT(kPostEncodedBinding, 0);  // as stored: sRGB-encoded values (a UNORM view)
+SHADER_CONSTANT(kPostLinearBinding, 1);   // decoded to linear light by the sampler (the sRGB view)
+
+struct PostConstants {
+    int supersampling;  // downsample.frag: scene texels along each side of an output pixel
+};
+
 #undef SHADER_CONSTANT
 #ifdef __cplusplus
 }  // namespace engine::gpu

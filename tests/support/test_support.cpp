@@ -54,8 +54,9 @@ FrameRenderer::FrameRenderer(const engine::Scene& scene, const RenderRequest& re
     engine::GpuScene gpuScene(context_, scene);
     scene_ = request.probes ? std::make_unique<engine::LiveScene>(context_, std::move(gpuScene), *request.probes)
                             : std::make_unique<engine::LiveScene>(context_, std::move(gpuScene));
-    renderer_->warmUp(*scene_);
-    target_ = std::make_unique<engine::RenderTarget>(context_, request.width, request.height, samples);
+    renderer_->warmUp(*scene_, request.post);
+    target_ = std::make_unique<engine::RenderTarget>(context_, request.width, request.height, samples, request.post,
+                                                     request.supersampling);
 }
 
 FrameRenderer::~FrameRenderer() {

@@ -32,6 +32,8 @@ struct RenderRequest {
     uint32_t width = 64;
     uint32_t height = 64;
     uint32_t samples = 1;  // analytic tests read pixel centres without resolve blur
+    engine::PostFilter post = engine::PostFilter::None;
+    uint32_t supersampling = 1;  // with PostFilter::Supersample
     engine::RenderSettings settings;
     std::optional<engine::Image> panorama;  // the environment instead of the sky gradient
     std::optional<engine::ProbeOptions> probes;  // live probes (none unless asked for)

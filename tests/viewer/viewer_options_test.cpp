@@ -66,7 +66,7 @@ TEST(ViewerOptions, SharedOptionsMeanWhatTheyMeanForRender) {
     EXPECT_EQ(o.scene.explicitCamera->target, glm::vec3(0, 1, 0));
     EXPECT_EQ(o.scene.explicitCamera->fovDegrees, 30.0f);
     EXPECT_EQ(o.scene.time, 1.5f);
-    EXPECT_EQ(o.scene.samples, 2u);
+    EXPECT_EQ(o.scene.antiAliasing, cli::AntiAliasing::Msaa2);
     EXPECT_EQ(o.scene.settings.debugView, engine::DebugView::Normal);
     EXPECT_EQ(o.scene.settings.tonemap, engine::Tonemap::Aces);
     EXPECT_EQ(o.scene.settings.exposure, -1.0f);

@@ -68,8 +68,8 @@ const std::vector<std::pair<std::string, engine::Tonemap>>& tonemapNames() {
 std::string nameOf(engine::DebugView view) { return lookUpName(debugViewNames(), view); }
 std::string nameOf(engine::Tonemap tonemap) { return lookUpName(tonemapNames(), tonemap); }
 
-const std::string& sceneOptionsUsage() {
-    static const std::string usage = std::string(R"(  --camera N             use the scene's camera N (default: its first camera;
+std::string sceneOptionsUsage(const std::string& antiAliasingLines) {
+    return std::string(R"(  --camera N             use the scene's camera N (default: its first camera;
                          scenes without one are framed automatically)
   --eye X,Y,Z            place the camera explicitly, looking at --target
   --target X,Y,Z         (default 0,0,0), with --up (default 0,1,0) and
@@ -80,7 +80,7 @@ const std::string& sceneOptionsUsage() {
                          (default: a sky gradient)
   --time SECONDS         pose the scene's animations at this time (each one
                          loops); without it, the rest pose
-  --samples N            multisampling: 1, 2, 4 or 8 (default 4)
+)" + antiAliasingLines + R"(  --samples N            the same as --aa msaaN (--samples 1: --aa none)
   --anisotropy N         anisotropic texture filtering, 1 to 16 (default 1)
   --tonemap MODE         neutral (default), aces or none
   --exposure EV          exposure in stops (default 0)
@@ -100,7 +100,6 @@ scene around them (without themselves) into a cube map every frame.
                          reports any warning or error
   --device N             use Vulkan device N (default: the best one)
 )";
-    return usage;
 }
 
 bool SceneOptionParser::parse(const std::string& arg, const std::function<std::string()>& value) {
@@ -126,10 +125,19 @@ bool SceneOptionParser::parse(const std::string& arg, const std::function<std::s
             throw UsageError("--fov must be between 0 and 180 degrees");
         cameraDetail_ = true;
     }
+    else if (arg == "--aa") {
+        o.antiAliasing = parseChoice(arg, value(), choiceMap(antiAliasingNames(), true));
+        aaGiven_ = true;
+    }
     else if (arg == "--samples") {
-        long s = parseInt(arg, value(), 1, 8);
-        if (s & (s - 1)) throw UsageError("--samples must be 1, 2, 4 or 8");
-        o.samples = uint32_t(s);
+        const std::string text = value();
+        if (text != "1" && text != "2" && text != "4" && text != "8")
+            throw UsageError("--samples must be 1, 2, 4 or 8, not '" + text + "'");
+        o.antiAliasing = text == "1" ? AntiAliasing::None
+                       : text == "2" ? AntiAliasing::Msaa2
+                       : text == "4" ? AntiAliasing::Msaa4
+                                     : AntiAliasing::Msaa8;
+        samplesGiven_ = true;
     }
     else if (arg == "--anisotropy") o.anisotropy = float(parseInt(arg, value(), 1, 16));
     else if (arg == "--tonemap") o.settings.tonemap = parseChoice(arg, value(), choiceMap(tonemapNames(), true));
@@ -157,6 +165,7 @@ bool SceneOptionParser::parse(const std::string& arg, const std::function<std::s
 }
 
 void SceneOptionParser::finish() {
+    if (aaGiven_ && samplesGiven_) throw UsageError("--aa and --samples exclude each other (--samples N is --aa msaaN)");
     if (cameraDetail_ && !explicitEye_) throw UsageError("--target, --up and --fov need --eye");
     if (explicitEye_ && options_.camera) throw UsageError("--camera and --eye exclude each other");
     if (explicitEye_) options_.explicitCamera = camera_;

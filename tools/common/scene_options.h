@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "common/anti_aliasing.h"
 #include "reflect/scene/probe_sites.h"
 #include "reflect/scene/render_settings.h"
 
@@ -32,7 +33,8 @@ struct SceneOptions {
     std::optional<int> camera;  // index among the scene's cameras
     std::optional<ExplicitCamera> explicitCamera;
     std::optional<float> time;  // seconds into the scene's animations; none: the rest pose
-    uint32_t samples = 4;
+    // Each tool sets its own default before parsing (render's is here).
+    AntiAliasing antiAliasing = AntiAliasing::Msaa4;
     float anisotropy = 1.0f;
     engine::RenderSettings settings;
     engine::ProbeOptions probes;
@@ -53,11 +55,13 @@ private:
     SceneOptions& options_;
     ExplicitCamera camera_;
     bool explicitEye_ = false, cameraDetail_ = false;
+    bool aaGiven_ = false, samplesGiven_ = false;
 };
 
 // The --help lines for the shared options (without --width/--height, whose
-// wording differs between an image and a window).
-const std::string& sceneOptionsUsage();
+// wording differs between an image and a window), with the tool's own
+// description of --aa (which modes it offers, its default and why).
+std::string sceneOptionsUsage(const std::string& antiAliasingLines);
 
 // Names as the command line and the viewer's overlay spell them.
 const std::vector<std::pair<std::string, engine::DebugView>>& debugViewNames();  // "none" first

@@ -73,6 +73,7 @@ int run(const RenderOptions& options) {
     struct Device {
         std::unique_ptr<engine::Context> context;
         VkSampleCountFlagBits samples;
+        engine::PostFilter post;
         std::unique_ptr<engine::Renderer> renderer;
         std::unique_ptr<engine::RenderTarget> target;
         double ms;
@@ -86,8 +87,13 @@ int run(const RenderOptions& options) {
         contextOptions.deviceIndex = options.scene.device;
         Device d;
         d.context = std::make_unique<engine::Context>(contextOptions);
-        d.samples = engine::supportedSampleCount(*d.context, options.scene.samples);
-        d.target = std::make_unique<engine::RenderTarget>(*d.context, options.scene.width, options.scene.height, d.samples);
+        const cli::AntiAliasingSetup aa = cli::setupOf(options.scene.antiAliasing);
+        d.samples = engine::supportedSampleCount(*d.context, aa.samples);
+        d.post = aa.fxaa ? engine::PostFilter::Fxaa
+               : aa.supersampling > 1 ? engine::PostFilter::Supersample
+                                      : engine::PostFilter::None;
+        d.target = std::make_unique<engine::RenderTarget>(*d.context, options.scene.width, options.scene.height,
+                                                          d.samples, d.post, aa.supersampling);
         d.renderer = std::make_unique<engine::Renderer>(*d.context, d.samples);
         if (!options.scene.environment.empty()) {
             d.renderer->setPanorama(engine::readRadianceImage(options.scene.environment));
@@ -109,7 +115,7 @@ int run(const RenderOptions& options) {
     const std::unique_ptr<engine::LiveScene> liveScene =
         cli::uploadScene(context, std::move(scene), options.scene.anisotropy, options.scene.probes);
     const double uploadMs = millisecondsSince(t);
-    device.renderer->warmUp(*liveScene);
+    device.renderer->warmUp(*liveScene, device.post);
     const double warmMs = millisecondsSince(t);
 
     engine::Pixels pixels =
@@ -126,11 +132,17 @@ int run(const RenderOptions& options) {
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     if (const std::optional<engine::FrameTimings> gpu = device.renderer->timings(0)) {
         if (gpu->probes > 0)
-            std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms (%.1f ms each), main pass %.1f ms\n", gpu->probes,
-                        liveScene->probeSize(), liveScene->probeSize(), gpu->probeMs,
-                        gpu->probeMs / gpu->probes, gpu->mainMs);
+            std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms (%.1f ms each), ", gpu->probes,
+                        liveScene->probeSize(), liveScene->probeSize(), gpu->probeMs, gpu->probeMs / gpu->probes);
         else
-            std::printf("  GPU: no probes, main pass %.1f ms\n", gpu->mainMs);
+            std::printf("  GPU: no probes, ");
+        // "NAME N ms" pairs, as reflect-benchmark reads them.
+        std::printf("main pass %.1f ms (%ux%u, %u sample(s)), ", gpu->mainMs, device.target->sceneWidth(),
+                    device.target->sceneHeight(), unsigned(device.samples));
+        if (device.post == engine::PostFilter::None) std::printf("no post pass\n");
+        else
+            std::printf("post pass: %s %.1f ms\n", device.post == engine::PostFilter::Fxaa ? "fxaa" : "downsample",
+                        gpu->postMs);
     }
     return cli::validationExitStatus(context, options.scene.validate, "reflect-render");
 }

@@ -25,7 +25,13 @@ the project's default scene.
   -o, --output FILE      image to write (default: the scene's name + .png);
                          the format follows the extension (.png, .jpg, .tif)
   --width N, --height N  output size in pixels (default 1280x720)
-)") + cli::sceneOptionsUsage() +
+)") + cli::sceneOptionsUsage(R"(  --aa MODE              anti-aliasing: none; fxaa (a post pass over the
+                         single-sampled frame); msaa2, msaa4, msaa8
+                         (multisampling); ssaa2, ssaa4 (supersampling: 2x2 or
+                         4x4 shaded samples per pixel, rendered at 2 or 4 times
+                         the width and height and box-filtered in linear
+                         light). Default msaa4: AA_DEFAULT_REASON
+)") +
                                     R"(
 Looking at what the probes saw:
   --dump-probe FILE      write the first probe's six faces as a labelled cross

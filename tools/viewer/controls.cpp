@@ -16,6 +16,7 @@ const std::vector<KeyBinding>& keyBindings() {
         {GLFW_KEY_B, false, Action::ToggleEnvironment, "B", "environment (background and its light) on/off"},
         {GLFW_KEY_G, false, Action::NextDebugView, "G", "next debug view"},
         {GLFW_KEY_G, true, Action::PreviousDebugView, "Shift+G", "previous debug view"},
+        {GLFW_KEY_X, false, Action::ToggleFxaa, "X", "FXAA on/off (after multisampling, if any)"},
         {GLFW_KEY_SPACE, false, Action::TogglePause, "Space", "pause / resume animation"},
         {GLFW_KEY_F12, false, Action::Screenshot, "F12 / P", "screenshot to viewer-N.png"},
         {GLFW_KEY_P, false, Action::Screenshot, nullptr, nullptr},

@@ -19,6 +19,7 @@ enum class Action {
     ToggleEnvironment,
     NextDebugView,
     PreviousDebugView,
+    ToggleFxaa,
     TogglePause,
     Screenshot,
     FrameScene,

@@ -30,7 +30,8 @@ LoadedScene uploadScene(const engine::Context& context, engine::Renderer& render
             loaded.triangles += primitive.indexCount / 3;
     loaded.animated = !scene.animations.empty();
     loaded.live = cli::uploadScene(context, std::move(scene), anisotropy, probes);
-    renderer.warmUp(*loaded.live);
+    // FXAA too, whether on or not: X turns it on at any time.
+    renderer.warmUp(*loaded.live, engine::PostFilter::Fxaa);
     return loaded;
 }
 

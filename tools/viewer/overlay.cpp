@@ -127,8 +127,8 @@ void Overlay::drawPanel(const OverlayModel& m) {
     ImGui::Text("probes: %u, %u texels a face%s", m.probes.count, m.probes.size,
                 m.settings->reflections ? "" : " (off)");
     if (m.probes.timings)
-        ImGui::Text("GPU: %u probe update(s) %.2f ms, main pass %.2f ms", m.probes.timings->probes,
-                    m.probes.timings->probeMs, m.probes.timings->mainMs);
+        ImGui::Text("GPU: %u probe update(s) %.2f ms, main pass %.2f ms, post pass %.2f ms", m.probes.timings->probes,
+                    m.probes.timings->probeMs, m.probes.timings->mainMs, m.probes.timings->postMs);
     else
         ImGui::TextDisabled("GPU times: none yet (or no timestamps on this device)");
 
@@ -147,6 +147,11 @@ void Overlay::drawPanel(const OverlayModel& m) {
     ImGui::Checkbox("environment (B)", &s.environment);
     ImGui::SameLine();
     ImGui::Checkbox("pause (Space)", m.paused);
+    ImGui::Checkbox("FXAA (X)", m.fxaa);
+    if (m.samples > 1) {
+        ImGui::SameLine();
+        ImGui::Text("after %ux multisampling", m.samples);
+    }
     ImGui::SetNextItemWidth(180.0f);
     choiceCombo("debug view (G)", s.debugView, cli::debugViewNames());
     ImGui::SetNextItemWidth(180.0f);

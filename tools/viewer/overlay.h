@@ -49,6 +49,8 @@ struct OverlayModel {
     // Changed through the panel.
     engine::RenderSettings* settings = nullptr;
     bool* paused = nullptr;
+    bool* fxaa = nullptr;
+    uint32_t samples = 1;  // the renderer's multisampling (fixed for the session)
 };
 
 class Overlay {

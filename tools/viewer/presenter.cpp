@@ -25,8 +25,9 @@ bool hasFeature(const engine::Context& context, VkFormat format, VkFormatFeature
 
 }  // namespace
 
-Presenter::Presenter(const engine::Context& context, Window& window, PresentMode mode, VkSampleCountFlagBits samples)
-    : context_(context), window_(window), samples_(samples),
+Presenter::Presenter(const engine::Context& context, Window& window, PresentMode mode, VkSampleCountFlagBits samples,
+                     engine::PostFilter filter)
+    : context_(context), window_(window), samples_(samples), filter_(filter),
       swapchain_(context, window.createSurface(context.instance()), mode), frames_(context, kFramesInFlight) {
     if (swapchain_.format() != engine::kColorFormat &&
         !(hasFeature(context, engine::kColorFormat, VK_FORMAT_FEATURE_BLIT_SRC_BIT) &&
@@ -110,11 +111,25 @@ bool Presenter::recreate() {
     }
     // After waiting for the device, no present still waits on these.
     while (rendered_.size() < swapchain_.imageCount()) rendered_.push_back(engine::createSemaphore(device));
-    for (Slot& slot : slots_)
-        slot.target = std::make_unique<engine::RenderTarget>(context_, extent.width, extent.height, samples_);
+    makeTargets();
     stale_ = false;
     ++recreations_;
     return true;
+}
+
+void Presenter::makeTargets() {
+    const VkExtent2D extent = swapchain_.extent();
+    for (Slot& slot : slots_)
+        slot.target = std::make_unique<engine::RenderTarget>(context_, extent.width, extent.height, samples_, filter_);
+}
+
+void Presenter::setPostFilter(engine::PostFilter filter) {
+    if (filter == filter_) return;
+    filter_ = filter;
+    if (stale_) return;  // the next swapchain's targets will have it
+    waitIdle();
+    for (Slot& slot : slots_) slot.target.reset();  // before the new ones: not both sets at once
+    makeTargets();
 }
 
 std::optional<Presenter::Frame> Presenter::begin() {

@@ -39,7 +39,8 @@ class Presenter {
 public:
     static constexpr uint32_t kFramesInFlight = engine::Renderer::kFramesInFlight;
 
-    Presenter(const engine::Context& context, Window& window, PresentMode mode, VkSampleCountFlagBits samples);
+    Presenter(const engine::Context& context, Window& window, PresentMode mode, VkSampleCountFlagBits samples,
+              engine::PostFilter filter);
     ~Presenter();  // waits for the device
     Presenter(const Presenter&) = delete;
     Presenter& operator=(const Presenter&) = delete;
@@ -63,6 +64,10 @@ public:
     // its images, the renderer's image (without the overlay).
     std::deque<engine::Pixels>& finishedReadbacks();
 
+    // The targets of the frames from now on filter with `filter` (None or
+    // Fxaa); a change waits for the device and makes them anew.
+    void setPostFilter(engine::PostFilter filter);
+
     VkRenderPass overlayRenderPass() const { return renderPass_.get(); }
     VkExtent2D extent() const { return swapchain_.extent(); }
     uint64_t recreations() const { return recreations_; }
@@ -77,10 +82,12 @@ private:
     bool recreate();
     void createRenderPass();
     void collectReadback(Slot& slot);
+    void makeTargets();
 
     const engine::Context& context_;
     Window& window_;
     VkSampleCountFlagBits samples_;
+    engine::PostFilter filter_;
     Swapchain swapchain_;
     RenderPass renderPass_;
     std::vector<Framebuffer> framebuffers_;  // per swapchain image

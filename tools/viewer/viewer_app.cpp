@@ -104,6 +104,7 @@ private:
     fs::path nextKeyScreenshot();
     void writeFinishedScreenshots();
     void printSummary() const;
+    engine::PostFilter postFilter() const { return fxaa_ ? engine::PostFilter::Fxaa : engine::PostFilter::None; }
 
     const ViewerOptions& options_;
     fs::path scenePath_;
@@ -121,6 +122,7 @@ private:
 
     engine::RenderSettings settings_;
     bool paused_ = false;
+    bool fxaa_ = false;
     bool showPanel_ = true, showHelp_ = false;
     double sceneTime_ = 0.0;
     std::optional<double> posedAt_;  // the time the scene was last posed at; none: never
@@ -131,7 +133,7 @@ private:
     uint32_t screenshotNumber_ = 0;  // the N of the last viewer-N.png taken or found there
     size_t scriptStepsDone_ = 0;     // a frame that is not drawn comes round again
 
-    FrameStats frameStats_, probeStats_, mainStats_;
+    FrameStats frameStats_, probeStats_, mainStats_, postStats_;
     uint64_t counted_ = 0;     // frames toward --frames (drawn, or not drawn: see run())
     uint64_t presented_ = 0;
     uint64_t memoryAtQuarter_ = 0;
@@ -142,7 +144,8 @@ Viewer::Viewer(const ViewerOptions& options)
       scenePath_(cli::scenePath(options.scene)),
       initialScene_(cli::readScene(checkedScreenshot(options, scenePath_))),
       window_(options.scene.width, options.scene.height, windowTitle(scenePath_)),
-      settings_(options.scene.settings), paused_(options.pause), showPanel_(options.overlay),
+      settings_(options.scene.settings), paused_(options.pause),
+      fxaa_(cli::setupOf(options.scene.antiAliasing).fxaa), showPanel_(options.overlay),
       sceneTime_(options.scene.time.value_or(0.0f)) {
     engine::ContextOptions contextOptions;
     contextOptions.instanceExtensions = Window::requiredInstanceExtensions();
@@ -150,10 +153,10 @@ Viewer::Viewer(const ViewerOptions& options)
     contextOptions.validation = options.scene.validate;
     contextOptions.deviceIndex = options.scene.device;
     context_ = std::make_unique<engine::Context>(contextOptions);
-    samples_ = engine::supportedSampleCount(*context_, options.scene.samples);
+    samples_ = engine::supportedSampleCount(*context_, cli::setupOf(options.scene.antiAliasing).samples);
     renderer_ = std::make_unique<engine::Renderer>(*context_, samples_);
     if (!options.scene.environment.empty()) renderer_->setPanorama(engine::readRadianceImage(options.scene.environment));
-    presenter_ = std::make_unique<Presenter>(*context_, window_, options.presentMode, samples_);
+    presenter_ = std::make_unique<Presenter>(*context_, window_, options.presentMode, samples_, postFilter());
     overlay_ = std::make_unique<Overlay>(*context_, window_, presenter_->overlayRenderPass(), Presenter::kFramesInFlight);
     scene_ = uploadScene(*context_, *renderer_, std::move(initialScene_), scenePath_, options.scene.anisotropy,
                          options.scene.probes);
@@ -220,6 +223,7 @@ void Viewer::act(Action action, float aspect) {
         case Action::ToggleEnvironment: settings_.environment = !settings_.environment; break;
         case Action::NextDebugView: stepDebugView(1); break;
         case Action::PreviousDebugView: stepDebugView(-1); break;
+        case Action::ToggleFxaa: fxaa_ = !fxaa_; break;
         case Action::TogglePause: paused_ = !paused_; break;
         case Action::Screenshot: screenshotKey_ = true; break;
         case Action::FrameScene: camera_.frameScene(scene, aspect); break;
@@ -276,6 +280,8 @@ OverlayModel Viewer::overlayModel(const ProbeStatus& probes, VkExtent2D size) {
     model.message = message_;
     model.settings = &settings_;
     model.paused = &paused_;
+    model.fxaa = &fxaa_;
+    model.samples = uint32_t(samples_);
     return model;
 }
 
@@ -361,6 +367,7 @@ int Viewer::run() {
         const float aspect = extent.height ? float(extent.width) / float(extent.height) : 1.0f;
         handleInput(float(seconds), aspect);
 
+        presenter_->setPostFilter(postFilter());  // X or the panel may have changed it
         std::optional<Presenter::Frame> frame = presenter_->begin();
         if (!frame) {
             // A new swapchain, or none for now: try again after a moment, not
@@ -383,6 +390,7 @@ int Viewer::run() {
         if (probes.timings && presented_ >= Presenter::kFramesInFlight) {
             probeStats_.add(probes.timings->probeMs);
             mainStats_.add(probes.timings->mainMs);
+            postStats_.add(probes.timings->postMs);
         }
 
         pose();
@@ -439,7 +447,8 @@ void Viewer::printSummary() const {
                 context_->deviceName().c_str(), nameOf(options_.presentMode), median,
                 median > 0.0 ? 1000.0 / median : 0.0);
     if (probeStats_.count() && mainStats_.count())
-        std::printf(", GPU median: probes %.2f ms, main pass %.2f ms", probeStats_.median(), mainStats_.median());
+        std::printf(", GPU median: probes %.2f ms, main pass %.2f ms, post pass %.2f ms", probeStats_.median(),
+                    mainStats_.median(), postStats_.median());
     std::printf(", %llu swapchain(s) made\n", (unsigned long long)presenter_->recreations());
 }
 

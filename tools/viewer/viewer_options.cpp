@@ -50,7 +50,13 @@ default scene; drop a .gltf or .glb file on the window to open it. Press H in
 the window for the keys.
 
   --width N, --height N  the window's client size (default 1280x720)
-)") + cli::sceneOptionsUsage() +
+)") + cli::sceneOptionsUsage(R"(  --aa MODE              anti-aliasing: fxaa (default: a post pass over the
+                         single-sampled frame, which costs a fraction of
+                         multisampling on a CPU device), none, msaa2, msaa4
+                         or msaa8 (multisampling); X in the window turns FXAA
+                         on and off. (ssaa2 and ssaa4 are reflect-render's,
+                         for stills.)
+)") +
                                    R"(
 The window, and runs without a person:
   --present-mode MODE    fifo (default), fifo-relaxed, mailbox or immediate
@@ -77,6 +83,7 @@ The window, and runs without a person:
 
 ViewerOptions parseViewerOptions(int argc, const char* const* argv) {
     ViewerOptions o;
+    o.scene.antiAliasing = cli::AntiAliasing::Fxaa;
     cli::SceneOptionParser shared(o.scene);
     cli::forEachArgument(argc, argv, [&](const std::string& arg, const std::function<std::string()>& value) {
         if (arg == "-h" || arg == "--help") o.help = true;
@@ -99,6 +106,9 @@ ViewerOptions parseViewerOptions(int argc, const char* const* argv) {
         return true;
     });
     shared.finish();
+    if (cli::forStillsOnly(o.scene.antiAliasing))
+        throw cli::UsageError("--aa " + cli::nameOf(o.scene.antiAliasing) +
+                              " is for stills (reflect-render); the viewer offers none, fxaa, msaa2, msaa4 and msaa8");
     return o;
 }
 

@@ -8,10 +8,11 @@
 namespace engine {
 namespace {
 
-// Earlier reads of the result (readback, blit) finish before it is written
-// again; the other attachments' contents are not kept between frames.
-void beginAttachments(VkCommandBuffer cmd, const RenderTarget& target) {
-    imageBarrier(cmd, {target.color().handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+// Earlier reads of the result (readback, blit, the post pass) finish before
+// it is written again; the other attachments' contents are not kept between
+// frames.
+void beginAttachments(VkCommandBuffer cmd, const RenderTarget& target, const GpuImage& result) {
+    imageBarrier(cmd, {result.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
                        VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT});
@@ -40,24 +41,33 @@ void MainPass::record(VkCommandBuffer cmd, const FrameInputs& frame, const Rende
                            frameUniforms(scene.scene(), view, view, *frame.settings, frame.environment, false));
     const DrawList draws = buildDrawList(scene.scene(), view.projection * view.view, view.view, policy);
 
-    beginAttachments(cmd, target);
+    // With a post filter, the main pass draws the scene image for it.
+    const bool filtered = target.postFilter() != PostFilter::None;
+    const GpuImage& result = filtered ? target.scene() : target.color();
+    beginAttachments(cmd, target, result);
     const bool msaa = target.samples() != VK_SAMPLE_COUNT_1_BIT;
     ScenePass pass{};
     pass.pipelines = &pipelines_;
-    pass.color = msaa ? target.multisampled().view() : target.color().view();
-    pass.resolve = msaa ? target.color().view() : VK_NULL_HANDLE;
+    pass.color = msaa ? target.multisampled().view() : result.view();
+    pass.resolve = msaa ? result.view() : VK_NULL_HANDLE;
     pass.depth = target.depth().view();
-    pass.width = target.width();
-    pass.height = target.height();
+    pass.width = target.sceneWidth();
+    pass.height = target.sceneHeight();
     pass.uniforms = PassUniforms::kMainPass;
     pass.mirrored = false;
     pass.probeReflections = probeReflections;
     recordScenePass(cmd, frame, pass, draws, scene);
 
-    imageBarrier(cmd, {target.color().handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                       VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                       VK_ACCESS_2_TRANSFER_READ_BIT});
+    if (filtered)
+        imageBarrier(cmd, {result.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    else
+        imageBarrier(cmd, {result.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                           VK_ACCESS_2_TRANSFER_READ_BIT});
 }
 
 }  // namespace engine

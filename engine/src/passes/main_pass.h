@@ -1,6 +1,7 @@
 #pragma once
 // The main pass: the scene from the camera into a render target, multisampled
-// when the target is, resolved, and left ready to be read back or blitted.
+// when the target is, resolved, and left ready to be read back or blitted
+// (or post-filtered).
 
 #include <vulkan/vulkan.h>
 
@@ -15,7 +16,8 @@ class MainPass {
 public:
     MainPass(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkSampleCountFlagBits samples);
 
-    // On return the target's colour image is in TRANSFER_SRC_OPTIMAL.
+    // On return the target's colour image is in TRANSFER_SRC_OPTIMAL; with a
+    // post filter, its scene image is in SHADER_READ_ONLY_OPTIMAL instead.
     void record(VkCommandBuffer cmd, const FrameInputs& frame, const RenderTarget& target, LiveScene& scene,
                 bool probeReflections, const DrawPolicy& policy) const;
 

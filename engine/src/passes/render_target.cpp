@@ -1,36 +1,81 @@
 #include "reflect/passes/render_target.h"
 
+#include <string>
+
 #include "reflect/base/error.h"
 #include "reflect/vulkan/context.h"
+#include "reflect/vulkan/object_creation.h"
 
 namespace engine {
+namespace {
 
-RenderTarget::RenderTarget(const Context& context, uint32_t width, uint32_t height, VkSampleCountFlagBits samples)
-    : width_(width), height_(height), samples_(samples) {
+ImageView bytesView(const Context& context, const GpuImage& image) {
+    VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    info.image = image.handle();
+    info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    info.format = kColorBytesFormat;
+    info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    return createImageView(context.device(), info);
+}
+
+}  // namespace
+
+RenderTarget::RenderTarget(const Context& context, uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
+                           PostFilter filter, uint32_t supersampling)
+    : width_(width), height_(height), samples_(samples), filter_(filter), supersampling_(supersampling) {
+    const bool supersampled = filter == PostFilter::Supersample;
+    if (supersampled ? supersampling < 2 || supersampling > 8 : supersampling != 1)
+        throw Error("supersampling " + std::to_string(supersampling) +
+                    (supersampled ? " is outside 2 to 8" : " needs PostFilter::Supersample"));
     const auto& limits = context.properties().limits;
-    if (width == 0 || height == 0 || width > limits.maxFramebufferWidth || height > limits.maxFramebufferHeight)
-        throw Error("output size " + std::to_string(width) + "x" + std::to_string(height) +
-                    " is outside what the device supports (1x1 to " + std::to_string(limits.maxFramebufferWidth) +
-                    "x" + std::to_string(limits.maxFramebufferHeight) + ")");
+    auto outside = [&](uint32_t w, uint32_t h) {
+        return w == 0 || h == 0 || w > limits.maxFramebufferWidth || h > limits.maxFramebufferHeight;
+    };
+    const std::string supported = " is outside what the device supports (1x1 to " +
+                                  std::to_string(limits.maxFramebufferWidth) + "x" +
+                                  std::to_string(limits.maxFramebufferHeight) + ")";
+    if (outside(width, height))
+        throw Error("output size " + std::to_string(width) + "x" + std::to_string(height) + supported);
+    // 64-bit: a large output times the factor must not wrap round into range.
+    const uint64_t sceneW = uint64_t(width) * supersampling, sceneH = uint64_t(height) * supersampling;
+    if (supersampled && (sceneW > limits.maxFramebufferWidth || sceneH > limits.maxFramebufferHeight))
+        throw Error("supersampled size " + std::to_string(sceneW) + "x" + std::to_string(sceneH) + " (" +
+                    std::to_string(supersampling) + " x " + std::to_string(width) + "x" + std::to_string(height) + ")" +
+                    supported);
 
+    // The post pass reads the scene image's bytes and writes encoded values
+    // into the colour image's: both take a second, unconverting view.
+    const bool post = filter != PostFilter::None;
     ImageDesc color;
     color.format = kColorFormat;
     color.width = width;
     color.height = height;
     color.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    color.mutableFormat = post;
     color_ = GpuImage(context, color);
 
+    ImageDesc scene = color;
+    scene.width = sceneWidth();
+    scene.height = sceneHeight();
+    scene.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    if (post) {
+        scene_ = GpuImage(context, scene);
+        sceneBytes_ = bytesView(context, scene_);
+        colorBytes_ = bytesView(context, color_);
+    }
+
     if (samples != VK_SAMPLE_COUNT_1_BIT) {
-        ImageDesc msaa = color;
+        ImageDesc msaa = scene;
         msaa.samples = samples;
+        msaa.mutableFormat = false;
         msaa.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
         msaaColor_ = GpuImage(context, msaa);
     }
 
     ImageDesc depth;
     depth.format = kDepthFormat;
-    depth.width = width;
-    depth.height = height;
+    depth.width = sceneWidth();
+    depth.height = sceneHeight();
     depth.samples = samples;
     depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;

@@ -5,6 +5,7 @@
 #include "passes/environment_binding.h"
 #include "passes/main_pass.h"
 #include "passes/pass_uniforms.h"
+#include "passes/post_aa_pass.h"
 #include "passes/probe_capture_pass.h"
 #include "passes/static_environment.h"
 #include "reflect/base/error.h"
@@ -22,8 +23,8 @@
 namespace engine {
 namespace {
 
-// Timestamps: frame start, probes done, main pass done.
-constexpr uint32_t kTimerMarks = 3;
+// Timestamps: frame start, probes done, main pass done, post pass done.
+constexpr uint32_t kTimerMarks = 4;
 
 }  // namespace
 
@@ -59,8 +60,14 @@ const ProbeCapturePass& Renderer::probePass() {
     return *probePass_;
 }
 
-void Renderer::warmUp(LiveScene& scene) {
-    RenderTarget target(context_, 8, 8, samples_);
+const PostAaPass& Renderer::postPass() {
+    if (!postPass_) postPass_ = std::make_unique<PostAaPass>(context_, kFramesInFlight);
+    return *postPass_;
+}
+
+void Renderer::warmUp(LiveScene& scene, PostFilter post) {
+    RenderTarget target(context_, 8, 8, samples_, post, post == PostFilter::Supersample ? 2 : 1);
+    const PostAaPass* postAa = post != PostFilter::None ? &postPass() : nullptr;
     const View view = viewFramingBounds(scene.scene().bounds, 0.8f, 1.0f);
     const RenderSettings settings;
     environment_->prepare(settings);
@@ -76,6 +83,7 @@ void Renderer::warmUp(LiveScene& scene) {
     commands.run([&](VkCommandBuffer cmd) {
         if (probes) probes->record(cmd, frame, scene, 0, *probe, view.eye, -1, policy);
         mainPass_->record(cmd, frame, target, scene, probe != nullptr, policy);
+        if (postAa) postAa->record(cmd, 0, target);
     });
 }
 
@@ -93,12 +101,14 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarge
     timer_->mark(cmd, frameSlot, 1);
     mainPass_->record(cmd, frame, target, scene, liveProbes, DrawPolicy{});
     timer_->mark(cmd, frameSlot, 2);
+    if (target.postFilter() != PostFilter::None) postPass().record(cmd, frameSlot, target);
+    timer_->mark(cmd, frameSlot, 3);
 }
 
 std::optional<FrameTimings> Renderer::timings(uint32_t frameSlot) const {
     std::optional<std::vector<double>> ms = timer_->intervals(frameSlot);
     if (!ms) return std::nullopt;
-    return FrameTimings{probesInSlot_[frameSlot], (*ms)[0], (*ms)[1]};
+    return FrameTimings{probesInSlot_[frameSlot], (*ms)[0], (*ms)[1], (*ms)[2]};
 }
 
 CubeFaces Renderer::readEnvironment() const {

@@ -54,4 +54,6 @@ static_assert(offsetof(DrawConstants, normalColumn0) == 64 && offsetof(DrawConst
               offsetof(DrawConstants, normalColumn1) == 80 && offsetof(DrawConstants, environmentScale) == 92 &&
               offsetof(DrawConstants, normalColumn2) == 96 && sizeof(DrawConstants) == 112);
 
+static_assert(sizeof(PostConstants) == 4);
+
 }  // namespace engine::gpu

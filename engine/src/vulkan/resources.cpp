@@ -60,7 +60,8 @@ GpuImage::GpuImage(const Context& context, const ImageDesc& desc)
     info.extent = {desc.width, desc.height, 1};
     info.mipLevels = desc.mipLevels;
     info.arrayLayers = desc.cube ? 6 : 1;
-    info.flags = desc.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
+    info.flags = (desc.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0) |
+                 (desc.mutableFormat ? VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT : 0);
     info.samples = desc.samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;

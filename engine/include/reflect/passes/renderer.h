@@ -5,7 +5,8 @@
 // passes each, into cube maps), then the main pass (background, opaque and
 // masked surfaces, then blended surfaces back to front), where each probe's
 // owner reflects its probe's capture and every other surface the static
-// environment.
+// environment; then, for targets with a post filter, the post pass (FXAA,
+// or supersampling's downsample).
 
 #include <array>
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include <vulkan/vulkan.h>
 
 #include "reflect/environment/environment_map.h"
+#include "reflect/passes/render_target.h"
 #include "reflect/scene/camera.h"
 #include "reflect/scene/render_settings.h"
 #include "reflect/vulkan/resources.h"
@@ -25,16 +27,19 @@ class Context;
 class GpuTimer;
 class LiveScene;
 class MainPass;
+class PostAaPass;
 class ProbeCapturePass;
 class RenderTarget;
 class StaticEnvironment;
 struct FrameInputs;
 
-// GPU time of one frame, split into the probe updates and the main pass.
+// GPU time of one frame, split into the probe updates, the main pass and
+// the post pass (0 without a post filter).
 struct FrameTimings {
     uint32_t probes = 0;  // probes updated in that frame
     double probeMs = 0.0;
     double mainMs = 0.0;
+    double postMs = 0.0;
 };
 
 class Renderer {
@@ -51,13 +56,15 @@ public:
     // lavapipe compiles shaders at their first draw, specialised for the
     // textures and samplers bound: draw every material once into tiny
     // targets (and through a tiny probe, when the scene has probes) so that
-    // the first real frame pays nothing. Waits for the device.
-    void warmUp(LiveScene& scene);
+    // the first real frame pays nothing; and the post pass for `post`'s
+    // targets. Waits for the device.
+    void warmUp(LiveScene& scene, PostFilter post = PostFilter::None);
 
     // Records one frame into `target`; frameSlot (< kFramesInFlight) picks the
     // scene's uniforms. Once per slot per submission, and only when the
     // slot's last frame, and so every earlier one, has completed. On return
-    // the target's colour image is in TRANSFER_SRC_OPTIMAL.
+    // the target's colour image is in TRANSFER_SRC_OPTIMAL. The target has
+    // the renderer's sample count.
     void record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, LiveScene& scene,
                 const View& view, const RenderSettings& settings);
 
@@ -71,6 +78,7 @@ public:
 private:
     FrameInputs frameInputs(uint32_t slot, const View& view, const RenderSettings& settings) const;
     const ProbeCapturePass& probePass();
+    const PostAaPass& postPass();
 
     const Context& context_;
     VkSampleCountFlagBits samples_;
@@ -80,6 +88,7 @@ private:
     PipelineLayout pipelineLayout_;
     std::unique_ptr<MainPass> mainPass_;
     std::unique_ptr<ProbeCapturePass> probePass_;  // made for the first scene with probes
+    std::unique_ptr<PostAaPass> postPass_;         // made for the first target with a post filter
     std::unique_ptr<StaticEnvironment> environment_;
     std::unique_ptr<GpuTimer> timer_;
     std::array<uint32_t, kFramesInFlight> probesInSlot_{};

@@ -87,6 +87,7 @@ struct ImageDesc {
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    bool mutableFormat = false;  // views of other formats of its class (an sRGB image read as UNORM) may be made
 };
 
 class GpuImage {

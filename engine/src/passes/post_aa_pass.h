@@ -1,0 +1,39 @@
+#pragma once
+// The post pass: the main pass's scene image into the target's colour image,
+// by FXAA (post_aa.frag) or by supersampling's box filter (downsample.frag),
+// as the target's PostFilter says. One full-screen triangle.
+
+#include <cstdint>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "reflect/vulkan/resources.h"
+
+namespace engine {
+
+class Context;
+class RenderTarget;
+
+class PostAaPass {
+public:
+    PostAaPass(const Context& context, uint32_t framesInFlight);
+
+    // The scene image must be in SHADER_READ_ONLY_OPTIMAL (as the main pass
+    // leaves it); on return the colour image is in TRANSFER_SRC_OPTIMAL.
+    // Rewrites frameSlot's descriptor set: only once the slot's last frame
+    // has completed.
+    void record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target) const;
+
+private:
+    VkDevice device_;
+    DescriptorSetLayout setLayout_;
+    PipelineLayout layout_;
+    GpuSampler sampler_;
+    DescriptorPool pool_;
+    std::vector<VkDescriptorSet> sets_;  // one per frame slot
+    Pipeline fxaa_;
+    Pipeline downsample_;
+};
+
+}  // namespace engine

@@ -1,0 +1,137 @@
+#version 460
+// Fast approximate anti-aliasing, after Timothy Lottes's FXAA 3.11 "quality"
+// algorithm as he described it: find pixels on a luma edge, tell which way
+// the edge runs, walk along it to both of its ends, and blend each pixel with
+// its neighbour across the edge by how far it lies from the nearer end (the
+// shorter the way to that end, the more of the edge's staircase it is).
+// Sub-pixel features (a lone bright texel) are softened by how much they
+// stand out from their neighbourhood.
+//
+// Colour space: edges are found in perceptual luma, computed from the stored
+// sRGB-encoded values (the UNORM view); the blend itself is a bilinear fetch
+// through the sRGB view, so it mixes linear light, as partial coverage does,
+// and the result is encoded here once, for the UNORM view of the target.
+// Pixels that are not on an edge are written exactly as stored.
+#extension GL_GOOGLE_include_directive : require
+#include "shader_interface.h"
+#include "srgb_encode.glsl"
+
+layout(set = kPostSet, binding = kPostEncodedBinding) uniform sampler2D sceneEncoded;
+layout(set = kPostSet, binding = kPostLinearBinding) uniform sampler2D sceneLinear;
+layout(location = 0) out vec4 outColor;
+
+// Local contrast that counts as an edge, relative to the brightest of the
+// five texels, and an absolute floor below which dark noise is left alone
+// (FXAA 3.11's "high quality" settings).
+const float kEdgeThreshold = 0.125;
+const float kEdgeThresholdMin = 0.0625;
+// How much of a sub-pixel feature's contrast is blended away (0 to 1).
+const float kSubpixelQuality = 0.75;
+// Steps along the edge in texels; the later, longer steps trade precision for
+// reach on long, shallow edges. Steps of 1.5 read two texels at once.
+const int kSearchSteps = 10;
+const float kStep[kSearchSteps] = float[](1.0, 1.5, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 4.0, 8.0);
+
+// Rec. 601 weights on encoded values: a perceptual luma, which is what edge
+// visibility follows.
+float luma(vec3 encoded) { return dot(encoded, vec3(0.299, 0.587, 0.114)); }
+
+ivec2 lastTexel;
+float lumaAt(ivec2 p) { return luma(texelFetch(sceneEncoded, clamp(p, ivec2(0), lastTexel), 0).rgb); }
+float lumaBetween(vec2 uv) { return luma(textureLod(sceneEncoded, uv, 0.0).rgb); }
+
+void main() {
+    const ivec2 size = textureSize(sceneEncoded, 0);
+    lastTexel = size - 1;
+    const vec2 texel = 1.0 / vec2(size);
+    const ivec2 p = ivec2(gl_FragCoord.xy);
+    const vec2 uv = gl_FragCoord.xy * texel;
+
+    const vec4 centre = texelFetch(sceneEncoded, p, 0);
+    const float lumaM = luma(centre.rgb);
+    const float lumaN = lumaAt(p + ivec2(0, -1));
+    const float lumaS = lumaAt(p + ivec2(0, 1));
+    const float lumaW = lumaAt(p + ivec2(-1, 0));
+    const float lumaE = lumaAt(p + ivec2(1, 0));
+    const float lumaMax = max(lumaM, max(max(lumaN, lumaS), max(lumaW, lumaE)));
+    const float lumaMin = min(lumaM, min(min(lumaN, lumaS), min(lumaW, lumaE)));
+    const float range = lumaMax - lumaMin;
+    if (range < max(kEdgeThresholdMin, lumaMax * kEdgeThreshold)) {
+        outColor = centre;
+        return;
+    }
+
+    const float lumaNW = lumaAt(p + ivec2(-1, -1));
+    const float lumaNE = lumaAt(p + ivec2(1, -1));
+    const float lumaSW = lumaAt(p + ivec2(-1, 1));
+    const float lumaSE = lumaAt(p + ivec2(1, 1));
+
+    // How far the centre stands out from a low-pass of its neighbourhood,
+    // relative to the local contrast: near 1 for a lone texel, near 0 on a
+    // straight edge.
+    const float lowPass = (2.0 * (lumaN + lumaS + lumaW + lumaE) + (lumaNW + lumaNE + lumaSW + lumaSE)) / 12.0;
+    const float standOut = smoothstep(0.0, 1.0, clamp(abs(lowPass - lumaM) / range, 0.0, 1.0));
+    const float subpixelBlend = standOut * standOut * kSubpixelQuality;
+
+    // Second differences across rows and across columns: the larger says
+    // whether the edge runs horizontally (luma changes from row to row).
+    const float acrossRows =
+        abs(lumaNW + lumaSW - 2.0 * lumaW) + 2.0 * abs(lumaN + lumaS - 2.0 * lumaM) + abs(lumaNE + lumaSE - 2.0 * lumaE);
+    const float acrossColumns =
+        abs(lumaNW + lumaNE - 2.0 * lumaN) + 2.0 * abs(lumaW + lumaE - 2.0 * lumaM) + abs(lumaSW + lumaSE - 2.0 * lumaS);
+    const bool horizontal = acrossRows >= acrossColumns;
+
+    // The neighbour across the edge is on the side of the steeper gradient.
+    const float lumaBefore = horizontal ? lumaN : lumaW;
+    const float lumaAfter = horizontal ? lumaS : lumaE;
+    const float gradientBefore = abs(lumaBefore - lumaM);
+    const float gradientAfter = abs(lumaAfter - lumaM);
+    const bool before = gradientBefore >= gradientAfter;
+    const float across = (horizontal ? texel.y : texel.x) * (before ? -1.0 : 1.0);
+    // Bilinear reads on the boundary between the two rows (or columns) see
+    // their average, which changes when either side of the edge ends.
+    const float lumaEdge = 0.5 * (lumaM + (before ? lumaBefore : lumaAfter));
+    const float endThreshold = 0.25 * max(gradientBefore, gradientAfter);
+
+    const vec2 acrossStep = horizontal ? vec2(0.0, across) : vec2(across, 0.0);
+    const vec2 along = horizontal ? vec2(texel.x, 0.0) : vec2(0.0, texel.y);
+    const vec2 onEdge = uv + 0.5 * acrossStep;
+
+    vec2 uvNegative = onEdge - along * kStep[0];
+    vec2 uvPositive = onEdge + along * kStep[0];
+    float endNegative = lumaBetween(uvNegative) - lumaEdge;
+    float endPositive = lumaBetween(uvPositive) - lumaEdge;
+    bool doneNegative = abs(endNegative) >= endThreshold;
+    bool donePositive = abs(endPositive) >= endThreshold;
+    for (int i = 1; i < kSearchSteps && !(doneNegative && donePositive); ++i) {
+        if (!doneNegative) {
+            uvNegative -= along * kStep[i];
+            endNegative = lumaBetween(uvNegative) - lumaEdge;
+            doneNegative = abs(endNegative) >= endThreshold;
+        }
+        if (!donePositive) {
+            uvPositive += along * kStep[i];
+            endPositive = lumaBetween(uvPositive) - lumaEdge;
+            donePositive = abs(endPositive) >= endThreshold;
+        }
+    }
+
+    const float distanceNegative = horizontal ? uv.x - uvNegative.x : uv.y - uvNegative.y;
+    const float distancePositive = horizontal ? uvPositive.x - uv.x : uvPositive.y - uv.y;
+    const bool negativeCloser = distanceNegative < distancePositive;
+    const float edgeLength = distanceNegative + distancePositive;
+    // Only the end where the edge steps toward this pixel's side (its luma
+    // moves away from the centre's) blends it; at the other end the
+    // staircase belongs to the neighbour.
+    const bool centreBelowEdge = lumaM < lumaEdge;
+    const bool stepsHere = ((negativeCloser ? endNegative : endPositive) < 0.0) != centreBelowEdge;
+    const float edgeBlend = stepsHere ? 0.5 - min(distanceNegative, distancePositive) / edgeLength : 0.0;
+
+    const float blend = max(edgeBlend, subpixelBlend);
+    if (blend <= 0.0) {
+        outColor = centre;
+        return;
+    }
+    const vec4 mixed = textureLod(sceneLinear, uv + blend * acrossStep, 0.0);
+    outColor = vec4(srgbEncode(mixed.rgb), centre.a);
+}
