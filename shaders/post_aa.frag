@@ -7,8 +7,9 @@
 // Sub-pixel features (a lone bright texel) are softened by how much they
 // stand out from their neighbourhood.
 //
-// Colour space: edges are found in perceptual luma, computed from the stored
-// sRGB-encoded values (the UNORM view); the blend itself is a bilinear fetch
+// Colour space: edges are found in a perceptual luma, the stored
+// sRGB-encoded green (the UNORM view; FXAA 3.11's green-as-luma, which lets
+// two gathers read the whole neighbourhood); the blend itself is a bilinear fetch
 // through the sRGB view, so it mixes linear light, as partial coverage does,
 // and the result is encoded here once, for the UNORM view of the target.
 // Pixels that are not on an edge are written exactly as stored.
@@ -27,14 +28,14 @@ const float kEdgeThreshold = 0.125;
 const float kEdgeThresholdMin = 0.0625;
 // How much of a sub-pixel feature's contrast is blended away (0 to 1).
 const float kSubpixelQuality = 0.75;
-// Steps along the edge in texels; the later, longer steps trade precision for
-// reach on long, shallow edges. Steps of 1.5 read two texels at once.
-const int kSearchSteps = 10;
-const float kStep[kSearchSteps] = float[](1.0, 1.5, 2.0, 2.0, 2.0, 2.0, 2.0, 2.0, 4.0, 8.0);
+// Steps along the edge in texels (FXAA 3.11's preset 12); the later, longer
+// steps trade precision for reach on long, shallow edges. Steps of 1.5 read
+// two texels at once.
+const int kSearchSteps = 5;
+const float kStep[kSearchSteps] = float[](1.0, 1.5, 2.0, 4.0, 12.0);
 
-// Rec. 601 weights on encoded values: a perceptual luma, which is what edge
-// visibility follows.
-float luma(vec3 encoded) { return dot(encoded, vec3(0.299, 0.587, 0.114)); }
+// Encoded green: most of perceived brightness, and what gathers read.
+float luma(vec3 encoded) { return encoded.g; }
 
 ivec2 lastTexel;
 float lumaAt(ivec2 p) { return luma(texelFetch(sceneEncoded, clamp(p, ivec2(0), lastTexel), 0).rgb); }
@@ -48,11 +49,16 @@ void main() {
     const vec2 uv = gl_FragCoord.xy * texel;
 
     const vec4 centre = texelFetch(sceneEncoded, p, 0);
+    // Two gathers read the 2x2 blocks that share the centre: toward the top
+    // left and toward the bottom right (x, y of each component: (0,1), (1,1),
+    // (1,0), (0,0) in its block).
+    const vec4 topLeft = textureGather(sceneEncoded, uv - 0.5 * texel, 1);
+    const vec4 bottomRight = textureGather(sceneEncoded, uv + 0.5 * texel, 1);
     const float lumaM = luma(centre.rgb);
-    const float lumaN = lumaAt(p + ivec2(0, -1));
-    const float lumaS = lumaAt(p + ivec2(0, 1));
-    const float lumaW = lumaAt(p + ivec2(-1, 0));
-    const float lumaE = lumaAt(p + ivec2(1, 0));
+    const float lumaN = topLeft.z;
+    const float lumaW = topLeft.x;
+    const float lumaE = bottomRight.z;
+    const float lumaS = bottomRight.x;
     const float lumaMax = max(lumaM, max(max(lumaN, lumaS), max(lumaW, lumaE)));
     const float lumaMin = min(lumaM, min(min(lumaN, lumaS), min(lumaW, lumaE)));
     const float range = lumaMax - lumaMin;
@@ -61,10 +67,10 @@ void main() {
         return;
     }
 
-    const float lumaNW = lumaAt(p + ivec2(-1, -1));
+    const float lumaNW = topLeft.w;
     const float lumaNE = lumaAt(p + ivec2(1, -1));
     const float lumaSW = lumaAt(p + ivec2(-1, 1));
-    const float lumaSE = lumaAt(p + ivec2(1, 1));
+    const float lumaSE = bottomRight.y;
 
     // How far the centre stands out from a low-pass of its neighbourhood,
     // relative to the local contrast: near 1 for a lone texel, near 0 on a

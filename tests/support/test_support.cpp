@@ -54,7 +54,7 @@ FrameRenderer::FrameRenderer(const engine::Scene& scene, const RenderRequest& re
     engine::GpuScene gpuScene(context_, scene);
     scene_ = request.probes ? std::make_unique<engine::LiveScene>(context_, std::move(gpuScene), *request.probes)
                             : std::make_unique<engine::LiveScene>(context_, std::move(gpuScene));
-    renderer_->warmUp(*scene_, request.post);
+    renderer_->warmUp(*scene_, {request.post, request.width, request.height, request.supersampling});
     target_ = std::make_unique<engine::RenderTarget>(context_, request.width, request.height, samples, request.post,
                                                      request.supersampling);
 }

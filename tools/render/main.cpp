@@ -115,7 +115,8 @@ int run(const RenderOptions& options) {
     const std::unique_ptr<engine::LiveScene> liveScene =
         cli::uploadScene(context, std::move(scene), options.scene.anisotropy, options.scene.probes);
     const double uploadMs = millisecondsSince(t);
-    device.renderer->warmUp(*liveScene, device.post);
+    device.renderer->warmUp(*liveScene, {device.post, options.scene.width, options.scene.height,
+                                         device.target->supersampling()});
     const double warmMs = millisecondsSince(t);
 
     engine::Pixels pixels =

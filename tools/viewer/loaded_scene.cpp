@@ -22,7 +22,8 @@ engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLi
 }
 
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
-                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes) {
+                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes,
+                        glm::uvec2 size) {
     LoadedScene loaded;
     loaded.path = path;
     for (const engine::MeshInstance& instance : scene.meshInstances)
@@ -30,8 +31,7 @@ LoadedScene uploadScene(const engine::Context& context, engine::Renderer& render
             loaded.triangles += primitive.indexCount / 3;
     loaded.animated = !scene.animations.empty();
     loaded.live = cli::uploadScene(context, std::move(scene), anisotropy, probes);
-    // FXAA too, whether on or not: X turns it on at any time.
-    renderer.warmUp(*loaded.live, engine::PostFilter::Fxaa);
+    renderer.warmUp(*loaded.live, {engine::PostFilter::Fxaa, std::max(size.x, 1u), std::max(size.y, 1u), 1});
     return loaded;
 }
 

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <glm/glm.hpp>
+
 #include "reflect/passes/live_scene.h"
 #include "reflect/scene/probe_sites.h"
 #include "reflect/scene/scene.h"
@@ -35,7 +37,10 @@ bool isGltfPath(const std::filesystem::path& path);
 engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLine);
 // The GPU half of opening (the CPU half is cli::readScene). The device must
 // be idle: warming up waits for it.
+// Warms FXAA for targets of `size` too, whether it is on or not: X turns it
+// on at any time.
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
-                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes);
+                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes,
+                        glm::uvec2 size);
 
 }  // namespace viewer

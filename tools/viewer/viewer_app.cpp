@@ -159,7 +159,7 @@ Viewer::Viewer(const ViewerOptions& options)
     presenter_ = std::make_unique<Presenter>(*context_, window_, options.presentMode, samples_, postFilter());
     overlay_ = std::make_unique<Overlay>(*context_, window_, presenter_->overlayRenderPass(), Presenter::kFramesInFlight);
     scene_ = uploadScene(*context_, *renderer_, std::move(initialScene_), scenePath_, options.scene.anisotropy,
-                         options.scene.probes);
+                         options.scene.probes, window_.framebufferSize());
     const glm::uvec2 size = window_.framebufferSize();
     camera_.reset(scene_.live->scene(), &options.scene, size.y ? float(size.x) / float(size.y) : 1.0f);
     // Paused without --time: the rest pose, as render shows without --time.
@@ -190,7 +190,7 @@ void Viewer::open(const fs::path& path, float aspect) {
     presenter_->waitIdle();  // frames in flight still draw the old scene
     try {
         LoadedScene next = uploadScene(*context_, *renderer_, std::move(scene), path, options_.scene.anisotropy,
-                                       probesForDroppedScene(options_.scene.probes));
+                                       probesForDroppedScene(options_.scene.probes), window_.framebufferSize());
         scene_ = std::move(next);
     } catch (const std::exception& e) {
         message_ = e.what();

@@ -65,9 +65,11 @@ const PostAaPass& Renderer::postPass() {
     return *postPass_;
 }
 
-void Renderer::warmUp(LiveScene& scene, PostFilter post) {
-    RenderTarget target(context_, 8, 8, samples_, post, post == PostFilter::Supersample ? 2 : 1);
-    const PostAaPass* postAa = post != PostFilter::None ? &postPass() : nullptr;
+void Renderer::warmUp(LiveScene& scene, const PostWarmUp& post) {
+    // A tiny target whose sides are powers of two where the real ones are.
+    auto side = [](uint32_t real) { return (real & (real - 1)) == 0 ? 8u : 6u; };
+    RenderTarget target(context_, side(post.width), side(post.height), samples_, post.filter, post.supersampling);
+    const PostAaPass* postAa = post.filter != PostFilter::None ? &postPass() : nullptr;
     const View view = viewFramingBounds(scene.scene().bounds, 0.8f, 1.0f);
     const RenderSettings settings;
     environment_->prepare(settings);

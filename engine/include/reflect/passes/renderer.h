@@ -33,6 +33,15 @@ class RenderTarget;
 class StaticEnvironment;
 struct FrameInputs;
 
+// The post pass that the targets to come will need, for warmUp: their
+// filter and size (lavapipe specialises shaders on whether the sides of the
+// images they read are powers of two).
+struct PostWarmUp {
+    PostFilter filter = PostFilter::None;
+    uint32_t width = 8, height = 8;
+    uint32_t supersampling = 1;
+};
+
 // GPU time of one frame, split into the probe updates, the main pass and
 // the post pass (0 without a post filter).
 struct FrameTimings {
@@ -56,9 +65,9 @@ public:
     // lavapipe compiles shaders at their first draw, specialised for the
     // textures and samplers bound: draw every material once into tiny
     // targets (and through a tiny probe, when the scene has probes) so that
-    // the first real frame pays nothing; and the post pass for `post`'s
-    // targets. Waits for the device.
-    void warmUp(LiveScene& scene, PostFilter post = PostFilter::None);
+    // the first real frame pays nothing; and the post pass that `post`
+    // describes. Waits for the device.
+    void warmUp(LiveScene& scene, const PostWarmUp& post = {});
 
     // Records one frame into `target`; frameSlot (< kFramesInFlight) picks the
     // scene's uniforms. Once per slot per submission, and only when the
