@@ -26,6 +26,22 @@ TEST(ViewerOptions, DefaultsAreAWindowOfTheDefaultSceneInFifo) {
     EXPECT_TRUE(o.scene.settings.normalMaps);
     EXPECT_TRUE(o.scene.settings.reflections);
     EXPECT_TRUE(o.scene.settings.environment);
+    EXPECT_EQ(o.scene.antiAliasing, cli::AntiAliasing::Fxaa);
+}
+
+TEST(ViewerOptions, AntiAliasingTakesTheWindowsModesAndSamplesAsTheirSynonym) {
+    EXPECT_EQ(parse({"--aa", "none"}).scene.antiAliasing, cli::AntiAliasing::None);
+    EXPECT_EQ(parse({"--aa", "msaa8"}).scene.antiAliasing, cli::AntiAliasing::Msaa8);
+    EXPECT_EQ(parse({"--samples", "1"}).scene.antiAliasing, cli::AntiAliasing::None);
+    EXPECT_EQ(parse({"--samples", "4"}).scene.antiAliasing, cli::AntiAliasing::Msaa4);
+    for (const char* stills : {"ssaa2", "ssaa4"}) {
+        try {
+            parse({"--aa", stills});
+            ADD_FAILURE() << stills << " accepted";
+        } catch (const cli::UsageError& e) {
+            EXPECT_NE(std::string(e.what()).find("is for stills (reflect-render)"), std::string::npos) << e.what();
+        }
+    }
 }
 
 TEST(ViewerOptions, TestingOptions) {
@@ -110,6 +126,7 @@ TEST(ViewerOptions, HelpListsTheViewersOwnAndTheSharedOptions) {
     for (const char* option : {"--frames", "--screenshot", "--present-mode", "--no-overlay", "--pause", "--script-resize",
                                "--report-memory", "--script-drop", "--script-key", "--eye", "--camera", "--time", "--debug", "--probe-size", "--validate"})
         EXPECT_NE(text.find(option), std::string::npos) << option;
+    EXPECT_NE(text.find("fxaa (default"), std::string::npos);
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(
 TEST(ViewerRun, ScreenshotMatchesTheRenderTool) {
     REQUIRE_XVFB();
     const fs::path dir = test::outputDir("viewer_screenshot");
-    const std::string common = " --width 320 --height 240 --time 0.75 --probe-size 64";
+    const std::string common = " --width 320 --height 240 --time 0.75 --probe-size 64 --aa fxaa";
     const test::ToolResult shown = test::runViewer("--frames 3 --pause --no-overlay --validate --screenshot " +
                                                    quoted(dir / "viewer.png") + common);
     ASSERT_EQ(shown.exitCode, 0) << shown.err;
@@ -49,6 +49,30 @@ TEST(ViewerRun, ScreenshotMatchesTheRenderTool) {
     ASSERT_TRUE(c.sizeMatches) << viewer.width << "x" << viewer.height;
     EXPECT_LE(c.differingFraction, 0.001) << "see " << dir;
     EXPECT_LE(c.meanDifference, 0.05) << "see " << dir;
+}
+
+// X turns FXAA on at run time (the frame targets are made anew): the last
+// frame is what render writes with --aa fxaa, not what it writes without.
+TEST(ViewerRun, XTurnsFxaaOnAtRunTime) {
+    REQUIRE_XVFB();
+    const fs::path dir = test::outputDir("viewer_fxaa_key");
+    const std::string common = " --width 320 --height 240 --time 0.75 --probe-size 64";
+    const test::ToolResult shown = test::runViewer("--aa none --frames 10 --pause --no-overlay --validate --script-key X "
+                                                   "--screenshot " + quoted(dir / "viewer.png") + common);
+    ASSERT_EQ(shown.exitCode, 0) << shown.err;
+    EXPECT_EQ(shown.err.find("validation"), std::string::npos) << shown.err;
+    for (const char* aa : {"fxaa", "none"}) {
+        const fs::path out = dir / (std::string(aa) + ".png");
+        const test::ToolResult rendered =
+            test::runTool(REFLECT_RENDER_TOOL, "-o " + quoted(out) + common + " --aa " + aa);
+        ASSERT_EQ(rendered.exitCode, 0) << rendered.err;
+    }
+    const engine::Pixels viewer = engine::readImage(dir / "viewer.png");
+    const test::ImageComparison withFxaa = test::compareImages(viewer, engine::readImage(dir / "fxaa.png"), 1, nullptr);
+    const test::ImageComparison without = test::compareImages(viewer, engine::readImage(dir / "none.png"), 1, nullptr);
+    ASSERT_TRUE(withFxaa.sizeMatches && without.sizeMatches);
+    EXPECT_LE(withFxaa.differingFraction, 0.001) << "see " << dir;
+    EXPECT_GT(without.differingFraction, 0.01) << "see " << dir;
 }
 
 // The overlay is part of what is presented, and so of the screenshot; the

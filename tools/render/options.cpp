@@ -30,7 +30,12 @@ the project's default scene.
                          (multisampling); ssaa2, ssaa4 (supersampling: 2x2 or
                          4x4 shaded samples per pixel, rendered at 2 or 4 times
                          the width and height and box-filtered in linear
-                         light). Default msaa4: AA_DEFAULT_REASON
+                         light). msaaN uses the most samples the device
+                         offers up to N (lavapipe: 1 or 4). Default msaa4: of
+                         the modes under 3x the single-sampled pass's cost, it
+                         comes closest to a 4x4-supersampled image (ssaa2 is
+                         closer, at 4-6x the cost; fxaa, the viewer's, adds
+                         10-40% but softens texture detail)
 )") +
                                     R"(
 Looking at what the probes saw:
