@@ -1,8 +1,9 @@
 #pragma once
 // The main pass: the scene from the camera into a render target, multisampled
-// when the target is, resolved, and left ready to be read back or blitted.
-// Its pipelines are specialised for the debug view and display transform of
-// the settings, made the first time a combination is drawn.
+// when the target is, resolved, and left ready to be read back or blitted
+// (or post-filtered). Its pipelines are specialised for the debug view and
+// display transform of the settings, made the first time a combination is
+// drawn.
 
 #include <map>
 
@@ -19,7 +20,8 @@ class MainPass {
 public:
     MainPass(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkSampleCountFlagBits samples);
 
-    // On return the target's colour image is in TRANSFER_SRC_OPTIMAL.
+    // On return the target's colour image is in TRANSFER_SRC_OPTIMAL; with a
+    // post filter, its scene image is in SHADER_READ_ONLY_OPTIMAL instead.
     void record(VkCommandBuffer cmd, const FrameInputs& frame, const RenderTarget& target, LiveScene& scene,
                 bool probeReflections, const DrawPolicy& policy);
 
