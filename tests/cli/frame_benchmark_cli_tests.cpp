@@ -72,7 +72,8 @@ TEST(FrameBenchmarkCli, EveryScenesFiguresReachTheJson) {
         const std::string figures = objectNamed(measured, scene);
         ASSERT_FALSE(figures.empty()) << document;
         for (const char* key : {"triangles", "probes", "probe_size", "cpu_record_ms", "frame_ms", "gpu_frame_ms",
-                                "gpu_probes_ms", "gpu_main_ms", "gpu_other_ms", "readback_ms", "gpu_readback_ms"})
+                                "gpu_probes_ms", "gpu_main_ms", "gpu_post_ms", "gpu_other_ms", "readback_ms",
+                                "gpu_readback_ms"})
             EXPECT_TRUE(hasNumber(figures, key)) << key << " in " << figures;
         const std::string firstFrame = objectNamed(figures, "first_frame");
         for (const char* key : {"total_ms", "load_ms", "renderer_ms", "upload_ms", "warm_ms", "render_ms"})

@@ -30,7 +30,8 @@ struct SceneFigures {
     double gpuFrameMs = 0.0;    // all the renderer recorded
     double gpuProbesMs = 0.0;   // FrameTimings::probeMs
     double gpuMainMs = 0.0;     // FrameTimings::mainMs
-    double gpuOtherMs = 0.0;    // the rest of the renderer's frame: post passes, where there are any
+    double gpuPostMs = 0.0;     // FrameTimings::postMs: the anti-aliasing post pass
+    double gpuOtherMs = 0.0;    // the rest of the renderer's frame
     double readbackMs = 0.0;    // its own submission, submit to fence
     double gpuReadbackMs = 0.0;
 

@@ -54,12 +54,15 @@ int run(const BenchmarkOptions& options) {
     engine::ContextOptions contextOptions;
     contextOptions.validation = options.validate;
     const engine::Context context(contextOptions);
+    const cli::AntiAliasingSetup antiAliasing = cli::setupOf(options.antiAliasing);
     RunInfo info{context.deviceName(), options.width, options.height, options.frames,
-                 uint32_t(engine::supportedSampleCount(context, options.samples))};
-    std::printf("reflect-frame-benchmark: %ux%u, %u frames per scene, %ux multisampling (the reference: 1x), on %s\n",
-                info.width, info.height, info.frames, info.samples, info.device.c_str());
+                 uint32_t(engine::supportedSampleCount(context, antiAliasing.samples)),
+                 cli::nameOf(options.antiAliasing)};
+    std::printf("reflect-frame-benchmark: %ux%u, %u frames per scene, --aa %s (%ux multisampling; the reference: 1x, "
+                "no post pass), on %s\n",
+                info.width, info.height, info.frames, info.antiAliasing.c_str(), info.samples, info.device.c_str());
 
-    RunSettings settings{options.width, options.height, options.frames, options.samples, options.images};
+    RunSettings settings{options.width, options.height, options.frames, antiAliasing, options.images};
     std::vector<SceneFigures> measured;
     SkippedScenes skipped;
     for (const std::string& name : options.scenes) {

@@ -51,7 +51,13 @@ BenchmarkOptions parseOptions(int argc, char** argv) {
         else if (arg == "--width") o.width = uint32_t(cli::parseInt(arg, value(), 16, 8192));
         else if (arg == "--height") o.height = uint32_t(cli::parseInt(arg, value(), 16, 8192));
         else if (arg == "--frames") o.frames = uint32_t(cli::parseInt(arg, value(), 1, 100000));
-        else if (arg == "--samples") o.samples = uint32_t(cli::parseInt(arg, value(), 1, 64));
+        else if (arg == "--aa") {
+            const std::string name = value();
+            const auto& names = cli::antiAliasingNames();
+            const auto found = std::find_if(names.begin(), names.end(), [&](const auto& n) { return n.first == name; });
+            if (found == names.end()) throw cli::UsageError("--aa: unknown mode '" + name + "' (see --help)");
+            o.antiAliasing = found->second;
+        }
         else if (arg == "--scenes") o.scenes = parseSceneList(arg, value());
         else if (arg == "--json") o.json = value();
         else if (arg == "--images") o.images = value();
@@ -76,8 +82,9 @@ same draw lists (a constant colour; a naive shader with naive probe captures).
                          the helmet is skipped when the shared assets are absent)
   --frames N             frames measured per scene (default 30)
   --width N, --height N  frame size in pixels (default 1280x720)
-  --samples N            the renderer's multisampling (default 4; the reference
-                         draws one sample)
+  --aa MODE              the renderer's anti-aliasing, as --aa of reflect-render
+                         (default fxaa, the viewer's; the reference draws one
+                         sample and no post pass)
   --json FILE            also write every figure to FILE as JSON
   --images DIR           write each scene's last frame and its naive reference
                          frame to DIR as PNG

@@ -6,13 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "common/anti_aliasing.h"
 #include "common/cli_values.h"
 
 struct BenchmarkOptions {
     uint32_t width = 1280;
     uint32_t height = 720;
     uint32_t frames = 30;
-    uint32_t samples = 4;  // the renderer's, as the viewer and render construct it
+    cli::AntiAliasing antiAliasing = cli::AntiAliasing::Fxaa;  // the viewer's default
     std::vector<std::string> scenes;  // in the order of sceneNames(), each once
     std::filesystem::path json;       // empty: no JSON
     std::filesystem::path images;     // empty: no images

@@ -86,6 +86,7 @@ std::string sceneJson(const SceneFigures& f, const std::string& indent) {
                     {"gpu_frame_ms", jsonNumber(f.gpuFrameMs)},
                     {"gpu_probes_ms", jsonNumber(f.gpuProbesMs)},
                     {"gpu_main_ms", jsonNumber(f.gpuMainMs)},
+                    {"gpu_post_ms", jsonNumber(f.gpuPostMs)},
                     {"gpu_other_ms", jsonNumber(f.gpuOtherMs)},
                     {"readback_ms", jsonNumber(f.readbackMs)},
                     {"gpu_readback_ms", jsonNumber(f.gpuReadbackMs)},
@@ -107,6 +108,7 @@ void printScene(FILE* to, const SceneFigures& f) {
     row(to, "probe captures (GPU)", f.gpuProbesMs, f.referenceCaptureMs, "naive captures", captureRatio(f));
     row(to, "main pass (GPU)", f.gpuMainMs, f.referenceNaiveMs, "naive shading", ratio(f.gpuMainMs, f.referenceNaiveMs));
     row(to, "", f.gpuMainMs, f.referenceConstantMs, "constant colour", ratio(f.gpuMainMs, f.referenceConstantMs));
+    std::fprintf(to, "  %-28s %10.2f\n", "post pass (GPU)", f.gpuPostMs);
     std::fprintf(to, "  %-28s %10.2f\n", "rest of the frame (GPU)", f.gpuOtherMs);
     row(to, "frame (GPU)", f.gpuFrameMs, f.referenceFrameGpuMs, "naive frame",
         ratio(f.gpuFrameMs, f.referenceFrameGpuMs));
@@ -141,6 +143,7 @@ void writeJson(const std::filesystem::path& path, const RunInfo& run, const std:
                                           {"height", std::to_string(run.height)},
                                           {"frames", std::to_string(run.frames)},
                                           {"samples", std::to_string(run.samples)},
+                                          {"anti_aliasing", jsonString(run.antiAliasing)},
                                           {"scenes", members(sceneMembers, "  ")},
                                           {"skipped", members(skippedMembers, "  ")}},
                                          "");

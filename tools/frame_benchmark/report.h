@@ -16,6 +16,7 @@ struct RunInfo {
     uint32_t width = 0, height = 0;
     uint32_t frames = 0;
     uint32_t samples = 1;  // the renderer's, as the device allows
+    std::string antiAliasing;  // --aa's name
 };
 
 // One scene's figures beside its reference, and their ratios.

@@ -50,7 +50,7 @@ size_t triangleCount(const engine::Scene& scene) {
 }
 
 struct Samples {
-    std::vector<double> cpuRecord, frame, gpuFrame, gpuProbes, gpuMain, gpuOther, readback, gpuReadback;
+    std::vector<double> cpuRecord, frame, gpuFrame, gpuProbes, gpuMain, gpuPost, gpuOther, readback, gpuReadback;
     std::vector<double> referenceConstant, referenceCapture, referenceNaive, referenceFrame;
 };
 
@@ -68,10 +68,14 @@ SceneFigures benchmarkScene(const engine::Context& context, const BenchmarkScene
     figures.loadMs = lap(mark);
     figures.triangles = triangleCount(scene);
 
-    const VkSampleCountFlagBits samples = engine::supportedSampleCount(context, run.samples);
+    const VkSampleCountFlagBits samples = engine::supportedSampleCount(context, run.antiAliasing.samples);
     engine::Renderer renderer(context, samples);
     if (!source.panorama.empty()) renderer.setPanorama(engine::readRadianceImage(source.panorama));
-    const engine::RenderTarget target(context, run.width, run.height, samples);
+    const engine::PostFilter filter = run.antiAliasing.fxaa                  ? engine::PostFilter::Fxaa
+                                      : run.antiAliasing.supersampling > 1 ? engine::PostFilter::Supersample
+                                                                           : engine::PostFilter::None;
+    const engine::RenderTarget target(context, run.width, run.height, samples, filter,
+                                      run.antiAliasing.supersampling);
     figures.rendererMs = lap(mark);
 
     const engine::View view = cli::chooseView(cli::SceneOptions{}, scene, float(run.width) / float(run.height));
@@ -79,9 +83,9 @@ SceneFigures benchmarkScene(const engine::Context& context, const BenchmarkScene
     figures.probes = live->probeCount();
     figures.probeSize = live->probeSize();
     figures.uploadMs = lap(mark);
-    renderer.warmUp(*live);
-    figures.warmMs = lap(mark);
     const engine::RenderSettings settings;
+    renderer.warmUp(*live, settings, {filter, run.width, run.height, run.antiAliasing.supersampling});
+    figures.warmMs = lap(mark);
     engine::renderToPixels(context, renderer, *live, target, view, settings);
     figures.renderMs = lap(mark);
     figures.firstFrameMs = millisecondsSince(start);
@@ -116,7 +120,8 @@ SceneFigures benchmarkScene(const engine::Context& context, const BenchmarkScene
         if (const std::optional<engine::FrameTimings> timings = renderer.timings(slot)) {
             s.gpuProbes.push_back(timings->probeMs);
             s.gpuMain.push_back(timings->mainMs);
-            s.gpuOther.push_back(gpuFrame - timings->probeMs - timings->mainMs);
+            s.gpuPost.push_back(timings->postMs);
+            s.gpuOther.push_back(gpuFrame - timings->probeMs - timings->mainMs - timings->postMs);
         }
 
         cmd = commands.begin();
@@ -154,6 +159,7 @@ SceneFigures benchmarkScene(const engine::Context& context, const BenchmarkScene
     figures.gpuFrameMs = median(s.gpuFrame);
     figures.gpuProbesMs = median(s.gpuProbes);
     figures.gpuMainMs = median(s.gpuMain);
+    figures.gpuPostMs = median(s.gpuPost);
     figures.gpuOtherMs = median(s.gpuOther);
     figures.readbackMs = median(s.readback);
     figures.gpuReadbackMs = median(s.gpuReadback);

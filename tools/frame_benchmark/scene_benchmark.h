@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 
+#include "common/anti_aliasing.h"
 #include "figures.h"
 #include "reflect/scene/scene.h"
 
@@ -25,7 +26,7 @@ struct BenchmarkScene {
 struct RunSettings {
     uint32_t width = 0, height = 0;
     uint32_t frames = 0;
-    uint32_t samples = 1;
+    cli::AntiAliasingSetup antiAliasing;
     std::filesystem::path images;  // empty: none written
 };
 
