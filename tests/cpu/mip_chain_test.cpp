@@ -1,5 +1,9 @@
 // Mip chains built on the CPU: layout, and box filtering in the right space.
 
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "reflect/image/mip_chain.h"
@@ -40,6 +44,25 @@ TEST(MipChain, OddSizesKeepEveryLevelInsideTheImage) {
     engine::writeMipChain(row, false, levels, chain.data());
     EXPECT_EQ(chain[levels[1].offset + 0], 30);
     EXPECT_EQ(chain[levels[1].offset + 3], 60);
+}
+
+TEST(MipChain, TailAloneIsTheChainBelowLevelZero) {
+    // What an upload stages level 0 and the tail separately relies on: the
+    // tail built from the pixels is byte for byte the chain's.
+    const uint32_t width = 37, height = 21;
+    std::vector<uint8_t> pixels(size_t(width) * height * 4);
+    uint32_t state = 12345;
+    for (uint8_t& byte : pixels) byte = uint8_t((state = state * 1664525u + 1013904223u) >> 24);
+    const auto levels = engine::mipLayout(width, height);
+    for (bool srgb : {false, true}) {
+        std::vector<uint8_t> chain(engine::mipChainBytes(levels));
+        engine::writeMipChain(pixels.data(), srgb, levels, chain.data());
+        std::vector<uint8_t> tail(engine::mipTailBytes(levels));
+        ASSERT_EQ(tail.size(), chain.size() - pixels.size());
+        engine::writeMipTail(pixels.data(), srgb, levels, tail.data());
+        EXPECT_TRUE(std::equal(tail.begin(), tail.end(), chain.begin() + long(levels[1].offset))) << "srgb " << srgb;
+    }
+    EXPECT_EQ(engine::mipTailBytes(engine::mipLayout(1, 1)), 0u);
 }
 
 }  // namespace

@@ -79,8 +79,20 @@ size_t mipChainBytes(const std::vector<MipLevel>& levels) {
 
 void writeMipChain(const uint8_t* pixels, bool srgb, const std::vector<MipLevel>& levels, uint8_t* destination) {
     std::memcpy(destination, pixels, size_t(levels[0].width) * levels[0].height * 4);
-    for (size_t i = 1; i < levels.size(); ++i)
-        downsample(destination + levels[i - 1].offset, levels[i - 1], destination + levels[i].offset, levels[i], srgb);
+    if (levels.size() > 1) writeMipTail(pixels, srgb, levels, destination + levels[1].offset);
+}
+
+size_t mipTailBytes(const std::vector<MipLevel>& levels) {
+    return levels.size() > 1 ? mipChainBytes(levels) - levels[1].offset : 0;
+}
+
+void writeMipTail(const uint8_t* pixels, bool srgb, const std::vector<MipLevel>& levels, uint8_t* below) {
+    if (levels.size() < 2) return;
+    const size_t base = levels[1].offset;
+    downsample(pixels, levels[0], below, levels[1], srgb);
+    for (size_t i = 2; i < levels.size(); ++i)
+        downsample(below + (levels[i - 1].offset - base), levels[i - 1], below + (levels[i].offset - base), levels[i],
+                   srgb);
 }
 
 }  // namespace engine

@@ -5,6 +5,7 @@
 #include <exception>
 #include <string_view>
 
+#include "base/heap.h"
 #include "load/animation_channels.h"
 #include "load/cameras_lights.h"
 #include "load/diagnostics.h"
@@ -51,6 +52,8 @@ Scene load(const std::filesystem::path& path, const LoadOptions& options, gltf::
     scene.images = images.wait(diag);
     gltf::convertHeightMaps(scene);
     scene.warnings = diag.takeWarnings();
+    // The decoders' buffers and the parsed document's go back to the system.
+    returnFreedMemory();
     return scene;
 }
 

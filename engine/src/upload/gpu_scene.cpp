@@ -1,14 +1,15 @@
 #include "reflect/upload/gpu_scene.h"
 
 #include <algorithm>
-#include <array>
 #include <cstring>
 
+#include "base/heap.h"
 #include "reflect/image/mip_chain.h"
 #include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
 #include "upload/material_model.h"
+#include "upload/staging_ring.h"
 
 namespace engine {
 namespace {
@@ -40,6 +41,42 @@ GpuSampler samplerFor(const Context& context, const engine::Sampler& s, float ma
     return createSampler(context.device(), info);
 }
 
+void stageBuffer(StagingRing& staging, const void* data, VkDeviceSize bytes, VkBuffer destination) {
+    for (VkDeviceSize done = 0; done < bytes;) {
+        const VkDeviceSize piece = std::min(bytes - done, staging.slotBytes());
+        const StagingRing::Piece room = staging.reserve(piece);
+        std::memcpy(room.data, static_cast<const uint8_t*>(data) + done, piece);
+        const VkBufferCopy copy{room.offset, done, piece};
+        vkCmdCopyBuffer(room.cmd, room.buffer, destination, 1, &copy);
+        done += piece;
+    }
+}
+
+// One mip level, in pieces of whole rows; the first piece of an image also
+// makes it a copy destination.
+void stageLevel(StagingRing& staging, const uint8_t* texels, const MipLevel& level, uint32_t mipLevel,
+                VkImage image, bool& first) {
+    const VkDeviceSize rowBytes = VkDeviceSize(level.width) * 4;
+    const uint32_t rowsPerPiece = uint32_t(std::min<VkDeviceSize>(staging.slotBytes() / rowBytes, level.height));
+    for (uint32_t row = 0; row < level.height; row += rowsPerPiece) {
+        const uint32_t rows = std::min(rowsPerPiece, level.height - row);
+        const StagingRing::Piece room = staging.reserve(rows * rowBytes);
+        std::memcpy(room.data, texels + row * rowBytes, rows * rowBytes);
+        if (first) {
+            imageBarrier(room.cmd, {image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                    VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                    VK_ACCESS_2_TRANSFER_WRITE_BIT});
+            first = false;
+        }
+        VkBufferImageCopy region{};
+        region.bufferOffset = room.offset;
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mipLevel, 0, 1};
+        region.imageOffset = {0, int32_t(row), 0};
+        region.imageExtent = {level.width, rows, 1};
+        vkCmdCopyBufferToImage(room.cmd, room.buffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    }
+}
+
 }  // namespace
 
 GpuScene::GpuScene(const Context& context, Scene scene, const GpuSceneOptions& options) : scene_(std::move(scene)) {
@@ -57,7 +94,7 @@ GpuScene::GpuScene(const Context& context, Scene scene, const GpuSceneOptions& o
     for (size_t i = 0; i < scene_.images.size(); ++i)
         if (std::none_of(imageKeys_.begin(), imageKeys_.end(), [&](const ImageKey& k) { return k.image == int(i); }))
             std::vector<uint8_t>().swap(scene_.images[i].rgba8);
-    uploadBuffersAndImages(context);
+    uploadBuffersAndImages(context, options.stagingSlotBytes);
     createSamplers(context, options);
     createMaterials(context);
 }
@@ -70,7 +107,7 @@ int GpuScene::gpuImageFor(int image, bool srgb) const {
     return int(it - imageKeys_.begin());
 }
 
-void GpuScene::uploadBuffersAndImages(const Context& context) {
+void GpuScene::uploadBuffersAndImages(const Context& context, VkDeviceSize stagingSlotBytes) {
     const VkDeviceSize vertexBytes = scene_.vertices.size() * sizeof(Vertex);
     const VkDeviceSize indexBytes = scene_.indices.size() * sizeof(uint32_t);
     vertices_ = Buffer(context, std::max<VkDeviceSize>(vertexBytes, 4),
@@ -85,77 +122,63 @@ void GpuScene::uploadBuffersAndImages(const Context& context) {
     for (const ImageKey& key : imageKeys_) sources.push_back(&scene_.images[key.image]);
     sources.push_back(&white);
     std::vector<std::vector<MipLevel>> layouts;
-    for (const engine::Image* image : sources) layouts.push_back(mipLayout(image->width, image->height));
+    size_t largestTail = 0;
+    uint32_t widest = 1;
+    for (const engine::Image* image : sources) {
+        layouts.push_back(mipLayout(image->width, image->height));
+        largestTail = std::max(largestTail, mipTailBytes(layouts.back()));
+        widest = std::max(widest, image->width);
+    }
 
-    // Two staging buffers, each as large as the largest single upload, take
-    // turns: the CPU builds one image's mip chain while the device copies
-    // the previous one. First touches of fresh memory are expensive (page
-    // faults), so two reused buffers beat one that holds everything.
-    VkDeviceSize largest = vertexBytes + indexBytes;
-    for (const auto& layout : layouts) largest = std::max<VkDeviceSize>(largest, mipChainBytes(layout));
-    std::array<Buffer, 2> staging;
-    std::array<OneShotCommands, 2> commands{OneShotCommands(context), OneShotCommands(context)};
-    for (Buffer& buffer : staging) buffer = Buffer(context, largest, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    // Pieces are whole rows, so a slot holds at least the widest one.
+    StagingRing staging(context, std::max<VkDeviceSize>(stagingSlotBytes, VkDeviceSize(widest) * 4));
+    stagingBytes_ = 2 * staging.slotBytes();
+    stageBuffer(staging, scene_.vertices.data(), vertexBytes, vertices_.handle());
+    stageBuffer(staging, scene_.indices.data(), indexBytes, indices_.handle());
+    memoryBarrier(staging.commands(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
+                  VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT);
 
-    auto* bytes = static_cast<uint8_t*>(staging[0].mapped());
-    std::memcpy(bytes, scene_.vertices.data(), vertexBytes);
-    std::memcpy(bytes + vertexBytes, scene_.indices.data(), indexBytes);
-    commands[0].submit([&](VkCommandBuffer cmd) {
-        VkBufferCopy vertexCopy{0, 0, vertexBytes};
-        if (vertexBytes) vkCmdCopyBuffer(cmd, staging[0].handle(), vertices_.handle(), 1, &vertexCopy);
-        VkBufferCopy indexCopy{vertexBytes, 0, indexBytes};
-        if (indexBytes) vkCmdCopyBuffer(cmd, staging[0].handle(), indices_.handle(), 1, &indexCopy);
-        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
-                      VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT);
-    });
-
+    // The levels below level 0 are built from the decoded pixels into host
+    // memory of their own (reused from image to image), which the CPU reads
+    // back as it filters: staging memory may be write-combined.
+    std::vector<uint8_t> tail(largestTail);
     for (size_t i = 0; i < sources.size(); ++i) {
-        const size_t slot = (i + 1) % 2;
-        commands[slot].wait();
+        const std::vector<MipLevel>& levels = layouts[i];
         const bool srgb = i < imageKeys_.size() && imageKeys_[i].srgb;
-        writeMipChain(sources[i]->rgba8.data(), srgb, layouts[i], static_cast<uint8_t*>(staging[slot].mapped()));
-        // Decoded pixels are not needed once staged: freeing them now lets
-        // the allocator hand their pages to the next images.
+        ImageDesc desc;
+        desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+        desc.width = levels[0].width;
+        desc.height = levels[0].height;
+        desc.mipLevels = uint32_t(levels.size());
+        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        images_.emplace_back(context, desc);
+        const VkImage image = images_.back().handle();
+
+        writeMipTail(sources[i]->rgba8.data(), srgb, levels, tail.data());
+        bool first = true;
+        stageLevel(staging, sources[i]->rgba8.data(), levels[0], 0, image, first);
+        // Decoded pixels are not needed once level 0 is staged: freeing them
+        // now lets the next images' memory take their pages.
         if (i < imageKeys_.size()) {
             const int sceneImage = imageKeys_[i].image;
             bool usedLater = std::any_of(imageKeys_.begin() + long(i) + 1, imageKeys_.end(),
                                          [&](const ImageKey& k) { return k.image == sceneImage; });
             if (!usedLater) std::vector<uint8_t>().swap(scene_.images[sceneImage].rgba8);
         }
-
-        ImageDesc desc;
-        desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
-        desc.width = layouts[i][0].width;
-        desc.height = layouts[i][0].height;
-        desc.mipLevels = uint32_t(layouts[i].size());
-        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-        images_.emplace_back(context, desc);
-        const GpuImage& image = images_.back();
-
-        commands[slot].submit([&](VkCommandBuffer cmd) {
-            imageBarrier(cmd, {image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
-                               VK_ACCESS_2_TRANSFER_WRITE_BIT});
-            std::vector<VkBufferImageCopy> regions;
-            for (uint32_t level = 0; level < desc.mipLevels; ++level) {
-                const MipLevel& m = layouts[i][level];
-                VkBufferImageCopy region{};
-                region.bufferOffset = m.offset;
-                region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-                region.imageExtent = {m.width, m.height, 1};
-                regions.push_back(region);
-            }
-            vkCmdCopyBufferToImage(cmd, staging[slot].handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                   uint32_t(regions.size()), regions.data());
-            imageBarrier(cmd, {image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                               VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-        });
+        for (uint32_t level = 1; level < levels.size(); ++level)
+            stageLevel(staging, tail.data() + (levels[level].offset - levels[1].offset), levels[level], level, image,
+                       first);
+        imageBarrier(staging.commands(),
+                     {image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
     }
-    commands[0].wait();
-    commands[1].wait();
+    staging.finish();
+    // The decoded pixels and the staging buffers are gone: on lavapipe,
+    // where device memory comes from the heap, the heap's free pages go back
+    // now rather than at exit.
+    returnFreedMemory();
 }
 
 void GpuScene::createSamplers(const Context& context, const GpuSceneOptions& options) {

@@ -22,4 +22,10 @@ size_t mipChainBytes(const std::vector<MipLevel>& levels);
 // filter, averaged in linear light when `srgb`) at the layout's offsets.
 void writeMipChain(const uint8_t* pixels, bool srgb, const std::vector<MipLevel>& levels, uint8_t* destination);
 
+// The levels below level 0 alone, as writeMipChain makes them, packed from
+// `below` on (level i at levels[i].offset - levels[1].offset); nothing for
+// a 1x1 image. Level 0 can then be staged from `pixels` piece by piece.
+size_t mipTailBytes(const std::vector<MipLevel>& levels);
+void writeMipTail(const uint8_t* pixels, bool srgb, const std::vector<MipLevel>& levels, uint8_t* below);
+
 }  // namespace engine

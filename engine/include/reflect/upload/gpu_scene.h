@@ -20,6 +20,9 @@ class MaterialSets;
 
 struct GpuSceneOptions {
     float maxAnisotropy = 1.0f;  // 1: trilinear only
+    // Uploads go through two staging buffers of this size (at least one row
+    // of the widest texture) that take turns, whatever the scene's size.
+    VkDeviceSize stagingSlotBytes = VkDeviceSize(8) << 20;
 };
 
 class GpuScene {
@@ -38,13 +41,16 @@ public:
     // meshes, materials and textures on the GPU may not.
     Scene& scene() { return scene_; }
 
+    // The staging memory the upload held, both buffers together.
+    VkDeviceSize stagingBytes() const { return stagingBytes_; }
+
 private:
     struct ImageKey {
         int image;
         bool srgb;
         bool operator==(const ImageKey&) const = default;
     };
-    void uploadBuffersAndImages(const Context& context);
+    void uploadBuffersAndImages(const Context& context, VkDeviceSize stagingSlotBytes);
     void createSamplers(const Context& context, const GpuSceneOptions& options);
     void createMaterials(const Context& context);
     int gpuImageFor(int image, bool srgb) const;
@@ -56,6 +62,7 @@ private:
     std::vector<GpuImage> images_;          // the last one is a 1x1 white fallback
     std::vector<GpuSampler> samplers_;      // scene samplers, then the glTF default sampler
     std::unique_ptr<MaterialSets> materialSets_;  // scene materials, then the default material
+    VkDeviceSize stagingBytes_ = 0;
 };
 
 }  // namespace engine
