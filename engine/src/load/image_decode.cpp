@@ -44,21 +44,23 @@ std::string oiioError(const std::string& message) {
 }  // namespace
 
 Image decodeImage(const EncodedImage& encoded, const ImageHeader& header) {
-    // OpenImageIO picks its reader from the name's extension and reads the
-    // bytes through the proxy, which must outlive the ImageInput.
+    // The reader is made by format name and opened once on the bytes,
+    // through the proxy (which must outlive the ImageInput). Opening by file
+    // name would open the file twice, once to check it, and libjpeg decodes
+    // a progressive JPEG whole as it opens it: twice the time, and twice its
+    // coefficient buffers.
     OIIO::Filesystem::IOMemReader proxy(encoded.data, encoded.size);
     void* proxyPointer = &proxy;
     OIIO::ImageSpec config;
     config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxyPointer);
     // glTF alpha is straight; OpenImageIO would premultiply PNG alpha.
     config.attribute("oiio:UnassociatedAlpha", 1);
-    const std::unique_ptr<OIIO::ImageInput> input =
-        OIIO::ImageInput::open(header.format == ImageFormat::Png ? "image.png" : "image.jpg", &config);
+    const bool png = header.format == ImageFormat::Png;
+    const std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::create(png ? "png" : "jpeg");
     if (!input) throw ImageDecodeError("cannot be decoded: " + oiioError(OIIO::geterror()));
-    // OpenImageIO falls back to other readers when the named one refuses.
-    const std::string reader = input->format_name();
-    if (reader != (header.format == ImageFormat::Png ? "png" : "jpeg"))
-        throw ImageDecodeError("cannot be decoded as " + std::string(header.format == ImageFormat::Png ? "PNG" : "JPEG"));
+    OIIO::ImageSpec opened;
+    if (!input->open(png ? "image.png" : "image.jpg", opened, config))
+        throw ImageDecodeError("cannot be decoded: " + oiioError(input->geterror()));
     const OIIO::ImageSpec& spec = input->spec();
     if (spec.width != static_cast<int>(header.width) || spec.height != static_cast<int>(header.height) ||
         spec.depth != 1 || spec.nchannels <= 0)
