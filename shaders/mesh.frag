@@ -17,7 +17,11 @@ layout(location = 0) out vec4 outColor;
 // skews it), so that its transpose is its inverse.
 mat3 tangentFrame() {
     vec3 n = normalize(vWorldNormal);
-    vec3 t = normalize(vWorldTangent.xyz - n * dot(n, vWorldTangent.xyz));
+    vec3 t = vWorldTangent.xyz - n * dot(n, vWorldTangent.xyz);
+    // A tangent interpolated into (near) the normal's direction leaves no
+    // frame: any perpendicular keeps the shading finite there.
+    vec3 anyPerpendicular = cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0));
+    t = normalize(dot(t, t) > 1e-12 ? t : anyPerpendicular);
     vec3 b = cross(n, t) * (vWorldTangent.w < 0.0 ? -1.0 : 1.0);
     return mat3(t, b, n);
 }

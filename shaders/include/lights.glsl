@@ -1,6 +1,6 @@
 // KHR_lights_punctual: the radiance a light delivers to a point, with the
-// extension's inverse-square, range and cone falloff. (The direction toward
-// the light comes from the tangent-space vector the vertex shader made.)
+// extension's inverse-square, range and cone falloff. (The fragment shader
+// carries the direction toward the light into the tangent frame itself.)
 #ifndef LIGHTS_GLSL
 #define LIGHTS_GLSL
 

@@ -57,7 +57,7 @@ Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool ba
     }
     // The back of a double-sided surface is the same surface turned round:
     // its whole frame reverses, which in the front frame's coordinates (those
-    // of the interpolated light and view vectors) negates the normal.
+    // the light and view vectors are carried into) negates the normal.
     if (backFace) n = -n;
     s.tangentNormal = n;
     s.normal = normalize(worldFrame * n);

@@ -78,7 +78,7 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
     policy.onePerMaterial = true;
     // A tiny probe goes through the probe pipelines and the mip blits.
     std::unique_ptr<EnvironmentProbe> probe;
-    if (scene.probeCount() > 0) probe = std::make_unique<EnvironmentProbe>(context_, 8);
+    if (settings.reflections && scene.probeCount() > 0) probe = std::make_unique<EnvironmentProbe>(context_, 8);
     const ProbeCapturePass* probes = probe ? &probePass() : nullptr;
     OneShotCommands commands(context_);
     commands.run([&](VkCommandBuffer cmd) {

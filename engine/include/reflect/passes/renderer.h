@@ -2,8 +2,9 @@
 // The forward renderer: what every scene shares (the pipelines, the static
 // environment, the GPU timer) and the recording of one frame into an
 // offscreen target: first the live environment probes of the scene (six
-// passes each, into cube maps), then the main pass (background, opaque and
-// masked surfaces, then blended surfaces back to front), where each probe's
+// passes each, into cube maps), then the main pass (opaque and masked
+// surfaces front to back, the background where they left pixels uncovered,
+// then blended surfaces back to front), where each probe's
 // owner reflects its probe's capture and every other surface the static
 // environment; then, for targets with a post filter, the post pass (FXAA,
 // or supersampling's downsample).
@@ -64,9 +65,10 @@ public:
 
     // lavapipe compiles shaders at their first draw, specialised for the
     // textures and samplers bound: draw every material once into tiny
-    // targets (and through a tiny probe, when the scene has probes) so that
-    // the first real frame with `settings` pays nothing; and the post pass
-    // that `post` describes. Waits for the device.
+    // targets (and through a tiny probe, when the scene has probes and
+    // `settings` turn reflections on) so that the first real frame with
+    // `settings` pays nothing; and the post pass that `post` describes.
+    // Waits for the device.
     void warmUp(LiveScene& scene, const RenderSettings& settings = {}, const PostWarmUp& post = {});
 
     // Records one frame into `target`; frameSlot (< kFramesInFlight) picks the
