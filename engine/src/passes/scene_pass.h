@@ -47,6 +47,12 @@ struct ScenePass {
     bool probeReflections;  // owners reflect their probes (else everything the static environment)
 };
 
+// Begins dynamic rendering into `color` and the reversed depth buffer
+// `depth`, cleared to the far plane (0), with the viewport and scissor
+// covering width x height.
+void beginDepthTestedRendering(VkCommandBuffer cmd, const VkRenderingAttachmentInfo& color, VkImageView depth,
+                               uint32_t width, uint32_t height);
+
 void recordScenePass(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass& pass, const DrawList& draws,
                      const LiveScene& scene);
 
