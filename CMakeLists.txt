@@ -22,6 +22,8 @@ include(ReflectCompileOptions)
 find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
 include(OpenImageIOFixup)
 
@@ -30,6 +32,11 @@ include(OpenImageIOFixup)
 set(REFLECT_BUILD_BINDIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
 set(REFLECT_BUILD_DATADIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/reflect)
 file(RELATIVE_PATH REFLECT_DATA_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/reflect)
+# The same for the image module (libreflect_oiio), in LIBDIR/reflect/.
+set(REFLECT_BUILD_MODULEDIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/reflect)
+file(RELATIVE_PATH REFLECT_MODULE_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/reflect)
+# Where the Debian packages install, whatever the build's own prefix.
+set(REFLECT_PACKAGE_PREFIX /usr)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)

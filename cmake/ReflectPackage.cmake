@@ -1,7 +1,7 @@
 # What `cmake --install` writes beyond the targets (which their own folders
 # install): the CMake package that find_package(reflect) reads, and the
 # Debian packages `cpack -G DEB` makes from the two install components:
-#   reflect      (runtime)      the programs and the default scene
+#   reflect      (runtime)      the programs, the default scene and the image module
 #   reflect-dev  (development)  the engine's libraries, headers and CMake package
 include(CMakePackageConfigHelpers)
 set(REFLECT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/reflect)
@@ -11,13 +11,12 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/reflectConfig.cmake.in
 # 0.x: a new minor version may change the API.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/reflectConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/reflectConfig.cmake ${PROJECT_BINARY_DIR}/reflectConfigVersion.cmake
-  ${PROJECT_SOURCE_DIR}/cmake/OpenImageIOFixup.cmake
   DESTINATION ${REFLECT_CMAKE_DIR} COMPONENT development)
 
 set(CPACK_PACKAGE_NAME reflect)
 set(CPACK_PACKAGE_VENDOR "reflect developers")
 set(CPACK_PACKAGE_CONTACT "reflect developers")
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_PACKAGING_INSTALL_PREFIX ${REFLECT_PACKAGE_PREFIX})
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL runtime development)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
@@ -40,7 +39,7 @@ a normal map. Without a GPU, Mesa's lavapipe renders on the CPU.")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME reflect-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-  "libvulkan-dev (>= 1.3), libglm-dev, libtinygltf-dev, libopenimageio-dev (>= 2.4), openimageio-tools")
+  "libvulkan-dev (>= 1.3), libglm-dev, libtinygltf-dev, libpng-dev, libjpeg-dev, reflect (= ${PROJECT_VERSION})")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SHLIBDEPS OFF)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_RECOMMENDS "mesa-vulkan-drivers | vulkan-icd")
 set(CPACK_DEBIAN_DEVELOPMENT_DESCRIPTION "reflect's renderer as a C++ library (development files)

@@ -12,8 +12,28 @@ target_include_directories(engine_scene
 target_compile_definitions(engine_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 # The public headers are C++20 (defaulted comparisons), and so is every user.
 target_compile_features(engine_scene PUBLIC cxx_std_20)
-target_link_libraries(engine_scene PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
+target_link_libraries(engine_scene PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS})
+# Where image/image_module.cpp looks for the module: relative to the program
+# (installed, and in the build tree, which has the installed layout), then
+# where `cmake --install` and the Debian package put it (for a user's
+# programs that link the engine).
+target_compile_definitions(engine_scene PRIVATE
+  REFLECT_MODULE_FROM_BINDIR="${REFLECT_MODULE_FROM_BINDIR}"
+  REFLECT_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/reflect"
+  REFLECT_MODULE_PACKAGE_DIR="${REFLECT_PACKAGE_PREFIX}/${CMAKE_INSTALL_LIBDIR}/reflect")
 reflect_compile_options(engine_scene)
+
+# libreflect_oiio: the image formats without a codec of their own, through
+# OpenImageIO, loaded with dlopen at first use (see its interface header).
+add_library(image_module MODULE src/image/oiio_module/oiio_module.cpp)
+target_include_directories(image_module PRIVATE src)
+target_link_libraries(image_module PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(image_module PROPERTIES OUTPUT_NAME reflect_oiio
+  LIBRARY_OUTPUT_DIRECTORY $<1:${REFLECT_BUILD_MODULEDIR}> CXX_VISIBILITY_PRESET hidden)
+reflect_compile_options(image_module)
+# Whatever links the engine can read every format once it is built.
+add_dependencies(engine_scene image_module)
+install(TARGETS image_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/reflect COMPONENT runtime)
 
 # engine: the Vulkan steps both tools drive: the device (vulkan/), Scene ->
 # GpuScene (upload/), the frame's passes (passes/) and reading results back

@@ -2,7 +2,8 @@
 # CI, inside a second fresh Debian 12 root, with the packages that
 # scripts/ci-newcomer.sh made in /src/artifacts:
 #   - the programs' package alone installs with apt and renders the default
-#     scene (its dependencies are complete);
+#     scene, as PNG and through the image module as TIFF (its dependencies
+#     are complete);
 #   - with the -dev package, a project of the user's builds against /usr
 #     and renders;
 #   - the project itself configures without GoogleTest, GLFW or Dear ImGui
@@ -18,6 +19,9 @@ install_programs() {
   apt-get install -y -qq --no-install-recommends /src/artifacts/reflect_*.deb
   reflect-render -o /tmp/packaged.png
   [ -s /tmp/packaged.png ]
+  # TIFF goes through the packaged image module (OpenImageIO).
+  reflect-render -o /tmp/packaged.tif --width 64 --height 36
+  [ -s /tmp/packaged.tif ]
   reflect-viewer --version
   reflect-normalmap --help >/dev/null
 }
@@ -28,10 +32,13 @@ consumer_against_the_package() {
   cmake --build /tmp/consumer -j2
   /tmp/consumer/render_png /usr/share/reflect/scenes/default/default.gltf /tmp/consumer.png
   [ -s /tmp/consumer.png ]
+  # The user's program finds the packaged image module too.
+  /tmp/consumer/render_png /usr/share/reflect/scenes/default/default.gltf /tmp/consumer.tif
+  [ -s /tmp/consumer.tif ]
 }
 
 minimal_build_with_makefiles() {
-  apt-get install -y -qq --no-install-recommends glslang-tools
+  apt-get install -y -qq --no-install-recommends glslang-tools libopenimageio-dev openimageio-tools
   cmake -S . -B /tmp/build-make -DREFLECT_BUILD_TESTS=OFF -DREFLECT_BUILD_VIEWER=OFF \
     -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/tmp/configure.log 2>&1 || { cat /tmp/configure.log; return 1; }
   cat /tmp/configure.log

@@ -17,18 +17,21 @@ set(TEST_DEFINITIONS
   REFLECT_CMAKE_GENERATOR="${CMAKE_GENERATOR}"
   REFLECT_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   REFLECT_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
+  REFLECT_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/reflect"
+  REFLECT_MODULE_PACKAGE_DIR="${REFLECT_PACKAGE_PREFIX}/${CMAKE_INSTALL_LIBDIR}/reflect"
   REFLECT_VIEWER_BUILT=$<BOOL:${REFLECT_BUILD_VIEWER}>)
 
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(test_support PUBLIC support)
-target_link_libraries(test_support PUBLIC engine GTest::gtest OpenImageIO::OpenImageIO gltf_writer)
+target_link_libraries(test_support PUBLIC engine GTest::gtest gltf_writer)
 target_compile_definitions(test_support PUBLIC ${TEST_DEFINITIONS})
 reflect_compile_options(test_support)
 
 file(GLOB cpu_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpu/*.cpp)
 add_executable(cpu_tests ${cpu_sources})
-target_link_libraries(cpu_tests PRIVATE engine_scene gltf_writer GTest::gtest_main)
+# The image codec tests write their fixtures with libpng and libjpeg.
+target_link_libraries(cpu_tests PRIVATE engine_scene gltf_writer GTest::gtest_main PNG::PNG JPEG::JPEG)
 # Unit tests of the loader's internal pieces (tangent generation) see its sources.
 target_include_directories(cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(cpu_tests PRIVATE ${TEST_DEFINITIONS})
@@ -43,6 +46,8 @@ foreach(suite render cli)
   gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 add_dependencies(cli_tests reflect-render make_default_scene reflect-normalmap reflect-benchmark reflect-frame-benchmark)
+# Only the CLI tests write float images (EXR and HDR panoramas).
+target_link_libraries(cli_tests PRIVATE OpenImageIO::OpenImageIO)
 if(REFLECT_BUILD_VIEWER)
   add_dependencies(cli_tests reflect-viewer)
 endif()

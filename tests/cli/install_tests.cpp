@@ -56,6 +56,13 @@ TEST(InstalledTree, ProgramsFindTheirDataAndAConsumerProjectRendersThroughTheLib
     auto render = test::runTool((prefix / "bin/reflect-render").string(),
                                 "-o " + quote(toolImage) + " --width 640 --height 360");
     ASSERT_EQ(render.exitCode, 0) << render.err;
+    // ... and the installed image module, which writes the formats without a
+    // codec of the engine's own.
+    const fs::path tiff = dir / "tool.tif";
+    auto throughModule = test::runTool((prefix / "bin/reflect-render").string(),
+                                       "-o " + quote(tiff) + " --width 64 --height 36");
+    ASSERT_EQ(throughModule.exitCode, 0) << throughModule.err;
+    EXPECT_EQ(engine::readImage(tiff).width, 64u);
 
     const fs::path consumer = dir / "consumer";
     auto configure = cmake("-S " + quote(test::sourceDir() / "examples/render_png") + " -B " + quote(consumer) + " -G " +

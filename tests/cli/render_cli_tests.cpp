@@ -282,6 +282,43 @@ TEST(RenderCli, BadProbeOptionsAreOneLineErrors) {
     EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
 
+TEST(RenderCli, FormatsWithoutABuiltInCodecGoThroughTheImageModule) {
+    // The same render as PNG (libpng) and as TIFF (the OpenImageIO module).
+    const fs::path dir = test::outputDir("cli_image_module");
+    const std::string size = " --width 96 --height 54 --samples 1";
+    ASSERT_EQ(render("-o '" + (dir / "out.png").string() + "'" + size).exitCode, 0);
+    auto tiff = render("-o '" + (dir / "out.tif").string() + "'" + size);
+    ASSERT_EQ(tiff.exitCode, 0) << tiff.err;
+    const engine::Pixels png = engine::readImage(dir / "out.png");
+    const engine::Pixels tif = engine::readImage(dir / "out.tif");
+    ASSERT_EQ(tif.width, 96u);
+    ASSERT_EQ(tif.height, 54u);
+    EXPECT_EQ(tif.rgba, png.rgba);
+}
+
+TEST(RenderCli, AMissingImageModuleIsOneLineNamingIt) {
+    // A copy of the program in a folder of its own finds no module beside it
+    // (nor, on a machine without the project installed, in the install
+    // folders): PNG still works, TIFF is one clear error before anything is
+    // rendered.
+    const fs::path dir = test::outputDir("cli_no_image_module");
+    fs::create_directories(dir / "bin");
+    const fs::path copy = dir / "bin" / "reflect-render";
+    fs::copy_file(renderTool(), copy, fs::copy_options::overwrite_existing);
+    setenv("REFLECT_DATA_DIR", test::sourceDir().c_str(), 1);
+    auto png = test::runTool(copy.string(), "-o '" + (dir / "out.png").string() + "' --width 32 --height 18");
+    auto tiff = test::runTool(copy.string(), "-o '" + (dir / "out.tif").string() + "' --width 32 --height 18");
+    unsetenv("REFLECT_DATA_DIR");
+    for (const char* installed : {REFLECT_MODULE_INSTALL_DIR, REFLECT_MODULE_PACKAGE_DIR})
+        if (fs::exists(fs::path(installed) / "libreflect_oiio.so"))
+            GTEST_SKIP() << "the image module is installed in " << installed;
+    EXPECT_EQ(png.exitCode, 0) << png.err;
+    EXPECT_NE(tiff.exitCode, 0);
+    EXPECT_EQ(lineCount(tiff.err), 1u) << tiff.err;
+    EXPECT_NE(tiff.err.find("libreflect_oiio.so"), std::string::npos) << tiff.err;
+    EXPECT_FALSE(fs::exists(dir / "out.tif"));
+}
+
 TEST(RenderCli, HighDynamicRangePanoramasKeepTheirFullRange) {
     // A uniform panorama of radiance 4 (beyond any 8-bit file), seen at -3 EV
     // without tone mapping, is 0.5 in linear light; NaN and infinite texels

@@ -46,9 +46,9 @@ MeasuredRun runMeasured(const std::vector<std::string>& arguments) {
 }
 
 TEST(RenderMemory, DefaultScenePeakStaysUnderItsCeiling) {
-    // About 310 MiB (1280x720, the default size), of which some 120 MiB is the libraries the
-    // tool loads (OpenImageIO's alone) and 60 MiB LLVM and lavapipe.
-    constexpr long kCeilingMiB = 450;
+    // About 180 MiB (1280x720, the default size), of which some 60 MiB is
+    // LLVM and lavapipe.
+    constexpr long kCeilingMiB = 240;
     const fs::path out = test::outputDir("render_memory_default") / "default.png";
     const MeasuredRun run = runMeasured({"-o", out.string()});
     ASSERT_EQ(run.exitCode, 0);
@@ -61,9 +61,9 @@ TEST(RenderMemory, DamagedHelmetPeakStaysUnderItsCeiling) {
     const fs::path panorama = test::sharedAssetsDir() / "environments" / "footprint_court.jpg";
     if (!fs::exists(helmet) || !fs::exists(panorama))
         GTEST_SKIP() << "shared assets not found at " << test::sharedAssetsDir() << ": skipping the helmet";
-    // About 400 MiB: five 2048x2048 textures with their mip chains are
+    // About 285 MiB: five 2048x2048 textures with their mip chains are
     // 107 MiB of it, the 4x multisampled target 32 MiB.
-    constexpr long kCeilingMiB = 520;
+    constexpr long kCeilingMiB = 340;
     const fs::path out = test::outputDir("render_memory_helmet") / "helmet.png";
     const MeasuredRun run = runMeasured({helmet.string(), "--env", panorama.string(), "-o", out.string()});
     ASSERT_EQ(run.exitCode, 0);

@@ -82,8 +82,8 @@ Options parseOptions(int argc, char** argv) {
 
 void run(const Options& options) {
     // Output problems are found before the work, not after it.
-    if (!engine::canWriteImage(options.output))
-        throw engine::Error(options.output + ": unknown image format (use .png, .tif, ...)");
+    if (const std::string problem = engine::imageFormatProblem(options.output); !problem.empty())
+        throw engine::Error(options.output + ": " + problem);
     engine::Pixels pixels = engine::readImage(options.input);
     engine::Image height{options.input, pixels.width, pixels.height, std::move(pixels.rgba)};
     engine::Image normal =

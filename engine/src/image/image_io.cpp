@@ -3,16 +3,23 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <limits>
-#include <memory>
+#include <span>
+#include <string>
 #include <system_error>
 
 #include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
-#include <OpenImageIO/imageio.h>
-
+#include "image/image_module.h"
+#include "image/jpeg_codec.h"
+#include "image/png_codec.h"
 #include "reflect/base/error.h"
 
 namespace engine {
@@ -30,82 +37,112 @@ float srgbByteToLinear(uint8_t value) {
     return table[value];
 }
 
-bool canWriteImage(const std::filesystem::path& path) {
-    return !path.extension().empty() && OIIO::ImageOutput::create(path.string()) != nullptr;
-}
-
-void writeImage(const std::filesystem::path& path, const Pixels& pixels, bool keepAlpha) {
-    namespace fs = std::filesystem;
-    const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-    if (!fs::is_directory(directory)) throw Error(path.string() + ": cannot write: directory " + directory.string() + " does not exist");
-    auto output = OIIO::ImageOutput::create(path.string());
-    if (!output) throw Error(path.string() + ": cannot write this image format (" + OIIO::geterror() + ")");
-
-    // A name unique to this process and call, in the target's own directory so
-    // that the rename is atomic.
-    static std::atomic<int> counter{0};
-    fs::path temporary = path;
-    temporary.replace_filename("." + path.filename().string() + ".tmp" + std::to_string(getpid()) + "-" +
-                               std::to_string(counter++) + path.extension().string());
-
-    const int channels = keepAlpha ? 4 : 3;
-    OIIO::ImageSpec spec(int(pixels.width), int(pixels.height), channels, OIIO::TypeDesc::UINT8);
-    // zlib's fastest level: a 1280x720 render encodes in two thirds of the time
-    // of level 3 for a file 8% larger.
-    spec.attribute("png:compressionLevel", 1);
-    std::error_code ignored;
-    if (!output->open(temporary.string(), spec)) {
-        fs::remove(temporary, ignored);
-        throw Error(path.string() + ": cannot write: cannot create a file in " + directory.string());
-    }
-    // Strides skip the alpha byte when it is dropped.
-    bool written = output->write_image(OIIO::TypeDesc::UINT8, pixels.rgba.data(), 4, OIIO::AutoStride, OIIO::AutoStride);
-    bool closed = output->close();
-    if (!written || !closed) {
-        std::string message = output->geterror();
-        fs::remove(temporary, ignored);
-        throw Error(path.string() + ": cannot write: " + message);
-    }
-    // On disk before it takes the target's name, so that a crash leaves the
-    // old file or the new one, never a torn one.
-    if (int fd = ::open(temporary.c_str(), O_RDONLY); fd >= 0) {
-        ::fsync(fd);
-        ::close(fd);
-    }
-    std::error_code error;
-    fs::rename(temporary, path, error);
-    if (error) {
-        fs::remove(temporary, ignored);
-        throw Error(path.string() + ": cannot write: " + error.message());
-    }
-}
-
 namespace {
 
-// Opens an image and refuses absurd sizes before any pixels are read.
-std::unique_ptr<OIIO::ImageInput> openImage(const std::filesystem::path& path, uint32_t maxDimension) {
-    auto input = OIIO::ImageInput::open(path.string());
-    if (!input) throw Error(path.string() + ": cannot read image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = input->spec();
-    if (spec.width <= 0 || spec.height <= 0 || uint32_t(spec.width) > maxDimension || uint32_t(spec.height) > maxDimension)
-        throw Error(path.string() + ": image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                    " pixels; at most " + std::to_string(maxDimension) + " per side are read");
-    return input;
+namespace fs = std::filesystem;
+
+// PNG and JPEG, glTF's formats, have codecs of their own; the rest go
+// through the image module.
+enum class Codec { Png, Jpeg, Module };
+
+Codec codecForBytes(std::span<const uint8_t> bytes) {
+    static constexpr uint8_t kPng[] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
+    static constexpr uint8_t kJpeg[] = {0xff, 0xd8, 0xff};
+    if (bytes.size() >= sizeof(kPng) && std::memcmp(bytes.data(), kPng, sizeof(kPng)) == 0) return Codec::Png;
+    if (bytes.size() >= sizeof(kJpeg) && std::memcmp(bytes.data(), kJpeg, sizeof(kJpeg)) == 0) return Codec::Jpeg;
+    return Codec::Module;
 }
 
-// Reads the channels there are into `rgba` (width x height x 4 values of T,
-// alpha already opaque); grey fills RGB.
-template <typename T>
-void readRgba(OIIO::ImageInput& input, const std::filesystem::path& path, OIIO::TypeDesc type, T* rgba) {
-    const OIIO::ImageSpec& spec = input.spec();
-    const int channels = std::min(spec.nchannels, 4);
-    if (!input.read_image(0, 0, 0, channels, type, rgba, 4 * sizeof(T)))
-        throw Error(path.string() + ": cannot read image: " + input.geterror());
-    if (channels <= 2)
-        for (size_t i = 0; i < size_t(spec.width) * spec.height * 4; i += 4) {
-            if (channels == 2) rgba[i + 3] = rgba[i + 1];
-            rgba[i + 1] = rgba[i + 2] = rgba[i];
+Codec codecForExtension(const fs::path& path) {
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (extension == ".png") return Codec::Png;
+    if (extension == ".jpg" || extension == ".jpeg") return Codec::Jpeg;
+    return Codec::Module;
+}
+
+const ReflectImageModule& requireImageModule(const fs::path& path) {
+    const char* why = nullptr;
+    const ReflectImageModule* module = findImageModule(&why);
+    if (!module) throw Error(path.string() + ": " + why);
+    return *module;
+}
+
+// A file's bytes, mapped read-only: a decoder reads them once, in order.
+class MappedFile {
+public:
+    explicit MappedFile(const fs::path& path) {
+        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) throw Error(path.string() + ": cannot read image: " + std::strerror(errno));
+        struct stat status {};
+        const bool regular = ::fstat(fd, &status) == 0 && S_ISREG(status.st_mode);
+        size_ = regular ? size_t(status.st_size) : 0;
+        if (size_ > 0) data_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+        ::close(fd);
+        if (!regular) throw Error(path.string() + ": cannot read image: not a regular file");
+        if (size_ == 0) throw Error(path.string() + ": cannot read image: the file is empty");
+        if (data_ == MAP_FAILED) throw Error(path.string() + ": cannot read image: " + std::strerror(errno));
+        ::madvise(data_, size_, MADV_SEQUENTIAL);
+    }
+    ~MappedFile() {
+        if (data_ != MAP_FAILED) ::munmap(data_, size_);
+    }
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    std::span<const uint8_t> bytes() const { return {static_cast<const uint8_t*>(data_), size_}; }
+
+private:
+    void* data_ = MAP_FAILED;
+    size_t size_ = 0;
+};
+
+// Decodes a PNG or JPEG file into `destination`.
+void decodeBuiltIn(Codec codec, const MappedFile& file, const fs::path& path, uint32_t maxDimension,
+                   const RgbaDestination& destination) {
+    try {
+        if (codec == Codec::Png)
+            decodePng(file.bytes(), maxDimension, destination);
+        else
+            decodeJpeg(file.bytes(), maxDimension, destination);
+    } catch (const ImageCodecError& e) {
+        throw Error(path.string() + ": cannot read image: " + e.what());
+    }
+}
+
+// What the module's allocate callback fills in; a refusal's reason stays
+// here, since no exception may cross the module's C interface.
+struct ModuleRead {
+    uint32_t maxDimension = 0;
+    Pixels* pixels = nullptr;              // 8-bit results
+    RadianceImage* radiance = nullptr;     // float results, where accepted
+    std::string refusal;
+};
+
+void* allocateForModule(void* context, uint32_t width, uint32_t height, int isFloat) {
+    auto& read = *static_cast<ModuleRead*>(context);
+    try {
+        checkImageSize(width, height, read.maxDimension);
+        if (isFloat) {
+            read.radiance->width = width;
+            read.radiance->height = height;
+            read.radiance->rgba.resize(size_t(width) * height);
+            return read.radiance->rgba.data();
         }
+        read.pixels->width = width;
+        read.pixels->height = height;
+        read.pixels->rgba.resize(size_t(width) * height * 4);
+        return read.pixels->rgba.data();
+    } catch (const std::exception& e) {
+        read.refusal = e.what();
+        return nullptr;
+    }
+}
+
+void readThroughModule(const fs::path& path, ModuleRead& read) {
+    const ReflectImageModule& module = requireImageModule(path);
+    char error[512] = "";
+    if (module.read(path.c_str(), read.radiance != nullptr, &read, allocateForModule, error, sizeof error) != 0)
+        throw Error(path.string() + ": cannot read image: " + (read.refusal.empty() ? error : read.refusal));
 }
 
 // Half floats on the GPU: NaN, infinite and negative light from a hostile
@@ -122,40 +159,127 @@ glm::vec4 finiteRadiance(glm::vec4 texel) {
     return texel;
 }
 
+// Writes the encoded image into `temporary`, flushed to disk.
+void encodeInto(const fs::path& temporary, const fs::path& path, const Pixels& pixels, bool keepAlpha) {
+    const Codec codec = codecForExtension(path);
+    if (codec == Codec::Module) {
+        char error[512] = "";
+        if (requireImageModule(path).write(temporary.c_str(), pixels.width, pixels.height, keepAlpha ? 4 : 3,
+                                           pixels.rgba.data(), error, sizeof error) != 0)
+            throw Error(path.string() + ": cannot write: " + error);
+        if (int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC); fd >= 0) {
+            ::fsync(fd);
+            ::close(fd);
+        }
+        return;
+    }
+    std::FILE* file = std::fopen(temporary.c_str(), "wbe");
+    if (!file) throw Error(path.string() + ": cannot write: cannot create a file in " + temporary.parent_path().string());
+    try {
+        if (codec == Codec::Png)
+            encodePng(file, pixels, keepAlpha);
+        else
+            encodeJpeg(file, pixels);
+    } catch (const ImageCodecError& e) {
+        std::fclose(file);
+        throw Error(path.string() + ": cannot write: " + e.what());
+    }
+    const bool flushed = std::fflush(file) == 0 && ::fsync(fileno(file)) == 0;
+    const int flushError = errno;
+    if (std::fclose(file) != 0 || !flushed)
+        throw Error(path.string() + ": cannot write: " + std::strerror(flushed ? errno : flushError));
+}
+
 }  // namespace
 
-Pixels readImage(const std::filesystem::path& path, uint32_t maxDimension) {
-    auto input = openImage(path, maxDimension);
+std::string imageFormatProblem(const fs::path& path) {
+    const std::string unknown = "unknown image format (use .png, .jpg, .tif, .exr, ...)";
+    if (path.extension().empty()) return unknown;
+    if (codecForExtension(path) != Codec::Module) return "";
+    const char* why = nullptr;
+    const ReflectImageModule* module = findImageModule(&why);
+    if (!module) return why;
+    return module->canWrite(path.c_str()) ? "" : unknown;
+}
+
+void writeImage(const fs::path& path, const Pixels& pixels, bool keepAlpha) {
+    const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    if (!fs::is_directory(directory)) throw Error(path.string() + ": cannot write: directory " + directory.string() + " does not exist");
+    if (const std::string problem = imageFormatProblem(path); !problem.empty())
+        throw Error(path.string() + ": cannot write: " + problem);
+
+    // A name unique to this process and call, in the target's own directory so
+    // that the rename is atomic.
+    static std::atomic<int> counter{0};
+    fs::path temporary = path;
+    temporary.replace_filename("." + path.filename().string() + ".tmp" + std::to_string(getpid()) + "-" +
+                               std::to_string(counter++) + path.extension().string());
+    std::error_code ignored;
+    try {
+        encodeInto(temporary, path, pixels, keepAlpha);
+    } catch (...) {
+        fs::remove(temporary, ignored);
+        throw;
+    }
+    // On disk before it takes the target's name, so that a crash leaves the
+    // old file or the new one, never a torn one.
+    std::error_code error;
+    fs::rename(temporary, path, error);
+    if (error) {
+        fs::remove(temporary, ignored);
+        throw Error(path.string() + ": cannot write: " + error.message());
+    }
+}
+
+Pixels readImage(const fs::path& path, uint32_t maxDimension) {
     Pixels pixels;
-    pixels.width = uint32_t(input->spec().width);
-    pixels.height = uint32_t(input->spec().height);
-    pixels.rgba.assign(size_t(pixels.width) * pixels.height * 4, 255);
-    readRgba(*input, path, OIIO::TypeDesc::UINT8, pixels.rgba.data());
+    const MappedFile file(path);
+    const Codec codec = codecForBytes(file.bytes());
+    if (codec == Codec::Module) {
+        ModuleRead read{maxDimension, &pixels};
+        readThroughModule(path, read);
+        return pixels;
+    }
+    decodeBuiltIn(codec, file, path, maxDimension, [&](uint32_t width, uint32_t height) {
+        pixels.width = width;
+        pixels.height = height;
+        pixels.rgba.resize(size_t(width) * height * 4);
+        return pixels.rgba.data();
+    });
     return pixels;
 }
 
-RadianceImage readRadianceImage(const std::filesystem::path& path, uint32_t maxDimension) {
-    auto input = openImage(path, maxDimension);
-    const OIIO::ImageSpec& spec = input->spec();
+RadianceImage readRadianceImage(const fs::path& path, uint32_t maxDimension) {
     // Float files (HDR, EXR) hold linear radiance; integer ones (PNG, JPEG)
     // hold sRGB-encoded colour.
-    const bool linear = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF ||
-                        spec.format.basetype == OIIO::TypeDesc::DOUBLE;
+    Pixels bytes;
     RadianceImage image;
-    image.width = uint32_t(spec.width);
-    image.height = uint32_t(spec.height);
-    image.rgba.assign(size_t(spec.width) * spec.height, glm::vec4(1.0f));
-    if (!linear) {
-        std::vector<uint8_t> bytes(image.rgba.size() * 4, 255);
-        readRgba(*input, path, OIIO::TypeDesc::UINT8, bytes.data());
-        for (size_t i = 0; i < image.rgba.size(); ++i)
-            image.rgba[i] = glm::vec4(srgbByteToLinear(bytes[4 * i]), srgbByteToLinear(bytes[4 * i + 1]),
-                                      srgbByteToLinear(bytes[4 * i + 2]), bytes[4 * i + 3] / 255.0f);
+    {
+        const MappedFile file(path);
+        const Codec codec = codecForBytes(file.bytes());
+        if (codec == Codec::Module) {
+            ModuleRead read{maxDimension, &bytes, &image};
+            readThroughModule(path, read);
+        } else {
+            decodeBuiltIn(codec, file, path, maxDimension, [&](uint32_t width, uint32_t height) {
+                bytes.width = width;
+                bytes.height = height;
+                bytes.rgba.resize(size_t(width) * height * 4);
+                return bytes.rgba.data();
+            });
+        }
+    }
+    if (!image.rgba.empty()) {
+        for (glm::vec4& texel : image.rgba) texel = finiteRadiance(texel);
         return image;
     }
-    // Straight into the result: a large float panorama is big enough once.
-    readRgba(*input, path, OIIO::TypeDesc::FLOAT, &image.rgba[0].x);
-    for (glm::vec4& texel : image.rgba) texel = finiteRadiance(texel);
+    image.width = bytes.width;
+    image.height = bytes.height;
+    image.rgba.resize(size_t(bytes.width) * bytes.height);
+    for (size_t i = 0; i < image.rgba.size(); ++i) {
+        const uint8_t* p = &bytes.rgba[4 * i];
+        image.rgba[i] = glm::vec4(srgbByteToLinear(p[0]), srgbByteToLinear(p[1]), srgbByteToLinear(p[2]), p[3] / 255.0f);
+    }
     return image;
 }
 

@@ -12,7 +12,7 @@ namespace engine::gltf {
 // characters replaced, long strings (data URIs) cut short.
 std::string quoted(std::string_view text);
 
-// Joins the lines of a multi-line message (tinygltf's, OpenImageIO's) with
+// Joins the lines of a multi-line message (tinygltf's) with
 // "; " and drops surrounding blanks.
 std::string oneLine(std::string_view text);
 

@@ -1,6 +1,6 @@
 #pragma once
-// Decodes one encoded PNG or JPEG image from memory into 8-bit RGBA with
-// OpenImageIO. Safe to call from several threads at once.
+// Decodes one encoded PNG or JPEG image from memory into 8-bit RGBA. Safe to
+// call from several threads at once.
 
 #include "load/image_header.h"
 #include "reflect/scene/scene.h"

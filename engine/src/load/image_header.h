@@ -1,8 +1,7 @@
 #pragma once
 // The format and size of an encoded image, read from its first bytes without
 // decoding anything, so that a file's images can be checked before any pixel
-// memory is taken. (OpenImageIO's JPEG reader decodes a progressive JPEG's
-// whole scan data just to open it.)
+// memory is taken.
 
 #include <cstddef>
 #include <cstdint>

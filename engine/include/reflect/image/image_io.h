@@ -1,8 +1,11 @@
 #pragma once
-// Image files on disk, through OpenImageIO.
+// Image files on disk: PNG and JPEG through libpng and libjpeg-turbo, every
+// other format OpenImageIO knows (EXR, Radiance HDR, TIFF, ...) through the
+// libreflect_oiio module, loaded only when such a file is met.
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -23,10 +26,11 @@ struct Pixels {
 // (.png, .jpg, .tif, .exr, ...); alpha is kept only where `keepAlpha`.
 void writeImage(const std::filesystem::path& path, const Pixels& pixels, bool keepAlpha = false);
 
-// Whether writeImage knows the format of this path's extension.
-bool canWriteImage(const std::filesystem::path& path);
+// Why writeImage cannot write the format of this path's extension (unknown,
+// or needing the image module, which is missing), or empty where it can.
+std::string imageFormatProblem(const std::filesystem::path& path);
 
-// Any image OpenImageIO reads, as 8-bit RGBA; larger than maxDimension on a
+// Any of those images, as 8-bit RGBA; larger than maxDimension on a
 // side is an error, found from the header before any pixels are read.
 Pixels readImage(const std::filesystem::path& path, uint32_t maxDimension = 16384);
 
