@@ -379,7 +379,7 @@ TEST(Probes, FramesInFlightKeepSynchronisationValidationSilent) {
         if (frame >= engine::Renderer::kFramesInFlight) {
             const std::optional<engine::FrameTimings> timings = frames.renderer().timings(slot);
             if (timings) {
-                EXPECT_EQ(timings->probes, 1u);
+                EXPECT_EQ(timings->probeFaces, 6u);  // every face of the one probe, by default
             }
         }
         frames.scene().scene().meshInstances[s.ballInstances[0]].world =
@@ -390,4 +390,81 @@ TEST(Probes, FramesInFlightKeepSynchronisationValidationSilent) {
     ASSERT_EQ(vkDeviceWaitIdle(device), VK_SUCCESS);
 }
 
+// Probes that capture only what changed (ProbeUpdate::OnChange). The balls
+// on the axes each lie in one face's frustum alone.
+test::RenderRequest onChangeRequest(uint32_t faceBudget = 0) {
+    test::RenderRequest r = probeRequest(32);
+    r.settings.probeUpdate = engine::ProbeUpdate::OnChange;
+    r.settings.probeFacesPerFrame = faceBudget;
+    return r;
+}
+
+const engine::View kProbeView = engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f);
+
+std::vector<uint64_t> capturesPerFace(const engine::LiveScene& scene) {
+    std::vector<uint64_t> captures;
+    for (uint32_t face = 0; face < 6; ++face) captures.push_back(scene.probeSchedule().captures({0, face}));
+    return captures;
+}
+
+TEST(ProbeUpdates, AStaticSceneCapturesItsProbeOnceAndItsReflectionStays) {
+    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+    test::FrameRenderer frames(s.builder.build(), onChangeRequest());
+    const engine::Pixels first = frames.frame(kProbeView);
+    EXPECT_EQ(frames.scene().probeSchedule().capturedFaces(), 6u);
+    engine::Pixels later;
+    for (int frame = 0; frame < 3; ++frame) later = frames.frame(kProbeView);
+    // The camera moving changes nothing a probe sees (the scene has its own
+    // lights, none of which follows the camera).
+    frames.frame(engine::viewLookAt({0.3f, 0.2f, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
+    EXPECT_EQ(frames.scene().probeSchedule().capturedFaces(), 6u);
+    const std::optional<engine::FrameTimings> timings = frames.renderer().timings(0);
+    ASSERT_TRUE(timings);
+    EXPECT_EQ(timings->probeFaces, 0u);
+    EXPECT_EQ(later.rgba, first.rgba);
+    EXPECT_VALIDATION_SILENT();
+}
+
+TEST(ProbeUpdates, AMovedObjectRecapturesExactlyTheFacesThatSawOrSeeIt) {
+    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+    test::FrameRenderer frames(s.builder.build(), onChangeRequest());
+    frames.frame(kProbeView);
+    // The +X ball moves within the +X face's frustum: that face alone.
+    engine::Scene& scene = frames.scene().scene();
+    scene.meshInstances[s.ballInstances[0]].world = placed({3.0f, 0.2f, 0.0f}, 0.8f);
+    frames.frame(kProbeView);
+    EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{2, 1, 1, 1, 1, 1}));
+    // Then to between +X and +Y: the face it leaves, +X, and the one it now
+    // also shows in, +Y.
+    scene.meshInstances[s.ballInstances[0]].world = placed(glm::vec3(2.1f, 2.1f, 0.0f), 0.8f);
+    const engine::Pixels moved = frames.frame(kProbeView);
+    EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{3, 1, 2, 1, 1, 1}));
+
+    // What it shows is what capturing every face shows.
+    test::FrameRenderer always(scene, probeRequest(32));
+    EXPECT_EQ(moved.rgba, always.frame(kProbeView).rgba);
+    EXPECT_VALIDATION_SILENT();
+}
+
+TEST(ProbeUpdates, ABudgetOfOneFaceCatchesUpFaceByFace) {
+    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+    test::FrameRenderer frames(s.builder.build(), onChangeRequest(1));
+    frames.frame(kProbeView);  // first captures take every face, budget or not
+    EXPECT_EQ(frames.scene().probeSchedule().capturedFaces(), 6u);
+    // The +X and +Z balls move: two faces out of date, one a frame.
+    engine::Scene& scene = frames.scene().scene();
+    scene.meshInstances[s.ballInstances[0]].world = placed({3.0f, -0.3f, 0.0f}, 0.8f);
+    scene.meshInstances[s.ballInstances[8]].world = placed({0.3f, 0.0f, 3.0f}, 0.8f);
+    const engine::Pixels halfway = frames.frame(kProbeView);
+    EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{2, 1, 1, 1, 1, 1}));
+    const engine::Pixels caughtUp = frames.frame(kProbeView);
+    EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{2, 1, 1, 1, 2, 1}));
+    test::FrameRenderer always(scene, probeRequest(32));
+    const engine::Pixels exact = always.frame(kProbeView);
+    EXPECT_NE(halfway.rgba, exact.rgba);
+    EXPECT_EQ(caughtUp.rgba, exact.rgba);
+    EXPECT_VALIDATION_SILENT();
+}
+
 }  // namespace
+

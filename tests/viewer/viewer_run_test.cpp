@@ -239,6 +239,7 @@ TEST(ViewerRun, AFailedKeyScreenshotIsAMessageAndTheSessionGoesOn) {
     EXPECT_EQ(lineCount(result.err), 1u) << result.err;
     EXPECT_EQ(result.err.rfind("reflect-viewer: viewer-1.png: cannot write", 0), 0u) << result.err;
     EXPECT_NE(result.out.find("17 frames presented"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find(", first frame "), std::string::npos) << result.out;
     EXPECT_TRUE(fs::exists(dir / "final.png"));
 }
 

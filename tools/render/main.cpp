@@ -132,9 +132,11 @@ int run(const RenderOptions& options) {
                 waitMs, uploadMs, warmMs, renderMs, encodeMs,
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count());
     if (const std::optional<engine::FrameTimings> gpu = device.renderer->timings(0)) {
-        if (gpu->probes > 0)
-            std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms (%.1f ms each), ", gpu->probes,
-                        liveScene->probeSize(), liveScene->probeSize(), gpu->probeMs, gpu->probeMs / gpu->probes);
+        // A single frame captures every face of every probe.
+        const uint32_t probes = gpu->probeFaces / 6;
+        if (probes > 0)
+            std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms (%.1f ms each), ", probes,
+                        liveScene->probeSize(), liveScene->probeSize(), gpu->probeMs, gpu->probeMs / probes);
         else
             std::printf("  GPU: no probes, ");
         // "NAME N ms" pairs, as reflect-benchmark reads them.

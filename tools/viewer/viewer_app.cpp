@@ -33,6 +33,10 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// Before main(), once the program's libraries are loaded: what "first frame"
+// in the exit line counts from.
+const Clock::time_point kProgramStart = Clock::now();
+
 constexpr double kMiB = 1024.0 * 1024.0;
 // How long a loop that has nothing to draw waits for events, in seconds:
 // long enough not to spin, short enough to notice a new swapchain at once.
@@ -133,9 +137,10 @@ private:
     uint32_t screenshotNumber_ = 0;  // the N of the last viewer-N.png taken or found there
     size_t scriptStepsDone_ = 0;     // a frame that is not drawn comes round again
 
-    FrameStats frameStats_, probeStats_, mainStats_, postStats_;
+    FrameStats frameStats_, probeStats_, probeFaceStats_, mainStats_, postStats_;
     uint64_t counted_ = 0;     // frames toward --frames (drawn, or not drawn: see run())
     uint64_t presented_ = 0;
+    double firstFrameMs_ = 0.0;  // from the program's start to the first frame's GPU work done
     uint64_t memoryAtQuarter_ = 0;
 };
 
@@ -147,6 +152,8 @@ Viewer::Viewer(const ViewerOptions& options)
       settings_(options.scene.settings), paused_(options.pause),
       fxaa_(cli::setupOf(options.scene.antiAliasing).fxaa), showPanel_(options.overlay),
       sceneTime_(options.scene.time.value_or(0.0f)) {
+    settings_.probeUpdate = options.probeUpdate;
+    settings_.probeFacesPerFrame = options.probeFacesPerFrame;
     engine::ContextOptions contextOptions;
     contextOptions.instanceExtensions = Window::requiredInstanceExtensions();
     contextOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
@@ -390,6 +397,7 @@ int Viewer::run() {
         const ProbeStatus probes{scene_.live->probeCount(), scene_.live->probeSize(), renderer_->timings(frame->slot)};
         if (probes.timings && presented_ >= Presenter::kFramesInFlight) {
             probeStats_.add(probes.timings->probeMs);
+            probeFaceStats_.add(probes.timings->probeFaces);
             mainStats_.add(probes.timings->mainMs);
             postStats_.add(probes.timings->postMs);
         }
@@ -414,6 +422,11 @@ int Viewer::run() {
         presenter_->end(showPanel_ || showHelp_ ? [&](VkCommandBuffer cmd) { overlay_->record(cmd); }
                                                 : std::function<void(VkCommandBuffer)>(),
                         readBack);
+        if (presented_ == 0) {
+            // Once: the first frame is only there when the GPU has drawn it.
+            presenter_->waitIdle();
+            firstFrameMs_ = std::chrono::duration<double, std::milli>(Clock::now() - kProgramStart).count();
+        }
         ++presented_;
         ++counted_;
         if (!paused_) sceneTime_ += seconds;
@@ -448,9 +461,10 @@ void Viewer::printSummary() const {
                 context_->deviceName().c_str(), nameOf(options_.presentMode), median,
                 median > 0.0 ? 1000.0 / median : 0.0);
     if (probeStats_.count() && mainStats_.count())
-        std::printf(", GPU median: probes %.2f ms, main pass %.2f ms, post pass %.2f ms", probeStats_.median(),
-                    mainStats_.median(), postStats_.median());
-    std::printf(", %llu swapchain(s) made\n", (unsigned long long)presenter_->recreations());
+        std::printf(", GPU median: probes %.2f ms (%.0f faces), main pass %.2f ms, post pass %.2f ms", probeStats_.median(),
+                    probeFaceStats_.median(), mainStats_.median(), postStats_.median());
+    std::printf(", %llu swapchain(s) made, first frame %.0f ms\n", (unsigned long long)presenter_->recreations(),
+                firstFrameMs_);
 }
 
 }  // namespace

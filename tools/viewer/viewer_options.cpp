@@ -60,6 +60,14 @@ the window for the keys.
                                    R"(
 The window, and runs without a person:
   --present-mode MODE    fifo (default), fifo-relaxed, mailbox or immediate
+  --probe-update POLICY  on-change (default: a probe face is captured again
+                         when something it sees moves or changes), always
+                         (every face, every frame) or once
+  --probe-faces-per-frame N
+                         at most N (1 to 6, or 0: no limit) changed probe
+                         faces captured a frame, those waiting longest first
+                         (default )" + std::to_string(kDefaultProbeFacesPerFrame) + R"(); a face's first capture is
+                         never held back
   --pause                start with the animations paused (with --time: at
                          that pose; without: the rest pose)
   --no-overlay           hide the overlay panel (Tab shows it)
@@ -96,6 +104,12 @@ ViewerOptions parseViewerOptions(int argc, const char* const* argv) {
                                                            {"fifo-relaxed", PresentMode::FifoRelaxed},
                                                            {"mailbox", PresentMode::Mailbox},
                                                            {"immediate", PresentMode::Immediate}});
+        else if (arg == "--probe-update")
+            o.probeUpdate = cli::parseChoice<engine::ProbeUpdate>(arg, value(),
+                                                                   {{"on-change", engine::ProbeUpdate::OnChange},
+                                                                    {"always", engine::ProbeUpdate::Always},
+                                                                    {"once", engine::ProbeUpdate::Once}});
+        else if (arg == "--probe-faces-per-frame") o.probeFacesPerFrame = uint32_t(cli::parseInt(arg, value(), 0, 6));
         else if (arg == "--pause") o.pause = true;
         else if (arg == "--no-overlay") o.overlay = false;
         else if (arg == "--report-memory") o.reportMemory = true;

@@ -26,11 +26,18 @@ constexpr uint32_t kScriptInterval = 8;
 // clock), so that a run's images do not depend on how fast the machine is.
 constexpr double kFixedTimeStep = 1.0 / 60.0;
 
+// Chosen with reflect-frame-benchmark on the default scene: see the README.
+constexpr uint32_t kDefaultProbeFacesPerFrame = 4;
+
 struct ViewerOptions {
     cli::SceneOptions scene;  // width and height: the window's client size
     std::optional<uint32_t> frames;   // run this many frames, then exit
     std::string screenshot;           // at exit, the last presented image goes here
     PresentMode presentMode = PresentMode::Fifo;
+    // Probe faces are captured again when what they see changes, at most
+    // this many a frame (0: all that changed); see kDefaultProbeFacesPerFrame.
+    engine::ProbeUpdate probeUpdate = engine::ProbeUpdate::OnChange;
+    uint32_t probeFacesPerFrame = kDefaultProbeFacesPerFrame;
     bool overlay = true;
     bool pause = false;               // animations start paused
     bool reportMemory = false;

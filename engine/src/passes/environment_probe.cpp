@@ -53,17 +53,21 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size) {
     });
 }
 
-void EnvironmentProbe::beginCapture(VkCommandBuffer cmd) const {
+void EnvironmentProbe::beginCapture(VkCommandBuffer cmd, uint32_t faces) const {
     const uint32_t levels = cube_.desc().mipLevels;
-    imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE,
-                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                       {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 6}});
-    if (levels > 1)
-        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+    for (uint32_t face = 0; face < 6; ++face) {
+        if ((faces & (1u << face)) == 0) continue;
+        // Its old content is redrawn whole: no need to keep it.
+        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE,
-                           VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                           {VK_IMAGE_ASPECT_COLOR_BIT, 1, levels - 1, 0, 6}});
+                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                           {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, face, 1}});
+        if (levels > 1)
+            imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE,
+                               VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                               {VK_IMAGE_ASPECT_COLOR_BIT, 1, levels - 1, face, 1}});
+    }
 }
 
 void EnvironmentProbe::beginFace(VkCommandBuffer cmd) const {
@@ -75,36 +79,40 @@ void EnvironmentProbe::beginFace(VkCommandBuffer cmd) const {
                        {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1}});
 }
 
-void EnvironmentProbe::finishCapture(VkCommandBuffer cmd) const {
+void EnvironmentProbe::finishCapture(VkCommandBuffer cmd, uint32_t faces) const {
     const uint32_t levels = cube_.desc().mipLevels;
-    imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                       {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 6}});
-    int32_t size = int32_t(this->size());
-    for (uint32_t level = 1; level < levels; ++level) {
-        const int32_t half = std::max(1, size / 2);
-        VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
-        region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 6};
-        region.srcOffsets[1] = {size, size, 1};
-        region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 6};
-        region.dstOffsets[1] = {half, half, 1};
-        VkBlitImageInfo2 blit{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
-        blit.srcImage = blit.dstImage = cube_.handle();
-        blit.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        blit.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-        blit.regionCount = 1;
-        blit.pRegions = &region;
-        blit.filter = VK_FILTER_LINEAR;
-        vkCmdBlitImage2(cmd, &blit);
-        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                           VK_ACCESS_2_TRANSFER_READ_BIT, {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, 6}});
-        size = half;
+    for (uint32_t face = 0; face < 6; ++face) {
+        if ((faces & (1u << face)) == 0) continue;
+        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                           {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, face, 1}});
+        int32_t size = int32_t(this->size());
+        for (uint32_t level = 1; level < levels; ++level) {
+            const int32_t half = std::max(1, size / 2);
+            VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
+            region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, face, 1};
+            region.srcOffsets[1] = {size, size, 1};
+            region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, face, 1};
+            region.dstOffsets[1] = {half, half, 1};
+            VkBlitImageInfo2 blit{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
+            blit.srcImage = blit.dstImage = cube_.handle();
+            blit.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+            blit.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+            blit.regionCount = 1;
+            blit.pRegions = &region;
+            blit.filter = VK_FILTER_LINEAR;
+            vkCmdBlitImage2(cmd, &blit);
+            imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                               VK_ACCESS_2_TRANSFER_READ_BIT, {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, face, 1}});
+            size = half;
+        }
+        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                           {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, face, 1}});
     }
-    imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                       VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
 }
 
 }  // namespace engine

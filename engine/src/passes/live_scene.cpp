@@ -28,6 +28,7 @@ LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions&
         probeOfInstance_[sites_[i].instance] = int(i);
     }
     uniforms_ = std::make_unique<PassUniforms>(context, Renderer::kFramesInFlight, probeCount());
+    schedule_ = ProbeSchedule(probeCount());
 }
 
 LiveScene::~LiveScene() = default;

@@ -1,7 +1,10 @@
 #include "passes/probe_capture_pass.h"
 
 #include <algorithm>
+#include <array>
 
+#include "base/content_hash.h"
+#include "passes/frame_uniforms.h"
 #include "passes/pass_uniforms.h"
 #include "reflect/passes/environment_probe.h"
 #include "reflect/passes/live_scene.h"
@@ -17,36 +20,54 @@ float probeNearPlane(const Bounds& sceneBounds) {
     return std::max(1e-6f, 1e-5f * diagonal);
 }
 
-}  // namespace
+// One face's pass, worked out before anything is recorded: its content key
+// decides whether it is recorded at all.
+struct FacePass {
+    View view;
+    gpu::FrameUniforms uniforms;
+    DrawList draws;
+};
 
-ProbeCapturePass::ProbeCapturePass(VkDevice device, VkPipelineLayout layout)
-    : pipelines_(createPassPipelines(device, layout, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT,
-                                     ShadingVariant{gpu::kDebugNone, gpu::kTonemapCapture})) {}
+FacePass facePass(const FrameInputs& frame, const LiveScene& scene, uint32_t face, const glm::vec3& centre,
+                  const DrawPolicy& policy) {
+    FacePass pass;
+    pass.view.view = cubeFaceView(int(face), centre);
+    pass.view.projection = cubeFaceProjection(probeNearPlane(scene.scene().bounds));
+    pass.view.eye = centre;
+    pass.view.forward = cubeFaceBasis(int(face)).direction;
+    pass.view.up = -cubeFaceBasis(int(face)).up;
+    pass.uniforms =
+        frameUniforms(scene.scene(), pass.view, *frame.view, *frame.settings, frame.environment, true);
+    pass.draws = buildDrawList(scene.scene(), pass.view.projection * pass.view.view, pass.view.view, policy);
+    return pass;
+}
 
-void ProbeCapturePass::record(VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene, uint32_t probe,
-                              const EnvironmentProbe& images, const glm::vec3& centre, int owner,
-                              DrawPolicy policy) const {
-    const float znear = probeNearPlane(scene.scene().bounds);
-    // The owner cannot appear in its own environment map: it would wrap the
-    // probe from inside.
-    policy.excludedInstance = owner;
-    images.beginCapture(cmd);
+// Everything a face's capture depends on: its uniforms (view, lights, the
+// environment's light), each draw in its frustum with the instance's
+// transform, and which static environment the surfaces in it reflect.
+uint64_t contentKey(const FacePass& pass, const LiveScene& scene, const FrameInputs& frame) {
+    ContentHash hash;
+    hash.add(pass.uniforms);
+    hash.add(frame.environmentGeneration);
+    for (const std::vector<DrawItem>* items : {&pass.draws.opaque, &pass.draws.mask, &pass.draws.blend})
+        for (const DrawItem& item : *items) {
+            hash.add(item.primitive);
+            hash.add(item.instance);
+            hash.add(scene.scene().meshInstances[item.instance].world);
+        }
+    return hash.value();
+}
+
+void recordFaces(const PassPipelines& pipelines, VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene,
+                 uint32_t probe, const EnvironmentProbe& images, const std::array<FacePass, 6>& passes, uint32_t faces) {
+    images.beginCapture(cmd, faces);
     for (uint32_t face = 0; face < 6; ++face) {
-        View faceView;
-        faceView.view = cubeFaceView(int(face), centre);
-        faceView.projection = cubeFaceProjection(znear);
-        faceView.eye = centre;
-        faceView.forward = cubeFaceBasis(int(face)).direction;
-        faceView.up = -cubeFaceBasis(int(face)).up;
+        if ((faces & (1u << face)) == 0) continue;
         const uint32_t uniforms = PassUniforms::probeFacePass(probe, face);
-        scene.uniforms().write(frame.slot, uniforms,
-                               frameUniforms(scene.scene(), faceView, *frame.view, *frame.settings, frame.environment,
-                                             true));
-        const DrawList draws =
-            buildDrawList(scene.scene(), faceView.projection * faceView.view, faceView.view, policy);
+        scene.uniforms().write(frame.slot, uniforms, passes[face].uniforms);
         images.beginFace(cmd);
         ScenePass pass{};
-        pass.pipelines = &pipelines_;
+        pass.pipelines = &pipelines;
         pass.color = images.faceView(int(face));
         pass.resolve = VK_NULL_HANDLE;
         pass.depth = images.depth().view();
@@ -54,14 +75,53 @@ void ProbeCapturePass::record(VkCommandBuffer cmd, const FrameInputs& frame, Liv
         pass.uniforms = uniforms;
         pass.mirrored = true;
         pass.probeReflections = false;  // inside a capture, everything reflects the static environment
-        recordScenePass(cmd, frame, pass, draws, scene);
+        recordScenePass(cmd, frame, pass, passes[face].draws, scene);
     }
-    images.finishCapture(cmd);
+    images.finishCapture(cmd, faces);
 }
 
-void ProbeCapturePass::recordAll(VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene) const {
-    for (uint32_t i = 0; i < scene.probeCount(); ++i)
-        record(cmd, frame, scene, i, scene.probe(i), scene.probeCentre(i), scene.probeOwner(i), DrawPolicy{});
+}  // namespace
+
+ProbeCapturePass::ProbeCapturePass(VkDevice device, VkPipelineLayout layout)
+    : pipelines_(createPassPipelines(device, layout, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT,
+                                     ShadingVariant{gpu::kDebugNone, gpu::kTonemapCapture})) {}
+
+void ProbeCapturePass::record(VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene, uint32_t probe,
+                              const EnvironmentProbe& images, const glm::vec3& centre, int owner, DrawPolicy policy,
+                              uint32_t faces) const {
+    // The owner cannot appear in its own environment map: it would wrap the
+    // probe from inside.
+    policy.excludedInstance = owner;
+    std::array<FacePass, 6> passes;
+    for (uint32_t face = 0; face < 6; ++face)
+        if ((faces & (1u << face)) != 0) passes[face] = facePass(frame, scene, face, centre, policy);
+    recordFaces(pipelines_, cmd, frame, scene, probe, images, passes, faces);
+}
+
+std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, const FrameInputs& frame,
+                                                         LiveScene& scene, ProbeUpdate update,
+                                                         uint32_t faceBudget) const {
+    const uint32_t probes = scene.probeCount();
+    std::vector<std::array<FacePass, 6>> passes(probes);
+    std::vector<FaceKeys> keys(probes);
+    for (uint32_t probe = 0; probe < probes; ++probe) {
+        DrawPolicy policy;
+        policy.excludedInstance = scene.probeOwner(probe);
+        const glm::vec3 centre = scene.probeCentre(probe);
+        for (uint32_t face = 0; face < 6; ++face) {
+            passes[probe][face] = facePass(frame, scene, face, centre, policy);
+            keys[probe][face] = contentKey(passes[probe][face], scene, frame);
+        }
+    }
+    const std::vector<ProbeFace> chosen = scene.probeSchedule().next(keys, update, faceBudget);
+    for (uint32_t probe = 0; probe < probes; ++probe) {
+        uint32_t faces = 0;
+        for (const ProbeFace& face : chosen)
+            if (face.probe == probe) faces |= 1u << face.face;
+        if (faces == 0) continue;
+        recordFaces(pipelines_, cmd, frame, scene, probe, scene.probe(probe), passes[probe], faces);
+    }
+    return chosen;
 }
 
 }  // namespace engine

@@ -1,11 +1,16 @@
 #pragma once
-// The probe captures: each live probe's six cube faces, rendered from its
-// centre without its owner, in scene-linear radiance, then its mip chain.
+// The probe captures: a live probe's cube faces, rendered from its centre
+// without its owner, in scene-linear radiance, then their mip chains; each
+// frame only the faces whose content changed, as the scene's ProbeSchedule
+// decides from a key of everything a face's capture depends on.
+
+#include <vector>
 
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
 #include "passes/scene_pass.h"
+#include "reflect/scene/probe_schedule.h"
 
 namespace engine {
 
@@ -16,12 +21,16 @@ class ProbeCapturePass {
 public:
     ProbeCapturePass(VkDevice device, VkPipelineLayout layout);
 
-    // Into `images`, from `centre`, leaving out mesh instance `owner` (-1:
-    // none), with the uniforms of probe `probe`'s faces.
+    // Faces `faces` (EnvironmentProbe::kAllFaces: all six) into `images`,
+    // from `centre`, leaving out mesh instance `owner` (-1: none), with the
+    // uniforms of probe `probe`'s faces.
     void record(VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene, uint32_t probe,
-                const EnvironmentProbe& images, const glm::vec3& centre, int owner, DrawPolicy policy) const;
-    // Every probe of the scene, into its own images.
-    void recordAll(VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene) const;
+                const EnvironmentProbe& images, const glm::vec3& centre, int owner, DrawPolicy policy,
+                uint32_t faces) const;
+    // The faces of the scene's probes that its schedule picks for this frame
+    // (ProbeSchedule::next) under `update` and `faceBudget`; returns them.
+    std::vector<ProbeFace> recordScheduled(VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene,
+                                           ProbeUpdate update, uint32_t faceBudget) const;
 
 private:
     PassPipelines pipelines_;

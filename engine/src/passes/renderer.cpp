@@ -52,7 +52,8 @@ void Renderer::setPanorama(const RadianceImage& panorama, uint32_t cubeSize) {
 }
 
 FrameInputs Renderer::frameInputs(uint32_t slot, const View& view, const RenderSettings& settings) const {
-    return {pipelineLayout_.get(), slot, &view, &settings, environment_->set(), environment_->light()};
+    return {pipelineLayout_.get(), slot, &view, &settings, environment_->set(), environment_->generation(),
+            environment_->light()};
 }
 
 const ProbeCapturePass& Renderer::probePass() {
@@ -82,7 +83,7 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
     const ProbeCapturePass* probes = probe ? &probePass() : nullptr;
     OneShotCommands commands(context_);
     commands.run([&](VkCommandBuffer cmd) {
-        if (probes) probes->record(cmd, frame, scene, 0, *probe, view.eye, -1, policy);
+        if (probes) probes->record(cmd, frame, scene, 0, *probe, view.eye, -1, policy, EnvironmentProbe::kAllFaces);
         mainPass_->record(cmd, frame, target, scene, probe != nullptr, policy);
         if (postAa) postAa->record(cmd, 0, target);
     });
@@ -97,8 +98,10 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarge
     timer_->reset(cmd, frameSlot);
     timer_->mark(cmd, frameSlot, 0);
     const bool liveProbes = settings.reflections && scene.probeCount() > 0;
-    probesInSlot_[frameSlot] = liveProbes ? scene.probeCount() : 0;
-    if (liveProbes) probePass().recordAll(cmd, frame, scene);
+    probeFacesInSlot_[frameSlot] = 0;
+    if (liveProbes)
+        probeFacesInSlot_[frameSlot] =
+            uint32_t(probePass().recordScheduled(cmd, frame, scene, settings.probeUpdate, settings.probeFacesPerFrame).size());
     timer_->mark(cmd, frameSlot, 1);
     mainPass_->record(cmd, frame, target, scene, liveProbes, DrawPolicy{});
     timer_->mark(cmd, frameSlot, 2);
@@ -109,7 +112,7 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarge
 std::optional<FrameTimings> Renderer::timings(uint32_t frameSlot) const {
     std::optional<std::vector<double>> ms = timer_->intervals(frameSlot);
     if (!ms) return std::nullopt;
-    return FrameTimings{probesInSlot_[frameSlot], (*ms)[0], (*ms)[1], (*ms)[2]};
+    return FrameTimings{probeFacesInSlot_[frameSlot], (*ms)[0], (*ms)[1], (*ms)[2]};
 }
 
 CubeFaces Renderer::readEnvironment() const {

@@ -33,6 +33,7 @@ struct FrameInputs {
     const View* view;  // the main camera
     const RenderSettings* settings;
     VkDescriptorSet staticEnvironment;
+    uint64_t environmentGeneration;  // changes whenever the static environment does
     EnvironmentLight environment;
 };
 

@@ -36,6 +36,7 @@ void StaticEnvironment::use(std::unique_ptr<GpuEnvironment> environment) {
     bound.binding = std::make_unique<EnvironmentBinding>(context_, layout_.get());
     bound.binding->bind(context_.device(), environment->view(), environment->sampler());
     bound.environment = std::move(environment);
+    ++generation_;
     // The frames in flight may read the old one until each of their slots
     // has been recorded again.
     if (current_.environment) {

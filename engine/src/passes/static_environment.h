@@ -36,6 +36,8 @@ public:
     // reads any more.
     void releaseUnused(uint32_t slot);
     bool ready() const { return current_.environment != nullptr; }
+    // Counts the environments made: a new one, a new number.
+    uint64_t generation() const { return generation_; }
 
     const GpuEnvironment& environment() const { return *current_.environment; }
     VkDescriptorSet set() const { return current_.binding->set(); }
@@ -57,6 +59,7 @@ private:
     bool panorama_ = false;
     SkyGradient sky_;     // what current_ was made from, when not a panorama
     float scale_ = 1.0f;  // on the environment's radiance
+    uint64_t generation_ = 0;
 };
 
 }  // namespace engine

@@ -12,6 +12,7 @@
 #include <vulkan/vulkan.h>
 
 #include "reflect/environment/environment_map.h"
+#include "reflect/scene/probe_schedule.h"
 #include "reflect/scene/probe_sites.h"
 #include "reflect/upload/gpu_scene.h"
 #include "reflect/vulkan/resources.h"
@@ -50,6 +51,9 @@ public:
     glm::vec3 probeCentre(uint32_t probe) const;
     // The set of the probe a mesh instance reflects; VK_NULL_HANDLE for none.
     VkDescriptorSet probeEnvironment(uint32_t instance) const;
+    // Which of the probes' faces each frame captures, and how many so far.
+    ProbeSchedule& probeSchedule() { return schedule_; }
+    const ProbeSchedule& probeSchedule() const { return schedule_; }
     PassUniforms& uniforms() { return *uniforms_; }
     const PassUniforms& uniforms() const { return *uniforms_; }
 
@@ -69,6 +73,7 @@ private:
     std::vector<std::unique_ptr<EnvironmentBinding>> bindings_;
     std::vector<int> probeOfInstance_;  // per mesh instance: its probe, or -1
     std::unique_ptr<PassUniforms> uniforms_;
+    ProbeSchedule schedule_;
 };
 
 }  // namespace engine

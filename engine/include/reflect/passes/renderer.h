@@ -46,7 +46,7 @@ struct PostWarmUp {
 // GPU time of one frame, split into the probe updates, the main pass and
 // the post pass (0 without a post filter).
 struct FrameTimings {
-    uint32_t probes = 0;  // probes updated in that frame
+    uint32_t probeFaces = 0;  // probe faces captured in that frame
     double probeMs = 0.0;
     double mainMs = 0.0;
     double postMs = 0.0;
@@ -102,7 +102,7 @@ private:
     std::unique_ptr<PostAaPass> postPass_;         // made for the first target with a post filter
     std::unique_ptr<StaticEnvironment> environment_;
     std::unique_ptr<GpuTimer> timer_;
-    std::array<uint32_t, kFramesInFlight> probesInSlot_{};
+    std::array<uint32_t, kFramesInFlight> probeFacesInSlot_{};
 };
 
 }  // namespace engine

@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include "reflect/scene/probe_schedule.h"
+
 namespace engine {
 
 // Punctual lights shaded per frame; a scene's further lights are ignored.
@@ -75,6 +77,11 @@ struct RenderSettings {
     bool reflections = true;  // live probes; off: every surface reflects the static environment
     bool environment = true;  // off: a black background and no environment light
     SkyGradient sky;
+    // Which probe faces a frame captures again (ProbeSchedule): `Always` makes
+    // every frame exact on its own; `OnChange` captures a face only when
+    // what it sees changed, at most probeFacesPerFrame of them (0: all).
+    ProbeUpdate probeUpdate = ProbeUpdate::Always;
+    uint32_t probeFacesPerFrame = 0;
 };
 
 }  // namespace engine

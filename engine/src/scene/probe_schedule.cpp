@@ -1,0 +1,55 @@
+#include "reflect/scene/probe_schedule.h"
+
+#include <algorithm>
+
+#include "reflect/base/error.h"
+
+namespace engine {
+
+ProbeSchedule::ProbeSchedule(uint32_t probes) : faces_(probes) {}
+
+std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, ProbeUpdate policy, uint32_t faceBudget) {
+    if (keys.size() != faces_.size())
+        throw Error("probe schedule: " + std::to_string(keys.size()) + " probes' keys for " +
+                    std::to_string(faces_.size()) + " probes");
+    ++frame_;
+    std::vector<ProbeFace> chosen, waiting;
+    for (uint32_t probe = 0; probe < faces_.size(); ++probe)
+        for (uint32_t face = 0; face < 6; ++face) {
+            FaceState& state = faces_[probe][face];
+            const bool outOfDate = !state.captured || state.key != keys[probe][face];
+            if (outOfDate && state.outOfDateSince == 0) state.outOfDateSince = frame_;
+            if (!outOfDate) state.outOfDateSince = 0;
+            if (!state.captured)
+                chosen.push_back({probe, face});
+            else if (policy == ProbeUpdate::Always || (policy == ProbeUpdate::OnChange && outOfDate))
+                waiting.push_back({probe, face});
+        }
+    if (faceBudget > 0 && waiting.size() > faceBudget) {
+        // Longest waiting first; a stable sort keeps probe and face order
+        // among equals.
+        std::stable_sort(waiting.begin(), waiting.end(), [&](const ProbeFace& a, const ProbeFace& b) {
+            return faces_[a.probe][a.face].outOfDateSince < faces_[b.probe][b.face].outOfDateSince;
+        });
+        waiting.resize(faceBudget);
+    }
+    chosen.insert(chosen.end(), waiting.begin(), waiting.end());
+    std::sort(chosen.begin(), chosen.end(),
+              [](const ProbeFace& a, const ProbeFace& b) { return a.probe != b.probe ? a.probe < b.probe : a.face < b.face; });
+    for (const ProbeFace& face : chosen) {
+        FaceState& state = faces_[face.probe][face.face];
+        state.captured = true;
+        state.key = keys[face.probe][face.face];
+        state.outOfDateSince = 0;
+        ++state.captures;
+    }
+    capturedFaces_ += chosen.size();
+    return chosen;
+}
+
+uint64_t ProbeSchedule::framesOutOfDate(ProbeFace face) const {
+    const FaceState& state = faces_.at(face.probe).at(face.face);
+    return state.outOfDateSince == 0 ? 0 : frame_ - state.outOfDateSince + 1;
+}
+
+}  // namespace engine

@@ -1,0 +1,108 @@
+// Which probe faces a frame captures: first captures, changes, the budget
+// and how long a face may wait.
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "reflect/scene/probe_schedule.h"
+
+using engine::FaceKeys;
+using engine::ProbeFace;
+using engine::ProbeSchedule;
+using engine::ProbeUpdate;
+
+namespace {
+
+std::vector<FaceKeys> unchanging(uint32_t probes) { return std::vector<FaceKeys>(probes, FaceKeys{1, 2, 3, 4, 5, 6}); }
+
+}  // namespace
+
+TEST(ProbeSchedule, EveryFaceIsCapturedFirstAndAnUnchangedSceneNeverAgain) {
+    ProbeSchedule schedule(2);
+    const std::vector<FaceKeys> keys = unchanging(2);
+    // The first frame takes every face, whatever the budget.
+    EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 1).size(), 12u);
+    for (int frame = 0; frame < 10; ++frame) EXPECT_TRUE(schedule.next(keys, ProbeUpdate::OnChange, 1).empty());
+    EXPECT_EQ(schedule.capturedFaces(), 12u);
+}
+
+TEST(ProbeSchedule, OnlyTheFacesWhoseContentChangedAreCapturedAgain) {
+    ProbeSchedule schedule(2);
+    std::vector<FaceKeys> keys = unchanging(2);
+    schedule.next(keys, ProbeUpdate::OnChange, 0);
+    keys[0][1] = 99;
+    keys[1][4] = 98;
+    EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 0), (std::vector<ProbeFace>{{0, 1}, {1, 4}}));
+    EXPECT_TRUE(schedule.next(keys, ProbeUpdate::OnChange, 0).empty());
+    // A face back to its old content is out of date again: its capture shows the newer one.
+    keys[0][1] = 2;
+    EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 0), (std::vector<ProbeFace>{{0, 1}}));
+}
+
+TEST(ProbeSchedule, AlwaysTakesEveryFaceAndOnceNoneAfterTheFirst) {
+    ProbeSchedule always(1), once(1);
+    std::vector<FaceKeys> keys = unchanging(1);
+    always.next(keys, ProbeUpdate::Always, 0);
+    once.next(keys, ProbeUpdate::Once, 0);
+    keys[0][0] = 77;
+    EXPECT_EQ(always.next(keys, ProbeUpdate::Always, 0).size(), 6u);
+    EXPECT_EQ(always.next(keys, ProbeUpdate::Always, 0).size(), 6u);
+    EXPECT_TRUE(once.next(keys, ProbeUpdate::Once, 0).empty());
+    EXPECT_EQ(once.framesOutOfDate({0, 0}), 1u);
+}
+
+TEST(ProbeSchedule, ABudgetTakesTheLongestWaitingFirst) {
+    ProbeSchedule schedule(2);
+    std::vector<FaceKeys> keys = unchanging(2);
+    schedule.next(keys, ProbeUpdate::OnChange, 4);
+    uint64_t version = 100;
+    // Every face changes every frame: 12 out of date, 4 a frame, round robin.
+    std::vector<std::vector<ProbeFace>> taken;
+    for (int frame = 0; frame < 6; ++frame) {
+        for (FaceKeys& probe : keys)
+            for (uint64_t& key : probe) key = version++;
+        taken.push_back(schedule.next(keys, ProbeUpdate::OnChange, 4));
+        ASSERT_EQ(taken.back().size(), 4u);
+    }
+    EXPECT_EQ(taken[0], (std::vector<ProbeFace>{{0, 0}, {0, 1}, {0, 2}, {0, 3}}));
+    EXPECT_EQ(taken[1], (std::vector<ProbeFace>{{0, 4}, {0, 5}, {1, 0}, {1, 1}}));
+    EXPECT_EQ(taken[2], (std::vector<ProbeFace>{{1, 2}, {1, 3}, {1, 4}, {1, 5}}));
+    EXPECT_EQ(taken[3], taken[0]);
+}
+
+TEST(ProbeSchedule, NoFaceWaitsLongerThanItsBound) {
+    // Random faces change each frame; with at most D out of date at once and
+    // a budget of N, no face shows old content for more than ceil(D / N)
+    // frames.
+    std::mt19937 random(7);
+    for (uint32_t budget : {1u, 2u, 3u, 5u}) {
+        ProbeSchedule schedule(3);
+        std::vector<FaceKeys> keys = unchanging(3);
+        schedule.next(keys, ProbeUpdate::OnChange, budget);
+        uint64_t version = 100, mostOutOfDate = 0, longestWait = 0;
+        for (int frame = 0; frame < 500; ++frame) {
+            for (FaceKeys& probe : keys)
+                for (uint64_t& key : probe)
+                    if (random() % 4 == 0) key = version++;
+            schedule.next(keys, ProbeUpdate::OnChange, budget);
+            uint64_t outOfDate = 0;
+            for (uint32_t probe = 0; probe < 3; ++probe)
+                for (uint32_t face = 0; face < 6; ++face) {
+                    const uint64_t wait = schedule.framesOutOfDate({probe, face});
+                    outOfDate += wait > 0 ? 1 : 0;
+                    longestWait = std::max(longestWait, wait);
+                }
+            mostOutOfDate = std::max(mostOutOfDate, outOfDate + budget);
+        }
+        EXPECT_LE(longestWait, (mostOutOfDate + budget - 1) / budget) << "budget " << budget;
+        EXPECT_GT(longestWait, 0u) << "budget " << budget << ": the test never made a face wait";
+    }
+}
+
+TEST(ProbeSchedule, KeysForAnotherNumberOfProbesAreAnError) {
+    ProbeSchedule schedule(2);
+    EXPECT_THROW(schedule.next(unchanging(3), ProbeUpdate::OnChange, 0), std::exception);
+}
