@@ -8,6 +8,7 @@
 
 #include "image_compare.h"
 #include "reflect/load/scene_loader.h"
+#include "reflect/scene/animate.h"
 #include "reflect/scene/camera.h"
 #include "test_support.h"
 #include "validation.h"
@@ -33,6 +34,38 @@ TEST(SceneRender, DefaultSceneMatchesItsReferenceImage) {
     tolerance.maxDifferingFraction = 0.005;
     tolerance.maxMeanDifference = 1.0;
     EXPECT_TRUE(test::matchesGolden(pixels, "default_scene", test::outputDir("default_scene"), tolerance));
+    EXPECT_VALIDATION_SILENT();
+}
+
+TEST(SceneRender, AFrameOfASequenceEqualsTheSameFrameRenderedAlone) {
+    // The default scene animated frame by frame, its probe faces captured
+    // only when what they see changes: frame T is the frame a single render
+    // at time T makes, every face captured afresh.
+    engine::Scene scene = engine::loadScene(test::sourceDir() / "scenes" / "default" / "default.gltf");
+    ASSERT_FALSE(scene.animations.empty());
+    const engine::View view = engine::viewFromSceneCamera(scene, scene.cameraInstances[0], 160.0f / 90.0f);
+    test::RenderRequest request;
+    request.width = 160;
+    request.height = 90;
+    request.probes = engine::ProbeOptions{};
+    request.probes->size = 32;
+    test::RenderRequest sequenceRequest = request;
+    sequenceRequest.settings.probeUpdate = engine::ProbeUpdate::OnChange;
+    test::FrameRenderer sequence(scene, sequenceRequest);
+    engine::Pixels last;
+    const float seconds = 0.4f;
+    for (int frame = 0; frame <= 12; ++frame) {
+        engine::animateScene(sequence.scene().scene(), seconds * float(frame) / 12.0f);
+        last = sequence.frame(view);
+    }
+    // Faces went unchanged between frames, and others did not.
+    const uint64_t captured = sequence.scene().probeSchedule().capturedFaces();
+    const uint64_t allFaces = 13u * 6u * sequence.scene().probeCount();
+    EXPECT_LT(captured, allFaces);
+    EXPECT_GT(captured, 6u * sequence.scene().probeCount());
+
+    engine::animateScene(scene, seconds);
+    EXPECT_EQ(last.rgba, test::render(scene, view, request).rgba);
     EXPECT_VALIDATION_SILENT();
 }
 
