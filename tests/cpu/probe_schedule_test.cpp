@@ -73,6 +73,18 @@ TEST(ProbeSchedule, ABudgetTakesTheLongestWaitingFirst) {
     EXPECT_EQ(taken[3], taken[0]);
 }
 
+TEST(ProbeSchedule, AlwaysUnderABudgetGoesRoundEveryFace) {
+    // Changed or not, every face is due: oldest capture first.
+    ProbeSchedule schedule(2);
+    std::vector<FaceKeys> keys = unchanging(2);
+    schedule.next(keys, ProbeUpdate::Always, 4);
+    keys[1][5] = 42;
+    for (int frame = 0; frame < 3; ++frame) schedule.next(keys, ProbeUpdate::Always, 4);
+    for (uint32_t probe = 0; probe < 2; ++probe)
+        for (uint32_t face = 0; face < 6; ++face) EXPECT_EQ(schedule.captures({probe, face}), 2u) << probe << "," << face;
+    EXPECT_EQ(schedule.framesOutOfDate({1, 5}), 0u);
+}
+
 TEST(ProbeSchedule, NoFaceWaitsLongerThanItsBound) {
     // Random faces change each frame; with at most D out of date at once and
     // a budget of N, no face shows old content for more than ceil(D / N)

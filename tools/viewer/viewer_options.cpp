@@ -62,7 +62,7 @@ The window, and runs without a person:
   --present-mode MODE    fifo (default), fifo-relaxed, mailbox or immediate
   --probe-update POLICY  on-change (default: a probe face is captured again
                          when something it sees moves or changes), always
-                         (every face, every frame) or once
+                         (every face, in turn under the limit below) or once
   --probe-faces-per-frame N
                          at most N (1 to 6, or 0: no limit) changed probe
                          faces captured a frame, those waiting longest first

@@ -8,12 +8,14 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <new>
 #include <span>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -68,42 +70,47 @@ const ReflectImageModule& requireImageModule(const fs::path& path) {
     return *module;
 }
 
-// A file's bytes, mapped read-only: a decoder reads them once, in order.
-class MappedFile {
-public:
-    explicit MappedFile(const fs::path& path) {
-        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd < 0) throw Error(path.string() + ": cannot read image: " + std::strerror(errno));
-        struct stat status {};
-        const bool regular = ::fstat(fd, &status) == 0 && S_ISREG(status.st_mode);
-        size_ = regular ? size_t(status.st_size) : 0;
-        if (size_ > 0) data_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+// A file's bytes, read whole. (Not mapped: a file cut short while it is
+// decoded would be a SIGBUS rather than an error.)
+std::vector<uint8_t> readFileBytes(const fs::path& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw Error(path.string() + ": cannot read image: " + std::strerror(errno));
+    struct stat status {};
+    if (::fstat(fd, &status) != 0 || !S_ISREG(status.st_mode)) {
         ::close(fd);
-        if (!regular) throw Error(path.string() + ": cannot read image: not a regular file");
-        if (size_ == 0) throw Error(path.string() + ": cannot read image: the file is empty");
-        if (data_ == MAP_FAILED) throw Error(path.string() + ": cannot read image: " + std::strerror(errno));
-        ::madvise(data_, size_, MADV_SEQUENTIAL);
+        throw Error(path.string() + ": cannot read image: not a regular file");
     }
-    ~MappedFile() {
-        if (data_ != MAP_FAILED) ::munmap(data_, size_);
+    std::vector<uint8_t> bytes;
+    try {
+        bytes.resize(size_t(status.st_size));
+    } catch (const std::bad_alloc&) {
+        ::close(fd);
+        throw Error(path.string() + ": cannot read image: out of memory for " + std::to_string(status.st_size) + " bytes");
     }
-    MappedFile(const MappedFile&) = delete;
-    MappedFile& operator=(const MappedFile&) = delete;
-    std::span<const uint8_t> bytes() const { return {static_cast<const uint8_t*>(data_), size_}; }
-
-private:
-    void* data_ = MAP_FAILED;
-    size_t size_ = 0;
-};
+    size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t got = ::read(fd, bytes.data() + done, bytes.size() - done);
+        if (got < 0 && errno == EINTR) continue;
+        if (got <= 0) {
+            const std::string why = got < 0 ? std::strerror(errno) : "the file got shorter while it was read";
+            ::close(fd);
+            throw Error(path.string() + ": cannot read image: " + why);
+        }
+        done += size_t(got);
+    }
+    ::close(fd);
+    if (bytes.empty()) throw Error(path.string() + ": cannot read image: the file is empty");
+    return bytes;
+}
 
 // Decodes a PNG or JPEG file into `destination`.
-void decodeBuiltIn(Codec codec, const MappedFile& file, const fs::path& path, uint32_t maxDimension,
+void decodeBuiltIn(Codec codec, std::span<const uint8_t> bytes, const fs::path& path, uint32_t maxDimension,
                    const RgbaDestination& destination) {
     try {
         if (codec == Codec::Png)
-            decodePng(file.bytes(), maxDimension, destination);
+            decodePng(bytes, maxDimension, destination);
         else
-            decodeJpeg(file.bytes(), maxDimension, destination);
+            decodeJpeg(bytes, maxDimension, destination);
     } catch (const ImageCodecError& e) {
         throw Error(path.string() + ": cannot read image: " + e.what());
     }
@@ -173,20 +180,22 @@ void encodeInto(const fs::path& temporary, const fs::path& path, const Pixels& p
         }
         return;
     }
-    std::FILE* file = std::fopen(temporary.c_str(), "wbe");
-    if (!file) throw Error(path.string() + ": cannot write: cannot create a file in " + temporary.parent_path().string());
+    const auto close = [](std::FILE* f) { std::fclose(f); };
+    std::unique_ptr<std::FILE, decltype(close)> file(std::fopen(temporary.c_str(), "wbe"), close);
+    if (!file)
+        throw Error(path.string() + ": cannot write: cannot create a file in " + temporary.parent_path().string() +
+                    " (" + std::strerror(errno) + ")");
     try {
         if (codec == Codec::Png)
-            encodePng(file, pixels, keepAlpha);
+            encodePng(file.get(), pixels, keepAlpha);
         else
-            encodeJpeg(file, pixels);
+            encodeJpeg(file.get(), pixels);
     } catch (const ImageCodecError& e) {
-        std::fclose(file);
         throw Error(path.string() + ": cannot write: " + e.what());
     }
-    const bool flushed = std::fflush(file) == 0 && ::fsync(fileno(file)) == 0;
+    const bool flushed = std::fflush(file.get()) == 0 && ::fsync(fileno(file.get())) == 0;
     const int flushError = errno;
-    if (std::fclose(file) != 0 || !flushed)
+    if (std::fclose(file.release()) != 0 || !flushed)
         throw Error(path.string() + ": cannot write: " + std::strerror(flushed ? errno : flushError));
 }
 
@@ -233,8 +242,8 @@ void writeImage(const fs::path& path, const Pixels& pixels, bool keepAlpha) {
 
 Pixels readImage(const fs::path& path, uint32_t maxDimension) {
     Pixels pixels;
-    const MappedFile file(path);
-    const Codec codec = codecForBytes(file.bytes());
+    const std::vector<uint8_t> file = readFileBytes(path);
+    const Codec codec = codecForBytes(file);
     if (codec == Codec::Module) {
         ModuleRead read{maxDimension, &pixels};
         readThroughModule(path, read);
@@ -255,8 +264,8 @@ RadianceImage readRadianceImage(const fs::path& path, uint32_t maxDimension) {
     Pixels bytes;
     RadianceImage image;
     {
-        const MappedFile file(path);
-        const Codec codec = codecForBytes(file.bytes());
+        const std::vector<uint8_t> file = readFileBytes(path);
+        const Codec codec = codecForBytes(file);
         if (codec == Codec::Module) {
             ModuleRead read{maxDimension, &bytes, &image};
             readThroughModule(path, read);

@@ -1,5 +1,6 @@
 #include "image/image_module.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -17,6 +18,9 @@ constexpr const char* kModuleFile = "libreflect_oiio.so";
 
 std::vector<fs::path> moduleCandidates() {
     std::vector<fs::path> candidates;
+    // For a program of a user's against a tree installed elsewhere.
+    if (const char* dir = std::getenv("REFLECT_IMAGE_MODULE_DIR"); dir && *dir)
+        candidates.push_back(fs::path(dir) / kModuleFile);
     std::error_code ec;
     const fs::path program = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) candidates.push_back((program.parent_path() / REFLECT_MODULE_FROM_BINDIR / kModuleFile).lexically_normal());

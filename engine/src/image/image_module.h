@@ -1,6 +1,6 @@
 #pragma once
 // libreflect_oiio (oiio_module/module_interface.h), loaded at its first use:
-// beside the program (../LIBDIR/reflect from its folder, as installed and as
+// from the folder REFLECT_IMAGE_MODULE_DIR names, else beside the program (../LIBDIR/reflect from its folder, as installed and as
 // built), else where `cmake --install` or the Debian package put it.
 
 #include "image/oiio_module/module_interface.h"

@@ -1,7 +1,6 @@
 #include "image/jpeg_codec.h"
 
 #include <csetjmp>
-#include <string>
 
 // jpeglib.h needs FILE and size_t declared first.
 #include <cstddef>
@@ -20,15 +19,17 @@ constexpr int kMaxScans = 500;  // as the message in limitScans says
 // libjpeg reports errors by longjmp to the setjmp in the function that
 // called it. Every object with a destructor is made before that setjmp, so
 // the jump skips none.
+// The message is copied into the handler: nothing that could throw may run
+// in libjpeg's frames.
 struct ErrorHandler {
     jpeg_error_mgr manager{};
     std::jmp_buf jump{};
-    std::string* message = nullptr;
+    char message[JMSG_LENGTH_MAX] = "";
 };
 
 [[noreturn]] void fail(j_common_ptr codec, const char* message) {
     auto* handler = reinterpret_cast<ErrorHandler*>(codec->err);
-    *handler->message = message;
+    std::snprintf(handler->message, sizeof handler->message, "%s", message);
     std::longjmp(handler->jump, 1);
 }
 
@@ -49,11 +50,10 @@ void limitScans(j_common_ptr codec) {
     if (decompress->input_scan_number > kMaxScans) fail(codec, "it has more than 500 progressive scans");
 }
 
-void installErrorHandler(ErrorHandler& handler, std::string& message) {
+void installErrorHandler(ErrorHandler& handler) {
     jpeg_std_error(&handler.manager);
     handler.manager.error_exit = onJpegError;
     handler.manager.emit_message = onJpegMessage;
-    handler.message = &message;
 }
 
 // Adobe's CMYK JPEGs store inverted ink amounts; others store them as they are.
@@ -81,15 +81,14 @@ struct Compressor {
 }  // namespace
 
 void decodeJpeg(std::span<const uint8_t> bytes, uint32_t maxDimension, const RgbaDestination& destination) {
-    std::string error;
     ErrorHandler handler;
     Decompressor decompressor;
     jpeg_progress_mgr progress{};
     progress.progress_monitor = limitScans;
     jpeg_decompress_struct& codec = decompressor.codec;
-    installErrorHandler(handler, error);
+    installErrorHandler(handler);
     codec.err = &handler.manager;
-    if (setjmp(handler.jump)) throw ImageCodecError(error);
+    if (setjmp(handler.jump)) throw ImageCodecError(handler.message);
 
     jpeg_create_decompress(&codec);
     codec.progress = &progress;
@@ -111,13 +110,12 @@ void decodeJpeg(std::span<const uint8_t> bytes, uint32_t maxDimension, const Rgb
 }
 
 void encodeJpeg(std::FILE* file, const Pixels& pixels) {
-    std::string error;
     ErrorHandler handler;
     Compressor compressor;
     jpeg_compress_struct& codec = compressor.codec;
-    installErrorHandler(handler, error);
+    installErrorHandler(handler);
     codec.err = &handler.manager;
-    if (setjmp(handler.jump)) throw ImageCodecError(error);
+    if (setjmp(handler.jump)) throw ImageCodecError(handler.message);
 
     jpeg_create_compress(&codec);
     jpeg_stdio_dest(&codec, file);

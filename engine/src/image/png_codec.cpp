@@ -1,7 +1,7 @@
 #include "image/png_codec.h"
 
+#include <cstdio>
 #include <cstring>
-#include <string>
 
 #include <png.h>
 
@@ -11,9 +11,14 @@ namespace {
 
 // libpng reports errors by longjmp to the setjmp in the function that called
 // it. Every object with a destructor is made before that setjmp, so the jump
-// skips none; the message goes into a string made there too.
+// skips none; the message is copied into a buffer made there too (nothing
+// that could throw may run in a C library's frames).
+struct ErrorMessage {
+    char text[256] = "";
+};
+
 [[noreturn]] void onPngError(png_structp png, png_const_charp message) {
-    *static_cast<std::string*>(png_get_error_ptr(png)) = message;
+    std::snprintf(static_cast<ErrorMessage*>(png_get_error_ptr(png))->text, sizeof(ErrorMessage::text), "%s", message);
     png_longjmp(png, 1);
 }
 
@@ -34,7 +39,7 @@ void readFromMemory(png_structp png, png_bytep out, size_t count) {
 
 class PngReader {
 public:
-    explicit PngReader(std::string& error) {
+    explicit PngReader(ErrorMessage& error) {
         png_ = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, onPngError, onPngWarning);
         if (png_) info_ = png_create_info_struct(png_);
         if (!png_ || !info_) throw ImageCodecError("out of memory for the PNG decoder");
@@ -52,7 +57,7 @@ private:
 
 class PngWriter {
 public:
-    explicit PngWriter(std::string& error) {
+    explicit PngWriter(ErrorMessage& error) {
         png_ = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, onPngError, onPngWarning);
         if (png_) info_ = png_create_info_struct(png_);
         if (!png_ || !info_) throw ImageCodecError("out of memory for the PNG encoder");
@@ -84,12 +89,12 @@ void requestRgba8(png_structp png, png_infop info) {
 }  // namespace
 
 void decodePng(std::span<const uint8_t> bytes, uint32_t maxDimension, const RgbaDestination& destination) {
-    std::string error;
+    ErrorMessage error;
     PngReader reader(error);
     MemoryInput input{bytes};
     png_structp png = reader.png();
     png_infop info = reader.info();
-    if (setjmp(png_jmpbuf(png))) throw ImageCodecError(error);
+    if (setjmp(png_jmpbuf(png))) throw ImageCodecError(error.text);
 
     png_set_read_fn(png, &input, readFromMemory);
     png_read_info(png, info);
@@ -109,11 +114,11 @@ void decodePng(std::span<const uint8_t> bytes, uint32_t maxDimension, const Rgba
 }
 
 void encodePng(std::FILE* file, const Pixels& pixels, bool keepAlpha) {
-    std::string error;
+    ErrorMessage error;
     PngWriter writer(error);
     png_structp png = writer.png();
     png_infop info = writer.info();
-    if (setjmp(png_jmpbuf(png))) throw ImageCodecError(error);
+    if (setjmp(png_jmpbuf(png))) throw ImageCodecError(error.text);
 
     png_init_io(png, file);
     png_set_compression_level(png, 1);

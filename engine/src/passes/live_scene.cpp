@@ -1,5 +1,7 @@
 #include "reflect/passes/live_scene.h"
 
+#include <algorithm>
+
 #include "passes/environment_binding.h"
 #include "passes/pass_uniforms.h"
 #include "reflect/base/error.h"
@@ -19,6 +21,11 @@ LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions&
 LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions& probes, bool withProbes)
     : context_(context), gpu_(std::move(scene)), options_(probes) {
     if (withProbes) sites_ = chooseProbeSites(gpu_.scene(), options_, &probesLeftOut_);
+    // Near enough that neighbours of the probe's owner are not clipped even
+    // in a large scene; reversed float depth with an infinite far plane stays
+    // precise over far larger ratios than this.
+    const Bounds& bounds = gpu_.scene().bounds;
+    probeNearPlane_ = std::max(1e-6f, 1e-5f * (bounds.empty() ? 1.0f : glm::length(bounds.max - bounds.min)));
     probeLayout_ = createEnvironmentSetLayout(context.device());
     probeOfInstance_.assign(gpu_.scene().meshInstances.size(), -1);
     for (size_t i = 0; i < sites_.size(); ++i) {

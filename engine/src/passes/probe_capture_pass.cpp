@@ -12,14 +12,6 @@
 namespace engine {
 namespace {
 
-// Near enough that neighbours of the probe's owner are not clipped even in a
-// large scene; reversed float depth with an infinite far plane stays precise
-// over far larger ratios than this.
-float probeNearPlane(const Bounds& sceneBounds) {
-    const float diagonal = sceneBounds.empty() ? 1.0f : glm::length(sceneBounds.max - sceneBounds.min);
-    return std::max(1e-6f, 1e-5f * diagonal);
-}
-
 // One face's pass, worked out before anything is recorded: its content key
 // decides whether it is recorded at all.
 struct FacePass {
@@ -32,7 +24,7 @@ FacePass facePass(const FrameInputs& frame, const LiveScene& scene, uint32_t fac
                   const DrawPolicy& policy) {
     FacePass pass;
     pass.view.view = cubeFaceView(int(face), centre);
-    pass.view.projection = cubeFaceProjection(probeNearPlane(scene.scene().bounds));
+    pass.view.projection = cubeFaceProjection(scene.probeNearPlane());
     pass.view.eye = centre;
     pass.view.forward = cubeFaceBasis(int(face)).direction;
     pass.view.up = -cubeFaceBasis(int(face)).up;

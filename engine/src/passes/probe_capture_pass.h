@@ -1,8 +1,8 @@
 #pragma once
 // The probe captures: a live probe's cube faces, rendered from its centre
 // without its owner, in scene-linear radiance, then their mip chains; each
-// frame only the faces whose content changed, as the scene's ProbeSchedule
-// decides from a key of everything a face's capture depends on.
+// frame the faces the scene's ProbeSchedule picks (under OnChange, those
+// whose key of everything their capture depends on changed).
 
 #include <vector>
 

@@ -26,11 +26,15 @@ std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, Probe
                 waiting.push_back({probe, face});
         }
     if (faceBudget > 0 && waiting.size() > faceBudget) {
-        // Longest waiting first; a stable sort keeps probe and face order
-        // among equals.
-        std::stable_sort(waiting.begin(), waiting.end(), [&](const ProbeFace& a, const ProbeFace& b) {
-            return faces_[a.probe][a.face].outOfDateSince < faces_[b.probe][b.face].outOfDateSince;
-        });
+        // Longest waiting first: since it went out of date, or under Always
+        // (where every face is due) since its capture. A stable sort keeps
+        // probe and face order among equals.
+        const auto dueSince = [&](const ProbeFace& f) {
+            const FaceState& state = faces_[f.probe][f.face];
+            return policy == ProbeUpdate::Always ? state.capturedAt + 1 : state.outOfDateSince;
+        };
+        std::stable_sort(waiting.begin(), waiting.end(),
+                         [&](const ProbeFace& a, const ProbeFace& b) { return dueSince(a) < dueSince(b); });
         waiting.resize(faceBudget);
     }
     chosen.insert(chosen.end(), waiting.begin(), waiting.end());
@@ -41,6 +45,7 @@ std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, Probe
         state.captured = true;
         state.key = keys[face.probe][face.face];
         state.outOfDateSince = 0;
+        state.capturedAt = frame_;
         ++state.captures;
     }
     capturedFaces_ += chosen.size();

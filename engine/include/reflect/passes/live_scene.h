@@ -49,6 +49,10 @@ public:
     int probeOwner(uint32_t probe) const { return sites_[probe].instance; }
     // Where a probe captures from, as the scene is posed now.
     glm::vec3 probeCentre(uint32_t probe) const;
+    // The near plane of every probe face, fixed from the scene's bounds as
+    // loaded: bounds that move with an animation must not change every face's
+    // projection, and with it its content key, every frame.
+    float probeNearPlane() const { return probeNearPlane_; }
     // The set of the probe a mesh instance reflects; VK_NULL_HANDLE for none.
     VkDescriptorSet probeEnvironment(uint32_t instance) const;
     // Which of the probes' faces each frame captures, and how many so far.
@@ -67,6 +71,7 @@ private:
     GpuScene gpu_;
     ProbeOptions options_;
     size_t probesLeftOut_ = 0;
+    float probeNearPlane_ = 1e-5f;
     std::vector<ProbeSite> sites_;
     DescriptorSetLayout probeLayout_;  // of the probes' sets, kept while they are
     std::vector<std::unique_ptr<EnvironmentProbe>> probes_;

@@ -13,7 +13,7 @@
 namespace engine {
 
 enum class ProbeUpdate {
-    Always,    // every face, every frame
+    Always,    // every face, every frame (oldest capture first, under a budget)
     OnChange,  // the faces whose content key changed since their capture
     Once,      // each face once, then never again
 };
@@ -51,6 +51,7 @@ private:
         bool captured = false;
         uint64_t key = 0;
         uint64_t outOfDateSince = 0;  // the frame its key first differed from its capture's
+        uint64_t capturedAt = 0;  // the frame of its last capture
         uint64_t captures = 0;
     };
     std::vector<std::array<FaceState, 6>> faces_;

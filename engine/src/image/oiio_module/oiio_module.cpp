@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <exception>
 #include <memory>
 #include <string>
 
@@ -39,7 +38,11 @@ bool readRgba(OIIO::ImageInput& input, OIIO::TypeDesc type, T* pixels) {
 
 int readImage(const char* path, int floatIfLinear, void* context, ReflectImageAllocate allocate, char* error,
               size_t errorSize) try {
-    auto input = OIIO::ImageInput::open(path);
+    // Straight alpha, as the built-in codecs and glTF have it: OpenImageIO
+    // would otherwise premultiply.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(path, &config);
     if (!input) return failWith(OIIO::geterror(), error, errorSize);
     const OIIO::ImageSpec& spec = input->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1 || spec.nchannels <= 0)
@@ -52,13 +55,13 @@ int readImage(const char* path, int floatIfLinear, void* context, ReflectImageAl
     const bool read = isFloat ? readRgba(*input, OIIO::TypeDesc::FLOAT, static_cast<float*>(pixels))
                               : readRgba(*input, OIIO::TypeDesc::UINT8, static_cast<uint8_t*>(pixels));
     return read ? 0 : failWith(input->geterror(), error, errorSize);
-} catch (const std::exception& e) {  // nothing may unwind into the caller's C interface
-    return failWith(e.what(), error, errorSize);
+} catch (...) {  // nothing may unwind into the caller's C interface
+    return failWith("OpenImageIO failed: out of memory or an internal error", error, errorSize);
 }
 
 int canWrite(const char* path) try {
     return OIIO::ImageOutput::create(path) != nullptr;
-} catch (const std::exception&) {
+} catch (...) {
     return 0;
 }
 
@@ -72,8 +75,8 @@ int writeImage(const char* path, uint32_t width, uint32_t height, int channels, 
     const bool written = output->write_image(OIIO::TypeDesc::UINT8, rgba, 4, OIIO::AutoStride, OIIO::AutoStride);
     const bool closed = output->close();
     return written && closed ? 0 : failWith(output->geterror(), error, errorSize);
-} catch (const std::exception& e) {
-    return failWith(e.what(), error, errorSize);
+} catch (...) {
+    return failWith("OpenImageIO failed: out of memory or an internal error", error, errorSize);
 }
 
 constexpr ReflectImageModule kModule{readImage, canWrite, writeImage};
