@@ -149,6 +149,8 @@ SHADER_CONSTANT(kPostLinearBinding, 1);   // decoded to linear light by the samp
 
 struct PostConstants {
     int supersampling;  // downsample.frag: scene texels along each side of an output pixel
+    int drawnWidth;     // upscale.frag: the corner of the scene image the main pass drew
+    int drawnHeight;
 };
 
 #undef SHADER_CONSTANT

@@ -27,6 +27,18 @@ TEST(ViewerOptions, DefaultsAreAWindowOfTheDefaultSceneInFifo) {
     EXPECT_TRUE(o.scene.settings.reflections);
     EXPECT_TRUE(o.scene.settings.environment);
     EXPECT_EQ(o.scene.antiAliasing, cli::AntiAliasing::Fxaa);
+    EXPECT_EQ(o.probeUpdate, engine::ProbeUpdate::OnChange);
+    EXPECT_EQ(o.probeFacesPerFrame, viewer::kDefaultProbeFacesPerFrame);
+    EXPECT_EQ(o.targetFps, 30.0);
+}
+
+TEST(ViewerOptions, ProbeUpdatesAndTheFrameRateTarget) {
+    const viewer::ViewerOptions o =
+        parse({"--probe-update", "always", "--probe-faces-per-frame", "0", "--target-fps", "0"});
+    EXPECT_EQ(o.probeUpdate, engine::ProbeUpdate::Always);
+    EXPECT_EQ(o.probeFacesPerFrame, 0u);
+    EXPECT_EQ(o.targetFps, 0.0);
+    EXPECT_EQ(parse({"--probe-update", "once", "--target-fps", "60"}).probeUpdate, engine::ProbeUpdate::Once);
 }
 
 TEST(ViewerOptions, AntiAliasingTakesTheWindowsModesAndSamplesAsTheirSynonym) {
@@ -119,12 +131,16 @@ TEST(ViewerOptions, MistakesAreUsageErrorsThatSayWhatIsWrong) {
     EXPECT_NE(message({"--probe-size", "8"}).find("--probe-size"), std::string::npos);
     EXPECT_NE(message({"--debug", "none"}).find("--debug expects"), std::string::npos);
     EXPECT_NE(message({"--script-key", "PrintScreen"}).find("--script-key expects a key"), std::string::npos);
+    EXPECT_NE(message({"--probe-update", "never"}).find("on-change"), std::string::npos);
+    EXPECT_NE(message({"--probe-faces-per-frame", "7"}).find("--probe-faces-per-frame"), std::string::npos);
+    EXPECT_NE(message({"--target-fps", "-1"}).find("--target-fps"), std::string::npos);
 }
 
 TEST(ViewerOptions, HelpListsTheViewersOwnAndTheSharedOptions) {
     const std::string& text = viewer::viewerUsageText();
     for (const char* option : {"--frames", "--screenshot", "--present-mode", "--no-overlay", "--pause", "--script-resize",
-                               "--report-memory", "--script-drop", "--script-key", "--eye", "--camera", "--time", "--debug", "--probe-size", "--validate"})
+                               "--report-memory", "--script-drop", "--script-key", "--probe-update", "--probe-faces-per-frame",
+                               "--target-fps", "--eye", "--camera", "--time", "--debug", "--probe-size", "--validate"})
         EXPECT_NE(text.find(option), std::string::npos) << option;
     EXPECT_NE(text.find("fxaa (default"), std::string::npos);
 }

@@ -23,7 +23,7 @@ engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLi
 
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
                         const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes,
-                        const engine::RenderSettings& settings, glm::uvec2 size) {
+                        const engine::RenderSettings& settings, glm::uvec2 size, bool upscale) {
     LoadedScene loaded;
     loaded.path = path;
     for (const engine::MeshInstance& instance : scene.meshInstances)
@@ -31,7 +31,8 @@ LoadedScene uploadScene(const engine::Context& context, engine::Renderer& render
             loaded.triangles += primitive.indexCount / 3;
     loaded.animated = !scene.animations.empty();
     loaded.live = cli::uploadScene(context, std::move(scene), anisotropy, probes);
-    renderer.warmUp(*loaded.live, settings, {engine::PostFilter::Fxaa, std::max(size.x, 1u), std::max(size.y, 1u), 1});
+    renderer.warmUp(*loaded.live, settings,
+                    {engine::PostFilter::Fxaa, std::max(size.x, 1u), std::max(size.y, 1u), 1, upscale});
     return loaded;
 }
 

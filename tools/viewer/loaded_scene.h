@@ -39,9 +39,9 @@ engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLi
 // The GPU half of opening (the CPU half is cli::readScene). The device must
 // be idle: warming up waits for it.
 // Warms FXAA for targets of `size` too, whether it is on or not: X turns it
-// on at any time.
+// on at any time; and, where `upscale`, dynamic resolution's upscale.
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
                         const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes,
-                        const engine::RenderSettings& settings, glm::uvec2 size);
+                        const engine::RenderSettings& settings, glm::uvec2 size, bool upscale);
 
 }  // namespace viewer

@@ -124,6 +124,10 @@ void Overlay::drawPanel(const OverlayModel& m) {
         ImGui::PlotLines("##frame-times", m.graph->data(), int(m.graph->size()), 0, "frame ms", 0.0f,
                          std::max(highest * 1.1f, 20.0f), ImVec2(300.0f, 60.0f));
     }
+    if (m.budgetMs > 0.0)
+        ImGui::Text("resolution %.0f%%, frame budget %.1f ms", 100.0 * m.resolutionScale, m.budgetMs);
+    else
+        ImGui::Text("resolution 100%% (no frame budget)");
     ImGui::Text("probes: %u, %u texels a face%s", m.probes.count, m.probes.size,
                 m.settings->reflections ? "" : " (off)");
     if (m.probes.timings)

@@ -40,6 +40,8 @@ struct OverlayModel {
     double frameMs = 0.0, medianMs = 0.0;
     const std::vector<float>* graph = nullptr;  // recent frame times, ms
     ProbeStatus probes;
+    float resolutionScale = 1.0f;  // of the main pass, this frame
+    double budgetMs = 0.0;         // of a frame, from --target-fps; 0: none
     std::string light;        // which light the direction belongs to
     std::optional<glm::vec3> lightDirection;  // where it shines, world space
     double sceneTime = 0.0;

@@ -16,6 +16,7 @@
 #include "common/scene_opening.h"
 #include "common/tool_io.h"
 #include "controls.h"
+#include "dynamic_resolution.h"
 #include "frame_stats.h"
 #include "loaded_scene.h"
 #include "overlay.h"
@@ -105,6 +106,7 @@ private:
     void pose();
     void takeScriptStep();
     OverlayModel overlayModel(const ProbeStatus& probes, VkExtent2D size);
+    void fitToBudget(const engine::View& view, const ProbeStatus& probes);
     fs::path nextKeyScreenshot();
     void writeFinishedScreenshots();
     void printSummary() const;
@@ -125,6 +127,8 @@ private:
     CameraRig camera_;
 
     engine::RenderSettings settings_;
+    DynamicResolution resolution_;
+    std::optional<engine::View> lastView_;  // the last frame's, to tell a moving camera
     bool paused_ = false;
     bool fxaa_ = false;
     bool showPanel_ = true, showHelp_ = false;
@@ -154,6 +158,7 @@ Viewer::Viewer(const ViewerOptions& options)
       sceneTime_(options.scene.time.value_or(0.0f)) {
     settings_.probeUpdate = options.probeUpdate;
     settings_.probeFacesPerFrame = options.probeFacesPerFrame;
+    resolution_ = DynamicResolution(options.targetFps);
     engine::ContextOptions contextOptions;
     contextOptions.instanceExtensions = Window::requiredInstanceExtensions();
     contextOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
@@ -166,11 +171,26 @@ Viewer::Viewer(const ViewerOptions& options)
     presenter_ = std::make_unique<Presenter>(*context_, window_, options.presentMode, samples_, postFilter());
     overlay_ = std::make_unique<Overlay>(*context_, window_, presenter_->overlayRenderPass(), Presenter::kFramesInFlight);
     scene_ = uploadScene(*context_, *renderer_, std::move(initialScene_), scenePath_, options.scene.anisotropy,
-                         options.scene.probes, settings_, window_.framebufferSize());
+                         options.scene.probes, settings_, window_.framebufferSize(), resolution_.enabled());
     const glm::uvec2 size = window_.framebufferSize();
     camera_.reset(scene_.live->scene(), &options.scene, size.y ? float(size.x) / float(size.y) : 1.0f);
     // Paused without --time: the rest pose, as render shows without --time.
     if (paused_ && !options.scene.time) posedAt_ = sceneTime_;
+}
+
+// Dynamic resolution: this frame's scale and probe faces, from the last
+// frame's time and GPU split and from whether anything moves now (the camera,
+// or animations playing). Only an FXAA target can draw below full size.
+void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes) {
+    const bool cameraMoved = lastView_ && (lastView_->view != view.view || lastView_->projection != view.projection);
+    lastView_ = view;
+    const bool moving = cameraMoved || (scene_.animated && !paused_);
+    resolution_.update(frameStats_.last(), moving,
+                       std::chrono::duration<double>(Clock::now() - kProgramStart).count());
+    settings_.resolutionScale = fxaa_ ? resolution_.scale() : 1.0f;
+    const engine::FrameTimings last = probes.timings.value_or(engine::FrameTimings{});
+    settings_.probeFacesPerFrame = resolution_.probeFaces(options_.probeFacesPerFrame, 6 * probes.count,
+                                                          last.probeFaces, last.probeMs, last.mainMs + last.postMs);
 }
 
 void Viewer::pose() {
@@ -198,7 +218,7 @@ void Viewer::open(const fs::path& path, float aspect) {
     try {
         LoadedScene next = uploadScene(*context_, *renderer_, std::move(scene), path, options_.scene.anisotropy,
                                        probesForDroppedScene(options_.scene.probes), settings_,
-                                       window_.framebufferSize());
+                                       window_.framebufferSize(), resolution_.enabled());
         scene_ = std::move(next);
     } catch (const std::exception& e) {
         message_ = e.what();
@@ -281,6 +301,8 @@ OverlayModel Viewer::overlayModel(const ProbeStatus& probes, VkExtent2D size) {
     model.medianMs = frameStats_.median();
     model.graph = &frameStats_.graph();
     model.probes = probes;
+    model.resolutionScale = settings_.resolutionScale;
+    model.budgetMs = resolution_.budgetMs();
     describeLight(scene_.live->scene(), model);
     model.sceneTime = sceneTime_;
     model.animated = scene_.animated;
@@ -406,6 +428,7 @@ int Viewer::run() {
         const VkExtent2D size{frame->target.width(), frame->target.height()};
         const float frameAspect = float(size.width) / float(size.height);
         const engine::View view = camera_.view(scene_.live->scene(), frameAspect);
+        fitToBudget(view, probes);
 
         overlay_->build(overlayModel(probes, size), showPanel_, showHelp_);
 

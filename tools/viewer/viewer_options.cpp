@@ -68,6 +68,12 @@ The window, and runs without a person:
                          faces captured a frame, those waiting longest first
                          (default )" + std::to_string(kDefaultProbeFacesPerFrame) + R"(); a face's first capture is
                          never held back
+  --target-fps F         while the camera or the scene moves, draw the scene
+                         at a lower resolution (down to half), upscaled, to
+                         keep F frames a second, and fit the probe faces in
+                         the same budget; full resolution 0.25 s after
+                         everything stops (default 30; 0: always full; with
+                         FXAA off, always full)
   --pause                start with the animations paused (with --time: at
                          that pose; without: the rest pose)
   --no-overlay           hide the overlay panel (Tab shows it)
@@ -110,6 +116,11 @@ ViewerOptions parseViewerOptions(int argc, const char* const* argv) {
                                                                     {"always", engine::ProbeUpdate::Always},
                                                                     {"once", engine::ProbeUpdate::Once}});
         else if (arg == "--probe-faces-per-frame") o.probeFacesPerFrame = uint32_t(cli::parseInt(arg, value(), 0, 6));
+        else if (arg == "--target-fps") {
+            o.targetFps = cli::parseFloat(arg, value());
+            if (!(o.targetFps >= 0.0 && o.targetFps <= 1000.0))
+                throw cli::UsageError("--target-fps expects 0 (off) to 1000 frames a second");
+        }
         else if (arg == "--pause") o.pause = true;
         else if (arg == "--no-overlay") o.overlay = false;
         else if (arg == "--report-memory") o.reportMemory = true;

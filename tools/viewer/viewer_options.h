@@ -38,6 +38,9 @@ struct ViewerOptions {
     // this many a frame (0: all that changed); see kDefaultProbeFacesPerFrame.
     engine::ProbeUpdate probeUpdate = engine::ProbeUpdate::OnChange;
     uint32_t probeFacesPerFrame = kDefaultProbeFacesPerFrame;
+    // While anything moves, the main pass's resolution follows this frame
+    // rate (DynamicResolution); 0: always full resolution.
+    double targetFps = 30.0;
     bool overlay = true;
     bool pause = false;               // animations start paused
     bool reportMemory = false;

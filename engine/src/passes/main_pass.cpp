@@ -59,8 +59,9 @@ void MainPass::record(VkCommandBuffer cmd, const FrameInputs& frame, const Rende
     pass.color = msaa ? target.multisampled().view() : result.view();
     pass.resolve = msaa ? result.view() : VK_NULL_HANDLE;
     pass.depth = target.depth().view();
-    pass.width = target.sceneWidth();
-    pass.height = target.sceneHeight();
+    const VkExtent2D drawn = target.drawnExtent(frame.settings->resolutionScale);
+    pass.width = drawn.width;
+    pass.height = drawn.height;
     pass.uniforms = PassUniforms::kMainPass;
     pass.mirrored = false;
     pass.probeReflections = probeReflections;

@@ -13,6 +13,7 @@
 #include "spirv/downsample_frag.h"
 #include "spirv/post_aa_frag.h"
 #include "spirv/post_aa_vert.h"
+#include "spirv/upscale_frag.h"
 
 namespace engine {
 namespace {
@@ -64,9 +65,10 @@ PostAaPass::PostAaPass(const Context& context, uint32_t framesInFlight)
     ShaderModule vertex = createShaderModule(device_, shaderCode(spirv_post_aa_vert));
     fxaa_ = createPostPipeline(device_, layout_.get(), vertex.get(), shaderCode(spirv_post_aa_frag));
     downsample_ = createPostPipeline(device_, layout_.get(), vertex.get(), shaderCode(spirv_downsample_frag));
+    upscale_ = createPostPipeline(device_, layout_.get(), vertex.get(), shaderCode(spirv_upscale_frag));
 }
 
-void PostAaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target) const {
+void PostAaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, VkExtent2D drawn) const {
     if (target.postFilter() == PostFilter::None) throw Error("the post pass needs a target with a post filter");
     const VkDescriptorSet set = sets_.at(frameSlot);
     const std::array<VkDescriptorImageInfo, 2> images = {{
@@ -107,10 +109,12 @@ void PostAaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTar
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
     vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    const bool upscale = drawn.width != target.sceneWidth() || drawn.height != target.sceneHeight();
     const bool fxaa = target.postFilter() == PostFilter::Fxaa;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, fxaa ? fxaa_.get() : downsample_.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      upscale ? upscale_.get() : fxaa ? fxaa_.get() : downsample_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), gpu::kPostSet, 1, &set, 0, nullptr);
-    const gpu::PostConstants constants{int32_t(target.supersampling())};
+    const gpu::PostConstants constants{int32_t(target.supersampling()), int32_t(drawn.width), int32_t(drawn.height)};
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(constants), &constants);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);

@@ -1,7 +1,9 @@
 #pragma once
 // The post pass: the main pass's scene image into the target's colour image,
 // by FXAA (post_aa.frag) or by supersampling's box filter (downsample.frag),
-// as the target's PostFilter says. One full-screen triangle.
+// as the target's PostFilter says, or, where the main pass drew only a corner
+// of an FXAA target's scene image (dynamic resolution), by an upscale
+// (upscale.frag). One full-screen triangle.
 
 #include <cstdint>
 #include <vector>
@@ -21,9 +23,10 @@ public:
 
     // The scene image must be in SHADER_READ_ONLY_OPTIMAL (as the main pass
     // leaves it); on return the colour image is in TRANSFER_SRC_OPTIMAL.
-    // Rewrites frameSlot's descriptor set: only once the slot's last frame
-    // has completed.
-    void record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target) const;
+    // `drawn`: what the main pass drew (RenderTarget::drawnExtent). Rewrites
+    // frameSlot's descriptor set: only once the slot's last frame has
+    // completed.
+    void record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, VkExtent2D drawn) const;
 
 private:
     VkDevice device_;
@@ -34,6 +37,7 @@ private:
     std::vector<VkDescriptorSet> sets_;  // one per frame slot
     Pipeline fxaa_;
     Pipeline downsample_;
+    Pipeline upscale_;
 };
 
 }  // namespace engine

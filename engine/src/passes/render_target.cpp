@@ -1,5 +1,7 @@
 #include "reflect/passes/render_target.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "reflect/base/error.h"
@@ -88,6 +90,13 @@ VkSampleCountFlagBits supportedSampleCount(const Context& context, uint32_t want
     for (uint32_t count = 64; count > 1; count >>= 1)
         if (count <= wanted && (supported & count)) return VkSampleCountFlagBits(count);
     return VK_SAMPLE_COUNT_1_BIT;
+}
+
+VkExtent2D RenderTarget::drawnExtent(float resolutionScale) const {
+    const float scale = std::clamp(resolutionScale, 0.25f, 1.0f);
+    if (filter_ != PostFilter::Fxaa || scale >= 1.0f) return {sceneWidth(), sceneHeight()};
+    const auto scaled = [&](uint32_t side) { return std::max(1u, uint32_t(std::lround(float(side) * scale))); };
+    return {scaled(width_), scaled(height_)};
 }
 
 }  // namespace engine

@@ -85,7 +85,10 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
     commands.run([&](VkCommandBuffer cmd) {
         if (probes) probes->record(cmd, frame, scene, 0, *probe, view.eye, -1, policy, EnvironmentProbe::kAllFaces);
         mainPass_->record(cmd, frame, target, scene, probe != nullptr, policy);
-        if (postAa) postAa->record(cmd, 0, target);
+        if (postAa) postAa->record(cmd, 0, target, target.drawnExtent(settings.resolutionScale));
+        // Another slot's descriptor set: slot 0's is bound in this command buffer.
+        if (postAa && post.upscale && post.filter == PostFilter::Fxaa)
+            postAa->record(cmd, 1 % kFramesInFlight, target, target.drawnExtent(0.5f));
     });
 }
 
@@ -105,7 +108,8 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarge
     timer_->mark(cmd, frameSlot, 1);
     mainPass_->record(cmd, frame, target, scene, liveProbes, DrawPolicy{});
     timer_->mark(cmd, frameSlot, 2);
-    if (target.postFilter() != PostFilter::None) postPass().record(cmd, frameSlot, target);
+    if (target.postFilter() != PostFilter::None)
+        postPass().record(cmd, frameSlot, target, target.drawnExtent(settings.resolutionScale));
     timer_->mark(cmd, frameSlot, 3);
 }
 

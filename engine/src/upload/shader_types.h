@@ -53,6 +53,7 @@ static_assert(offsetof(DrawConstants, normalColumn0) == 64 && offsetof(DrawConst
               offsetof(DrawConstants, normalColumn1) == 80 && offsetof(DrawConstants, environmentScale) == 92 &&
               offsetof(DrawConstants, normalColumn2) == 96 && sizeof(DrawConstants) == 112);
 
-static_assert(sizeof(PostConstants) == 4);
+static_assert(sizeof(PostConstants) == 12);
+static_assert(offsetof(PostConstants, drawnWidth) == 4 && offsetof(PostConstants, drawnHeight) == 8);
 
 }  // namespace engine::gpu

@@ -43,6 +43,9 @@ public:
     // What the main pass draws: the colour image, or the scene image.
     uint32_t sceneWidth() const { return width_ * supersampling_; }
     uint32_t sceneHeight() const { return height_ * supersampling_; }
+    // The part of the scene image the main pass draws at `resolutionScale`
+    // (RenderSettings): all of it, except with FXAA below full resolution.
+    VkExtent2D drawnExtent(float resolutionScale) const;
     const GpuImage& color() const { return color_; }           // single-sample, the result
     const GpuImage& multisampled() const { return msaaColor_; }  // empty unless samples > 1
     const GpuImage& depth() const { return depth_; }

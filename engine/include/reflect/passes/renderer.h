@@ -41,6 +41,7 @@ struct PostWarmUp {
     PostFilter filter = PostFilter::None;
     uint32_t width = 8, height = 8;
     uint32_t supersampling = 1;
+    bool upscale = false;  // also the dynamic-resolution upscale (FXAA targets)
 };
 
 // GPU time of one frame, split into the probe updates, the main pass and

@@ -82,6 +82,11 @@ struct RenderSettings {
     // what it sees changed, at most probeFacesPerFrame of them (0: all).
     ProbeUpdate probeUpdate = ProbeUpdate::Always;
     uint32_t probeFacesPerFrame = 0;
+    // The main pass's resolution, as a fraction of the target's (0.25 to 1;
+    // kept within those). Below 1 only where the target has an FXAA post
+    // pass: the main pass then draws a corner of the scene image, and the
+    // post pass upscales it (Catmull-Rom) instead of FXAA.
+    float resolutionScale = 1.0f;
 };
 
 }  // namespace engine
