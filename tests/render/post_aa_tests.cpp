@@ -193,26 +193,26 @@ TEST(PostAa, SupersamplingAveragesEachPixelsSamplesInLinearLight) {
     EXPECT_VALIDATION_SILENT();
 }
 
-// What the upscale must give: the half-resolution image the main pass
-// draws (one sample a texel: the emission where the texel's centre is on the
-// half-plane, else black), filtered on the CPU as upscale.frag describes it
-// (Catmull-Rom as five bilinear taps clamped to texel centres), in units of
-// the emission.
-float expectedUpscale(const Edge& edge, uint32_t x, uint32_t y) {
-    constexpr uint32_t kHalf = kSize / 2;
+// What the upscale must give: the image the main pass draws in a `drawn` x
+// `drawn` corner (one sample a texel: the emission where the texel's centre
+// is on the half-plane, else black), filtered on the CPU as upscale.frag
+// describes it (Catmull-Rom as five bilinear taps clamped to the corner's
+// texel centres), in units of the emission.
+float expectedUpscale(const Edge& edge, uint32_t drawn, uint32_t x, uint32_t y) {
+    const float toOutput = float(kSize) / float(drawn);
     const auto texel = [&](int i, int j) {
-        return glm::dot(worldAt((i + 0.5f) * 2.0f, (j + 0.5f) * 2.0f), edge.normal) > 0.0f ? 1.0f : 0.0f;
+        return glm::dot(worldAt((i + 0.5f) * toOutput, (j + 0.5f) * toOutput), edge.normal) > 0.0f ? 1.0f : 0.0f;
     };
     const auto bilinear = [&](glm::vec2 q) {
-        q = glm::clamp(q, glm::vec2(0.5f), glm::vec2(kHalf - 0.5f)) - 0.5f;
+        q = glm::clamp(q, glm::vec2(0.5f), glm::vec2(drawn - 0.5f)) - 0.5f;
         const glm::ivec2 i = glm::ivec2(glm::floor(q));
         const glm::vec2 t = q - glm::vec2(i);
         const auto at = [&](int dx, int dy) {
-            return texel(std::min(i.x + dx, int(kHalf) - 1), std::min(i.y + dy, int(kHalf) - 1));
+            return texel(std::min(i.x + dx, int(drawn) - 1), std::min(i.y + dy, int(drawn) - 1));
         };
         return glm::mix(glm::mix(at(0, 0), at(1, 0), t.x), glm::mix(at(0, 1), at(1, 1), t.x), t.y);
     };
-    const glm::vec2 position = glm::vec2(x + 0.5f, y + 0.5f) * 0.5f;
+    const glm::vec2 position = glm::vec2(x + 0.5f, y + 0.5f) / toOutput;
     const glm::vec2 centre1 = glm::floor(position - 0.5f) + 0.5f;
     const glm::vec2 f = position - centre1;
     const glm::vec2 w0 = f * (-0.5f + f * (1.0f - 0.5f * f));
@@ -227,26 +227,32 @@ float expectedUpscale(const Edge& edge, uint32_t x, uint32_t y) {
     return std::max(sum / weight, 0.0f);  // the overshoot of its negative lobes stays, as in the shader
 }
 
-TEST(PostAa, AtHalfResolutionTheUpscaleIsTheCatmullRomOfTheHalfImage) {
-    // The main pass draws a 32 x 32 corner and the upscale stretches it over
-    // the 64 x 64 output: every pixel is what the filter makes of the
-    // analytic half-resolution image, flat regions exactly their value.
+TEST(PostAa, AtReducedResolutionTheUpscaleIsTheCatmullRomOfTheSmallImage) {
+    // The main pass draws a corner of the scene image, the upscale stretches
+    // it over the 64 x 64 output: every pixel is what the filter makes of the
+    // analytic small image. Full resolution first, in the same target, so
+    // that nothing of the corner's surroundings may leak in; then a half
+    // (32) and an uneven 9/16 (36).
     for (float degrees : kAngles) {
         const Edge edge = edgeAt(degrees);
-        test::RenderRequest half = request(engine::PostFilter::Fxaa);
-        half.settings.resolutionScale = 0.5f;
-        const engine::Pixels p = test::render(halfPlaneScene(degrees), frontOrthographic(), half);
-        ASSERT_EQ(p.width, kSize);
-        ASSERT_EQ(p.height, kSize);
-        int edgePixels = 0;
-        for (uint32_t y = 0; y < kSize; ++y)
-            for (uint32_t x = 0; x < kSize; ++x) {
-                const float expected = expectedUpscale(edge, x, y);
-                EXPECT_NEAR(test::pixelLinear(p, x, y).g / kEmission, expected, 0.03f)
-                    << degrees << " degrees, pixel " << x << "," << y;
-                edgePixels += expected > 0.0f && expected != 1.0f ? 1 : 0;
-            }
-        EXPECT_GT(edgePixels, int(kSize));  // the filter did blend across the edge
+        test::FrameRenderer frames(halfPlaneScene(degrees), request(engine::PostFilter::Fxaa));
+        frames.frame(frontOrthographic());
+        for (float scale : {0.5f, 0.5625f}) {
+            const uint32_t drawn = uint32_t(std::lround(kSize * scale));
+            frames.request().settings.resolutionScale = scale;
+            const engine::Pixels p = frames.frame(frontOrthographic());
+            ASSERT_EQ(p.width, kSize);
+            ASSERT_EQ(p.height, kSize);
+            int edgePixels = 0;
+            for (uint32_t y = 0; y < kSize; ++y)
+                for (uint32_t x = 0; x < kSize; ++x) {
+                    const float expected = expectedUpscale(edge, drawn, x, y);
+                    EXPECT_NEAR(test::pixelLinear(p, x, y).g / kEmission, expected, 0.03f)
+                        << degrees << " degrees, scale " << scale << ", pixel " << x << "," << y;
+                    edgePixels += expected > 0.0f && expected != 1.0f ? 1 : 0;
+                }
+            EXPECT_GT(edgePixels, int(kSize));  // the filter did blend across the edge
+        }
     }
     EXPECT_VALIDATION_SILENT();
 }

@@ -2,6 +2,9 @@
 // full resolution soon after they stop, and the probe faces it fits in the
 // frame's budget.
 
+#include <cmath>
+#include <deque>
+
 #include <gtest/gtest.h>
 
 #include "dynamic_resolution.h"
@@ -10,21 +13,28 @@ using viewer::DynamicResolution;
 
 namespace {
 
-// Frames at `ms` each, moving, from `start` seconds; returns the clock after them.
-double run(DynamicResolution& d, int frames, double ms, bool moving, double start) {
-    double now = start;
+// A GPU whose frame costs `fullMs` at full resolution and the square of the
+// scale of that, measured `lag` frames late (frames in flight). Runs
+// `frames` moving frames from `start` seconds, 50 ms apart; returns the
+// scales picked.
+std::vector<float> run(DynamicResolution& d, int frames, double fullMs, int lag = 0, double start = 0.0) {
+    std::deque<float> drawn(size_t(lag) + 1, 1.0f);
+    std::vector<float> scales;
     for (int i = 0; i < frames; ++i) {
-        now += ms / 1000.0;
-        d.update(ms, moving, now);
+        const float measured = drawn.front();
+        drawn.pop_front();
+        d.update(true, start + 0.05 * i, fullMs * measured * measured, measured);
+        drawn.push_back(d.scale());
+        scales.push_back(d.scale());
     }
-    return now;
+    return scales;
 }
 
 }  // namespace
 
 TEST(DynamicResolution, OffIsAlwaysFullResolution) {
     DynamicResolution d(0.0);
-    run(d, 10, 500.0, true, 0.0);
+    run(d, 10, 500.0);
     EXPECT_EQ(d.scale(), 1.0f);
     EXPECT_FALSE(d.enabled());
     EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 100.0), 4u);
@@ -32,51 +42,74 @@ TEST(DynamicResolution, OffIsAlwaysFullResolution) {
 
 TEST(DynamicResolution, ASlowMovingFrameGoesDownInSixteenthsToTheFloor) {
     DynamicResolution d(30.0);
-    d.update(40.0, true, 0.0);
+    d.update(true, 0.0, 40.0, 1.0f);
     const float first = d.scale();
     EXPECT_LT(first, 1.0f);
     EXPECT_GE(first, DynamicResolution::kFloor);
-    EXPECT_EQ(first * 16.0f, float(int(first * 16.0f)));
-    run(d, 30, 500.0, true, 0.0);
+    EXPECT_EQ(first * 16.0f, std::round(first * 16.0f));
+    run(d, 30, 500.0);
     EXPECT_EQ(d.scale(), DynamicResolution::kFloor);
+}
+
+TEST(DynamicResolution, LateMeasurementsSettleWithoutSwinging) {
+    // 45 ms at full resolution against a 33.3 ms budget: 14/16 fits (34.5 ms
+    // is within a step). Measured two frames late, the scale settles there
+    // and stays.
+    for (int lag : {0, 1, 2}) {
+        DynamicResolution d(30.0);
+        const std::vector<float> scales = run(d, 60, 45.0, lag);
+        for (size_t i = 40; i < scales.size(); ++i) EXPECT_EQ(scales[i], scales.back()) << "lag " << lag << ", frame " << i;
+        EXPECT_GE(scales.back(), 13.0f / 16.0f) << "lag " << lag;
+        EXPECT_LE(scales.back(), 14.0f / 16.0f) << "lag " << lag;
+    }
 }
 
 TEST(DynamicResolution, AFrameWithinBudgetClimbsBackToFull) {
     DynamicResolution d(30.0);
-    double now = run(d, 30, 500.0, true, 0.0);
+    run(d, 30, 500.0);
     ASSERT_EQ(d.scale(), DynamicResolution::kFloor);
-    run(d, 30, 10.0, true, now);
+    run(d, 30, 10.0, 0, 2.0);
     EXPECT_EQ(d.scale(), 1.0f);
 }
 
 TEST(DynamicResolution, FullResolutionAQuarterSecondAfterEverythingStops) {
     DynamicResolution d(30.0);
-    double now = run(d, 30, 200.0, true, 0.0);
+    run(d, 30, 200.0);
     ASSERT_LT(d.scale(), 1.0f);
-    d.update(200.0, false, now + 0.1);
+    const double lastMotion = 0.05 * 29;
+    d.update(false, lastMotion + 0.1, 200.0, d.scale());
     EXPECT_LT(d.scale(), 1.0f);  // still within the moment
-    d.update(200.0, false, now + DynamicResolution::kStillSeconds);
+    d.update(false, lastMotion + DynamicResolution::kStillSeconds, 200.0, d.scale());
     EXPECT_EQ(d.scale(), 1.0f);
-    // A still start draws at full resolution from the first frame.
+    // A still start draws at full resolution from the first frame, and a
+    // reset (FXAA turned off) goes back to it at once.
     DynamicResolution still(30.0);
-    still.update(500.0, false, 10.0);
+    still.update(false, 10.0, 500.0, 1.0f);
     EXPECT_EQ(still.scale(), 1.0f);
+    run(d, 10, 500.0, 0, 5.0);
+    d.reset();
+    EXPECT_EQ(d.scale(), 1.0f);
 }
 
-TEST(DynamicResolution, ProbeFacesFitWhatTheFrameLeaves) {
+TEST(DynamicResolution, ProbeFacesAreCutOnlyAtTheFloorAndToWhatFits) {
     DynamicResolution d(25.0);  // a 40 ms budget
-    d.update(50.0, true, 1.0);
+    d.update(true, 1.0, 42.0, 1.0f);
+    ASSERT_GT(d.scale(), DynamicResolution::kFloor);
+    // Above the floor, resolution is the lever: the cap.
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0), 4u);
+    run(d, 30, 1000.0, 0, 2.0);
+    ASSERT_EQ(d.scale(), DynamicResolution::kFloor);
     // 10 ms a face; 20 ms of other work leaves room for 2.
     EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0), 2u);
     // Never none: probes always catch up.
     EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 39.0), 1u);
     // Other work alone over budget: fewer faces would not make the frame fit.
     EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 45.0), 4u);
+    // Still: the cap.
+    d.update(false, 10.0, 100.0, 0.5f);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0), 4u);
     // No cap: at most every face.
     DynamicResolution fast(25.0);
-    fast.update(50.0, true, 1.0);
+    run(fast, 30, 1000.0);
     EXPECT_EQ(fast.probeFaces(0, 12, 12, 12.0, 0.0), 12u);
-    // Still: the cap.
-    d.update(50.0, false, 2.0);
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0), 4u);
 }

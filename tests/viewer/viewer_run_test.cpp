@@ -105,7 +105,9 @@ TEST(ViewerRun, ScriptedResizesKeepValidationSilent) {
     REQUIRE_XVFB();
     const fs::path dir = test::outputDir("viewer_resize");
     const test::ToolResult result =
-        test::runViewer("--frames 64 --width 320 --height 240 --probe-size 16 --validate "
+        // An unreachable frame rate keeps the animated frames at reduced
+        // resolution, upscaled, through every size.
+        test::runViewer("--frames 64 --width 320 --height 240 --probe-size 16 --validate --target-fps 1000 "
                         "--script-resize 200x150,1x1,3x2,960x720,17x480,320x240 --screenshot " +
                         quoted(dir / "after.png"));
     ASSERT_EQ(result.exitCode, 0) << result.err;

@@ -5,38 +5,45 @@
 
 namespace viewer {
 
-DynamicResolution::DynamicResolution(double targetFps) : targetFps_(std::max(0.0, targetFps)) {}
+DynamicResolution::DynamicResolution(double targetFps)
+    : targetFps_(std::isfinite(targetFps) ? std::max(0.0, targetFps) : 0.0) {}
 
-void DynamicResolution::update(double frameMs, bool moving, double nowSeconds) {
+void DynamicResolution::reset() {
+    scale_ = 1.0f;
+    lastMotion_ = -1e9;
+}
+
+void DynamicResolution::update(bool moving, double nowSeconds, double measuredMs, float measuredScale) {
     now_ = nowSeconds;
     if (moving) lastMotion_ = nowSeconds;
-    if (!enabled() || nowSeconds - lastMotion_ >= kStillSeconds) {
+    if (!enabled() || still()) {
         scale_ = 1.0f;
         return;
     }
-    if (frameMs <= 0.0) return;
-    // The main and post passes cost about what they draw, the square of the
-    // scale; half the step toward the estimate damps the loop.
-    const double estimate = double(scale_) * std::sqrt(budgetMs() / frameMs);
+    if (!(measuredMs > 0.0) || !(measuredScale > 0.0f)) return;
+    // The frame's cost goes about with the pixels drawn, the square of the
+    // scale it was drawn at (not the scale now: the measurement is late);
+    // half the step toward the estimate damps the loop.
+    const double estimate = double(measuredScale) * std::sqrt(budgetMs() / measuredMs);
     const double damped = scale_ + 0.5 * (estimate - scale_);
     const double stepped = std::round(damped / kStep) * kStep;
     scale_ = float(std::clamp(stepped, double(kFloor), 1.0));
 }
 
-uint32_t DynamicResolution::probeFaces(uint32_t cap, uint32_t totalFaces, uint32_t lastFaces, double lastProbeMs,
-                                       double lastOtherMs) {
-    if (lastFaces > 0) {
-        const double perFace = lastProbeMs / lastFaces;
+uint32_t DynamicResolution::probeFaces(uint32_t cap, uint32_t totalFaces, uint32_t measuredFaces,
+                                       double measuredProbeMs, double measuredOtherMs) {
+    if (measuredFaces > 0) {
+        const double perFace = measuredProbeMs / measuredFaces;
         msPerFace_ = msPerFace_ > 0.0 ? 0.5 * (msPerFace_ + perFace) : perFace;
     }
-    if (!enabled() || now_ - lastMotion_ >= kStillSeconds || msPerFace_ <= 0.0) return cap;
+    if (!enabled() || still() || scale_ > kFloor || !(msPerFace_ > 0.0)) return cap;
     // Where the rest of the frame alone is over budget, fewer faces cannot
     // make the frame fit: they would only leave reflections staler.
-    const double left = budgetMs() - lastOtherMs;
-    if (left <= 0.0) return cap;
-    const uint32_t fit = uint32_t(left / msPerFace_);
+    const double left = budgetMs() - measuredOtherMs;
+    if (!(left > 0.0)) return cap;
     const uint32_t limit = cap == 0 ? std::max(totalFaces, 1u) : cap;
-    return std::clamp<uint32_t>(fit, 1, limit);
+    const double fit = std::min(left / msPerFace_, double(limit));
+    return std::clamp<uint32_t>(uint32_t(fit), 1, limit);
 }
 
 }  // namespace viewer

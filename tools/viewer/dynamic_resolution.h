@@ -1,9 +1,11 @@
 #pragma once
 // How much of the window the main pass draws, frame by frame: while the
-// camera or the scene moves, the largest fraction that keeps frames within
-// the target rate (down to a floor); once everything has been still for a
-// moment, all of it. Probe faces are fitted into what the frame leaves.
-// CPU only: the viewer feeds it each frame's time and GPU split.
+// camera or the scene moves, the largest fraction that keeps the GPU's frame
+// within the target rate (down to a floor); once everything has been still
+// for a moment, all of it. Resolution is the first lever; probe faces are
+// cut only at the floor. CPU only: the viewer feeds it each measured frame's
+// GPU time and the scale that frame was drawn at (with frames in flight,
+// measurements arrive a frame or two late).
 
 #include <cstdint>
 
@@ -20,22 +22,29 @@ public:
     // targetFps 0: off, always full resolution.
     explicit DynamicResolution(double targetFps = 0.0);
 
-    // After a frame: its time, whether anything moved in it, and the clock.
-    void update(double frameMs, bool moving, double nowSeconds);
-    // For the next frame.
+    // Before a frame: whether anything moves, the clock, and the last
+    // measured frame's GPU time with the scale it was drawn at (0 ms: none).
+    void update(bool moving, double nowSeconds, double measuredMs, float measuredScale);
+    // Back to full resolution, as after a stop (when the frames cannot be
+    // scaled, with FXAA off).
+    void reset();
+    // For this frame.
     float scale() const { return scale_; }
     double budgetMs() const { return targetFps_ > 0.0 ? 1000.0 / targetFps_ : 0.0; }
     bool enabled() const { return targetFps_ > 0.0; }
 
-    // The probe faces the next frame may capture, at most `cap` (0: all
-    // `totalFaces`): as many as fit in the budget beside the last frame's
-    // other GPU work, at the measured cost of a face, and at least one, so
-    // that probes always catch up. Without a budget, while still, or where
-    // the other work alone is over budget (fewer faces would not make the
-    // frame fit), `cap`.
-    uint32_t probeFaces(uint32_t cap, uint32_t totalFaces, uint32_t lastFaces, double lastProbeMs, double lastOtherMs);
+    // The probe faces this frame may capture, at most `cap` (0: all
+    // `totalFaces`). At the floor scale, as many as fit in the budget beside
+    // the measured frame's other GPU work, at the measured cost of a face,
+    // and at least one, so that probes always catch up; otherwise (above the
+    // floor, without a budget, while still, or where the other work alone
+    // is over budget, so that fewer faces would not make the frame fit) `cap`.
+    uint32_t probeFaces(uint32_t cap, uint32_t totalFaces, uint32_t measuredFaces, double measuredProbeMs,
+                        double measuredOtherMs);
 
 private:
+    bool still() const { return now_ - lastMotion_ >= kStillSeconds; }
+
     double targetFps_;
     float scale_ = 1.0f;
     double lastMotion_ = -1e9;

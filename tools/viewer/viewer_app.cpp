@@ -1,5 +1,6 @@
 #include "viewer_app.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -106,7 +107,7 @@ private:
     void pose();
     void takeScriptStep();
     OverlayModel overlayModel(const ProbeStatus& probes, VkExtent2D size);
-    void fitToBudget(const engine::View& view, const ProbeStatus& probes);
+    void fitToBudget(const engine::View& view, const ProbeStatus& probes, uint32_t slot, bool readBack);
     fs::path nextKeyScreenshot();
     void writeFinishedScreenshots();
     void printSummary() const;
@@ -129,6 +130,7 @@ private:
     engine::RenderSettings settings_;
     DynamicResolution resolution_;
     std::optional<engine::View> lastView_;  // the last frame's, to tell a moving camera
+    std::array<float, Presenter::kFramesInFlight> scaleInSlot_;  // what each slot last drew at
     bool paused_ = false;
     bool fxaa_ = false;
     bool showPanel_ = true, showHelp_ = false;
@@ -159,6 +161,7 @@ Viewer::Viewer(const ViewerOptions& options)
     settings_.probeUpdate = options.probeUpdate;
     settings_.probeFacesPerFrame = options.probeFacesPerFrame;
     resolution_ = DynamicResolution(options.targetFps);
+    scaleInSlot_.fill(1.0f);
     engine::ContextOptions contextOptions;
     contextOptions.instanceExtensions = Window::requiredInstanceExtensions();
     contextOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
@@ -178,19 +181,26 @@ Viewer::Viewer(const ViewerOptions& options)
     if (paused_ && !options.scene.time) posedAt_ = sceneTime_;
 }
 
-// Dynamic resolution: this frame's scale and probe faces, from the last
-// frame's time and GPU split and from whether anything moves now (the camera,
-// or animations playing). Only an FXAA target can draw below full size.
-void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes) {
+// Dynamic resolution: this frame's scale and probe faces, from the GPU time
+// of the frame this slot drew last (at the scale it was drawn at) and from
+// whether anything moves now (the camera, or animations playing). Only an
+// FXAA target can draw below full size; a frame that is read back (a
+// screenshot) is drawn whole.
+void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes, uint32_t slot, bool readBack) {
     const bool cameraMoved = lastView_ && (lastView_->view != view.view || lastView_->projection != view.projection);
     lastView_ = view;
     const bool moving = cameraMoved || (scene_.animated && !paused_);
-    resolution_.update(frameStats_.last(), moving,
-                       std::chrono::duration<double>(Clock::now() - kProgramStart).count());
-    settings_.resolutionScale = fxaa_ ? resolution_.scale() : 1.0f;
-    const engine::FrameTimings last = probes.timings.value_or(engine::FrameTimings{});
+    const engine::FrameTimings measured = probes.timings.value_or(engine::FrameTimings{});
+    if (fxaa_)
+        resolution_.update(moving, std::chrono::duration<double>(Clock::now() - kProgramStart).count(),
+                           measured.probeMs + measured.mainMs + measured.postMs, scaleInSlot_[slot]);
+    else
+        resolution_.reset();
+    settings_.resolutionScale = readBack ? 1.0f : resolution_.scale();
+    scaleInSlot_[slot] = settings_.resolutionScale;
     settings_.probeFacesPerFrame = resolution_.probeFaces(options_.probeFacesPerFrame, 6 * probes.count,
-                                                          last.probeFaces, last.probeMs, last.mainMs + last.postMs);
+                                                          measured.probeFaces, measured.probeMs,
+                                                          measured.mainMs + measured.postMs);
 }
 
 void Viewer::pose() {
@@ -428,11 +438,6 @@ int Viewer::run() {
         const VkExtent2D size{frame->target.width(), frame->target.height()};
         const float frameAspect = float(size.width) / float(size.height);
         const engine::View view = camera_.view(scene_.live->scene(), frameAspect);
-        fitToBudget(view, probes);
-
-        overlay_->build(overlayModel(probes, size), showPanel_, showHelp_);
-
-        renderer_->record(frame->cmd, frame->slot, frame->target, *scene_.live, view, settings_);
 
         const bool lastFrame = frames && counted_ + 1 == *frames;
         ScreenshotRequest shot;
@@ -441,6 +446,12 @@ int Viewer::run() {
         screenshotKey_ = false;
         finalShotTaken = finalShotTaken || !shot.final.empty();
         const bool readBack = !shot.final.empty() || !shot.key.empty();
+        fitToBudget(view, probes, frame->slot, readBack);
+
+        overlay_->build(overlayModel(probes, size), showPanel_, showHelp_);
+
+        renderer_->record(frame->cmd, frame->slot, frame->target, *scene_.live, view, settings_);
+
         if (readBack) screenshotQueue_.push_back(std::move(shot));
         presenter_->end(showPanel_ || showHelp_ ? [&](VkCommandBuffer cmd) { overlay_->record(cmd); }
                                                 : std::function<void(VkCommandBuffer)>(),

@@ -93,7 +93,7 @@ VkSampleCountFlagBits supportedSampleCount(const Context& context, uint32_t want
 }
 
 VkExtent2D RenderTarget::drawnExtent(float resolutionScale) const {
-    const float scale = std::clamp(resolutionScale, 0.25f, 1.0f);
+    const float scale = std::isfinite(resolutionScale) ? std::clamp(resolutionScale, 0.25f, 1.0f) : 1.0f;
     if (filter_ != PostFilter::Fxaa || scale >= 1.0f) return {sceneWidth(), sceneHeight()};
     const auto scaled = [&](uint32_t side) { return std::max(1u, uint32_t(std::lround(float(side) * scale))); };
     return {scaled(width_), scaled(height_)};

@@ -87,8 +87,9 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
         mainPass_->record(cmd, frame, target, scene, probe != nullptr, policy);
         if (postAa) postAa->record(cmd, 0, target, target.drawnExtent(settings.resolutionScale));
         // Another slot's descriptor set: slot 0's is bound in this command buffer.
+        static_assert(kFramesInFlight >= 2);
         if (postAa && post.upscale && post.filter == PostFilter::Fxaa)
-            postAa->record(cmd, 1 % kFramesInFlight, target, target.drawnExtent(0.5f));
+            postAa->record(cmd, 1, target, target.drawnExtent(0.5f));
     });
 }
 
