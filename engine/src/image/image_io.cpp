@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -70,9 +71,9 @@ const ReflectImageModule& requireImageModule(const fs::path& path) {
     return *module;
 }
 
-// A file's bytes, read whole. (Not mapped: a file cut short while it is
-// decoded would be a SIGBUS rather than an error.)
-std::vector<uint8_t> readFileBytes(const fs::path& path) {
+// A file's first `limit` bytes (all of them, by default). Read, not mapped:
+// a file cut short while it is decoded would be a SIGBUS, not an error.
+std::vector<uint8_t> readFileBytes(const fs::path& path, size_t limit = SIZE_MAX) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw Error(path.string() + ": cannot read image: " + std::strerror(errno));
     struct stat status {};
@@ -82,7 +83,7 @@ std::vector<uint8_t> readFileBytes(const fs::path& path) {
     }
     std::vector<uint8_t> bytes;
     try {
-        bytes.resize(size_t(status.st_size));
+        bytes.resize(std::min(size_t(status.st_size), limit));
     } catch (const std::bad_alloc&) {
         ::close(fd);
         throw Error(path.string() + ": cannot read image: out of memory for " + std::to_string(status.st_size) + " bytes");
@@ -240,21 +241,31 @@ void writeImage(const fs::path& path, const Pixels& pixels, bool keepAlpha) {
     }
 }
 
-Pixels readImage(const fs::path& path, uint32_t maxDimension) {
-    Pixels pixels;
-    const std::vector<uint8_t> file = readFileBytes(path);
-    const Codec codec = codecForBytes(file);
-    if (codec == Codec::Module) {
-        ModuleRead read{maxDimension, &pixels};
+namespace {
+
+// Decodes `path` into 8-bit `pixels`, or, through the module and where
+// `radiance` is given, a float file into `radiance`. A module's file is
+// opened by the module, not read here first.
+void readInto(const fs::path& path, uint32_t maxDimension, Pixels& pixels, RadianceImage* radiance) {
+    if (codecForBytes(readFileBytes(path, 8)) == Codec::Module) {
+        ModuleRead read{maxDimension, &pixels, radiance};
         readThroughModule(path, read);
-        return pixels;
+        return;
     }
-    decodeBuiltIn(codec, file, path, maxDimension, [&](uint32_t width, uint32_t height) {
+    const std::vector<uint8_t> file = readFileBytes(path);
+    decodeBuiltIn(codecForBytes(file), file, path, maxDimension, [&](uint32_t width, uint32_t height) {
         pixels.width = width;
         pixels.height = height;
         pixels.rgba.resize(size_t(width) * height * 4);
         return pixels.rgba.data();
     });
+}
+
+}  // namespace
+
+Pixels readImage(const fs::path& path, uint32_t maxDimension) {
+    Pixels pixels;
+    readInto(path, maxDimension, pixels, nullptr);
     return pixels;
 }
 
@@ -263,21 +274,7 @@ RadianceImage readRadianceImage(const fs::path& path, uint32_t maxDimension) {
     // hold sRGB-encoded colour.
     Pixels bytes;
     RadianceImage image;
-    {
-        const std::vector<uint8_t> file = readFileBytes(path);
-        const Codec codec = codecForBytes(file);
-        if (codec == Codec::Module) {
-            ModuleRead read{maxDimension, &bytes, &image};
-            readThroughModule(path, read);
-        } else {
-            decodeBuiltIn(codec, file, path, maxDimension, [&](uint32_t width, uint32_t height) {
-                bytes.width = width;
-                bytes.height = height;
-                bytes.rgba.resize(size_t(width) * height * 4);
-                return bytes.rgba.data();
-            });
-        }
-    }
+    readInto(path, maxDimension, bytes, &image);
     if (!image.rgba.empty()) {
         for (glm::vec4& texel : image.rgba) texel = finiteRadiance(texel);
         return image;
