@@ -37,38 +37,29 @@ void readFromMemory(png_structp png, png_bytep out, size_t count) {
     input->offset += count;
 }
 
-class PngReader {
+// libpng's structs for one read or one write, destroyed however it ends.
+class PngStructs {
 public:
-    explicit PngReader(ErrorMessage& error) {
-        png_ = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, onPngError, onPngWarning);
+    enum class Use { Read, Write };
+    PngStructs(Use use, ErrorMessage& error) : use_(use) {
+        png_ = use == Use::Read ? png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, onPngError, onPngWarning)
+                                : png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, onPngError, onPngWarning);
         if (png_) info_ = png_create_info_struct(png_);
-        if (!png_ || !info_) throw ImageCodecError("out of memory for the PNG decoder");
+        if (!png_ || !info_) throw ImageCodecError("out of memory for libpng");
     }
-    ~PngReader() { png_destroy_read_struct(&png_, &info_, nullptr); }
-    PngReader(const PngReader&) = delete;
-    PngReader& operator=(const PngReader&) = delete;
+    ~PngStructs() {
+        if (use_ == Use::Read)
+            png_destroy_read_struct(&png_, &info_, nullptr);
+        else
+            png_destroy_write_struct(&png_, &info_);
+    }
+    PngStructs(const PngStructs&) = delete;
+    PngStructs& operator=(const PngStructs&) = delete;
     png_structp png() const { return png_; }
     png_infop info() const { return info_; }
 
 private:
-    png_structp png_ = nullptr;
-    png_infop info_ = nullptr;
-};
-
-class PngWriter {
-public:
-    explicit PngWriter(ErrorMessage& error) {
-        png_ = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, onPngError, onPngWarning);
-        if (png_) info_ = png_create_info_struct(png_);
-        if (!png_ || !info_) throw ImageCodecError("out of memory for the PNG encoder");
-    }
-    ~PngWriter() { png_destroy_write_struct(&png_, &info_); }
-    PngWriter(const PngWriter&) = delete;
-    PngWriter& operator=(const PngWriter&) = delete;
-    png_structp png() const { return png_; }
-    png_infop info() const { return info_; }
-
-private:
+    Use use_;
     png_structp png_ = nullptr;
     png_infop info_ = nullptr;
 };
@@ -90,7 +81,7 @@ void requestRgba8(png_structp png, png_infop info) {
 
 void decodePng(std::span<const uint8_t> bytes, uint32_t maxDimension, const RgbaDestination& destination) {
     ErrorMessage error;
-    PngReader reader(error);
+    const PngStructs reader(PngStructs::Use::Read, error);
     MemoryInput input{bytes};
     png_structp png = reader.png();
     png_infop info = reader.info();
@@ -115,7 +106,7 @@ void decodePng(std::span<const uint8_t> bytes, uint32_t maxDimension, const Rgba
 
 void encodePng(std::FILE* file, const Pixels& pixels, bool keepAlpha) {
     ErrorMessage error;
-    PngWriter writer(error);
+    const PngStructs writer(PngStructs::Use::Write, error);
     png_structp png = writer.png();
     png_infop info = writer.info();
     if (setjmp(png_jmpbuf(png))) throw ImageCodecError(error.text);
