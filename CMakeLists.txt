@@ -24,6 +24,8 @@ find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
+find_package(draco CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
 include(OpenImageIOFixup)
 

@@ -12,8 +12,9 @@ target_include_directories(engine_scene
 target_compile_definitions(engine_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 # The public headers are C++20 (defaulted comparisons), and so is every user.
 target_compile_features(engine_scene PUBLIC cxx_std_20)
-target_link_libraries(engine_scene PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS})
-# Where image/image_module.cpp looks for the module: relative to the program
+target_link_libraries(engine_scene PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG
+  meshoptimizer::meshoptimizer ${CMAKE_DL_LIBS})
+# Where base/module_loader.cpp looks for the modules: relative to the program
 # (installed, and in the build tree, which has the installed layout), then
 # where `cmake --install` and the Debian package put it (for a user's
 # programs that link the engine).
@@ -31,9 +32,21 @@ target_link_libraries(image_module PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(image_module PROPERTIES OUTPUT_NAME reflect_oiio
   LIBRARY_OUTPUT_DIRECTORY $<1:${REFLECT_BUILD_MODULEDIR}> CXX_VISIBILITY_PRESET hidden)
 reflect_compile_options(image_module)
+
+# libreflect_draco: KHR_draco_mesh_compression through libdraco, loaded with
+# dlopen at the first Draco primitive (see its interface header for why).
+# libdraco is linked in statically and none of its symbols is exported.
+add_library(draco_module MODULE src/load/draco_module/draco_module.cpp)
+target_include_directories(draco_module PRIVATE src)
+target_link_libraries(draco_module PRIVATE draco::draco_static)
+target_link_options(draco_module PRIVATE LINKER:--exclude-libs,ALL)
+set_target_properties(draco_module PROPERTIES OUTPUT_NAME reflect_draco
+  LIBRARY_OUTPUT_DIRECTORY $<1:${REFLECT_BUILD_MODULEDIR}> CXX_VISIBILITY_PRESET hidden)
+reflect_compile_options(draco_module)
+
 # Whatever links the engine can read every format once it is built.
-add_dependencies(engine_scene image_module)
-install(TARGETS image_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/reflect COMPONENT runtime)
+add_dependencies(engine_scene image_module draco_module)
+install(TARGETS image_module draco_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/reflect COMPONENT runtime)
 
 # engine: the Vulkan steps both tools drive: the device (vulkan/), Scene ->
 # GpuScene (upload/), the frame's passes (passes/) and reading results back

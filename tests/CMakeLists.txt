@@ -11,6 +11,7 @@ set(TEST_DEFINITIONS
   REFLECT_RENDER_TOOL="$<TARGET_FILE:reflect-render>"
   REFLECT_MAKE_SCENE_TOOL="$<TARGET_FILE:make_default_scene>"
   REFLECT_MAKE_WALKER_TOOL="$<TARGET_FILE:make_walker_scene>"
+  REFLECT_DRACO_GRID_ENCODER="$<TARGET_FILE:draco_grid_encoder>"
   REFLECT_NORMALMAP_TOOL="$<TARGET_FILE:reflect-normalmap>"
   REFLECT_FRAME_BENCHMARK_TOOL="$<TARGET_FILE:reflect-frame-benchmark>"
   REFLECT_BINARY_DIR="${CMAKE_BINARY_DIR}"
@@ -25,15 +26,26 @@ set(TEST_DEFINITIONS
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(test_support PUBLIC support)
-target_link_libraries(test_support PUBLIC engine GTest::gtest gltf_writer)
+target_link_libraries(test_support PUBLIC engine GTest::gtest gltf_writer PRIVATE meshoptimizer::meshoptimizer)
 target_compile_definitions(test_support PUBLIC ${TEST_DEFINITIONS})
 reflect_compile_options(test_support)
 
 file(GLOB cpu_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpu/*.cpp)
-# The deformed documents are plain glTF (gltf_writer), which the loader tests share.
-add_executable(cpu_tests ${cpu_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/deformed_documents.cpp)
+# The deformed and compressed documents are plain glTF (gltf_writer), which the
+# loader tests share.
+add_executable(cpu_tests ${cpu_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/deformed_documents.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/compressed_documents.cpp)
 # The image codec tests write their fixtures with libpng and libjpeg.
 target_link_libraries(cpu_tests PRIVATE engine_scene gltf_writer GTest::gtest_main PNG::PNG JPEG::JPEG)
+# The compressed-data tests write their files with the libraries' own
+# encoders: meshopt's linked in, Draco's in a program of its own.
+target_link_libraries(cpu_tests PRIVATE meshoptimizer::meshoptimizer)
+add_executable(draco_grid_encoder encoders/draco_grid_encoder.cpp)
+target_include_directories(draco_grid_encoder PRIVATE support)
+target_link_libraries(draco_grid_encoder PRIVATE draco::draco_static glm::glm)
+reflect_compile_options(draco_grid_encoder)
+add_dependencies(cpu_tests draco_grid_encoder)
+add_dependencies(test_support draco_grid_encoder)
 # Unit tests of the loader's internal pieces (tangent generation) see its sources.
 target_include_directories(cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(cpu_tests PRIVATE ${TEST_DEFINITIONS})
@@ -47,7 +59,7 @@ foreach(suite render cli)
   reflect_compile_options(${suite}_tests)
   gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
-add_dependencies(cli_tests reflect-render make_default_scene make_walker_scene reflect-normalmap reflect-benchmark reflect-frame-benchmark)
+add_dependencies(cli_tests draco_grid_encoder reflect-render make_default_scene make_walker_scene reflect-normalmap reflect-benchmark reflect-frame-benchmark)
 # Only the CLI tests write float images (EXR and HDR panoramas).
 target_link_libraries(cli_tests PRIVATE OpenImageIO::OpenImageIO)
 if(REFLECT_BUILD_VIEWER)

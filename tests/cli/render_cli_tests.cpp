@@ -143,9 +143,9 @@ INSTANTIATE_TEST_SUITE_P(
                     BadInput{"truncated", "truncated.gltf", test::triangleGltf().substr(0, 120), "truncated.gltf"},
                     BadInput{"not_gltf", "garbage.glb", "this is not a glb file at all", "garbage.glb"},
                     BadInput{"required_extension", "ext.gltf",
-                             std::string(R"({"asset":{"version":"2.0"},"extensionsRequired":["KHR_draco_mesh_compression"],)"
-                                         R"("extensionsUsed":["KHR_draco_mesh_compression"]})"),
-                             "KHR_draco_mesh_compression"},
+                             std::string(R"({"asset":{"version":"2.0"},"extensionsRequired":["KHR_texture_basisu"],)"
+                                         R"("extensionsUsed":["KHR_texture_basisu"]})"),
+                             "KHR_texture_basisu"},
                     // glTF 1.0 keeps its objects in dictionaries keyed by id.
                     BadInput{"gltf_1_0", "old.gltf",
                              R"({"asset":{"version":"1.0"},"scene":"s","scenes":{"s":{"nodes":["n"]}},)"

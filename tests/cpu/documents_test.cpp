@@ -73,9 +73,10 @@ TEST(Documents, UnknownExtensionsUsedAreOnlyWarnedAbout) {
 TEST(DocumentErrors, UnsupportedRequiredExtension) {
     TempDir dir;
     GltfBuilder g = triangleModel();
-    g.extraMembers = R"("extensionsUsed":["KHR_draco_mesh_compression"],
-                        "extensionsRequired":["KHR_draco_mesh_compression"])";
-    expectTextError(dir, g.json(), "requires unsupported extension 'KHR_draco_mesh_compression'");
+    // Debian packages no KTX2 reader.
+    g.extraMembers = R"("extensionsUsed":["KHR_texture_basisu"],
+                        "extensionsRequired":["KHR_texture_basisu"])";
+    expectTextError(dir, g.json(), "requires unsupported extension 'KHR_texture_basisu'");
 }
 
 TEST(DocumentErrors, TruncatedJson) {
@@ -220,8 +221,9 @@ TEST(Documents, ABufferWithoutUriLoadsWhileNothingReadsIt) {
     expectTextError(dir, reads, "extends past the end of buffer 0 (0 bytes)");
 }
 
-// A file that requires an extension tinygltf cannot even read (a Draco
-// primitive's index accessor has no bufferView) says which extension it needs.
+// A file that requires an extension tinygltf cannot even read (a compressed
+// primitive's index accessor without a bufferView, of an extension this
+// loader does not know) says which extension it needs.
 TEST(Documents, ARequiredExtensionIsNamedEvenWhenTheParserFailsFirst) {
     TempDir dir;
     GltfBuilder g;
@@ -229,11 +231,11 @@ TEST(Documents, ARequiredExtensionIsNamedEvenWhenTheParserFailsFirst) {
     const int indices = g.addAccessorJson(-1, kUnsignedShort, 3, "SCALAR");
     g.addMesh(R"("POSITION":)" + std::to_string(position),
               R"("indices":)" + std::to_string(indices) +
-                  R"(,"extensions":{"KHR_draco_mesh_compression":{"bufferView":0,"attributes":{"POSITION":0}}})");
+                  R"(,"extensions":{"EXT_example_compression":{"bufferView":0,"attributes":{"POSITION":0}}})");
     g.bin.append(std::vector<uint32_t>{0});
     g.addView(0, 4);
-    g.extraMembers = R"("extensionsUsed":["KHR_draco_mesh_compression"],"extensionsRequired":["KHR_draco_mesh_compression"])";
-    expectTextError(dir, g.json(), "requires unsupported extension 'KHR_draco_mesh_compression'");
+    g.extraMembers = R"("extensionsUsed":["EXT_example_compression"],"extensionsRequired":["EXT_example_compression"])";
+    expectTextError(dir, g.json(), "requires unsupported extension 'EXT_example_compression'");
 }
 
 // In a GLB only buffer 0 is the BIN chunk: another buffer without a uri holds

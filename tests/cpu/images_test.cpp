@@ -245,7 +245,7 @@ TEST(ImageErrors, FormatsOtherThanPngAndJpeg) {
     GltfBuilder g;
     g.images = {inBufferView(g, {'G', 'I', 'F', '8', '9', 'a', 1, 0, 1, 0}, "image/gif")};
     g.textures = {R"({"source":0})"};
-    expectTextError(dir, g.json(), "image 0 is not a PNG or JPEG image");
+    expectTextError(dir, g.json(), "image 0 is not a PNG, JPEG or WebP image");
 }
 
 TEST(ImageErrors, ImageBufferViewPastItsBuffer) {

@@ -243,7 +243,7 @@ TEST(Textures, ATextureWithoutSourceIsDroppedWithAWarning) {
         EXPECT_FALSE(scene.materials[0].baseColorTexture.present());
         bool warned = false;
         for (const std::string& w : scene.warnings)
-            warned |= w.find("texture 0 ('t') has no PNG or JPEG source") != std::string::npos &&
+            warned |= w.find("texture 0 ('t') has no PNG, JPEG or WebP source") != std::string::npos &&
                       w.find("materials are drawn without it") != std::string::npos;
         EXPECT_TRUE(warned) << texture;
     }

@@ -104,7 +104,9 @@ std::string GltfBuilder::document(const std::string* bufferUri) const {
         out += R"(,"buffers":[{"byteLength":)" + std::to_string(bin.bytes().size());
         if (!bufferName.empty()) out += R"(,"name":")" + bufferName + "\"";
         if (bufferUri) out += R"(,"uri":")" + *bufferUri + "\"";
-        out += "}]";
+        out += "}";
+        for (const std::string& buffer : moreBuffers) out += "," + buffer;
+        out += "]";
     }
     const std::pair<const char*, const std::vector<std::string>*> arrays[] = {
         {"bufferViews", &bufferViews}, {"accessors", &accessors}, {"meshes", &meshes},        {"materials", &materials},

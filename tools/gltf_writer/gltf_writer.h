@@ -51,6 +51,7 @@ struct GltfBuilder {
     BufferBuilder bin;
     std::string asset = R"({"version":"2.0"})";
     std::string bufferName;  // buffer 0's name, written when not empty
+    std::vector<std::string> moreBuffers;  // buffers 1, 2, ... as JSON text, after buffer 0
     std::vector<std::string> bufferViews, accessors, meshes, materials, textures, images, samplers, nodes, scenes,
         cameras, animations, skins;
     std::string extraMembers;  // more top-level members, e.g. R"("scene": 0)", without a trailing comma

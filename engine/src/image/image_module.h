@@ -1,7 +1,6 @@
 #pragma once
-// libreflect_oiio (oiio_module/module_interface.h), loaded at its first use:
-// from the folder REFLECT_IMAGE_MODULE_DIR names, else beside the program (../LIBDIR/reflect from its folder, as installed and as
-// built), else where `cmake --install` or the Debian package put it.
+// libreflect_oiio (oiio_module/module_interface.h), loaded at its first use
+// as base/module_loader.h says.
 
 #include "image/oiio_module/module_interface.h"
 

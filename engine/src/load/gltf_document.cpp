@@ -1,6 +1,8 @@
 #include "load/gltf_document.h"
 
 #include "load/extensions.h"
+#include "load/meshopt_views.h"
+#include "load/tinygltf_workarounds.h"
 
 #include <algorithm>
 #include <cctype>
@@ -239,28 +241,11 @@ std::vector<std::string> requiredExtensions(std::string_view json) {
 }
 
 // tinygltf 2.7 refuses a .gltf buffer without a uri, which glTF allows (its
-// data may come from an extension, or nothing reads it). Loaded instead as a
-// GLB whose BIN chunk of zeros is as long as the longest byteLength in the
-// document, such buffers get copies of that chunk's zeros, which are then
-// dropped: a bufferView into them reads past their (empty) end and is
-// refused then. Only while every byteLength in the file together stays
-// within kMaxUrilessBuffer: each such buffer is a copy, all held at once.
+// data may come from an extension, or nothing reads it): such a document is
+// read instead as a GLB with a BIN chunk of 4 bytes, its uri-less buffers
+// shortened to fit (see tinygltf_workarounds.h); they then hold no data, and a
+// bufferView into one is refused when read.
 constexpr std::string_view kUriMissing = "'uri' is missing from non binary glTF file buffer.";
-constexpr size_t kMaxUrilessBuffer = size_t{256} << 20;
-
-// The longest byteLength in the document and (saturating) all of them together.
-std::pair<size_t, size_t> byteLengths(std::string_view json) {
-    size_t longest = 0, total = 0;
-    for (size_t at = json.find("\"byteLength\""); at != std::string_view::npos; at = json.find("\"byteLength\"", at + 1)) {
-        size_t i = json.find_first_not_of(" \t\r\n:", at + 12);
-        size_t value = 0;
-        for (; i < json.size() && json[i] >= '0' && json[i] <= '9' && value <= kMaxUrilessBuffer; ++i)
-            value = value * 10 + size_t(json[i] - '0');
-        longest = std::max(longest, value);
-        total = std::min(total + value, kMaxUrilessBuffer + 1);
-    }
-    return {longest, total};
-}
 
 std::vector<unsigned char> asGlb(std::string_view json, size_t binBytes) {
     const size_t jsonBytes = (json.size() + 3) / 4 * 4;
@@ -280,6 +265,23 @@ std::vector<unsigned char> asGlb(std::string_view json, size_t binBytes) {
     return glb;
 }
 
+// The GLB `glb` with `json` for its JSON chunk, the chunks after it kept.
+std::vector<unsigned char> withJsonChunk(const std::vector<unsigned char>& glb, std::string_view json) {
+    uint32_t oldLength = 0;
+    std::memcpy(&oldLength, glb.data() + 12, 4);
+    const size_t rest = std::min<size_t>(kGlbHeaderSize + size_t{oldLength}, glb.size());
+    const size_t jsonBytes = (json.size() + 3) / 4 * 4;
+    std::vector<unsigned char> out(kGlbHeaderSize + jsonBytes, ' ');
+    std::memcpy(out.data(), glb.data(), kGlbHeaderSize);
+    std::memcpy(out.data() + kGlbHeaderSize, json.data(), json.size());
+    out.insert(out.end(), glb.begin() + static_cast<std::ptrdiff_t>(rest), glb.end());
+    const auto total = static_cast<uint32_t>(std::min<size_t>(out.size(), UINT32_MAX));
+    const auto length = static_cast<uint32_t>(jsonBytes);
+    std::memcpy(out.data() + 8, &total, 4);
+    std::memcpy(out.data() + 12, &length, 4);
+    return out;
+}
+
 }  // namespace
 
 tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& diag) {
@@ -297,6 +299,20 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
     FileAccess access{std::filesystem::canonical(baseDir, canonicalError)};
     if (canonicalError) diag.fail("cannot resolve its folder: " + canonicalError.message());
 
+    // What tinygltf would refuse, edited in the text (tinygltf_workarounds.h).
+    const auto useJson = [&](const std::string& json) {
+        bytes = binary ? withJsonChunk(bytes, json) : std::vector<unsigned char>(json.begin(), json.end());
+    };
+    std::vector<int> patchedAccessors;
+    if (jsonText(bytes, binary).find("\"KHR_draco_mesh_compression\"") != std::string_view::npos)
+        if (std::optional<PatchedAccessors> patched = withViewForEveryAccessor(jsonText(bytes, binary))) {
+            useJson(patched->json);
+            patchedAccessors = std::move(patched->accessors);
+        }
+    if (binary)
+        if (std::optional<std::string> shortened = withUrilessBuffersShortened(jsonText(bytes, binary), 1))
+            useJson(*shortened);
+
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(keepEncodedImage, nullptr);
     loader.SetFsCallbacks({fileExists, expandFilePath, readFileForTinygltf, nullptr, &access});
@@ -311,10 +327,9 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
                     : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()), size,
                                                  baseDir);
         if (!binary && !ok && err.find(kUriMissing) != std::string::npos) {
-            const std::string_view json(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-            const auto [longest, total] = byteLengths(json);
-            if (total <= kMaxUrilessBuffer && json.size() < size_t{1} << 31) {
-                const std::vector<unsigned char> glb = asGlb(json, std::max<size_t>(longest, 4));
+            const std::optional<std::string> shortened = withUrilessBuffersShortened(jsonText(bytes, binary), 0);
+            if (shortened && shortened->size() < size_t{1} << 31) {
+                const std::vector<unsigned char> glb = asGlb(*shortened, 4);
                 model = tinygltf::Model();
                 err.clear();
                 warn.clear();
@@ -323,7 +338,8 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
                 for (size_t b = 0; b < model.buffers.size(); ++b)
                     if (model.buffers[b].uri.empty()) {
                         std::vector<unsigned char>().swap(model.buffers[b].data);
-                        warn += "buffer " + std::to_string(b) + " has no uri: it holds no data\n";
+                        if (!isMeshoptFallback(model.buffers[b]))
+                            warn += "buffer " + std::to_string(b) + " has no uri: it holds no data\n";
                     }
             }
         }
@@ -351,14 +367,16 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
         diag.fail(std::string(binary ? "invalid GLB: " : "invalid glTF: ") +
                   (reason.empty() ? "unknown error" : reason));
     }
+    restoreMissingViews(model, patchedAccessors);
     // In a GLB only buffer 0 may stand for the BIN chunk; tinygltf gives
-    // every buffer without a uri a copy of it.
+    // every buffer without a uri (a byte of) it.
     if (binary)
         for (size_t b = 1; b < model.buffers.size(); ++b)
             if (model.buffers[b].uri.empty()) {
                 std::vector<unsigned char>().swap(model.buffers[b].data);
-                diag.warn("buffer " + std::to_string(b) +
-                          " has no uri (only buffer 0 of a GLB is its BIN chunk): it holds no data");
+                if (!isMeshoptFallback(model.buffers[b]))
+                    diag.warn("buffer " + std::to_string(b) +
+                              " has no uri (only buffer 0 of a GLB is its BIN chunk): it holds no data");
             }
     return model;
 }

@@ -17,6 +17,7 @@ namespace engine::gltf {
 
 struct ImageJob {
     EncodedImage encoded;  // the bytes must stay alive until wait() returns
+    std::vector<uint8_t> decodedUri;  // where `encoded` points for a data URI tinygltf does not read
     std::string label;     // "image 2 ('wood.png')", for messages
     std::string name;      // Image::name
 };

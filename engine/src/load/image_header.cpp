@@ -14,6 +14,8 @@ std::optional<ImageFormat> formatFromBytes(const uint8_t* data, size_t size) {
     static constexpr uint8_t kJpeg[] = {0xff, 0xd8, 0xff};
     if (size >= sizeof(kPng) && std::memcmp(data, kPng, sizeof(kPng)) == 0) return ImageFormat::Png;
     if (size >= sizeof(kJpeg) && std::memcmp(data, kJpeg, sizeof(kJpeg)) == 0) return ImageFormat::Jpeg;
+    if (size >= 12 && std::memcmp(data, "RIFF", 4) == 0 && std::memcmp(data + 8, "WEBP", 4) == 0)
+        return ImageFormat::WebP;
     return std::nullopt;
 }
 
@@ -27,12 +29,14 @@ std::optional<ImageFormat> formatFromHints(const std::string& mimeType, const st
     const std::string mime = lowercase(mimeType);
     if (mime == "image/png") return ImageFormat::Png;
     if (mime == "image/jpeg") return ImageFormat::Jpeg;
+    if (mime == "image/webp") return ImageFormat::WebP;
     const std::string path = lowercase(uri.substr(0, uri.find_first_of("?#")));
     const auto endsWith = [&](std::string_view suffix) {
         return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
     };
     if (endsWith(".png")) return ImageFormat::Png;
     if (endsWith(".jpg") || endsWith(".jpeg")) return ImageFormat::Jpeg;
+    if (endsWith(".webp")) return ImageFormat::WebP;
     return std::nullopt;
 }
 
@@ -80,19 +84,47 @@ void readJpegSize(const uint8_t* data, size_t size, ImageHeader& header) {
     throw ImageDecodeError("cannot be decoded: no JPEG frame header");
 }
 
+uint32_t littleEndian(const uint8_t* p, int bytes) {
+    uint32_t value = 0;
+    for (int i = bytes - 1; i >= 0; --i) value = (value << 8) | p[i];
+    return value;
+}
+
+// WebP (RIFF container): the first chunk after "WEBP" is VP8 (lossy: a frame
+// tag, the start code 9d 01 2a, 14-bit width and height), VP8L (lossless:
+// the signature 0x2f, then width - 1 and height - 1 in 14 bits each) or VP8X
+// (extended: flags, then the canvas's width - 1 and height - 1 in 24 bits).
+void readWebpSize(const uint8_t* data, size_t size, ImageHeader& header) {
+    static constexpr uint8_t kStartCode[] = {0x9d, 0x01, 0x2a};
+    if (size >= 30 && std::memcmp(data + 12, "VP8 ", 4) == 0 && std::memcmp(data + 23, kStartCode, 3) == 0) {
+        header.width = littleEndian(data + 26, 2) & 0x3fff;
+        header.height = littleEndian(data + 28, 2) & 0x3fff;
+    } else if (size >= 25 && std::memcmp(data + 12, "VP8L", 4) == 0 && data[20] == 0x2f) {
+        const uint32_t bits = littleEndian(data + 21, 4);
+        header.width = (bits & 0x3fff) + 1;
+        header.height = ((bits >> 14) & 0x3fff) + 1;
+    } else if (size >= 30 && std::memcmp(data + 12, "VP8X", 4) == 0) {
+        header.width = littleEndian(data + 24, 3) + 1;
+        header.height = littleEndian(data + 27, 3) + 1;
+    } else {
+        throw ImageDecodeError("cannot be decoded: no WebP image header");
+    }
+}
+
 }  // namespace
 
 ImageHeader readImageHeader(const EncodedImage& encoded) {
     if (encoded.data == nullptr || encoded.size == 0) throw ImageDecodeError("has no image data");
     std::optional<ImageFormat> format = formatFromBytes(encoded.data, encoded.size);
     if (!format) format = formatFromHints(encoded.mimeType, encoded.uri);
-    if (!format) throw ImageDecodeError("is not a PNG or JPEG image");
+    if (!format) throw ImageDecodeError("is not a PNG, JPEG or WebP image");
     ImageHeader header;
     header.format = *format;
-    if (header.format == ImageFormat::Png)
-        readPngSize(encoded.data, encoded.size, header);
-    else
-        readJpegSize(encoded.data, encoded.size, header);
+    switch (header.format) {
+        case ImageFormat::Png: readPngSize(encoded.data, encoded.size, header); break;
+        case ImageFormat::Jpeg: readJpegSize(encoded.data, encoded.size, header); break;
+        case ImageFormat::WebP: readWebpSize(encoded.data, encoded.size, header); break;
+    }
     if (header.width == 0 || header.height == 0) throw ImageDecodeError("has a zero width or height");
     return header;
 }

@@ -23,8 +23,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// glTF 2.0 allows PNG and JPEG; other decoders are kept away from untrusted bytes.
-enum class ImageFormat { Png, Jpeg };
+// glTF 2.0 allows PNG and JPEG, EXT_texture_webp adds WebP; other decoders
+// are kept away from untrusted bytes.
+enum class ImageFormat { Png, Jpeg, WebP };
 
 struct ImageHeader {
     ImageFormat format = ImageFormat::Png;
@@ -33,7 +34,8 @@ struct ImageHeader {
 };
 
 // The format from the bytes' signature, else from the mime type or the URI's
-// extension; the size from PNG's IHDR or JPEG's frame header.
+// extension; the size from PNG's IHDR, JPEG's frame header or WebP's first
+// chunk (VP8, VP8L or VP8X).
 ImageHeader readImageHeader(const EncodedImage& encoded);
 
 }  // namespace engine::gltf

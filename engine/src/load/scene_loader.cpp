@@ -9,12 +9,14 @@
 #include "load/animation_channels.h"
 #include "load/cameras_lights.h"
 #include "load/diagnostics.h"
+#include "load/draco_primitives.h"
 #include "load/extensions.h"
 #include "load/gltf_document.h"
 #include "load/height_maps.h"
 #include "load/image_batch.h"
 #include "load/materials.h"
 #include "load/meshes.h"
+#include "load/meshopt_views.h"
 #include "load/nodes.h"
 #include "load/skins.h"
 #include "load/textures.h"
@@ -34,8 +36,12 @@ void checkExtensions(const tinygltf::Model& model, gltf::Diagnostics& diag) {
 }
 
 Scene load(const std::filesystem::path& path, const LoadOptions& options, gltf::Diagnostics& diag) {
-    const tinygltf::Model model = gltf::parseDocument(path, diag);
+    tinygltf::Model model = gltf::parseDocument(path, diag);
     checkExtensions(model, diag);
+    // Decoded first, so that everything after reads plain bufferViews and
+    // accessors; meshopt first, since a Draco bufferView may itself be one.
+    gltf::decodeMeshoptViews(model, diag);
+    gltf::decodeDracoPrimitives(model, diag);
 
     Scene scene;
     // The images decode on worker threads while the rest is built here.

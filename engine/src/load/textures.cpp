@@ -1,5 +1,8 @@
 #include "load/textures.h"
 
+#include <optional>
+#include <string_view>
+
 #include "load/accessor_reader.h"
 #include "load/gltf_values.h"
 
@@ -63,6 +66,36 @@ std::string imageLabel(const tinygltf::Image& image, size_t index) {
     return label;
 }
 
+// The bytes of a base64 data URI ("data:MIME;base64,..."), with its mime type.
+std::optional<std::vector<uint8_t>> dataUriBytes(const std::string& uri, std::string& mimeType) {
+    static constexpr std::string_view kBase64 = ";base64,";
+    if (uri.rfind("data:", 0) != 0) return std::nullopt;
+    const size_t marker = uri.find(kBase64);
+    if (marker == std::string::npos) return std::nullopt;
+    if (mimeType.empty()) mimeType = uri.substr(5, marker - 5);
+    // Base64 (RFC 4648), stopping at padding; anything else fails the image's decoder.
+    std::vector<uint8_t> bytes;
+    bytes.reserve((uri.size() - marker) / 4 * 3);
+    uint32_t bits = 0;
+    int count = 0;
+    for (size_t i = marker + kBase64.size(); i < uri.size() && uri[i] != '='; ++i) {
+        const char c = uri[i];
+        const int value = c >= 'A' && c <= 'Z'   ? c - 'A'
+                          : c >= 'a' && c <= 'z' ? c - 'a' + 26
+                          : c >= '0' && c <= '9' ? c - '0' + 52
+                          : c == '+'             ? 62
+                          : c == '/'             ? 63
+                                                 : -1;
+        if (value < 0) return std::nullopt;
+        bits = (bits << 6) | uint32_t(value);
+        if ((count += 6) >= 8) {
+            count -= 8;
+            bytes.push_back(uint8_t(bits >> count));
+        }
+    }
+    return bytes;
+}
+
 ImageJob makeJob(const tinygltf::Model& model, size_t index, const Diagnostics& diag) {
     const tinygltf::Image& image = model.images[index];
     ImageJob job;
@@ -77,6 +110,11 @@ ImageJob makeJob(const tinygltf::Model& model, size_t index, const Diagnostics& 
     } else if (!image.image.empty()) {
         job.encoded.data = image.image.data();
         job.encoded.size = image.image.size();
+    } else if (std::optional<std::vector<uint8_t>> bytes = dataUriBytes(image.uri, job.encoded.mimeType)) {
+        // tinygltf decodes data URIs of PNG and JPEG only (not image/webp).
+        job.decodedUri = std::move(*bytes);
+        job.encoded.data = job.decodedUri.data();
+        job.encoded.size = job.decodedUri.size();
     } else {
         // tinygltf only warns when an external image cannot be read.
         diag.fail(job.label + " cannot be read: the file is missing, empty or unreadable");
@@ -101,11 +139,17 @@ std::vector<ImageJob> buildTextures(const tinygltf::Model& model, Diagnostics& d
         const std::string what = describe("texture", i, in.name);
         Texture out;
         out.sampler = checkIndex(in.sampler, model.samplers.size(), diag, what, "sampler");
-        if (in.source == -1) {
-            // glTF allows it: KHR_texture_basisu, EXT_texture_webp and the
-            // like put their image in an extension (one the file requires
-            // has been refused already), or there is none.
-            diag.warn(what + " has no PNG or JPEG source" +
+        // EXT_texture_webp's image is preferred; `source` is then the
+        // fallback for viewers without WebP.
+        int source = in.source;
+        if (const tinygltf::Value* webp = findExtension(in.extensions, "EXT_texture_webp", diag, what))
+            if (const std::optional<int> image = intMember(*webp, "source", diag, what + " EXT_texture_webp"))
+                source = *image;
+        if (source == -1) {
+            // glTF allows it: KHR_texture_basisu and the like put their image
+            // in an extension (one the file requires has been refused
+            // already), or there is none.
+            diag.warn(what + " has no PNG, JPEG or WebP source" +
                       (in.extensions.empty() ? std::string()
                                              : " (only one from unsupported extension " +
                                                    quoted(in.extensions.begin()->first) + ")") +
@@ -113,7 +157,7 @@ std::vector<ImageJob> buildTextures(const tinygltf::Model& model, Diagnostics& d
             scene.textures.push_back(out);
             continue;
         }
-        const size_t image = requireIndex(in.source, model.images.size(), diag, what, "image");
+        const size_t image = requireIndex(source, model.images.size(), diag, what, "image");
         if (jobOfImage[image] < 0) {
             jobOfImage[image] = static_cast<int>(jobs.size());
             jobs.push_back(makeJob(model, image, diag));

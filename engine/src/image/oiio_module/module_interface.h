@@ -28,11 +28,15 @@ typedef struct ReflectImageModule {
     // Writes 8-bit RGBA pixels as `channels` (3 or 4) channels to `path`.
     int (*write)(const char* path, uint32_t width, uint32_t height, int channels, const uint8_t* rgba, char* error,
                  size_t errorSize);
+    // As `read`, from `size` bytes in memory of the format `extension`
+    // names ("webp"), always 8-bit.
+    int (*readMemory)(const uint8_t* bytes, size_t size, const char* extension, void* context,
+                      ReflectImageAllocate allocate, char* error, size_t errorSize);
 } ReflectImageModule;
 
 // The module's one symbol; the version is in its name.
-#define REFLECT_IMAGE_MODULE_ENTRY "reflect_image_module_v1"
-const ReflectImageModule* reflect_image_module_v1(void);
+#define REFLECT_IMAGE_MODULE_ENTRY "reflect_image_module_v2"
+const ReflectImageModule* reflect_image_module_v2(void);
 
 #ifdef __cplusplus
 }

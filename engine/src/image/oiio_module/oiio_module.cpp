@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "image/oiio_module/module_interface.h"
@@ -36,13 +37,25 @@ bool readRgba(OIIO::ImageInput& input, OIIO::TypeDesc type, T* pixels) {
     return true;
 }
 
-int readImage(const char* path, int floatIfLinear, void* context, ReflectImageAllocate allocate, char* error,
-              size_t errorSize) try {
-    // Straight alpha, as the built-in codecs and glTF have it: OpenImageIO
-    // would otherwise premultiply.
+// Straight alpha, as the built-in codecs and glTF have it: OpenImageIO
+// would otherwise premultiply.
+OIIO::ImageSpec straightAlpha() {
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto input = OIIO::ImageInput::open(path, &config);
+    return config;
+}
+
+// 8-bit RGBA from premultiplied to straight alpha (what was under alpha 0 is lost).
+void unpremultiply(uint8_t* rgba, size_t pixels) {
+    for (size_t i = 0; i < pixels * 4; i += 4) {
+        const unsigned alpha = rgba[i + 3];
+        if (alpha == 0 || alpha == 255) continue;
+        for (int c = 0; c < 3; ++c) rgba[i + c] = uint8_t(std::min(255u, (rgba[i + c] * 255u + alpha / 2) / alpha));
+    }
+}
+
+int readOpened(OIIO::ImageInput* input, int floatIfLinear, void* context, ReflectImageAllocate allocate, char* error,
+               size_t errorSize) {
     if (!input) return failWith(OIIO::geterror(), error, errorSize);
     const OIIO::ImageSpec& spec = input->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1 || spec.nchannels <= 0)
@@ -54,8 +67,33 @@ int readImage(const char* path, int floatIfLinear, void* context, ReflectImageAl
     if (!pixels) return 1;
     const bool read = isFloat ? readRgba(*input, OIIO::TypeDesc::FLOAT, static_cast<float*>(pixels))
                               : readRgba(*input, OIIO::TypeDesc::UINT8, static_cast<uint8_t*>(pixels));
-    return read ? 0 : failWith(input->geterror(), error, errorSize);
+    if (!read) return failWith(input->geterror(), error, errorSize);
+    // A plugin that honours the straight-alpha request says so in the spec;
+    // the others (WebP's, in OpenImageIO 2.4) premultiplied.
+    if (!isFloat && spec.nchannels >= 4 && !spec.get_int_attribute("oiio:UnassociatedAlpha", 0))
+        unpremultiply(static_cast<uint8_t*>(pixels), size_t(spec.width) * size_t(spec.height));
+    return 0;
+}
+
+int readImage(const char* path, int floatIfLinear, void* context, ReflectImageAllocate allocate, char* error,
+              size_t errorSize) try {
+    const OIIO::ImageSpec config = straightAlpha();
+    return readOpened(OIIO::ImageInput::open(path, &config).get(), floatIfLinear, context, allocate, error, errorSize);
 } catch (...) {  // nothing may unwind into the caller's C interface
+    return failWith("OpenImageIO failed: out of memory or an internal error", error, errorSize);
+}
+
+int readMemory(const uint8_t* bytes, size_t size, const char* extension, void* context, ReflectImageAllocate allocate,
+               char* error, size_t errorSize) try {
+    // The reader only reads: the cast is OpenImageIO's signature.
+    OIIO::Filesystem::IOMemReader memory(const_cast<uint8_t*>(bytes), size);
+    // Given in the configuration, which a plugin's open() reads it from.
+    OIIO::Filesystem::IOProxy* proxy = &memory;
+    OIIO::ImageSpec config = straightAlpha();
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    auto input = OIIO::ImageInput::open(std::string("memory.") + extension, &config);
+    return readOpened(input.get(), 0, context, allocate, error, errorSize);
+} catch (...) {
     return failWith("OpenImageIO failed: out of memory or an internal error", error, errorSize);
 }
 
@@ -79,10 +117,10 @@ int writeImage(const char* path, uint32_t width, uint32_t height, int channels, 
     return failWith("OpenImageIO failed: out of memory or an internal error", error, errorSize);
 }
 
-constexpr ReflectImageModule kModule{readImage, canWrite, writeImage};
+constexpr ReflectImageModule kModule{readImage, canWrite, writeImage, readMemory};
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const ReflectImageModule* reflect_image_module_v1(void) {
+extern "C" __attribute__((visibility("default"))) const ReflectImageModule* reflect_image_module_v2(void) {
     return &kModule;
 }

@@ -1,0 +1,37 @@
+#pragma once
+// Edits of a document's JSON text, before tinygltf 2.7 parses it, for what
+// glTF allows and that parser refuses:
+// - a primitive whose index accessor has no bufferView, as
+//   KHR_draco_mesh_compression files have (the data comes from the
+//   extension): every accessor without one is given bufferView 0 for the
+//   parse, and gets back its missing bufferView after it (restoreMissingViews);
+// - a buffer without a uri: tinygltf refuses it in a .gltf, and in a GLB
+//   fills it with a copy of the BIN chunk, refusing a byteLength longer than
+//   that chunk (EXT_meshopt_compression's fallback buffers are such). Such
+//   buffers are given a byteLength of 1 for the parse; they hold no data.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+namespace engine::gltf {
+
+struct PatchedAccessors {
+    std::string json;
+    std::vector<int> accessors;  // those given a bufferView
+};
+
+// nullopt when no accessor lacks a bufferView (or the text is not readable:
+// tinygltf then says why).
+std::optional<PatchedAccessors> withViewForEveryAccessor(std::string_view json);
+void restoreMissingViews(tinygltf::Model& model, const std::vector<int>& accessors);
+
+// The buffers from index `first` on without a uri, given a byteLength of 1;
+// nullopt when there are none.
+std::optional<std::string> withUrilessBuffersShortened(std::string_view json, size_t first);
+
+}  // namespace engine::gltf
