@@ -94,6 +94,24 @@ void main() {
     color += ambient * s.occlusion;
     color += s.emissive;
 
+    if (s.clearcoat > 0.0) {
+        // KHR_materials_clearcoat: the layer reflects F_coat of what reaches
+        // it, everything beneath (emission too) is seen through 1 - clearcoat *
+        // F_coat, with the layer's Fresnel at its normal and the view.
+        vec3 nc = s.clearcoatNormal;
+        float ncDotV = clamp(dot(nc, vWorld), 1e-4, 1.0);
+        float coatAlpha = s.clearcoatRoughness * s.clearcoatRoughness;
+        vec3 coat = vec3(0.0);
+        for (int i = 0; i < frame.lightCount; ++i)
+            coat += shadeClearcoat(nc, vWorld, normalize(towardLight(frame.lights[i])), coatAlpha,
+                                   incidentRadiance(frame.lights[i], vWorldPosition));
+        vec2 coatBrdf = environmentBrdf(ncDotV, s.clearcoatRoughness);
+        coat += environmentRadiance(reflect(-vWorld, nc), s.clearcoatRoughness) * (0.04 * coatBrdf.x + coatBrdf.y) *
+                s.occlusion;
+        float coatFresnel = fresnelSchlick(vec3(0.04), ncDotV).x;
+        color = color * (1.0 - s.clearcoat * coatFresnel) + s.clearcoat * coat;
+    }
+
     if (pipelineDebugView != kDebugNone) {
         vec3 firstLight = frame.lightCount > 0 ? normalize(toTangent * towardLight(frame.lights[0])) : vec3(0.0);
         vec3 debug = pipelineDebugView == kDebugReflection

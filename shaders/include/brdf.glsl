@@ -61,6 +61,17 @@ vec3 shadePunctual(SurfacePoint s, vec3 n, vec3 v, vec3 l, vec3 radiance) {
     return (diffuse + specular) * radiance * nDotL;
 }
 
+// KHR_materials_clearcoat's layer for light of radiance `radiance` arriving
+// along l: a GGX lobe of f0 0.04 (ior 1.5), f90 1, about the layer's normal n.
+vec3 shadeClearcoat(vec3 n, vec3 v, vec3 l, float alpha, vec3 radiance) {
+    float nDotL = dot(n, l);
+    if (nDotL <= 0.0) return vec3(0.0);
+    vec3 h = normalize(l + v);
+    float f = fresnelSchlick(vec3(0.04), max(dot(v, h), 0.0)).x;
+    return f * distributionGgx(max(dot(n, h), 0.0), alpha) * visibilitySmithGgx(nDotL, max(dot(n, v), 1e-4), alpha) *
+           radiance * nDotL;
+}
+
 // Lazarov's analytic fit of the split-sum environment BRDF: the scale and
 // bias applied to f0 for image-based specular light.
 vec2 environmentBrdf(float nDotV, float roughness) {

@@ -14,6 +14,11 @@ layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexMetallicRough
 layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexNormal) uniform sampler2D normalTexture;
 layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexOcclusion) uniform sampler2D occlusionTexture;
 layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexEmissive) uniform sampler2D emissiveTexture;
+layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexClearcoat) uniform sampler2D clearcoatTexture;
+layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexClearcoatRoughness)
+    uniform sampler2D clearcoatRoughnessTexture;
+layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexClearcoatNormal)
+    uniform sampler2D clearcoatNormalTexture;
 
 bool hasTexture(int slot) { return (material.textureMask & (1 << slot)) != 0; }
 

@@ -77,7 +77,10 @@ SHADER_CONSTANT(kTexMetallicRoughness, 1);
 SHADER_CONSTANT(kTexNormal, 2);
 SHADER_CONSTANT(kTexOcclusion, 3);
 SHADER_CONSTANT(kTexEmissive, 4);
-SHADER_CONSTANT(kTextureSlots, 5);
+SHADER_CONSTANT(kTexClearcoat, 5);
+SHADER_CONSTANT(kTexClearcoatRoughness, 6);
+SHADER_CONSTANT(kTexClearcoatNormal, 7);
+SHADER_CONSTANT(kTextureSlots, 8);
 
 struct Light {
     vec3 position;
@@ -132,9 +135,15 @@ struct MaterialUniforms {
     // KHR_materials_transmission: the part of the dielectric's diffuse lobe
     // that lets through what is behind (a thin wall: straight through).
     float transmission;
+    // KHR_materials_clearcoat: the layer's weight, roughness and normal
+    // texture scale, and its textures' sets.
+    float clearcoat;
+    float clearcoatRoughness;
+    float clearcoatNormalScale;
+    int clearcoatTexCoord;
+    int clearcoatRoughnessTexCoord;
+    int clearcoatNormalTexCoord;
     int padding1;
-    int padding2;
-    int padding3;
     // Rows 0 and 1 of each slot's KHR_texture_transform, slot by slot.
     vec4 uvTransform[2 * kTextureSlots];
 };

@@ -16,7 +16,19 @@ struct Surface {
     vec3 tangentNormal;   // the shading normal in the tangent frame
     mat3 worldFrame;      // tangent, bitangent, geometric normal in world space, turned to the viewer's side
     vec3 normal;          // the shading normal in world space
+    // KHR_materials_clearcoat (clearcoat 0: none; the rest is then unset).
+    float clearcoat;
+    float clearcoatRoughness;
+    vec3 clearcoatNormal;  // in world space
 };
+
+// A normal map's texel as a unit normal in the tangent frame (glTF: +X
+// toward +u, +Y toward the image's top), its X and Y scaled by `scale`.
+vec3 tangentNormalFromTexel(vec3 texel, float scale) {
+    vec3 n = texel * 2.0 - 1.0;
+    n.xy *= scale;
+    return dot(n, n) > 1e-12 ? normalize(n) : vec3(0.0, 0.0, 1.0);
+}
 
 Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool backFace) {
     Surface s;
@@ -51,9 +63,7 @@ Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool ba
     vec3 n = vec3(0.0, 0.0, 1.0);
     if (frame.normalMaps != 0 && hasTexture(kTexNormal)) {
         s.normalTexel = texture(normalTexture, textureUv(kTexNormal, material.normalTexCoord, uv0, uv1)).xyz;
-        n = s.normalTexel * 2.0 - 1.0;
-        n.xy *= material.normalScale;
-        n = dot(n, n) > 1e-12 ? normalize(n) : vec3(0.0, 0.0, 1.0);
+        n = tangentNormalFromTexel(s.normalTexel, material.normalScale);
     }
     // The back of a double-sided surface is the same surface turned round:
     // its whole frame reverses, which in the front frame's coordinates (those
@@ -62,6 +72,27 @@ Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool ba
     s.tangentNormal = n;
     s.normal = normalize(worldFrame * n);
     s.worldFrame = backFace ? -worldFrame : worldFrame;
+
+    s.clearcoat = material.clearcoat;
+    if (s.clearcoat > 0.0) {
+        if (hasTexture(kTexClearcoat))
+            s.clearcoat *= texture(clearcoatTexture, textureUv(kTexClearcoat, material.clearcoatTexCoord, uv0, uv1)).r;
+        s.clearcoatRoughness = material.clearcoatRoughness;
+        if (hasTexture(kTexClearcoatRoughness))
+            s.clearcoatRoughness *= texture(clearcoatRoughnessTexture, textureUv(kTexClearcoatRoughness,
+                                                                                 material.clearcoatRoughnessTexCoord,
+                                                                                 uv0, uv1)).g;
+        s.clearcoatRoughness = clamp(s.clearcoatRoughness, 0.03, 1.0);
+        // The layer has the geometric normal unless it has a normal map of its own.
+        vec3 c = vec3(0.0, 0.0, 1.0);
+        if (frame.normalMaps != 0 && hasTexture(kTexClearcoatNormal))
+            c = tangentNormalFromTexel(texture(clearcoatNormalTexture, textureUv(kTexClearcoatNormal,
+                                                                                 material.clearcoatNormalTexCoord,
+                                                                                 uv0, uv1)).xyz,
+                                       material.clearcoatNormalScale);
+        if (backFace) c = -c;
+        s.clearcoatNormal = normalize(worldFrame * c);
+    }
     return s;
 }
 

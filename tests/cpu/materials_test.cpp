@@ -355,3 +355,35 @@ TEST(MaterialVariantErrors, MappingsTheExtensionForbidsAreRefused) {
     expectTextError(dir, variantsJson(R"([{"material":1,"variants":[0]},{"material":0,"variants":[0]}])"),
                     "maps variant 0 twice");
 }
+
+TEST(Materials, ClearcoatFactorsTexturesAndItsOwnNormalMap) {
+    TempDir dir;
+    const engine::Scene scene = loadText(
+        dir, withMaterials({R"({"extensions":{"KHR_materials_clearcoat":{"clearcoatFactor":0.8,
+                                  "clearcoatTexture":{"index":0},
+                                  "clearcoatRoughnessFactor":0.3,"clearcoatRoughnessTexture":{"index":0,"texCoord":1},
+                                  "clearcoatNormalTexture":{"index":0,"scale":0.5,"extensions":
+                                      {"KHR_texture_transform":{"scale":[2,2]}}}}}})",
+                            "{}"})
+                 .json());
+    const engine::Material& m = scene.materials.at(0);
+    EXPECT_FLOAT_EQ(m.clearcoatFactor, 0.8f);
+    EXPECT_FLOAT_EQ(m.clearcoatRoughnessFactor, 0.3f);
+    EXPECT_EQ(m.clearcoatTexture.texture, 0);
+    EXPECT_EQ(m.clearcoatRoughnessTexture.texCoord, 1);
+    EXPECT_EQ(m.clearcoatNormalTexture.texture, 0);
+    EXPECT_FLOAT_EQ(m.clearcoatNormalScale, 0.5f);
+    EXPECT_FLOAT_EQ(m.clearcoatNormalTexture.transform[0][0], 2.0f);
+    // Absent: no layer.
+    EXPECT_EQ(scene.materials.at(1).clearcoatFactor, 0.0f);
+    EXPECT_FALSE(scene.materials.at(1).clearcoatNormalTexture.present());
+}
+
+TEST(MaterialErrors, ClearcoatOutsideItsRangeIsRefused) {
+    TempDir dir;
+    expectTextError(dir, withMaterials({R"({"extensions":{"KHR_materials_clearcoat":{"clearcoatFactor":1.5}}})"}).json(),
+                    "KHR_materials_clearcoat clearcoatFactor is 1.5, outside 0 to 1");
+    expectTextError(
+        dir, withMaterials({R"({"extensions":{"KHR_materials_clearcoat":{"clearcoatNormalTexture":{"index":9}}}})"}).json(),
+        "clearcoatNormalTexture");
+}

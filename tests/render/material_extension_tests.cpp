@@ -1,11 +1,10 @@
-// KHR_materials_unlit, KHR_materials_ior and KHR_materials_specular: the
-// radiance at a pixel of a plane lit by one directional light, from the
-// extensions' formulas.
+// KHR_materials_unlit, _ior, _specular, _transmission and _clearcoat: the
+// radiance at a pixel of a plane, from the extensions' formulas.
 
 #include <cmath>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "analytic_scenes.h"
 #include "reflect/scene/camera.h"
@@ -67,7 +66,8 @@ TEST(MaterialExtensions, UnlitShowsItsBaseColourWhateverTheLight) {
     engine::Material unlit;
     unlit.baseColorFactor = {0.8f, 0.4f, 0.2f, 1.0f};
     unlit.unlit = true;
-    for (float irradiance : {0.0f, 5.0f}) expectColour(renderLitPlane(unlit, 0.3f, irradiance), {0.8f, 0.4f, 0.2f}, "unlit");
+    for (float irradiance : {0.0f, 5.0f})
+        expectColour(renderLitPlane(unlit, 0.3f, irradiance), {0.8f, 0.4f, 0.2f}, "unlit");
     EXPECT_VALIDATION_SILENT();
 }
 
@@ -152,7 +152,8 @@ TEST(MaterialExtensions, TransmissionThroughAProbeShowsTheLiveSceneBehind) {
     b.addQuad({0, 0, 0}, 2.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(glass));
     b.addQuad({0, 0, -3}, 6.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(test::emissiveMaterial({1, 0, 0})));
     b.addNoLight();
-    const engine::View view = engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(30.0f), 1.0f, 0.1f, 100.0f);
+    const engine::View view =
+        engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(30.0f), 1.0f, 0.1f, 100.0f);
     test::RenderRequest request = exactRequest();
     request.probes = engine::ProbeOptions{};
     request.probes->size = 32;
@@ -161,6 +162,100 @@ TEST(MaterialExtensions, TransmissionThroughAProbeShowsTheLiveSceneBehind) {
     ASSERT_EQ(live.scene().probeCount(), 1u);  // the transmissive wall's
     expectColour(test::pixelLinear(live.frame(view), 16, 16), {1, 0, 0}, "through the probe");
     request.settings.reflections = false;  // no probes: the (black) static environment behind
+    expectColour(test::pixelLinear(test::render(scene, view, request), 16, 16), {0, 0, 0}, "without probes");
+    EXPECT_VALIDATION_SILENT();
+}
+
+// KHR_materials_clearcoat's layer (f0 0.04, here of roughness 1) for a
+// plane seen along +Z and lit from `toLight` by irradiance `irradiance`,
+// about the layer's normal nc: D = 1/pi, V = 0.5 / (n.l + n.v) at alpha 1.
+float roughCoat(glm::vec3 nc, glm::vec3 toLight, float irradiance) {
+    const glm::vec3 v(0, 0, 1);
+    const glm::vec3 h = glm::normalize(toLight + v);
+    const float nDotL = glm::dot(nc, toLight), nDotV = glm::dot(nc, v);
+    const float f = 0.04f + 0.96f * std::pow(1.0f - glm::dot(v, h), 5.0f);
+    return irradiance * nDotL * f / kPi * 0.5f / (nDotL + nDotV);
+}
+
+float coatFresnel(glm::vec3 nc) { return 0.04f + 0.96f * std::pow(1.0f - nc.z, 5.0f); }
+
+// The layer reflects its share, everything beneath is seen through 1 -
+// clearcoat * F_coat(n.v): here n.v = 1, F_coat = 0.04.
+TEST(MaterialExtensions, ClearcoatLaysAClearLayerOverTheMaterial) {
+    const float theta = glm::radians(40.0f);
+    const glm::vec3 toLight(-std::sin(theta), 0.0f, std::cos(theta));
+    for (float clearcoat : {1.0f, 0.5f}) {
+        engine::Material m = roughWhite();
+        m.clearcoatFactor = clearcoat;
+        m.clearcoatRoughnessFactor = 1.0f;
+        const glm::vec3 base = roughDielectric(glm::vec3(1.0f), theta, 2.0f, glm::vec3(0.04f), 1.0f);
+        const glm::vec3 expected = base * (1.0f - clearcoat * 0.04f) + clearcoat * roughCoat({0, 0, 1}, toLight, 2.0f);
+        expectColour(renderLitPlane(m, theta, 2.0f), expected, "clearcoat " + std::to_string(clearcoat));
+    }
+    EXPECT_VALIDATION_SILENT();
+}
+
+// clearcoatNormalTexture tilts the layer alone: the base keeps its own
+// (geometric) normal, the layer's lobe and Fresnel follow the map's normal.
+TEST(MaterialExtensions, ClearcoatNormalTextureTiltsOnlyTheLayer) {
+    const float theta = glm::radians(40.0f), tilt = glm::radians(25.0f);
+    const glm::vec3 toLight(-std::sin(theta), 0.0f, std::cos(theta));
+    // A 1x1 normal map: the tangent-space normal tilted toward -X (toward
+    // the light), as its 8-bit texel stores it.
+    const glm::vec3 wanted(-std::sin(tilt), 0.0f, std::cos(tilt));
+    engine::Image map;
+    map.width = map.height = 1;
+    for (int c = 0; c < 3; ++c) map.rgba8.push_back(uint8_t(std::lround((wanted[c] * 0.5f + 0.5f) * 255.0f)));
+    map.rgba8.push_back(255);
+    glm::vec3 stored;
+    for (int c = 0; c < 3; ++c) stored[c] = map.rgba8[size_t(c)] / 255.0f * 2.0f - 1.0f;
+    const glm::vec3 nc = glm::normalize(stored);
+
+    test::SceneBuilder b;
+    engine::Material m = roughWhite();
+    m.clearcoatFactor = 1.0f;
+    m.clearcoatRoughnessFactor = 1.0f;
+    m.clearcoatNormalTexture.texture = b.addTexture(map);
+    b.addQuad({0, 0, 0}, 4.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(m));
+    b.addDirectionalLight(-toLight, 2.0f);
+    engine::View view = engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
+    view.perspective = false;
+    view.projection = engine::orthographicReverseZ(1.0f, 1.0f, 0.1f, 10.0f);
+    const glm::vec3 actual = test::pixelLinear(test::render(b.build(), view, exactRequest()), 16, 16);
+
+    const glm::vec3 base = roughDielectric(glm::vec3(1.0f), theta, 2.0f, glm::vec3(0.04f), 1.0f);
+    expectColour(actual, base * (1.0f - coatFresnel(nc)) + roughCoat(nc, toLight, 2.0f), "tilted clear coat");
+    EXPECT_VALIDATION_SILENT();
+}
+
+// A smooth clear coat over a material that reflects nothing gets a live
+// probe and mirrors the live scene: a glowing red square facing it is seen
+// in it at F_coat = 0.04 (at normal incidence, a mirror's split sum is f0).
+TEST(MaterialExtensions, ASmoothClearcoatMirrorsTheLiveScene) {
+    test::SceneBuilder b;
+    engine::Material coated = roughWhite();
+    coated.baseColorFactor = {0, 0, 0, 1};
+    coated.specularFactor = 0.0f;  // beneath the layer, nothing reflects
+    coated.clearcoatFactor = 1.0f;
+    coated.clearcoatRoughnessFactor = 0.0f;
+    b.addQuad({0, 0, 0}, 2.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(coated));
+    b.addQuad({0, 0, 4}, 12.0f, {0, 0, -1}, {1, 0, 0}, b.addMaterial(test::emissiveMaterial({1, 0, 0})));
+    b.addNoLight();
+    const engine::View view =
+        engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(30.0f), 1.0f, 0.1f, 100.0f);
+    test::RenderRequest request = exactRequest();
+    request.probes = engine::ProbeOptions{};
+    request.probes->size = 32;
+    const engine::Scene scene = b.build();
+    test::FrameRenderer live(scene, request);
+    ASSERT_EQ(live.scene().probeCount(), 1u);  // the coated square's
+    // Lazarov's fit of the split sum, which the renderer uses, gives a
+    // smooth dielectric 0.0447 for 0.04 at normal incidence.
+    const glm::vec3 reflected = test::pixelLinear(live.frame(view), 16, 16);
+    EXPECT_NEAR(reflected.r, 0.04f, 0.006f);
+    EXPECT_NEAR(reflected.g, 0.0f, 0.003f);
+    EXPECT_NEAR(reflected.b, 0.0f, 0.003f);
+    request.settings.reflections = false;
     expectColour(test::pixelLinear(test::render(scene, view, request), 16, 16), {0, 0, 0}, "without probes");
     EXPECT_VALIDATION_SILENT();
 }

@@ -55,6 +55,49 @@ AlphaMode alphaMode(const std::string& mode, const Diagnostics& diag, const std:
     diag.fail(what + " has an invalid alphaMode " + quoted(mode));
 }
 
+// A textureInfo inside an extension (tinygltf leaves those as JSON values):
+// index, texCoord, KHR_texture_transform and, where `scale` is given, the
+// normal texture's scale. Absent: no texture.
+TextureRef extensionTexture(const tinygltf::Value& object, const std::string& key, size_t textureCount,
+                            Diagnostics& diag, const std::string& what, float* scale = nullptr) {
+    if (!object.Has(key)) return {};
+    const std::string where = what + " " + key;
+    const tinygltf::Value& info = object.Get(key);
+    if (!info.IsObject()) diag.fail(where + " is not an object");
+    const std::optional<int> index = intMember(info, "index", diag, where);
+    if (!index) diag.fail(where + " has no index");
+    tinygltf::ExtensionMap extensions;
+    if (info.Has("extensions")) {
+        const tinygltf::Value& map = info.Get("extensions");
+        if (!map.IsObject()) diag.fail(where + " extensions is not an object");
+        for (const std::string& name : map.Keys()) extensions[name] = map.Get(name);
+    }
+    if (scale) *scale = toFloat(numberMember(info, "scale", diag, where).value_or(1.0), diag, where + " scale");
+    return textureRef(*index, intMember(info, "texCoord", diag, where).value_or(0), extensions, textureCount, diag,
+                      where);
+}
+
+// A factor of an extension, from 0 to 1.
+float unitFactor(const tinygltf::Value& object, const std::string& key, double fallback, const Diagnostics& diag,
+                 const std::string& what) {
+    const float value = toFloat(numberMember(object, key, diag, what).value_or(fallback), diag, what + " " + key);
+    if (value < 0.0f || value > 1.0f) diag.fail(what + " " + key + " is " + formatNumber(value) + ", outside 0 to 1");
+    return value;
+}
+
+void readClearcoat(const tinygltf::ExtensionMap& extensions, size_t textureCount, Diagnostics& diag,
+                   const std::string& what, Material& out) {
+    const tinygltf::Value* clearcoat = findExtension(extensions, "KHR_materials_clearcoat", diag, what);
+    if (!clearcoat) return;
+    const std::string where = what + " KHR_materials_clearcoat";
+    out.clearcoatFactor = unitFactor(*clearcoat, "clearcoatFactor", 0.0, diag, where);
+    out.clearcoatRoughnessFactor = unitFactor(*clearcoat, "clearcoatRoughnessFactor", 0.0, diag, where);
+    out.clearcoatTexture = extensionTexture(*clearcoat, "clearcoatTexture", textureCount, diag, where);
+    out.clearcoatRoughnessTexture = extensionTexture(*clearcoat, "clearcoatRoughnessTexture", textureCount, diag, where);
+    out.clearcoatNormalTexture =
+        extensionTexture(*clearcoat, "clearcoatNormalTexture", textureCount, diag, where, &out.clearcoatNormalScale);
+}
+
 // extras: {"heightTexture": {"index": N, "texCoord": 0, "strength": 2}}: a
 // bump map for materials authored from height maps alone.
 void readHeightTexture(const tinygltf::Value& extras, size_t textureCount, Diagnostics& diag, const std::string& what,
@@ -148,6 +191,7 @@ Material convertMaterial(const tinygltf::Material& in, size_t textureCount, Diag
     }
 
     readMaterialExtensions(in.extensions, diag, what, out);
+    readClearcoat(in.extensions, textureCount, diag, what, out);
     readHeightTexture(in.extras, textureCount, diag, what, out);
     if (in.extras.IsObject() && in.extras.Has("reflective")) {
         const tinygltf::Value& reflective = in.extras.Get("reflective");
@@ -172,7 +216,8 @@ void buildMaterials(const tinygltf::Model& model, Diagnostics& diag, Scene& scen
         // A texture without an image samples as no texture at all.
         for (TextureRef* ref : {&material.baseColorTexture, &material.metallicRoughnessTexture,
                                 &material.normalTexture, &material.heightTexture, &material.occlusionTexture,
-                                &material.emissiveTexture})
+                                &material.emissiveTexture, &material.clearcoatTexture,
+                                &material.clearcoatRoughnessTexture, &material.clearcoatNormalTexture})
             if (ref->present() && scene.textures[size_t(ref->texture)].image < 0) *ref = TextureRef{};
         scene.materials.push_back(std::move(material));
     }

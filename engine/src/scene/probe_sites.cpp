@@ -32,6 +32,8 @@ bool wantsProbe(const Material& material) {
     if (material.reflective) return *material.reflective;
     // A transmissive surface shows the live scene behind it through its probe.
     if (material.transmissionFactor > 0.0f) return true;
+    // A smooth clear coat is a mirror over whatever is beneath it.
+    if (material.clearcoatFactor > 0.0f && material.clearcoatRoughnessFactor <= kMirrorRoughness) return true;
     return material.metallicFactor >= kMirrorMetallic && material.roughnessFactor <= kMirrorRoughness;
 }
 

@@ -36,6 +36,12 @@ gpu::MaterialUniforms packMaterial(const Material& m) {
     u.dielectricF0 = glm::min(glm::vec3(reflectance * reflectance) * m.specularColorFactor, glm::vec3(1.0f));
     u.specularWeight = m.specularFactor;
     u.transmission = m.transmissionFactor;
+    u.clearcoat = m.clearcoatFactor;
+    u.clearcoatRoughness = m.clearcoatRoughnessFactor;
+    u.clearcoatNormalScale = m.clearcoatNormalScale;
+    u.clearcoatTexCoord = m.clearcoatTexture.texCoord;
+    u.clearcoatRoughnessTexCoord = m.clearcoatRoughnessTexture.texCoord;
+    u.clearcoatNormalTexCoord = m.clearcoatNormalTexture.texCoord;
     u.textureMask = mask;
     u.baseColorTexCoord = m.baseColorTexture.texCoord;
     u.metallicRoughnessTexCoord = m.metallicRoughnessTexture.texCoord;
@@ -99,7 +105,10 @@ std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& m) {
              {&m.metallicRoughnessTexture, false},
              {&m.normalTexture, false},
              {&m.occlusionTexture, false},
-             {&m.emissiveTexture, true}}};
+             {&m.emissiveTexture, true},
+             {&m.clearcoatTexture, false},
+             {&m.clearcoatRoughnessTexture, false},
+             {&m.clearcoatNormalTexture, false}}};
 }
 
 MaterialSets::MaterialSets(const Context& context, std::span<const Material* const> materials, const ImageOf& imageOf,

@@ -48,7 +48,8 @@ static_assert(offsetof(MaterialUniforms, emissive) == 16 && offsetof(MaterialUni
               offsetof(MaterialUniforms, baseColorTexCoord) == 60 &&
               offsetof(MaterialUniforms, emissiveTexCoord) == 76 && offsetof(MaterialUniforms, dielectricF0) == 80 &&
               offsetof(MaterialUniforms, specularWeight) == 92 && offsetof(MaterialUniforms, transmission) == 96 &&
-              offsetof(MaterialUniforms, uvTransform) == 112 && sizeof(MaterialUniforms) == 112 + 2 * kTextureSlots * 16);
+              offsetof(MaterialUniforms, clearcoat) == 100 && offsetof(MaterialUniforms, clearcoatTexCoord) == 112 &&
+              offsetof(MaterialUniforms, uvTransform) == 128 && sizeof(MaterialUniforms) == 128 + 2 * kTextureSlots * 16);
 
 static_assert(offsetof(DrawConstants, normalColumn0) == 64 && offsetof(DrawConstants, determinantSign) == 76 &&
               offsetof(DrawConstants, normalColumn1) == 80 && offsetof(DrawConstants, environmentScale) == 92 &&

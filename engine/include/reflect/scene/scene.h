@@ -109,6 +109,15 @@ struct Material {
     float specularFactor = 1.0f;            // KHR_materials_specular
     glm::vec3 specularColorFactor{1.0f};    // KHR_materials_specular (linear)
     float transmissionFactor = 0.0f;        // KHR_materials_transmission (thin-walled)
+    // KHR_materials_clearcoat: a clear dielectric layer (f0 0.04) over the
+    // material, with its own roughness and normal (the geometric normal
+    // unless clearcoatNormalTexture is given).
+    float clearcoatFactor = 0.0f;
+    TextureRef clearcoatTexture;            // linear: R
+    float clearcoatRoughnessFactor = 0.0f;
+    TextureRef clearcoatRoughnessTexture;   // linear: G
+    TextureRef clearcoatNormalTexture;      // linear
+    float clearcoatNormalScale = 1.0f;
     // extras.reflective: objects with this material get a live environment
     // probe (std::nullopt: decided by how mirror-like the material is).
     std::optional<bool> reflective;
