@@ -87,8 +87,22 @@ void main() {
     vec3 ambient = sp.diffuseColor * unreflected * irradiance(nWorld) + specularLight * reflected;
     if (material.transmission > 0.0) {
         // A thin wall lets through, straight along the view ray: the
-        // environment behind it, or the live scene behind it through its probe.
-        vec3 behind = environmentRadiance(-vWorld, s.roughness);
+        // environment behind it, or the live scene behind it through its
+        // probe. A body (KHR_materials_volume) refracts the ray as it enters
+        // and absorbs along its thickness.
+        vec3 through = -vWorld;
+        vec3 absorbed = vec3(1.0);
+        if (material.thickness > 0.0) {
+            float thickness = material.thickness * length(vec3(draw.model[0]));  // the model's scale, taken as uniform
+            if (hasTexture(kTexThickness))
+                thickness *= texture(thicknessTexture, textureUv(kTexThickness, material.thicknessTexCoord, vUv.xy,
+                                                                 vUv.zw)).g;
+            // An infinite ior (0) bends the ray as far as it goes: along -n.
+            vec3 refracted = material.ior == 0.0 ? -nWorld : refract(-vWorld, nWorld, 1.0 / max(material.ior, 1.0));
+            through = dot(refracted, refracted) > 0.0 ? refracted : through;
+            absorbed = pow(material.attenuationPerUnit, vec3(thickness));
+        }
+        vec3 behind = environmentRadiance(through, s.roughness) * absorbed;
         ambient += dielectricBase * material.transmission * unreflected * behind;
     }
     color += ambient * s.occlusion;

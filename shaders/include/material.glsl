@@ -19,6 +19,7 @@ layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexClearcoatRoug
     uniform sampler2D clearcoatRoughnessTexture;
 layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexClearcoatNormal)
     uniform sampler2D clearcoatNormalTexture;
+layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexThickness) uniform sampler2D thicknessTexture;
 
 bool hasTexture(int slot) { return (material.textureMask & (1 << slot)) != 0; }
 

@@ -80,7 +80,8 @@ SHADER_CONSTANT(kTexEmissive, 4);
 SHADER_CONSTANT(kTexClearcoat, 5);
 SHADER_CONSTANT(kTexClearcoatRoughness, 6);
 SHADER_CONSTANT(kTexClearcoatNormal, 7);
-SHADER_CONSTANT(kTextureSlots, 8);
+SHADER_CONSTANT(kTexThickness, 8);
+SHADER_CONSTANT(kTextureSlots, 9);
 
 struct Light {
     vec3 position;
@@ -143,7 +144,16 @@ struct MaterialUniforms {
     int clearcoatTexCoord;
     int clearcoatRoughnessTexCoord;
     int clearcoatNormalTexCoord;
-    int padding1;
+    // KHR_materials_volume: the thickness (world units: the model's scale is
+    // applied) and what is left of each channel per world unit travelled
+    // (attenuationColor ^ (1 / attenuationDistance)); thickness 0: a thin wall.
+    int thicknessTexCoord;
+    vec3 attenuationPerUnit;
+    float thickness;
+    float ior;  // KHR_materials_ior, for the refraction of a volume (0: infinite)
+    int padding2;
+    int padding3;
+    int padding4;
     // Rows 0 and 1 of each slot's KHR_texture_transform, slot by slot.
     vec4 uvTransform[2 * kTextureSlots];
 };

@@ -139,6 +139,47 @@ TEST(MaterialExtensions, TransmissionShowsWhatIsBehindAThinWall) {
     EXPECT_VALIDATION_SILENT();
 }
 
+// KHR_materials_volume: a body of thickness d refracts the view ray as it
+// enters (ior 1.5) and keeps attenuationColor ^ (d / attenuationDistance) of
+// the light: at each pixel, the colour of the refracted ray, so filtered.
+TEST(MaterialExtensions, VolumeRefractsAndAttenuatesWhatIsBehind) {
+    const uint32_t size = 32;
+    test::RenderRequest request = exactRequest();
+    request.width = request.height = size;
+    request.panorama = test::directionPanorama(1024);
+    request.settings.sky.intensity = 1.0f;
+    const engine::View view =
+        engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
+    test::SceneBuilder b;
+    engine::Material glass;
+    glass.metallicFactor = 0.0f;
+    glass.roughnessFactor = 0.0f;
+    glass.specularFactor = 0.0f;
+    glass.transmissionFactor = 1.0f;
+    glass.thicknessFactor = 2.0f;
+    glass.attenuationDistance = 4.0f;
+    glass.attenuationColor = {0.25f, 1.0f, 0.64f};  // after 2 of 4: 0.5, 1, 0.8
+    glass.reflective = false;
+    b.addQuad({0, 0, 0}, 8.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(glass));
+    b.addNoLight();
+    const engine::Pixels p = test::render(b.build(), view, request);
+    const glm::vec3 absorbed(0.5f, 1.0f, 0.8f);
+    for (uint32_t y = 4; y < size; y += 8)
+        for (uint32_t x = 4; x < size; x += 8) {
+            const glm::vec3 ray = test::pixelRay(view, x, y, size);
+            const glm::vec3 expected =
+                absorbed * test::directionColour(glm::refract(ray, glm::vec3(0, 0, 1), 1.0f / 1.5f));
+            EXPECT_LT(glm::length(test::pixelLinear(p, x, y) - expected), 0.04f) << "at " << x << "," << y;
+            // Not what a thin wall shows: toward the edges the straight ray's
+            // colour is further from the pixel than the tolerance above.
+            if (x == 4 || x == 28 || y == 4 || y == 28) {
+                EXPECT_GT(glm::length(test::pixelLinear(p, x, y) - absorbed * test::directionColour(ray)), 0.06f)
+                    << "at " << x << "," << y;
+            }
+        }
+    EXPECT_VALIDATION_SILENT();
+}
+
 // With live probes, a transmissive wall shows the live scene behind it: a
 // glowing red square behind it is seen through it, which the static
 // environment alone cannot show.

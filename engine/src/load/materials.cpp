@@ -98,6 +98,34 @@ void readClearcoat(const tinygltf::ExtensionMap& extensions, size_t textureCount
         extensionTexture(*clearcoat, "clearcoatNormalTexture", textureCount, diag, where, &out.clearcoatNormalScale);
 }
 
+void readVolume(const tinygltf::ExtensionMap& extensions, size_t textureCount, Diagnostics& diag,
+                const std::string& what, Material& out) {
+    const tinygltf::Value* volume = findExtension(extensions, "KHR_materials_volume", diag, what);
+    if (!volume) return;
+    const std::string where = what + " KHR_materials_volume";
+    out.thicknessFactor =
+        toFloat(numberMember(*volume, "thicknessFactor", diag, where).value_or(0.0), diag, where + " thicknessFactor");
+    if (out.thicknessFactor < 0.0f) diag.fail(where + " thicknessFactor is negative");
+    out.thicknessTexture = extensionTexture(*volume, "thicknessTexture", textureCount, diag, where);
+    if (const std::optional<double> distance = numberMember(*volume, "attenuationDistance", diag, where)) {
+        out.attenuationDistance = toFloat(*distance, diag, where + " attenuationDistance");
+        if (!(out.attenuationDistance > 0.0f)) diag.fail(where + " attenuationDistance is not positive");
+    }
+    if (volume->Has("attenuationColor")) {
+        const tinygltf::Value& color = volume->Get("attenuationColor");
+        if (!color.IsArray() || color.ArrayLen() != 3) diag.fail(where + " attenuationColor is not an array of 3 numbers");
+        for (int c = 0; c < 3; ++c) {
+            const tinygltf::Value& v = color.Get(c);
+            if (!v.IsNumber()) diag.fail(where + " attenuationColor is not an array of 3 numbers");
+            out.attenuationColor[c] = toFloat(v.GetNumberAsDouble(), diag, where + " attenuationColor");
+            if (out.attenuationColor[c] < 0.0f || out.attenuationColor[c] > 1.0f)
+                diag.fail(where + " attenuationColor is outside 0 to 1");
+        }
+    }
+    if (out.transmissionFactor == 0.0f)
+        diag.warn(where + " is on a material without transmission, which has no volume to show");
+}
+
 // extras: {"heightTexture": {"index": N, "texCoord": 0, "strength": 2}}: a
 // bump map for materials authored from height maps alone.
 void readHeightTexture(const tinygltf::Value& extras, size_t textureCount, Diagnostics& diag, const std::string& what,
@@ -192,6 +220,7 @@ Material convertMaterial(const tinygltf::Material& in, size_t textureCount, Diag
 
     readMaterialExtensions(in.extensions, diag, what, out);
     readClearcoat(in.extensions, textureCount, diag, what, out);
+    readVolume(in.extensions, textureCount, diag, what, out);
     readHeightTexture(in.extras, textureCount, diag, what, out);
     if (in.extras.IsObject() && in.extras.Has("reflective")) {
         const tinygltf::Value& reflective = in.extras.Get("reflective");
@@ -217,7 +246,8 @@ void buildMaterials(const tinygltf::Model& model, Diagnostics& diag, Scene& scen
         for (TextureRef* ref : {&material.baseColorTexture, &material.metallicRoughnessTexture,
                                 &material.normalTexture, &material.heightTexture, &material.occlusionTexture,
                                 &material.emissiveTexture, &material.clearcoatTexture,
-                                &material.clearcoatRoughnessTexture, &material.clearcoatNormalTexture})
+                                &material.clearcoatRoughnessTexture, &material.clearcoatNormalTexture,
+                                &material.thicknessTexture})
             if (ref->present() && scene.textures[size_t(ref->texture)].image < 0) *ref = TextureRef{};
         scene.materials.push_back(std::move(material));
     }

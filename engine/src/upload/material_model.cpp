@@ -42,6 +42,10 @@ gpu::MaterialUniforms packMaterial(const Material& m) {
     u.clearcoatTexCoord = m.clearcoatTexture.texCoord;
     u.clearcoatRoughnessTexCoord = m.clearcoatRoughnessTexture.texCoord;
     u.clearcoatNormalTexCoord = m.clearcoatNormalTexture.texCoord;
+    u.thickness = m.thicknessFactor;
+    u.ior = m.ior;
+    u.thicknessTexCoord = m.thicknessTexture.texCoord;
+    u.attenuationPerUnit = glm::pow(m.attenuationColor, glm::vec3(1.0f / m.attenuationDistance));
     u.textureMask = mask;
     u.baseColorTexCoord = m.baseColorTexture.texCoord;
     u.metallicRoughnessTexCoord = m.metallicRoughnessTexture.texCoord;
@@ -108,7 +112,8 @@ std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& m) {
              {&m.emissiveTexture, true},
              {&m.clearcoatTexture, false},
              {&m.clearcoatRoughnessTexture, false},
-             {&m.clearcoatNormalTexture, false}}};
+             {&m.clearcoatNormalTexture, false},
+             {&m.thicknessTexture, false}}};
 }
 
 MaterialSets::MaterialSets(const Context& context, std::span<const Material* const> materials, const ImageOf& imageOf,

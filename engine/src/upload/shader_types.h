@@ -49,7 +49,9 @@ static_assert(offsetof(MaterialUniforms, emissive) == 16 && offsetof(MaterialUni
               offsetof(MaterialUniforms, emissiveTexCoord) == 76 && offsetof(MaterialUniforms, dielectricF0) == 80 &&
               offsetof(MaterialUniforms, specularWeight) == 92 && offsetof(MaterialUniforms, transmission) == 96 &&
               offsetof(MaterialUniforms, clearcoat) == 100 && offsetof(MaterialUniforms, clearcoatTexCoord) == 112 &&
-              offsetof(MaterialUniforms, uvTransform) == 128 && sizeof(MaterialUniforms) == 128 + 2 * kTextureSlots * 16);
+              offsetof(MaterialUniforms, thicknessTexCoord) == 124 &&
+              offsetof(MaterialUniforms, attenuationPerUnit) == 128 && offsetof(MaterialUniforms, thickness) == 140 &&
+              offsetof(MaterialUniforms, uvTransform) == 160 && sizeof(MaterialUniforms) == 160 + 2 * kTextureSlots * 16);
 
 static_assert(offsetof(DrawConstants, normalColumn0) == 64 && offsetof(DrawConstants, determinantSign) == 76 &&
               offsetof(DrawConstants, normalColumn1) == 80 && offsetof(DrawConstants, environmentScale) == 92 &&

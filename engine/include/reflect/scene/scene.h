@@ -118,6 +118,13 @@ struct Material {
     TextureRef clearcoatRoughnessTexture;   // linear: G
     TextureRef clearcoatNormalTexture;      // linear
     float clearcoatNormalScale = 1.0f;
+    // KHR_materials_volume: a transmissive body's thickness (in the mesh's
+    // units; 0: a thin wall) and Beer's-law attenuation (colour left after
+    // attenuationDistance, infinite: none).
+    float thicknessFactor = 0.0f;
+    TextureRef thicknessTexture;            // linear: G
+    float attenuationDistance = std::numeric_limits<float>::infinity();
+    glm::vec3 attenuationColor{1.0f};
     // extras.reflective: objects with this material get a live environment
     // probe (std::nullopt: decided by how mirror-like the material is).
     std::optional<bool> reflective;
