@@ -1,5 +1,7 @@
 // Materials, texture references with KHR_texture_transform, samplers.
 
+#include <limits>
+
 #include <glm/gtc/constants.hpp>
 
 #include "loader_test_support.h"
@@ -386,4 +388,31 @@ TEST(MaterialErrors, ClearcoatOutsideItsRangeIsRefused) {
     expectTextError(
         dir, withMaterials({R"({"extensions":{"KHR_materials_clearcoat":{"clearcoatNormalTexture":{"index":9}}}})"}).json(),
         "clearcoatNormalTexture");
+}
+
+TEST(Materials, VolumeThicknessAndAttenuation) {
+    TempDir dir;
+    const engine::Scene scene = loadText(
+        dir, withMaterials({R"({"extensions":{"KHR_materials_transmission":{"transmissionFactor":1},
+                                  "KHR_materials_volume":{"thicknessFactor":0.25,"thicknessTexture":{"index":0},
+                                  "attenuationDistance":2,"attenuationColor":[0.5,0.75,1]}}})",
+                            R"({"extensions":{"KHR_materials_volume":{"thicknessFactor":1}}})"})
+                 .json());
+    const engine::Material& m = scene.materials.at(0);
+    EXPECT_FLOAT_EQ(m.thicknessFactor, 0.25f);
+    EXPECT_EQ(m.thicknessTexture.texture, 0);
+    EXPECT_FLOAT_EQ(m.attenuationDistance, 2.0f);
+    EXPECT_EQ(m.attenuationColor, glm::vec3(0.5f, 0.75f, 1.0f));
+    // Without transmission a volume shows nothing: said, not refused.
+    EXPECT_TRUE(hasWarning(scene, "on a material without transmission"));
+    // The defaults: a thin wall, no attenuation.
+    EXPECT_EQ(engine::Material().attenuationDistance, std::numeric_limits<float>::infinity());
+}
+
+TEST(MaterialErrors, VolumeOutsideItsRangeIsRefused) {
+    TempDir dir;
+    expectTextError(dir, withMaterials({R"({"extensions":{"KHR_materials_volume":{"attenuationDistance":0}}})"}).json(),
+                    "attenuationDistance is not positive");
+    expectTextError(dir, withMaterials({R"({"extensions":{"KHR_materials_volume":{"thicknessFactor":-1}}})"}).json(),
+                    "thicknessFactor is negative");
 }
