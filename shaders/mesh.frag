@@ -100,7 +100,8 @@ void main() {
             // An infinite ior (0) bends the ray as far as it goes: along -n.
             vec3 refracted = material.ior == 0.0 ? -nWorld : refract(-vWorld, nWorld, 1.0 / max(material.ior, 1.0));
             through = dot(refracted, refracted) > 0.0 ? refracted : through;
-            absorbed = pow(material.attenuationPerUnit, vec3(thickness));
+            // pow(0, 0) is undefined: no thickness absorbs nothing.
+            absorbed = thickness > 0.0 ? pow(material.attenuationPerUnit, vec3(thickness)) : vec3(1.0);
         }
         vec3 behind = environmentRadiance(through, s.roughness) * absorbed;
         ambient += dielectricBase * material.transmission * unreflected * behind;

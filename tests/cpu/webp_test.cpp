@@ -12,15 +12,16 @@ using namespace loader_test;
 
 namespace {
 
-// A 2x2 lossless WebP (VP8L) of red, green / blue, white at half alpha,
-// written by libwebp's cwebp (`cwebp -lossless -exact grid.png`); its
-// pixels as libwebp's dwebp decodes them, rows top to bottom, straight alpha.
+// A 2x2 lossless WebP (VP8L) of red, green / blue, orange (200, 100, 0) at
+// half alpha, written by libwebp's cwebp (`cwebp -lossless -exact grid.pam`);
+// its pixels as libwebp's dwebp decodes them, rows top to bottom, straight
+// alpha (a translucent colour that premultiplying would change).
 const std::vector<uint8_t> kLosslessWebp = {
-    0x52, 0x49, 0x46, 0x46, 0x30, 0x00, 0x00, 0x00, 0x57, 0x45, 0x42, 0x50, 0x56, 0x50, 0x38, 0x4c,
-    0x23, 0x00, 0x00, 0x00, 0x2f, 0x01, 0x40, 0x00, 0x10, 0x1f, 0x20, 0x10, 0x48, 0xde, 0x1f, 0x3a,
-    0x8d, 0xf9, 0x17, 0x10, 0x14, 0xfc, 0x1f, 0x9d, 0x80, 0xa0, 0xe8, 0xba, 0xe5, 0x22, 0x66, 0x0f,
-    0xc2, 0x0d, 0x18, 0x22, 0xfa, 0x1f, 0x02, 0x00};
-const std::vector<uint8_t> kLosslessPixels = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 128};
+    0x52, 0x49, 0x46, 0x46, 0x36, 0x00, 0x00, 0x00, 0x57, 0x45, 0x42, 0x50, 0x56, 0x50, 0x38, 0x4c, 0x29, 0x00,
+    0x00, 0x00, 0x2f, 0x01, 0x40, 0x00, 0x10, 0x1f, 0x20, 0x10, 0x20, 0x78, 0xf5, 0xbf, 0x60, 0x43, 0x20, 0x90,
+    0xe4, 0x6f, 0x36, 0xd5, 0x02, 0x82, 0x22, 0xff, 0x47, 0x13, 0x10, 0x14, 0x5d, 0xb7, 0x5c, 0xe0, 0x17, 0xa7,
+    0x84, 0x1b, 0x30, 0x44, 0xf4, 0x3f, 0x04, 0x00};
+const std::vector<uint8_t> kLosslessPixels = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 200, 100, 0, 128};
 
 // A texture whose EXT_texture_webp source is image 1 and whose fallback
 // `source` is image 0 (a 1x1 grey PNG).
@@ -55,7 +56,7 @@ std::vector<uint8_t> webpWithChunk(const char* tag, const std::vector<uint8_t>& 
 
 }  // namespace
 
-TEST(Webp, TheWebpImageIsPreferredAndDecodedExactly) {
+TEST(Webp, TheWebpImageIsPreferredAndDecoded) {
     TempDir dir;
     for (bool required : {false, true}) {
         const engine::Scene scene = loadText(dir, webpTexture(kLosslessWebp, required).json());
@@ -63,9 +64,14 @@ TEST(Webp, TheWebpImageIsPreferredAndDecodedExactly) {
         const engine::Image& image = scene.images.at(size_t(scene.textures[0].image));
         EXPECT_EQ(image.width, 2u);
         EXPECT_EQ(image.height, 2u);
-        EXPECT_EQ(image.rgba8, kLosslessPixels);
+        // OpenImageIO premultiplies and the loader undoes it: exact where
+        // opaque, within the 8-bit round trip (one step) where translucent.
+        ASSERT_EQ(image.rgba8.size(), kLosslessPixels.size());
+        for (size_t i = 0; i < kLosslessPixels.size(); ++i)
+            EXPECT_NEAR(image.rgba8[i], kLosslessPixels[i], kLosslessPixels[i | 3] == 255 ? 0 : 1) << "byte " << i;
         // The fallback is not even decoded.
         EXPECT_EQ(scene.images.size(), 1u);
+        EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
     }
 }
 

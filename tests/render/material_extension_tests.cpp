@@ -139,10 +139,13 @@ TEST(MaterialExtensions, TransmissionShowsWhatIsBehindAThinWall) {
     EXPECT_VALIDATION_SILENT();
 }
 
-// KHR_materials_volume: a body of thickness d refracts the view ray as it
-// enters (ior 1.5) and keeps attenuationColor ^ (d / attenuationDistance) of
-// the light: at each pixel, the colour of the refracted ray, so filtered.
-TEST(MaterialExtensions, VolumeRefractsAndAttenuatesWhatIsBehind) {
+// KHR_materials_volume as the renderer models it: the view ray refracted
+// as it enters (ior 1.5), the exit surface not traced, and
+// attenuationColor ^ (d / attenuationDistance) of the light kept: at each
+// pixel, the colour of the refracted ray, so filtered. (Through a real slab
+// the ray would leave parallel to how it came; the ray-traced reference is
+// where the model's error is to be measured.)
+TEST(MaterialExtensions, VolumeReadsAlongTheRayRefractedOnEntryAndAttenuates) {
     const uint32_t size = 32;
     test::RenderRequest request = exactRequest();
     request.width = request.height = size;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <fstream>
@@ -265,6 +266,16 @@ std::vector<unsigned char> asGlb(std::string_view json, size_t binBytes) {
     return glb;
 }
 
+// tinygltf decodes data URIs of PNG and JPEG only: for another (image/webp),
+// which the loader decodes itself, it warns that no such file exists.
+bool aboutDataUriImage(const std::string& line, const tinygltf::Model& model) {
+    if (line.rfind("File not found : data:", 0) == 0) return true;
+    static constexpr std::string_view kFailed = "Failed to load external 'uri' for image[";
+    if (line.rfind(kFailed, 0) != 0) return false;
+    const size_t image = std::strtoul(line.c_str() + kFailed.size(), nullptr, 10);
+    return image < model.images.size() && model.images[image].uri.rfind("data:", 0) == 0;
+}
+
 // The GLB `glb` with `json` for its JSON chunk, the chunks after it kept.
 std::vector<unsigned char> withJsonChunk(const std::vector<unsigned char>& glb, std::string_view json) {
     uint32_t oldLength = 0;
@@ -355,7 +366,8 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
     while (start < warn.size()) {
         size_t end = warn.find('\n', start);
         if (end == std::string::npos) end = warn.size();
-        if (end > start) diag.warn(warn.substr(start, end - start));
+        const std::string line = warn.substr(start, end - start);
+        if (!line.empty() && !aboutDataUriImage(line, model)) diag.warn(line);
         start = end + 1;
     }
     // A file of another version fails tinygltf's 2.0 checks for reasons that

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string_view>
 
+#include "image/image_module.h"
 #include "load/accessor_reader.h"
 #include "load/gltf_values.h"
 
@@ -143,8 +144,14 @@ std::vector<ImageJob> buildTextures(const tinygltf::Model& model, Diagnostics& d
         // fallback for viewers without WebP.
         int source = in.source;
         if (const tinygltf::Value* webp = findExtension(in.extensions, "EXT_texture_webp", diag, what))
-            if (const std::optional<int> image = intMember(*webp, "source", diag, what + " EXT_texture_webp"))
-                source = *image;
+            if (const std::optional<int> image = intMember(*webp, "source", diag, what + " EXT_texture_webp")) {
+                const char* why = nullptr;
+                if (in.source < 0 || findImageModule(&why))
+                    source = *image;
+                else
+                    diag.warn(what + " EXT_texture_webp: WebP cannot be decoded (" + std::string(why) +
+                              "); its fallback source is drawn");
+            }
         if (source == -1) {
             // glTF allows it: KHR_texture_basisu and the like put their image
             // in an extension (one the file requires has been refused
