@@ -93,15 +93,11 @@ void main() {
         vec3 through = -vWorld;
         vec3 absorbed = vec3(1.0);
         if (material.thickness > 0.0) {
-            float thickness = material.thickness * length(vec3(draw.model[0]));  // the model's scale, taken as uniform
-            if (hasTexture(kTexThickness))
-                thickness *= texture(thicknessTexture, textureUv(kTexThickness, material.thicknessTexCoord, vUv.xy,
-                                                                 vUv.zw)).g;
             // An infinite ior (0) bends the ray as far as it goes: along -n.
             vec3 refracted = material.ior == 0.0 ? -nWorld : refract(-vWorld, nWorld, 1.0 / max(material.ior, 1.0));
             through = dot(refracted, refracted) > 0.0 ? refracted : through;
             // pow(0, 0) is undefined: no thickness absorbs nothing.
-            absorbed = thickness > 0.0 ? pow(material.attenuationPerUnit, vec3(thickness)) : vec3(1.0);
+            absorbed = s.thickness > 0.0 ? pow(material.attenuationPerUnit, vec3(s.thickness)) : vec3(1.0);
         }
         vec3 behind = environmentRadiance(through, s.roughness) * absorbed;
         ambient += dielectricBase * material.transmission * unreflected * behind;

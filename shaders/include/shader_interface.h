@@ -58,7 +58,10 @@ SHADER_CONSTANT(kDebugMetallicRoughness, 10);
 SHADER_CONSTANT(kDebugOcclusion, 11);
 SHADER_CONSTANT(kDebugEmissive, 12);
 SHADER_CONSTANT(kDebugReflection, 13);  // the reflected environment (a probe's or the static one) alone
-SHADER_CONSTANT(kDebugViewCount, 14);
+SHADER_CONSTANT(kDebugClearcoat, 14);        // R: KHR_materials_clearcoat's factor, G: its roughness
+SHADER_CONSTANT(kDebugClearcoatNormal, 15);  // world space; the geometric normal where there is no coat
+SHADER_CONSTANT(kDebugTransmission, 16);     // R: transmission, G: volume thickness (world units, at most 1)
+SHADER_CONSTANT(kDebugViewCount, 17);
 
 // glTF alpha modes (engine::AlphaMode).
 SHADER_CONSTANT(kAlphaOpaque, 0);

@@ -3,6 +3,7 @@
 #ifndef SURFACE_GLSL
 #define SURFACE_GLSL
 
+#include "draw.glsl"
 #include "frame.glsl"
 #include "material.glsl"
 
@@ -20,6 +21,8 @@ struct Surface {
     float clearcoat;
     float clearcoatRoughness;
     vec3 clearcoatNormal;  // in world space
+    // KHR_materials_volume: the thickness in world units (0: a thin wall).
+    float thickness;
 };
 
 // A normal map's texel as a unit normal in the tangent frame (glTF: +X
@@ -92,6 +95,13 @@ Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool ba
                                        material.clearcoatNormalScale);
         if (backFace) c = -c;
         s.clearcoatNormal = normalize(worldFrame * c);
+    }
+
+    s.thickness = 0.0;
+    if (material.transmission > 0.0 && material.thickness > 0.0) {
+        s.thickness = material.thickness * length(vec3(draw.model[0]));  // the model's scale, taken as uniform
+        if (hasTexture(kTexThickness))
+            s.thickness *= texture(thicknessTexture, textureUv(kTexThickness, material.thicknessTexCoord, uv0, uv1)).g;
     }
     return s;
 }

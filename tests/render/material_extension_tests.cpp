@@ -304,4 +304,38 @@ TEST(MaterialExtensions, ASmoothClearcoatMirrorsTheLiveScene) {
     EXPECT_VALIDATION_SILENT();
 }
 
+// The extensions' debug views store their inputs as values: the clear coat
+// and its roughness, the coat's normal (the geometric one without a map),
+// the transmission and the volume's thickness in world units (here a model
+// scale of 2 doubles the factor).
+TEST(MaterialExtensions, DebugViewsShowTheExtensionsInputs) {
+    test::SceneBuilder b;
+    engine::Material m = roughWhite();
+    m.clearcoatFactor = 0.25f;
+    m.clearcoatRoughnessFactor = 0.5f;
+    m.transmissionFactor = 0.75f;
+    m.thicknessFactor = 0.2f;
+    m.reflective = false;
+    b.addQuad({0, 0, 0}, 2.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(m));
+    b.addNoLight();
+    engine::Scene scene = b.build();
+    for (engine::MeshInstance& instance : scene.meshInstances)
+        instance.world = glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
+    engine::View view = engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
+    view.perspective = false;
+    view.projection = engine::orthographicReverseZ(1.0f, 1.0f, 0.1f, 10.0f);
+    const auto bytes = [&](engine::DebugView debugView) {
+        test::RenderRequest request = exactRequest();
+        request.settings.debugView = debugView;
+        return test::pixelBytes(test::render(scene, view, request), 16, 16);
+    };
+    const auto expectBytes = [](glm::vec3 actual, glm::vec3 expected, const char* what) {
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(actual[c], expected[c], 1.0f) << what << " channel " << c;
+    };
+    expectBytes(bytes(engine::DebugView::Clearcoat), {64, 128, 0}, "clearcoat");
+    expectBytes(bytes(engine::DebugView::ClearcoatNormal), {128, 128, 255}, "clearcoat-normal");
+    expectBytes(bytes(engine::DebugView::Transmission), {191, 102, 0}, "transmission");
+    EXPECT_VALIDATION_SILENT();
+}
+
 }  // namespace

@@ -24,7 +24,9 @@ static_assert(kDebugViewNames.size() == kDebugViewCount && int(DebugView::BaseCo
               int(DebugView::TangentSpaceLight) == kDebugTangentLight && int(DebugView::Diffuse) == kDebugDiffuse &&
               int(DebugView::MetallicRoughness) == kDebugMetallicRoughness &&
               int(DebugView::Occlusion) == kDebugOcclusion && int(DebugView::Emissive) == kDebugEmissive &&
-              int(DebugView::Reflection) == kDebugReflection);
+              int(DebugView::Reflection) == kDebugReflection && int(DebugView::Clearcoat) == kDebugClearcoat &&
+              int(DebugView::ClearcoatNormal) == kDebugClearcoatNormal &&
+              int(DebugView::Transmission) == kDebugTransmission);
 constexpr bool debugViewNamesInOrder() {
     for (size_t i = 0; i < kDebugViewNames.size(); ++i)
         if (int(kDebugViewNames[i].view) != int(i)) return false;

@@ -32,6 +32,9 @@ enum class DebugView {
     Occlusion,
     Emissive,
     Reflection,
+    Clearcoat,
+    ClearcoatNormal,
+    Transmission,
 };
 
 // Every debug view in value order, with the name the tools know it by and
@@ -41,7 +44,7 @@ struct DebugViewName {
     const char* name;
     const char* shows;
 };
-inline constexpr std::array<DebugViewName, 14> kDebugViewNames = {{
+inline constexpr std::array<DebugViewName, 17> kDebugViewNames = {{
     {DebugView::None, "none", ""},
     {DebugView::BaseColor, "basecolor", ""},
     {DebugView::Normal, "normal", "shading normal"},
@@ -56,6 +59,9 @@ inline constexpr std::array<DebugViewName, 14> kDebugViewNames = {{
     {DebugView::Occlusion, "occlusion", ""},
     {DebugView::Emissive, "emissive", ""},
     {DebugView::Reflection, "reflection", "what each surface reflects, alone"},
+    {DebugView::Clearcoat, "clearcoat", "R: the clear coat, G: its roughness"},
+    {DebugView::ClearcoatNormal, "clearcoat-normal", "the clear coat's normal"},
+    {DebugView::Transmission, "transmission", "R: transmission, G: volume thickness in world units, at most 1"},
 }};
 
 // The environment until panoramas arrive: a vertical gradient, in linear
