@@ -47,13 +47,13 @@ void main() {
 
     SurfacePoint sp;
     vec3 dielectricBase = s.baseColor.rgb * (1.0 - s.metallic);
-    sp.diffuseColor = dielectricBase * (1.0 - material.transmission);
+    sp.diffuseColor = dielectricBase * (1.0 - s.transmission);
     sp.baseColor = s.baseColor.rgb;
     sp.metallic = s.metallic;
-    sp.dielectricF0 = material.dielectricF0;
-    sp.specularWeight = material.specularWeight;
+    sp.dielectricF0 = s.dielectricF0;
+    sp.specularWeight = s.specularWeight;
     // Schlick's Fresnel is linear in f0: the mix of the lobes' f0 is the mix of theirs.
-    sp.f0 = mix(material.dielectricF0 * material.specularWeight, s.baseColor.rgb, s.metallic);
+    sp.f0 = mix(s.dielectricF0 * s.specularWeight, s.baseColor.rgb, s.metallic);
     sp.roughness = s.roughness;
     sp.alpha = s.roughness * s.roughness;
 
@@ -83,9 +83,9 @@ void main() {
     vec3 reflected = sp.f0 * brdf.x + brdf.y * f90;
     // The dielectric's diffuse and transmitted light is what its specular
     // lobe does not reflect (KHR_materials_specular's mix).
-    float unreflected = 1.0 - sp.specularWeight * maxComponent(material.dielectricF0 * brdf.x + brdf.y);
+    float unreflected = 1.0 - sp.specularWeight * maxComponent(s.dielectricF0 * brdf.x + brdf.y);
     vec3 ambient = sp.diffuseColor * unreflected * irradiance(nWorld) + specularLight * reflected;
-    if (material.transmission > 0.0) {
+    if (s.transmission > 0.0) {
         // A thin wall lets through, straight along the view ray: the
         // environment behind it, or the live scene behind it through its
         // probe. A body (KHR_materials_volume) refracts the ray as it enters
@@ -100,7 +100,7 @@ void main() {
             absorbed = s.thickness > 0.0 ? pow(material.attenuationPerUnit, vec3(s.thickness)) : vec3(1.0);
         }
         vec3 behind = environmentRadiance(through, s.roughness) * absorbed;
-        ambient += dielectricBase * material.transmission * unreflected * behind;
+        ambient += dielectricBase * s.transmission * unreflected * behind;
     }
     color += ambient * s.occlusion;
     color += s.emissive;

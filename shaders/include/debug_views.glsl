@@ -31,7 +31,7 @@ vec3 debugColor(int view, Surface s, vec2 uv, vec3 tangentLight, vec3 diffuse) {
     if (view == kDebugClearcoat)
         return asStoredValue(s.clearcoat > 0.0 ? vec3(s.clearcoat, s.clearcoatRoughness, 0.0) : vec3(0.0));
     if (view == kDebugClearcoatNormal) return asDirection(s.clearcoat > 0.0 ? s.clearcoatNormal : s.worldFrame[2]);
-    if (view == kDebugTransmission) return asStoredValue(vec3(material.transmission, min(s.thickness, 1.0), 0.0));
+    if (view == kDebugTransmission) return asStoredValue(vec3(s.transmission, min(s.thickness, 1.0), 0.0));
     return vec3(1.0, 0.0, 1.0);
 }
 

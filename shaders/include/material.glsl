@@ -20,6 +20,9 @@ layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexClearcoatRoug
 layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexClearcoatNormal)
     uniform sampler2D clearcoatNormalTexture;
 layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexThickness) uniform sampler2D thicknessTexture;
+layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexSpecular) uniform sampler2D specularTexture;
+layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexSpecularColor) uniform sampler2D specularColorTexture;
+layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexTransmission) uniform sampler2D transmissionTexture;
 
 bool hasTexture(int slot) { return (material.textureMask & (1 << slot)) != 0; }
 

@@ -84,7 +84,10 @@ SHADER_CONSTANT(kTexClearcoat, 5);
 SHADER_CONSTANT(kTexClearcoatRoughness, 6);
 SHADER_CONSTANT(kTexClearcoatNormal, 7);
 SHADER_CONSTANT(kTexThickness, 8);
-SHADER_CONSTANT(kTextureSlots, 9);
+SHADER_CONSTANT(kTexSpecular, 9);
+SHADER_CONSTANT(kTexSpecularColor, 10);
+SHADER_CONSTANT(kTexTransmission, 11);
+SHADER_CONSTANT(kTextureSlots, 12);
 
 struct Light {
     vec3 position;
@@ -132,7 +135,8 @@ struct MaterialUniforms {
     int occlusionTexCoord;
     int emissiveTexCoord;
     // A dielectric's Fresnel at normal incidence, from KHR_materials_ior and
-    // KHR_materials_specular's colour, and the weight of its specular lobe
+    // KHR_materials_specular's colour factor (not yet clamped to 1: its
+    // texture multiplies first), and the weight of its specular lobe
     // (KHR_materials_specular's factor).
     vec3 dielectricF0;
     float specularWeight;
@@ -154,9 +158,10 @@ struct MaterialUniforms {
     vec3 attenuationPerUnit;
     float thickness;
     float ior;  // KHR_materials_ior, for the refraction of a volume (0: infinite)
-    int padding2;
-    int padding3;
-    int padding4;
+    // The sets of KHR_materials_specular's and KHR_materials_transmission's textures.
+    int specularTexCoord;
+    int specularColorTexCoord;
+    int transmissionTexCoord;
     // Rows 0 and 1 of each slot's KHR_texture_transform, slot by slot.
     vec4 uvTransform[2 * kTextureSlots];
 };

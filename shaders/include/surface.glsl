@@ -23,6 +23,10 @@ struct Surface {
     vec3 clearcoatNormal;  // in world space
     // KHR_materials_volume: the thickness in world units (0: a thin wall).
     float thickness;
+    // KHR_materials_specular and KHR_materials_transmission, textures applied.
+    vec3 dielectricF0;
+    float specularWeight;
+    float transmission;
 };
 
 // A normal map's texel as a unit normal in the tangent frame (glTF: +X
@@ -97,8 +101,21 @@ Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool ba
         s.clearcoatNormal = normalize(worldFrame * c);
     }
 
+    s.specularWeight = material.specularWeight;
+    if (hasTexture(kTexSpecular))
+        s.specularWeight *= texture(specularTexture, textureUv(kTexSpecular, material.specularTexCoord, uv0, uv1)).a;
+    s.dielectricF0 = material.dielectricF0;
+    if (hasTexture(kTexSpecularColor))
+        s.dielectricF0 *= texture(specularColorTexture,
+                                  textureUv(kTexSpecularColor, material.specularColorTexCoord, uv0, uv1)).rgb;
+    s.dielectricF0 = min(s.dielectricF0, vec3(1.0));
+    s.transmission = material.transmission;
+    if (s.transmission > 0.0 && hasTexture(kTexTransmission))
+        s.transmission *= texture(transmissionTexture,
+                                  textureUv(kTexTransmission, material.transmissionTexCoord, uv0, uv1)).r;
+
     s.thickness = 0.0;
-    if (material.transmission > 0.0 && material.thickness > 0.0) {
+    if (s.transmission > 0.0 && material.thickness > 0.0) {
         s.thickness = material.thickness * length(vec3(draw.model[0]));  // the model's scale, taken as uniform
         if (hasTexture(kTexThickness))
             s.thickness *= texture(thicknessTexture, textureUv(kTexThickness, material.thicknessTexCoord, uv0, uv1)).g;

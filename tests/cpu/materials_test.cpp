@@ -416,3 +416,17 @@ TEST(MaterialErrors, VolumeOutsideItsRangeIsRefused) {
     expectTextError(dir, withMaterials({R"({"extensions":{"KHR_materials_volume":{"thicknessFactor":-1}}})"}).json(),
                     "thicknessFactor is negative");
 }
+
+TEST(Materials, SpecularAndTransmissionTextures) {
+    TempDir dir;
+    const engine::Scene scene = loadText(
+        dir, withMaterials({R"({"extensions":{
+                "KHR_materials_specular":{"specularTexture":{"index":0},"specularColorTexture":{"index":0,"texCoord":1}},
+                "KHR_materials_transmission":{"transmissionFactor":1,"transmissionTexture":{"index":0}}}})"})
+                 .json());
+    const engine::Material& m = scene.materials.at(0);
+    EXPECT_EQ(m.specularTexture.texture, 0);
+    EXPECT_EQ(m.specularColorTexture.texCoord, 1);
+    EXPECT_EQ(m.transmissionTexture.texture, 0);
+    EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
+}

@@ -97,6 +97,35 @@ TEST(MaterialExtensions, SpecularFactorAndColourWeightTheDielectricsLobe) {
     EXPECT_VALIDATION_SILENT();
 }
 
+// A 1x1 texture of one RGBA texel.
+engine::Image texel(uint8_t r, uint8_t g, uint8_t b, uint8_t a) { return {"texel", 1, 1, {r, g, b, a}}; }
+
+float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+
+// KHR_materials_specular's textures multiply its factors: the lobe's weight
+// by specularTexture's alpha, f0's colour by specularColorTexture (sRGB),
+// clamped to 1 after.
+TEST(MaterialExtensions, SpecularTexturesMultiplyTheFactors) {
+    const float theta = glm::radians(60.0f);
+    test::SceneBuilder b;
+    engine::Material m = roughWhite();
+    m.baseColorFactor = {0.5f, 0.5f, 0.5f, 1.0f};
+    m.specularFactor = 0.7f;
+    m.specularColorFactor = {30.0f, 1.0f, 0.0f};  // red beyond 1 until the texture scales it
+    m.specularTexture.texture = b.addTexture(texel(255, 255, 255, 128));
+    m.specularColorTexture.texture = b.addTexture(texel(188, 188, 188, 255));
+    b.addQuad({0, 0, 0}, 4.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(m));
+    b.addDirectionalLight({std::sin(theta), 0.0f, -std::cos(theta)}, 2.0f);
+    engine::View view = engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
+    view.perspective = false;
+    view.projection = engine::orthographicReverseZ(1.0f, 1.0f, 0.1f, 10.0f);
+    const glm::vec3 actual = test::pixelLinear(test::render(b.build(), view, exactRequest()), 16, 16);
+    const float colour = srgbToLinear(188.0f / 255.0f);
+    const glm::vec3 f0 = glm::min(0.04f * glm::vec3(30.0f, 1.0f, 0.0f) * colour, glm::vec3(1.0f));
+    expectColour(actual, roughDielectric(glm::vec3(0.5f), theta, 2.0f, f0, 0.7f * 128.0f / 255.0f), "textured");
+    EXPECT_VALIDATION_SILENT();
+}
+
 // A thin transmissive wall that reflects nothing (specularFactor 0) shows,
 // at each pixel, transmission * base colour * what lies straight behind it:
 // with every direction painted its own colour, the colour of the pixel's
@@ -180,6 +209,33 @@ TEST(MaterialExtensions, VolumeReadsAlongTheRayRefractedOnEntryAndAttenuates) {
                     << "at " << x << "," << y;
             }
         }
+    EXPECT_VALIDATION_SILENT();
+}
+
+// transmissionTexture's red multiplies the factor: the same wall as one of
+// that factor alone.
+TEST(MaterialExtensions, TransmissionTextureMultipliesTheFactor) {
+    test::RenderRequest request = exactRequest();
+    request.panorama = test::directionPanorama(256);
+    request.settings.sky.intensity = 1.0f;
+    const engine::View view =
+        engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(60.0f), 1.0f, 0.1f, 100.0f);
+    const auto render = [&](float factor, int red) {
+        test::SceneBuilder b;
+        engine::Material glass;
+        glass.metallicFactor = 0.0f;
+        glass.roughnessFactor = 0.0f;
+        glass.specularFactor = 0.0f;
+        glass.transmissionFactor = factor;
+        if (red >= 0) glass.transmissionTexture.texture = b.addTexture(texel(uint8_t(red), 0, 0, 255));
+        glass.reflective = false;
+        b.addQuad({0, 0, 0}, 8.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(glass));
+        b.addNoLight();
+        return test::pixelLinear(test::render(b.build(), view, request), 16, 16);
+    };
+    const glm::vec3 textured = render(1.0f, 64), plain = render(64.0f / 255.0f, -1), opaque = render(0.0f, -1);
+    expectColour(textured, plain, "transmission texture");
+    EXPECT_GT(glm::length(textured - opaque), 0.05f);  // the texture does not switch it off
     EXPECT_VALIDATION_SILENT();
 }
 

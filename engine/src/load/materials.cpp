@@ -93,7 +93,8 @@ void readClearcoat(const tinygltf::ExtensionMap& extensions, size_t textureCount
     out.clearcoatFactor = unitFactor(*clearcoat, "clearcoatFactor", 0.0, diag, where);
     out.clearcoatRoughnessFactor = unitFactor(*clearcoat, "clearcoatRoughnessFactor", 0.0, diag, where);
     out.clearcoatTexture = extensionTexture(*clearcoat, "clearcoatTexture", textureCount, diag, where);
-    out.clearcoatRoughnessTexture = extensionTexture(*clearcoat, "clearcoatRoughnessTexture", textureCount, diag, where);
+    out.clearcoatRoughnessTexture =
+        extensionTexture(*clearcoat, "clearcoatRoughnessTexture", textureCount, diag, where);
     out.clearcoatNormalTexture =
         extensionTexture(*clearcoat, "clearcoatNormalTexture", textureCount, diag, where, &out.clearcoatNormalScale);
 }
@@ -113,7 +114,8 @@ void readVolume(const tinygltf::ExtensionMap& extensions, size_t textureCount, D
     }
     if (volume->Has("attenuationColor")) {
         const tinygltf::Value& color = volume->Get("attenuationColor");
-        if (!color.IsArray() || color.ArrayLen() != 3) diag.fail(where + " attenuationColor is not an array of 3 numbers");
+        if (!color.IsArray() || color.ArrayLen() != 3)
+            diag.fail(where + " attenuationColor is not an array of 3 numbers");
         for (int c = 0; c < 3; ++c) {
             const tinygltf::Value& v = color.Get(c);
             if (!v.IsNumber()) diag.fail(where + " attenuationColor is not an array of 3 numbers");
@@ -146,9 +148,9 @@ void readHeightTexture(const tinygltf::Value& extras, size_t textureCount, Diagn
 }
 
 // KHR_materials_unlit, KHR_materials_ior, KHR_materials_specular and
-// KHR_materials_transmission (their factors; their textures are not read).
-void readMaterialExtensions(const tinygltf::ExtensionMap& extensions, Diagnostics& diag, const std::string& what,
-                            Material& out) {
+// KHR_materials_transmission.
+void readMaterialExtensions(const tinygltf::ExtensionMap& extensions, size_t textureCount, Diagnostics& diag,
+                            const std::string& what, Material& out) {
     out.unlit = findExtension(extensions, "KHR_materials_unlit", diag, what) != nullptr;
     if (const tinygltf::Value* ior = findExtension(extensions, "KHR_materials_ior", diag, what)) {
         const std::string where = what + " KHR_materials_ior";
@@ -173,8 +175,8 @@ void readMaterialExtensions(const tinygltf::ExtensionMap& extensions, Diagnostic
                 if (out.specularColorFactor[c] < 0.0f) diag.fail(where + " specularColorFactor is negative");
             }
         }
-        if (specular->Has("specularTexture") || specular->Has("specularColorTexture"))
-            diag.warn(where + " has textures, which are ignored (its factors are used)");
+        out.specularTexture = extensionTexture(*specular, "specularTexture", textureCount, diag, where);
+        out.specularColorTexture = extensionTexture(*specular, "specularColorTexture", textureCount, diag, where);
     }
     if (const tinygltf::Value* transmission = findExtension(extensions, "KHR_materials_transmission", diag, what)) {
         const std::string where = what + " KHR_materials_transmission";
@@ -182,8 +184,7 @@ void readMaterialExtensions(const tinygltf::ExtensionMap& extensions, Diagnostic
                                          diag, where + " transmissionFactor");
         if (out.transmissionFactor < 0.0f || out.transmissionFactor > 1.0f)
             diag.fail(where + " transmissionFactor is " + formatNumber(out.transmissionFactor) + ", outside 0 to 1");
-        if (transmission->Has("transmissionTexture"))
-            diag.warn(where + " has a transmissionTexture, which is ignored (its factor is used)");
+        out.transmissionTexture = extensionTexture(*transmission, "transmissionTexture", textureCount, diag, where);
     }
 }
 
@@ -218,7 +219,7 @@ Material convertMaterial(const tinygltf::Material& in, size_t textureCount, Diag
         if (out.emissiveStrength < 0.0f) diag.fail(where + " is negative");
     }
 
-    readMaterialExtensions(in.extensions, diag, what, out);
+    readMaterialExtensions(in.extensions, textureCount, diag, what, out);
     readClearcoat(in.extensions, textureCount, diag, what, out);
     readVolume(in.extensions, textureCount, diag, what, out);
     readHeightTexture(in.extras, textureCount, diag, what, out);
@@ -247,7 +248,8 @@ void buildMaterials(const tinygltf::Model& model, Diagnostics& diag, Scene& scen
                                 &material.normalTexture, &material.heightTexture, &material.occlusionTexture,
                                 &material.emissiveTexture, &material.clearcoatTexture,
                                 &material.clearcoatRoughnessTexture, &material.clearcoatNormalTexture,
-                                &material.thicknessTexture})
+                                &material.thicknessTexture, &material.specularTexture,
+                                &material.specularColorTexture, &material.transmissionTexture})
             if (ref->present() && scene.textures[size_t(ref->texture)].image < 0) *ref = TextureRef{};
         scene.materials.push_back(std::move(material));
     }

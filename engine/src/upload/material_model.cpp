@@ -31,9 +31,10 @@ gpu::MaterialUniforms packMaterial(const Material& m) {
     }
     u.doubleSided = m.doubleSided ? 1 : 0;
     u.unlit = m.unlit ? 1 : 0;
-    // KHR_materials_ior and KHR_materials_specular: f0 = ((ior - 1) / (ior + 1))^2 * colour, at most 1.
+    // KHR_materials_ior and KHR_materials_specular: f0 = ((ior - 1) / (ior + 1))^2 * colour (the shader
+    // multiplies the colour texture in and clamps to 1).
     const float reflectance = (m.ior - 1.0f) / (m.ior + 1.0f);
-    u.dielectricF0 = glm::min(glm::vec3(reflectance * reflectance) * m.specularColorFactor, glm::vec3(1.0f));
+    u.dielectricF0 = glm::vec3(reflectance * reflectance) * m.specularColorFactor;
     u.specularWeight = m.specularFactor;
     u.transmission = m.transmissionFactor;
     u.clearcoat = m.clearcoatFactor;
@@ -42,6 +43,9 @@ gpu::MaterialUniforms packMaterial(const Material& m) {
     u.clearcoatTexCoord = m.clearcoatTexture.texCoord;
     u.clearcoatRoughnessTexCoord = m.clearcoatRoughnessTexture.texCoord;
     u.clearcoatNormalTexCoord = m.clearcoatNormalTexture.texCoord;
+    u.specularTexCoord = m.specularTexture.texCoord;
+    u.specularColorTexCoord = m.specularColorTexture.texCoord;
+    u.transmissionTexCoord = m.transmissionTexture.texCoord;
     u.thickness = m.thicknessFactor;
     u.ior = m.ior;
     u.thicknessTexCoord = m.thicknessTexture.texCoord;
@@ -113,7 +117,10 @@ std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& m) {
              {&m.clearcoatTexture, false},
              {&m.clearcoatRoughnessTexture, false},
              {&m.clearcoatNormalTexture, false},
-             {&m.thicknessTexture, false}}};
+             {&m.thicknessTexture, false},
+             {&m.specularTexture, false},
+             {&m.specularColorTexture, true},
+             {&m.transmissionTexture, false}}};
 }
 
 MaterialSets::MaterialSets(const Context& context, std::span<const Material* const> materials, const ImageOf& imageOf,

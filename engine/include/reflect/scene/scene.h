@@ -107,8 +107,11 @@ struct Material {
     bool unlit = false;                     // KHR_materials_unlit
     float ior = 1.5f;                       // KHR_materials_ior (0: glTF's "infinite", a dielectric of f0 1)
     float specularFactor = 1.0f;            // KHR_materials_specular
+    TextureRef specularTexture;             // linear: A
     glm::vec3 specularColorFactor{1.0f};    // KHR_materials_specular (linear)
+    TextureRef specularColorTexture;        // sRGB
     float transmissionFactor = 0.0f;        // KHR_materials_transmission (thin-walled)
+    TextureRef transmissionTexture;         // linear: R
     // KHR_materials_clearcoat: a clear dielectric layer (f0 0.04) over the
     // material, with its own roughness and normal (the geometric normal
     // unless clearcoatNormalTexture is given).
