@@ -31,4 +31,23 @@ TEST(ExternalFiles, UrisLeadingOutOfTheFolderAreRefused) {
     EXPECT_EQ(engine::loadScene(inside).vertices.size(), 3u);
 }
 
+// A '+' in a file name is itself, not a space (tinygltf would decode it as
+// one); %20 is still a space. A byte order mark before the JSON is skipped.
+TEST(ExternalFiles, PlusSignsAndPercentEscapesInUris) {
+    TempDir dir;
+    GltfBuilder g;
+    g.addMesh(R"("POSITION": )" + std::to_string(g.addPositions(kTriangle)), R"("material":0)");
+    g.materials = {R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}})"};
+    g.textures = {R"({"source":0})"};
+    g.images = {R"({"uri":"red+green.png"})"};
+    dir.write("mesh+data 1.bin", g.bin.bytes());
+    dir.write("red+green.png", encodePng(1, 1, 3, {255, 0, 0}));
+    const std::filesystem::path path = dir.write("plus.gltf", "\xEF\xBB\xBF" + g.json("mesh+data%201.bin"));
+    const engine::Scene scene = engine::loadScene(path);
+    EXPECT_EQ(scene.vertices.size(), 3u);
+    ASSERT_EQ(scene.images.size(), 1u);
+    EXPECT_EQ(scene.images[0].rgba8, (std::vector<uint8_t>{255, 0, 0, 255}));
+    EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
+}
+
 }  // namespace

@@ -323,6 +323,11 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
     if (binary)
         if (std::optional<std::string> shortened = withUrilessBuffersShortened(jsonText(bytes, binary), 1))
             useJson(*shortened);
+    std::optional<EscapedUris> escaped = withPlusSignsEscaped(jsonText(bytes, binary));
+    if (escaped) {
+        useJson(escaped->json);
+        std::string().swap(escaped->json);
+    }
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(keepEncodedImage, nullptr);
@@ -380,6 +385,7 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
                   (reason.empty() ? "unknown error" : reason));
     }
     restoreMissingViews(model, patchedAccessors);
+    if (escaped) restorePlusSigns(model, *escaped);
     // In a GLB only buffer 0 may stand for the BIN chunk; tinygltf gives
     // every buffer without a uri (a byte of) it.
     if (binary)

@@ -96,7 +96,8 @@ const JsonMember* JsonObjectSpan::find(std::string_view key) const {
 
 std::optional<std::vector<JsonObjectSpan>> topLevelArrayObjects(std::string_view json, std::string_view name) {
     const Scanner scanner(json);
-    const size_t root = scanner.skipBlanks(0);
+    // A UTF-8 byte order mark, which JSON parsers skip.
+    const size_t root = scanner.skipBlanks(json.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0);
     if (scanner.at(root) != '{') return std::nullopt;
     size_t rootEnd = 0;
     const std::optional<std::vector<JsonMember>> top = scanner.members(root, rootEnd);

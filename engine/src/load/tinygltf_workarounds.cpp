@@ -1,5 +1,8 @@
 #include "load/tinygltf_workarounds.h"
 
+#include <algorithm>
+#include <utility>
+
 #include "load/json_text.h"
 
 namespace engine::gltf {
@@ -38,6 +41,38 @@ std::optional<std::string> withUrilessBuffersShortened(std::string_view json, si
     }
     if (edits.empty()) return std::nullopt;
     return applyEdits(json, edits);
+}
+
+std::optional<EscapedUris> withPlusSignsEscaped(std::string_view json) {
+    EscapedUris out;
+    std::vector<JsonEdit> edits;
+    for (auto [name, indices] : {std::pair{"images", &out.images}, std::pair{"buffers", &out.buffers}}) {
+        const std::optional<std::vector<JsonObjectSpan>> objects = topLevelArrayObjects(json, name);
+        if (!objects) continue;
+        for (size_t i = 0; i < objects->size(); ++i) {
+            const JsonMember* uri = (*objects)[i].find("uri");
+            if (!uri) continue;
+            const std::string_view value = json.substr(uri->valueBegin, uri->valueEnd - uri->valueBegin);
+            if (value.rfind("\"data:", 0) == 0 || value.find('+') == std::string_view::npos) continue;
+            for (size_t at = value.find('+'); at != std::string_view::npos; at = value.find('+', at + 1))
+                edits.push_back({uri->valueBegin + at, 1, "%2B"});
+            indices->push_back(static_cast<int>(i));
+        }
+    }
+    if (edits.empty()) return std::nullopt;
+    std::sort(edits.begin(), edits.end(), [](const JsonEdit& a, const JsonEdit& b) { return a.at < b.at; });
+    out.json = applyEdits(json, edits);
+    return out;
+}
+
+void restorePlusSigns(tinygltf::Model& model, const EscapedUris& escaped) {
+    const auto restore = [](std::string& uri) {
+        for (size_t at = uri.find("%2B"); at != std::string::npos; at = uri.find("%2B", at + 1)) uri.replace(at, 3, "+");
+    };
+    for (int i : escaped.images)
+        if (static_cast<size_t>(i) < model.images.size()) restore(model.images[static_cast<size_t>(i)].uri);
+    for (int i : escaped.buffers)
+        if (static_cast<size_t>(i) < model.buffers.size()) restore(model.buffers[static_cast<size_t>(i)].uri);
 }
 
 }  // namespace engine::gltf

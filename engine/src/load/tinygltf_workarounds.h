@@ -8,7 +8,10 @@
 // - a buffer without a uri: tinygltf refuses it in a .gltf, and in a GLB
 //   fills it with a copy of the BIN chunk, refusing a byteLength longer than
 //   that chunk (EXT_meshopt_compression's fallback buffers are such). Such
-//   buffers are given a byteLength of 1 for the parse; they hold no data.
+//   buffers are given a byteLength of 1 for the parse; they hold no data;
+// - a '+' in a file URI: tinygltf decodes it as a space (form encoding, not
+//   a URI's), so "a+b.png" is not found. It is given as "%2B" for the parse,
+//   and the model's URI gets its '+' back after it (restorePlusSigns).
 
 #include <cstddef>
 #include <optional>
@@ -33,5 +36,12 @@ void restoreMissingViews(tinygltf::Model& model, const std::vector<int>& accesso
 // The buffers from index `first` on without a uri, given a byteLength of 1;
 // nullopt when there are none.
 std::optional<std::string> withUrilessBuffersShortened(std::string_view json, size_t first);
+
+struct EscapedUris {
+    std::string json;
+    std::vector<int> images, buffers;  // those whose uri had a '+'
+};
+std::optional<EscapedUris> withPlusSignsEscaped(std::string_view json);
+void restorePlusSigns(tinygltf::Model& model, const EscapedUris& escaped);
 
 }  // namespace engine::gltf
