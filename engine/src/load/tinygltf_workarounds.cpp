@@ -67,7 +67,8 @@ std::optional<EscapedUris> withPlusSignsEscaped(std::string_view json) {
 
 void restorePlusSigns(tinygltf::Model& model, const EscapedUris& escaped) {
     const auto restore = [](std::string& uri) {
-        for (size_t at = uri.find("%2B"); at != std::string::npos; at = uri.find("%2B", at + 1)) uri.replace(at, 3, "+");
+        for (size_t at = uri.find("%2B"); at != std::string::npos; at = uri.find("%2B", at + 1))
+            uri.replace(at, 3, "+");
     };
     for (int i : escaped.images)
         if (static_cast<size_t>(i) < model.images.size()) restore(model.images[static_cast<size_t>(i)].uri);
