@@ -12,18 +12,6 @@ namespace {
 // the file; cap what such an accessor may make us allocate.
 constexpr uint64_t kMaxElementsWithoutData = uint64_t{1} << 20;
 
-uint64_t componentSize(int componentType) {
-    switch (componentType) {
-        case TINYGLTF_COMPONENT_TYPE_BYTE:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-        case TINYGLTF_COMPONENT_TYPE_SHORT:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-        default: return 0;  // INT and DOUBLE are not glTF 2.0
-    }
-}
-
 const char* componentTypeName(int componentType) {
     switch (componentType) {
         case TINYGLTF_COMPONENT_TYPE_BYTE: return "BYTE";
@@ -33,19 +21,6 @@ const char* componentTypeName(int componentType) {
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "UNSIGNED_INT";
         case TINYGLTF_COMPONENT_TYPE_FLOAT: return "FLOAT";
         default: return "unsupported";
-    }
-}
-
-int componentCount(int type) {
-    switch (type) {
-        case TINYGLTF_TYPE_SCALAR: return 1;
-        case TINYGLTF_TYPE_VEC2: return 2;
-        case TINYGLTF_TYPE_VEC3: return 3;
-        case TINYGLTF_TYPE_VEC4: return 4;
-        // Only float matrices are read (inverse bind matrices), whose
-        // columns need no padding.
-        case TINYGLTF_TYPE_MAT4: return 16;
-        default: return 0;
     }
 }
 
@@ -241,6 +216,31 @@ private:
 };
 
 }  // namespace
+
+uint64_t componentSize(int componentType) {
+    switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+        default: return 0;  // INT and DOUBLE are not glTF 2.0
+    }
+}
+
+int componentCount(int type) {
+    switch (type) {
+        case TINYGLTF_TYPE_SCALAR: return 1;
+        case TINYGLTF_TYPE_VEC2: return 2;
+        case TINYGLTF_TYPE_VEC3: return 3;
+        case TINYGLTF_TYPE_VEC4: return 4;
+        // Only float matrices are read (inverse bind matrices), whose
+        // columns need no padding.
+        case TINYGLTF_TYPE_MAT4: return 16;
+        default: return 0;
+    }
+}
 
 ByteRange bufferViewBytes(const tinygltf::Model& model, int index, const Diagnostics& diag, const std::string& what) {
     if (index < 0 || static_cast<size_t>(index) >= model.bufferViews.size())

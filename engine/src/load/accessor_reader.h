@@ -16,6 +16,12 @@
 
 namespace engine::gltf {
 
+// Bytes per component of a glTF component type (0 for one glTF 2.0 lacks),
+// and components per element of an accessor type (SCALAR to VEC4, MAT4; 0
+// for others).
+uint64_t componentSize(int componentType);
+int componentCount(int type);
+
 struct ByteRange {
     const uint8_t* data = nullptr;
     size_t size = 0;

@@ -22,28 +22,6 @@ constexpr const char* kExtension = "KHR_draco_mesh_compression";
 // than real scenes, far less than a hostile file could ask for.
 constexpr size_t kMaxDecodedBytes = size_t{1} << 30;
 
-size_t componentBytes(int componentType) {
-    switch (componentType) {
-        case TINYGLTF_COMPONENT_TYPE_BYTE:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-        case TINYGLTF_COMPONENT_TYPE_SHORT:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-        default: return 0;
-    }
-}
-
-int componentsOf(int type) {
-    switch (type) {
-        case TINYGLTF_TYPE_SCALAR: return 1;
-        case TINYGLTF_TYPE_VEC2: return 2;
-        case TINYGLTF_TYPE_VEC3: return 3;
-        case TINYGLTF_TYPE_VEC4: return 4;
-        default: return 0;
-    }
-}
-
 // The module, loaded at the first Draco primitive; failing that, the file
 // cannot be read, and the message says why.
 const ReflectDracoModule& dracoModule(const Diagnostics& diag, const std::string& where) {
@@ -130,12 +108,12 @@ private:
     int decodedAttribute(int original, const ReflectDracoMesh& mesh, uint32_t id, size_t points,
                          const std::string& where) {
         const tinygltf::Accessor& accessor = checkedAccessor(original, points, where);
-        const int components = componentsOf(accessor.type);
-        const size_t componentSize = componentBytes(accessor.componentType);
-        if (components == 0 || componentSize == 0)
+        const int components = componentCount(accessor.type);
+        const size_t bytes = static_cast<size_t>(componentSize(accessor.componentType));
+        if (components == 0 || bytes == 0)
             diag_.fail(where + ": accessor " + std::to_string(original) + " is not a vector of a glTF component type");
         // Vertex attribute elements start at multiples of 4 bytes in glTF.
-        const size_t stride = (componentSize * static_cast<size_t>(components) + 3) / 4 * 4;
+        const size_t stride = (bytes * static_cast<size_t>(components) + 3) / 4 * 4;
         reserve(stride * points, where);
         const int componentType = accessor.componentType;
         const int view = decoded_.addView(stride * points, static_cast<int>(stride));
@@ -150,7 +128,7 @@ private:
     int decodedIndices(int original, const ReflectDracoMesh& mesh, const std::string& where) {
         const size_t count = size_t{module_->faceCount(&mesh)} * 3;
         const tinygltf::Accessor& accessor = checkedAccessor(original, count, where + " indices");
-        const size_t size = componentBytes(accessor.componentType);
+        const size_t size = static_cast<size_t>(componentSize(accessor.componentType));
         if (accessor.type != TINYGLTF_TYPE_SCALAR || accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
             size == 0)
             diag_.fail(where + ": index accessor " + std::to_string(original) + " is not of unsigned integers");

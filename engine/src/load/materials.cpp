@@ -1,6 +1,7 @@
 #include "load/materials.h"
 
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "load/gltf_values.h"
@@ -85,6 +86,24 @@ float unitFactor(const tinygltf::Value& object, const std::string& key, double f
     return value;
 }
 
+// An extension's colour: 3 numbers from 0 to `max`.
+glm::vec3 colourMember(const tinygltf::Value& object, const std::string& key, glm::vec3 fallback, float max,
+                       const Diagnostics& diag, const std::string& what) {
+    if (!object.Has(key)) return fallback;
+    const std::string where = what + " " + key;
+    const tinygltf::Value& colour = object.Get(key);
+    if (!colour.IsArray() || colour.ArrayLen() != 3) diag.fail(where + " is not an array of 3 numbers");
+    glm::vec3 out;
+    for (int c = 0; c < 3; ++c) {
+        const tinygltf::Value& v = colour.Get(c);
+        if (!v.IsNumber()) diag.fail(where + " is not an array of 3 numbers");
+        out[c] = toFloat(v.GetNumberAsDouble(), diag, where);
+        if (out[c] < 0.0f) diag.fail(where + " is negative");
+        if (out[c] > max) diag.fail(where + " is above " + formatNumber(max));
+    }
+    return out;
+}
+
 void readClearcoat(const tinygltf::ExtensionMap& extensions, size_t textureCount, Diagnostics& diag,
                    const std::string& what, Material& out) {
     const tinygltf::Value* clearcoat = findExtension(extensions, "KHR_materials_clearcoat", diag, what);
@@ -112,18 +131,7 @@ void readVolume(const tinygltf::ExtensionMap& extensions, size_t textureCount, D
         out.attenuationDistance = toFloat(*distance, diag, where + " attenuationDistance");
         if (!(out.attenuationDistance > 0.0f)) diag.fail(where + " attenuationDistance is not positive");
     }
-    if (volume->Has("attenuationColor")) {
-        const tinygltf::Value& color = volume->Get("attenuationColor");
-        if (!color.IsArray() || color.ArrayLen() != 3)
-            diag.fail(where + " attenuationColor is not an array of 3 numbers");
-        for (int c = 0; c < 3; ++c) {
-            const tinygltf::Value& v = color.Get(c);
-            if (!v.IsNumber()) diag.fail(where + " attenuationColor is not an array of 3 numbers");
-            out.attenuationColor[c] = toFloat(v.GetNumberAsDouble(), diag, where + " attenuationColor");
-            if (out.attenuationColor[c] < 0.0f || out.attenuationColor[c] > 1.0f)
-                diag.fail(where + " attenuationColor is outside 0 to 1");
-        }
-    }
+    out.attenuationColor = colourMember(*volume, "attenuationColor", glm::vec3(1.0f), 1.0f, diag, where);
     if (out.transmissionFactor == 0.0f)
         diag.warn(where + " is on a material without transmission, which has no volume to show");
 }
@@ -164,17 +172,8 @@ void readMaterialExtensions(const tinygltf::ExtensionMap& extensions, size_t tex
             toFloat(numberMember(*specular, "specularFactor", diag, where).value_or(1.0), diag, where + " specularFactor");
         if (out.specularFactor < 0.0f || out.specularFactor > 1.0f)
             diag.fail(where + " specularFactor is " + formatNumber(out.specularFactor) + ", outside 0 to 1");
-        if (specular->Has("specularColorFactor")) {
-            const tinygltf::Value& color = specular->Get("specularColorFactor");
-            if (!color.IsArray() || color.ArrayLen() != 3)
-                diag.fail(where + " specularColorFactor is not an array of 3 numbers");
-            for (int c = 0; c < 3; ++c) {
-                const tinygltf::Value& v = color.Get(c);
-                if (!v.IsNumber()) diag.fail(where + " specularColorFactor is not an array of 3 numbers");
-                out.specularColorFactor[c] = toFloat(v.GetNumberAsDouble(), diag, where + " specularColorFactor");
-                if (out.specularColorFactor[c] < 0.0f) diag.fail(where + " specularColorFactor is negative");
-            }
-        }
+        out.specularColorFactor = colourMember(*specular, "specularColorFactor", glm::vec3(1.0f),
+                                               std::numeric_limits<float>::infinity(), diag, where);
         out.specularTexture = extensionTexture(*specular, "specularTexture", textureCount, diag, where);
         out.specularColorTexture = extensionTexture(*specular, "specularColorTexture", textureCount, diag, where);
     }
