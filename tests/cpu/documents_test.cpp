@@ -54,6 +54,25 @@ TEST(Documents, GlbWithBinChunk) {
     ASSERT_EQ(scene.meshInstances.size(), 1u);
 }
 
+// Readers must ignore chunks of unknown types: after the BIN chunk, or in
+// its place in a GLB without one.
+TEST(Documents, UnknownGlbChunksAreIgnored) {
+    TempDir dir;
+    const GltfBuilder g = triangleModel();
+    const std::vector<uint8_t> extra = {8, 0, 0, 0, 'X', 'T', 'R', 'A', 1, 2, 3, 4, 5, 6, 7, 8};
+    const auto withExtra = [&](std::vector<uint8_t> glb) {
+        glb.insert(glb.end(), extra.begin(), extra.end());
+        const auto total = static_cast<uint32_t>(glb.size());
+        std::memcpy(glb.data() + 8, &total, 4);
+        return glb;
+    };
+    EXPECT_EQ(engine::loadScene(dir.write("after.glb", withExtra(encodeGlb(g.glbJson(), g.bin.bytes()))))
+                  .vertices.size(),
+              3u);
+    // No BIN chunk: the buffer is a data URI, and the unknown chunk comes second.
+    EXPECT_EQ(engine::loadScene(dir.write("instead.glb", withExtra(encodeGlb(g.json(), {})))).vertices.size(), 3u);
+}
+
 TEST(Documents, GlbIsRecognisedByItsMagic) {
     TempDir dir;
     const GltfBuilder g = triangleModel();
@@ -179,9 +198,11 @@ TEST(DocumentErrors, BadGlbChunks) {
     putLittleEndian32(jsonLength, 12, 0x7ffffff0);
     expectFileError(dir.write("json-length.glb", jsonLength), "invalid GLB: ");
 
+    // A second chunk of another type is no BIN chunk (and is ignored): the
+    // buffer that needs one has no data.
     std::vector<uint8_t> binType = good;
     putLittleEndian32(binType, binHeader + 4, 0x12345678);
-    expectFileError(dir.write("bin-type.glb", binType), "Invalid type for chunk1 data");
+    expectFileError(dir.write("bin-type.glb", binType), "GLB with empty BIN chunk");
 
     std::vector<uint8_t> binLength = good;
     putLittleEndian32(binLength, binHeader, 4000);

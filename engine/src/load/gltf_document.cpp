@@ -276,6 +276,21 @@ bool aboutDataUriImage(const std::string& line, const tinygltf::Model& model) {
     return image < model.images.size() && model.images[image].uri.rfind("data:", 0) == 0;
 }
 
+// glTF: readers must ignore chunks of unknown types. tinygltf 2.7 ignores
+// those after the BIN chunk, but refuses one in the BIN chunk's place (a
+// GLB without BIN): there, the chunks after the JSON are dropped.
+void dropUnknownSecondChunk(std::vector<unsigned char>& glb) {
+    uint32_t jsonLength = 0, type = 0;
+    std::memcpy(&jsonLength, glb.data() + 12, 4);
+    const size_t second = kGlbHeaderSize + size_t{jsonLength};
+    if (second + 8 > glb.size()) return;
+    std::memcpy(&type, glb.data() + second + 4, 4);
+    if (type == 0x004E4942) return;  // BIN
+    glb.resize(second);
+    const auto total = static_cast<uint32_t>(second);
+    std::memcpy(glb.data() + 8, &total, 4);
+}
+
 // The GLB `glb` with `json` for its JSON chunk, the chunks after it kept.
 std::vector<unsigned char> withJsonChunk(const std::vector<unsigned char>& glb, std::string_view json) {
     uint32_t oldLength = 0;
@@ -310,6 +325,7 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
     FileAccess access{std::filesystem::canonical(baseDir, canonicalError)};
     if (canonicalError) diag.fail("cannot resolve its folder: " + canonicalError.message());
 
+    if (binary && hasGlbMagic(bytes) && bytes.size() >= kGlbHeaderSize) dropUnknownSecondChunk(bytes);
     // What tinygltf would refuse, edited in the text (tinygltf_workarounds.h).
     const auto useJson = [&](const std::string& json) {
         bytes = binary ? withJsonChunk(bytes, json) : std::vector<unsigned char>(json.begin(), json.end());
