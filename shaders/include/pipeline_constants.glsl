@@ -1,6 +1,7 @@
 // The specialization constants of the scene pipelines (their ids in
-// shader_interface.h): the alpha mode, debug view and display transform are
-// fixed per pipeline, so the compiler removes what a pipeline never runs.
+// shader_interface.h): the alpha mode, debug view, display transform and the
+// material layers the scene uses are fixed per pipeline, so the compiler
+// removes what a pipeline never runs.
 #ifndef PIPELINE_CONSTANTS_GLSL
 #define PIPELINE_CONSTANTS_GLSL
 
@@ -9,5 +10,8 @@
 layout(constant_id = kSpecAlphaMode) const int pipelineAlphaMode = kAlphaOpaque;
 layout(constant_id = kSpecDebugView) const int pipelineDebugView = kDebugNone;
 layout(constant_id = kSpecTonemap) const int pipelineTonemap = kTonemapNeutral;
+layout(constant_id = kSpecLayers) const int pipelineLayers = kLayerClearcoat | kLayerTransmission | kLayerSpecularTextures;
+
+bool pipelineHas(int layer) { return (pipelineLayers & layer) != 0; }
 
 #endif

@@ -73,6 +73,13 @@ SHADER_CONSTANT(kAlphaBlend, 2);
 SHADER_CONSTANT(kSpecAlphaMode, 0);  // kAlpha*: opaque (no discard), mask or blend
 SHADER_CONSTANT(kSpecDebugView, 1);  // kDebug*
 SHADER_CONSTANT(kSpecTonemap, 2);    // kTonemap*
+SHADER_CONSTANT(kSpecLayers, 3);     // kLayer* bits: the material features some material of the scene uses
+
+// The costlier material features, compiled into a scene's pipelines only
+// where one of its materials has them (lavapipe runs both sides of a branch).
+SHADER_CONSTANT(kLayerClearcoat, 1);         // KHR_materials_clearcoat
+SHADER_CONSTANT(kLayerTransmission, 2);      // KHR_materials_transmission (and _volume)
+SHADER_CONSTANT(kLayerSpecularTextures, 4);  // KHR_materials_specular's textures
 
 // A material's texture slots, in binding order from kMaterialTextureBinding.
 SHADER_CONSTANT(kTexBaseColor, 0);

@@ -6,6 +6,7 @@
 #include "draw.glsl"
 #include "frame.glsl"
 #include "material.glsl"
+#include "pipeline_constants.glsl"
 
 struct Surface {
     vec4 baseColor;
@@ -80,7 +81,7 @@ Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool ba
     s.normal = normalize(worldFrame * n);
     s.worldFrame = backFace ? -worldFrame : worldFrame;
 
-    s.clearcoat = material.clearcoat;
+    s.clearcoat = pipelineHas(kLayerClearcoat) ? material.clearcoat : 0.0;
     if (s.clearcoat > 0.0) {
         if (hasTexture(kTexClearcoat))
             s.clearcoat *= texture(clearcoatTexture, textureUv(kTexClearcoat, material.clearcoatTexCoord, uv0, uv1)).r;
@@ -102,14 +103,17 @@ Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool ba
     }
 
     s.specularWeight = material.specularWeight;
-    if (hasTexture(kTexSpecular))
-        s.specularWeight *= texture(specularTexture, textureUv(kTexSpecular, material.specularTexCoord, uv0, uv1)).a;
     s.dielectricF0 = material.dielectricF0;
-    if (hasTexture(kTexSpecularColor))
-        s.dielectricF0 *= texture(specularColorTexture,
-                                  textureUv(kTexSpecularColor, material.specularColorTexCoord, uv0, uv1)).rgb;
+    if (pipelineHas(kLayerSpecularTextures)) {
+        if (hasTexture(kTexSpecular))
+            s.specularWeight *=
+                texture(specularTexture, textureUv(kTexSpecular, material.specularTexCoord, uv0, uv1)).a;
+        if (hasTexture(kTexSpecularColor))
+            s.dielectricF0 *= texture(specularColorTexture,
+                                      textureUv(kTexSpecularColor, material.specularColorTexCoord, uv0, uv1)).rgb;
+    }
     s.dielectricF0 = min(s.dielectricF0, vec3(1.0));
-    s.transmission = material.transmission;
+    s.transmission = pipelineHas(kLayerTransmission) ? material.transmission : 0.0;
     if (s.transmission > 0.0 && hasTexture(kTexTransmission))
         s.transmission *= texture(transmissionTexture,
                                   textureUv(kTexTransmission, material.transmissionTexCoord, uv0, uv1)).r;

@@ -77,9 +77,18 @@ void recordFaces(const PassPipelines& pipelines, VkCommandBuffer cmd, const Fram
 
 }  // namespace
 
-ProbeCapturePass::ProbeCapturePass(VkDevice device, VkPipelineLayout layout)
-    : pipelines_(createPassPipelines(device, layout, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT,
-                                     ShadingVariant{gpu::kDebugNone, gpu::kTonemapCapture})) {}
+ProbeCapturePass::ProbeCapturePass(VkDevice device, VkPipelineLayout layout) : device_(device), layout_(layout) {}
+
+const PassPipelines& ProbeCapturePass::pipelines(const LiveScene& scene) const {
+    const int32_t layers = materialLayers(scene.scene());
+    auto found = pipelines_.find(layers);
+    if (found == pipelines_.end())
+        found = pipelines_
+                    .emplace(layers, createPassPipelines(device_, layout_, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT,
+                                                         ShadingVariant{gpu::kDebugNone, gpu::kTonemapCapture, layers}))
+                    .first;
+    return found->second;
+}
 
 void ProbeCapturePass::record(VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene, uint32_t probe,
                               const EnvironmentProbe& images, const glm::vec3& centre, int owner, DrawPolicy policy,
@@ -90,7 +99,7 @@ void ProbeCapturePass::record(VkCommandBuffer cmd, const FrameInputs& frame, Liv
     std::array<FacePass, 6> passes;
     for (uint32_t face = 0; face < 6; ++face)
         if ((faces & (1u << face)) != 0) passes[face] = facePass(frame, scene, face, centre, policy);
-    recordFaces(pipelines_, cmd, frame, scene, probe, images, passes, faces);
+    recordFaces(pipelines(scene), cmd, frame, scene, probe, images, passes, faces);
 }
 
 std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, const FrameInputs& frame,
@@ -114,7 +123,7 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
         for (const ProbeFace& face : chosen)
             if (face.probe == probe) faces |= 1u << face.face;
         if (faces == 0) continue;
-        recordFaces(pipelines_, cmd, frame, scene, probe, scene.probe(probe), passes[probe], faces);
+        recordFaces(pipelines(scene), cmd, frame, scene, probe, scene.probe(probe), passes[probe], faces);
     }
     return chosen;
 }

@@ -4,6 +4,8 @@
 // frame the faces the scene's ProbeSchedule picks (under OnChange, those
 // whose key of everything their capture depends on changed).
 
+#include <cstdint>
+#include <map>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -33,7 +35,13 @@ public:
                                            ProbeUpdate update, uint32_t faceBudget) const;
 
 private:
-    PassPipelines pipelines_;
+    // Per set of material layers the scenes use (materialLayers), made at
+    // first use.
+    const PassPipelines& pipelines(const LiveScene& scene) const;
+
+    VkDevice device_;
+    VkPipelineLayout layout_;
+    mutable std::map<int32_t, PassPipelines> pipelines_;
 };
 
 }  // namespace engine

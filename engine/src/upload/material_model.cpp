@@ -71,9 +71,20 @@ DescriptorSetLayout createMaterialSetLayout(VkDevice device) {
     return createDescriptorSetLayout(device, bindings);
 }
 
+int32_t materialLayers(const Scene& scene) {
+    int32_t layers = 0;
+    for (const Material& m : scene.materials) {
+        if (m.clearcoatFactor > 0.0f) layers |= gpu::kLayerClearcoat;
+        if (m.transmissionFactor > 0.0f) layers |= gpu::kLayerTransmission;
+        if (m.specularTexture.present() || m.specularColorTexture.present()) layers |= gpu::kLayerSpecularTextures;
+    }
+    return layers;
+}
+
 std::vector<int32_t> specializationConstants(const ShadingVariant& variant, int32_t alphaMode) {
-    static_assert(gpu::kSpecAlphaMode == 0 && gpu::kSpecDebugView == 1 && gpu::kSpecTonemap == 2);
-    return {alphaMode, variant.debugView, variant.tonemap};
+    static_assert(gpu::kSpecAlphaMode == 0 && gpu::kSpecDebugView == 1 && gpu::kSpecTonemap == 2 &&
+                  gpu::kSpecLayers == 3);
+    return {alphaMode, variant.debugView, variant.tonemap, variant.layers};
 }
 
 MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,

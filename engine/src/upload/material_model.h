@@ -26,6 +26,7 @@ DescriptorSetLayout createMaterialSetLayout(VkDevice device);
 struct ShadingVariant {
     int32_t debugView = gpu::kDebugNone;
     int32_t tonemap = gpu::kTonemapNeutral;
+    int32_t layers = 0;  // gpu::kLayer* bits (materialLayers)
     auto operator<=>(const ShadingVariant&) const = default;
 };
 
@@ -39,6 +40,9 @@ struct MeshPipelines {
 };
 MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
                                   VkSampleCountFlagBits samples, const ShadingVariant& variant);
+
+// The gpu::kLayer* features the scene's materials use.
+int32_t materialLayers(const Scene& scene);
 
 // The fragment specialization constants of `variant` for `alphaMode` (gpu::kAlpha*).
 std::vector<int32_t> specializationConstants(const ShadingVariant& variant, int32_t alphaMode);
