@@ -27,15 +27,44 @@ test::RenderRequest exactRequest() {
 
 float byteStep(float v) { return std::max(0.003f, v * 0.012f); }
 
+// Looking straight down -Z at the origin, orthographically: the view vector
+// is +Z everywhere.
+engine::View frontView() {
+    engine::View view = engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
+    view.perspective = false;
+    view.projection = engine::orthographicReverseZ(1.0f, 1.0f, 0.1f, 10.0f);
+    return view;
+}
+
+// Lit by nothing but the panorama whose every direction has its own
+// colour (test::directionColour), size x size pixels.
+test::RenderRequest panoramaRequest(uint32_t size, uint32_t panoramaWidth = 1024) {
+    test::RenderRequest request = exactRequest();
+    request.width = request.height = size;
+    request.panorama = test::directionPanorama(panoramaWidth);
+    request.settings.sky.intensity = 1.0f;
+    return request;
+}
+
+// Smooth glass that reflects nothing (specularFactor 0), reading the static
+// environment behind it rather than a probe's.
+engine::Material clearGlass(float transmission) {
+    engine::Material glass;
+    glass.metallicFactor = 0.0f;
+    glass.roughnessFactor = 0.0f;
+    glass.specularFactor = 0.0f;
+    glass.transmissionFactor = transmission;
+    glass.reflective = false;
+    return glass;
+}
+
 // A plane seen straight on (orthographic: the view vector is the normal
 // everywhere), lit at angle theta by irradiance `irradiance`.
 glm::vec3 renderLitPlane(const engine::Material& material, float theta, float irradiance) {
     test::SceneBuilder b;
     b.addQuad({0, 0, 0}, 4.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(material));
     b.addDirectionalLight({std::sin(theta), 0.0f, -std::cos(theta)}, irradiance);
-    engine::View view = engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
-    view.perspective = false;
-    view.projection = engine::orthographicReverseZ(1.0f, 1.0f, 0.1f, 10.0f);
+    const engine::View view = frontView();
     return test::pixelLinear(test::render(b.build(), view, exactRequest()), 16, 16);
 }
 
@@ -116,9 +145,7 @@ TEST(MaterialExtensions, SpecularTexturesMultiplyTheFactors) {
     m.specularColorTexture.texture = b.addTexture(texel(188, 188, 188, 255));
     b.addQuad({0, 0, 0}, 4.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(m));
     b.addDirectionalLight({std::sin(theta), 0.0f, -std::cos(theta)}, 2.0f);
-    engine::View view = engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
-    view.perspective = false;
-    view.projection = engine::orthographicReverseZ(1.0f, 1.0f, 0.1f, 10.0f);
+    const engine::View view = frontView();
     const glm::vec3 actual = test::pixelLinear(test::render(b.build(), view, exactRequest()), 16, 16);
     const float colour = srgbToLinear(188.0f / 255.0f);
     const glm::vec3 f0 = glm::min(0.04f * glm::vec3(30.0f, 1.0f, 0.0f) * colour, glm::vec3(1.0f));
@@ -132,21 +159,13 @@ TEST(MaterialExtensions, SpecularTexturesMultiplyTheFactors) {
 // ray; its diffuse lobe keeps the rest.
 TEST(MaterialExtensions, TransmissionShowsWhatIsBehindAThinWall) {
     const uint32_t size = 32;
-    test::RenderRequest request = exactRequest();
-    request.width = request.height = size;
-    request.panorama = test::directionPanorama(1024);
-    request.settings.sky.intensity = 1.0f;
+    const test::RenderRequest request = panoramaRequest(size);
     const engine::View view =
         engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(60.0f), 1.0f, 0.1f, 100.0f);
     for (float transmission : {1.0f, 0.5f}) {
         test::SceneBuilder b;
-        engine::Material glass;
-        glass.metallicFactor = 0.0f;
-        glass.roughnessFactor = 0.0f;
+        engine::Material glass = clearGlass(transmission);
         glass.baseColorFactor = {1.0f, 0.8f, 0.6f, 1.0f};
-        glass.specularFactor = 0.0f;
-        glass.transmissionFactor = transmission;
-        glass.reflective = false;  // the static environment behind, not a probe's
         b.addQuad({0, 0, 0}, 8.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(glass));
         b.addNoLight();
         engine::Scene scene = b.build();
@@ -176,22 +195,14 @@ TEST(MaterialExtensions, TransmissionShowsWhatIsBehindAThinWall) {
 // where the model's error is to be measured.)
 TEST(MaterialExtensions, VolumeReadsAlongTheRayRefractedOnEntryAndAttenuates) {
     const uint32_t size = 32;
-    test::RenderRequest request = exactRequest();
-    request.width = request.height = size;
-    request.panorama = test::directionPanorama(1024);
-    request.settings.sky.intensity = 1.0f;
+    const test::RenderRequest request = panoramaRequest(size);
     const engine::View view =
         engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
     test::SceneBuilder b;
-    engine::Material glass;
-    glass.metallicFactor = 0.0f;
-    glass.roughnessFactor = 0.0f;
-    glass.specularFactor = 0.0f;
-    glass.transmissionFactor = 1.0f;
+    engine::Material glass = clearGlass(1.0f);
     glass.thicknessFactor = 2.0f;
     glass.attenuationDistance = 4.0f;
     glass.attenuationColor = {0.25f, 1.0f, 0.64f};  // after 2 of 4: 0.5, 1, 0.8
-    glass.reflective = false;
     b.addQuad({0, 0, 0}, 8.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(glass));
     b.addNoLight();
     const engine::Pixels p = test::render(b.build(), view, request);
@@ -215,20 +226,13 @@ TEST(MaterialExtensions, VolumeReadsAlongTheRayRefractedOnEntryAndAttenuates) {
 // transmissionTexture's red multiplies the factor: the same wall as one of
 // that factor alone.
 TEST(MaterialExtensions, TransmissionTextureMultipliesTheFactor) {
-    test::RenderRequest request = exactRequest();
-    request.panorama = test::directionPanorama(256);
-    request.settings.sky.intensity = 1.0f;
+    const test::RenderRequest request = panoramaRequest(32, 256);
     const engine::View view =
         engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(60.0f), 1.0f, 0.1f, 100.0f);
     const auto render = [&](float factor, int red) {
         test::SceneBuilder b;
-        engine::Material glass;
-        glass.metallicFactor = 0.0f;
-        glass.roughnessFactor = 0.0f;
-        glass.specularFactor = 0.0f;
-        glass.transmissionFactor = factor;
+        engine::Material glass = clearGlass(factor);
         if (red >= 0) glass.transmissionTexture.texture = b.addTexture(texel(uint8_t(red), 0, 0, 255));
-        glass.reflective = false;
         b.addQuad({0, 0, 0}, 8.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(glass));
         b.addNoLight();
         return test::pixelLinear(test::render(b.build(), view, request), 16, 16);
@@ -318,9 +322,7 @@ TEST(MaterialExtensions, ClearcoatNormalTextureTiltsOnlyTheLayer) {
     m.clearcoatNormalTexture.texture = b.addTexture(map);
     b.addQuad({0, 0, 0}, 4.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(m));
     b.addDirectionalLight(-toLight, 2.0f);
-    engine::View view = engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
-    view.perspective = false;
-    view.projection = engine::orthographicReverseZ(1.0f, 1.0f, 0.1f, 10.0f);
+    const engine::View view = frontView();
     const glm::vec3 actual = test::pixelLinear(test::render(b.build(), view, exactRequest()), 16, 16);
 
     const glm::vec3 base = roughDielectric(glm::vec3(1.0f), theta, 2.0f, glm::vec3(0.04f), 1.0f);
@@ -377,9 +379,7 @@ TEST(MaterialExtensions, DebugViewsShowTheExtensionsInputs) {
     engine::Scene scene = b.build();
     for (engine::MeshInstance& instance : scene.meshInstances)
         instance.world = glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
-    engine::View view = engine::viewLookAt({0, 0, 2}, {0, 0, 0}, {0, 1, 0}, glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
-    view.perspective = false;
-    view.projection = engine::orthographicReverseZ(1.0f, 1.0f, 0.1f, 10.0f);
+    const engine::View view = frontView();
     const auto bytes = [&](engine::DebugView debugView) {
         test::RenderRequest request = exactRequest();
         request.settings.debugView = debugView;
