@@ -35,7 +35,7 @@ reflect_compile_options(reflect-benchmark)
 # the source tree it was built from.
 file(GLOB FRAME_BENCHMARK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/frame_benchmark/*.cpp)
 add_executable(reflect-frame-benchmark ${FRAME_BENCHMARK_SOURCES})
-target_link_libraries(reflect-frame-benchmark PRIVATE engine tool_scene_opening)
+target_link_libraries(reflect-frame-benchmark PRIVATE engine tool_scene_opening walker_scene)
 target_compile_definitions(reflect-frame-benchmark PRIVATE REFLECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 reflect_compile_options(reflect-frame-benchmark)
 
@@ -58,10 +58,14 @@ add_executable(make_default_scene ${MAKE_SCENE_SOURCES})
 target_link_libraries(make_default_scene PRIVATE engine gltf_writer TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
 reflect_compile_options(make_default_scene)
 
-# The walker scene's generator (scenes/walker), likewise.
-file(GLOB MAKE_WALKER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_walker_scene/*.cpp)
-add_executable(make_walker_scene ${MAKE_WALKER_SOURCES})
-target_link_libraries(make_walker_scene PRIVATE gltf_writer glm::glm)
+# The walker scene's generator (scenes/walker), likewise; the frame
+# benchmark builds a denser walker with the same code.
+add_library(walker_scene STATIC make_walker_scene/walker.cpp)
+target_include_directories(walker_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/make_walker_scene)
+target_link_libraries(walker_scene PUBLIC gltf_writer glm::glm)
+reflect_compile_options(walker_scene)
+add_executable(make_walker_scene make_walker_scene/main.cpp)
+target_link_libraries(make_walker_scene PRIVATE walker_scene)
 reflect_compile_options(make_walker_scene)
 
 if(REFLECT_BUILD_VIEWER)

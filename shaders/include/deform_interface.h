@@ -1,7 +1,10 @@
-// The deformation pass's interface (engine/src/passes/deform_pass.cpp and
-// shaders/deform.comp), compiled as C++ and as GLSL like shader_interface.h:
-// one dispatch per posed primitive reads its vertices, morph deltas and skin
-// influences and writes its posed vertices into the same vertex buffer.
+// The interface of deformation (engine/src/passes/deform_pass.cpp,
+// shaders/include/deform.glsl), compiled as C++ and as GLSL like
+// shader_interface.h. Either a compute dispatch per posed primitive reads its
+// vertices, morph deltas and skin influences and writes its posed vertices
+// into the same vertex buffer (the deformation pass), or the deforming mesh
+// vertex shader poses each vertex it draws, from the same buffers bound as
+// set kDeformSet with one DeformConstants per draw.
 #ifndef DEFORM_INTERFACE_H
 #define DEFORM_INTERFACE_H
 
@@ -22,11 +25,13 @@ DEFORM_CONSTANT(kDeformInfluenceBinding, 1);  // engine::SkinInfluences[]
 DEFORM_CONSTANT(kDeformMorphBinding, 2);      // engine::MorphDelta[]
 DEFORM_CONSTANT(kDeformJointBinding, 3);      // per joint: its matrix, then its normal matrix (mat4 each)
 DEFORM_CONSTANT(kDeformWeightBinding, 4);     // float morph weights
+DEFORM_CONSTANT(kDeformDrawBinding, 5);       // DeformConstants[], one per deformed primitive and frame slot
 DEFORM_CONSTANT(kDeformNone, 0xffffffffu);    // `firstJoint` of an unskinned primitive
 
 // Push constants of one dispatch over a run of a primitive's vertices (a
-// dispatch has at most 65535 groups); every index counts elements of its
-// binding.
+// dispatch has at most 65535 groups), or what a deforming draw reads at
+// gl_InstanceIndex (posedVertex and vertexCount unused): every index counts
+// elements of its binding.
 struct DeformConstants {
     uint sourceVertex;  // the run's first vertex
     uint posedVertex;   // where its posed copy begins

@@ -29,6 +29,7 @@ SHADER_CONSTANT(kMaterialUniformBinding, 0);  // MaterialUniforms
 SHADER_CONSTANT(kMaterialTextureBinding, 1);  // the first of kTextureSlots consecutive samplers
 SHADER_CONSTANT(kEnvironmentSet, 2);          // the one cube map a draw reflects
 SHADER_CONSTANT(kEnvironmentBinding, 0);
+SHADER_CONSTANT(kDeformSet, 3);  // where vertex shaders deform: deform_interface.h's buffers
 
 // Punctual lights shaded per pass; a scene's further lights are ignored.
 SHADER_CONSTANT(kMaxLights, 8);

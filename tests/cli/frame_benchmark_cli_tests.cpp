@@ -49,10 +49,20 @@ bool hasNumber(const std::string& object, const std::string& key, bool nullAllow
     return std::regex_search(object, number);
 }
 
+TEST(FrameBenchmarkCli, TheWalkerWalksWithEitherDeformationAndValidationSilent) {
+    for (const char* stage : {"compute", "vertex"}) {
+        const auto result = frameBenchmark(std::string("--frames 3 --width 96 --height 64 --validate --scenes walker "
+                                                       "--deformation ") + stage);
+        EXPECT_EQ(result.exitCode, 0) << stage << ": " << result.err;
+        EXPECT_TRUE(result.err.empty()) << stage << ": " << result.err;
+        EXPECT_NE(result.out.find("deformation pass (GPU)"), std::string::npos) << result.out;
+    }
+}
+
 TEST(FrameBenchmarkCli, EveryScenesFiguresReachTheJson) {
     const fs::path dir = test::outputDir("frame_benchmark");
     const fs::path json = dir / "figures.json";
-    std::vector<std::string> scenes = {"default", "mesh100k", "probes16"};
+    std::vector<std::string> scenes = {"default", "mesh100k", "probes16", "walker150k"};
     const fs::path assets = test::sharedAssetsDir();
     if (fs::exists(assets / "models" / "DamagedHelmet")) scenes.push_back("helmet");
     std::string list;
@@ -72,8 +82,8 @@ TEST(FrameBenchmarkCli, EveryScenesFiguresReachTheJson) {
         const std::string figures = objectNamed(measured, scene);
         ASSERT_FALSE(figures.empty()) << document;
         for (const char* key : {"triangles", "probes", "probe_size", "cpu_record_ms", "frame_ms", "gpu_frame_ms",
-                                "gpu_probes_ms", "gpu_main_ms", "gpu_post_ms", "gpu_other_ms", "readback_ms",
-                                "gpu_readback_ms"})
+                                "gpu_deform_ms", "gpu_probes_ms", "gpu_main_ms", "gpu_post_ms", "gpu_other_ms",
+                                "readback_ms", "gpu_readback_ms"})
             EXPECT_TRUE(hasNumber(figures, key)) << key << " in " << figures;
         const std::string firstFrame = objectNamed(figures, "first_frame");
         for (const char* key : {"total_ms", "load_ms", "renderer_ms", "upload_ms", "warm_ms", "render_ms"})
@@ -115,7 +125,8 @@ TEST(FrameBenchmarkCli, AnUnknownSceneIsOneLineAndExitTwo) {
     const auto result = frameBenchmark("--scenes default,nothing");
     EXPECT_EQ(result.exitCode, 2);
     EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
-    EXPECT_NE(result.err.find("--scenes expects scenes among default, helmet, mesh100k, probes16, not 'nothing'"),
+    EXPECT_NE(result.err.find("--scenes expects scenes among default, helmet, mesh100k, probes16, walker, "
+                              "walker150k, not 'nothing'"),
               std::string::npos)
         << result.err;
 }

@@ -61,6 +61,15 @@ TEST(WalkerScene, WalksAtRenderTimeAndEachAnimationLoopsOnItsOwn) {
     EXPECT_GT(differingFraction(cycle, start), 0.002) << "see " << dir;  // without the circle it stays put
 }
 
+TEST(WalkerScene, WalksTheSameWhereTheVertexShaderPosesIt) {
+    const fs::path dir = test::outputDir("walker_vertex_deformation");
+    const engine::Pixels pass = renderWalker(dir, "pass", "--time 2.25");
+    const engine::Pixels vertex = renderWalker(dir, "vertex", "--time 2.25 --deformation vertex");
+    const engine::Pixels rest = renderWalker(dir, "rest", "");
+    EXPECT_LT(differingFraction(pass, vertex), 0.001) << "see " << dir;
+    EXPECT_GT(differingFraction(vertex, rest), 0.002) << "see " << dir;
+}
+
 TEST(WalkerScene, AnAnimationOrSceneTheFileLacksIsOneLineAndExitOne) {
     const fs::path dir = test::outputDir("walker_bad_choice");
     struct Case {

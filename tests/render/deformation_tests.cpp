@@ -2,6 +2,7 @@
 // pass writes, read back and compared with glTF's formulas; what they draw;
 // that an unchanged pose costs nothing; and that probes see poses change.
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
@@ -123,16 +124,97 @@ TEST(Deformation, MorphedVerticesFollowTheirWeightsMidAnimationToo) {
 }
 
 TEST(Deformation, ABentBarDrawsWhereItsJointsPutIt) {
-    test::SkinnedBar bar;  // bent a quarter turn: the upper half points along -X at y = 1
-    test::FrameRenderer frames(loadDocument("bent_bar", bar.document()), emissiveRequest(96));
-    const engine::Pixels p = frames.frame(barView());
-    engine::writeImage(test::outputDir("bent_bar_image") / "bent_bar.png", p);
-    const glm::vec3 red(1, 0, 0), black(0.0f);
-    for (glm::vec2 lit : {glm::vec2(0, 0.3f), glm::vec2(0, 0.8f), glm::vec2(-0.5f, 1.05f), glm::vec2(-0.9f, 1.0f)})
-        EXPECT_EQ(pixelAt(p, lit), red) << lit.x << "," << lit.y;
-    // Where the upper half was, and where node 2's ignored translation would put it.
-    for (glm::vec2 dark : {glm::vec2(0, 1.6f), glm::vec2(0, 2.2f), glm::vec2(-0.5f, 1.4f), glm::vec2(1.0f, 1.0f)})
-        EXPECT_EQ(pixelAt(p, dark), black) << dark.x << "," << dark.y;
+    for (const auto stage : {engine::DeformationStage::ComputePass, engine::DeformationStage::VertexShader}) {
+        const bool vertex = stage == engine::DeformationStage::VertexShader;
+        SCOPED_TRACE(vertex ? "posed in the vertex shader" : "posed in the deformation pass");
+        test::SkinnedBar bar;  // bent a quarter turn: the upper half points along -X at y = 1
+        test::RenderRequest request = emissiveRequest(96);
+        request.upload.deformation = stage;
+        test::FrameRenderer frames(loadDocument(vertex ? "bent_bar_vertex" : "bent_bar", bar.document()), request);
+        const engine::Pixels p = frames.frame(barView());
+        engine::writeImage(test::outputDir(vertex ? "bent_bar_vertex_image" : "bent_bar_image") / "bent_bar.png", p);
+        const glm::vec3 red(1, 0, 0), black(0.0f);
+        for (glm::vec2 lit : {glm::vec2(0, 0.3f), glm::vec2(0, 0.8f), glm::vec2(-0.5f, 1.05f), glm::vec2(-0.9f, 1.0f)})
+            EXPECT_EQ(pixelAt(p, lit), red) << lit.x << "," << lit.y;
+        // Where the upper half was, and where node 2's ignored translation would put it.
+        for (glm::vec2 dark : {glm::vec2(0, 1.6f), glm::vec2(0, 2.2f), glm::vec2(-0.5f, 1.4f), glm::vec2(1.0f, 1.0f)})
+            EXPECT_EQ(pixelAt(p, dark), black) << dark.x << "," << dark.y;
+    }
+    EXPECT_VALIDATION_SILENT();
+}
+
+TEST(Deformation, AMorphedQuadDrawsWhereItsWeightsPutItMidAnimation) {
+    for (const auto stage : {engine::DeformationStage::ComputePass, engine::DeformationStage::VertexShader}) {
+        const bool vertex = stage == engine::DeformationStage::VertexShader;
+        SCOPED_TRACE(vertex ? "posed in the vertex shader" : "posed in the deformation pass");
+        test::MorphedQuad quad;
+        quad.animation = true;
+        test::RenderRequest request = emissiveRequest(96);
+        request.upload.deformation = stage;
+        const std::string name = vertex ? "morphed_quad_vertex" : "morphed_quad_pass";
+        test::FrameRenderer frames(loadDocument(name, quad.document()), request);
+        // At 1 s the weights are (0.5, 0.25): the top edge raised to y = 1.5,
+        // corner 0 pushed to x = -0.125.
+        engine::animateScene(frames.scene().scene(), 1.0f);
+        const engine::Pixels p = frames.frame(barView());
+        engine::writeImage(test::outputDir(name + "_image") / "quad.png", p);
+        const glm::vec3 green(0, 1, 0), black(0.0f);
+        for (glm::vec2 lit : {glm::vec2(0.5f, 1.3f), glm::vec2(0.9f, 1.45f), glm::vec2(-0.05f, 0.05f)})
+            EXPECT_EQ(pixelAt(p, lit), green) << lit.x << "," << lit.y;
+        for (glm::vec2 dark : {glm::vec2(0.5f, 1.6f), glm::vec2(-0.1f, 1.0f), glm::vec2(1.1f, 0.5f)})
+            EXPECT_EQ(pixelAt(p, dark), black) << dark.x << "," << dark.y;
+    }
+    EXPECT_VALIDATION_SILENT();
+}
+
+TEST(Deformation, TheVertexShaderPosesWhatTheDeformationPassPoses) {
+    // The walker, lit, in its probe's reflection too, at two times of its
+    // walk: skinned positions, normals and tangents (its normal map), drawn
+    // both ways, must give the same image but for rounding.
+    const engine::Scene walker = engine::loadScene(test::sourceDir() / "scenes" / "walker" / "walker.gltf");
+    std::vector<engine::Pixels> images[2];
+    for (const auto stage : {engine::DeformationStage::ComputePass, engine::DeformationStage::VertexShader}) {
+        test::RenderRequest request;
+        request.width = request.height = 128;
+        request.probes = engine::ProbeOptions{};
+        request.probes->size = 32;
+        request.upload.deformation = stage;
+        test::FrameRenderer frames(walker, request);
+        ASSERT_GE(frames.scene().probeCount(), 1u);
+        for (float seconds : {0.3f, 2.7f}) {
+            engine::Scene& scene = frames.scene().scene();
+            engine::animateScene(scene, seconds);
+            // Close up, the walker fills the frame, the ball behind it.
+            const auto skinned = std::find_if(scene.meshInstances.begin(), scene.meshInstances.end(),
+                                              [](const engine::MeshInstance& m) { return m.deformed(); });
+            ASSERT_NE(skinned, scene.meshInstances.end());
+            engine::Bounds posed;
+            for (const engine::Bounds& b : skinned->posedBounds) posed.extend(b);
+            const glm::vec3 centre = posed.center();
+            const glm::vec3 away = glm::normalize(glm::vec3(centre.x, 0.0f, centre.z)) * 2.5f;
+            const engine::View view =
+                engine::viewLookAt(centre + away + glm::vec3(0, 0.3f, 0), centre, {0, 1, 0}, glm::radians(45.0f), 1.0f);
+            images[int(stage)].push_back(frames.frame(view));
+        }
+    }
+    const std::filesystem::path dir = test::outputDir("vertex_deformation");
+    for (size_t i = 0; i < images[0].size(); ++i) {
+        const engine::Pixels& pass = images[0][i];
+        const engine::Pixels& vertex = images[1][i];
+        const std::string name = "walker_" + std::to_string(i);
+        engine::writeImage(dir / (name + "_pass.png"), pass);
+        engine::writeImage(dir / (name + "_vertex.png"), vertex);
+        ASSERT_EQ(pass.rgba.size(), vertex.rgba.size());
+        int worst = 0;
+        size_t differing = 0;
+        for (size_t b = 0; b < pass.rgba.size(); ++b) {
+            const int d = std::abs(int(pass.rgba[b]) - int(vertex.rgba[b]));
+            worst = std::max(worst, d);
+            differing += d > 2;
+        }
+        // A vertex a rounding error away can move an edge pixel's coverage.
+        EXPECT_LE(differing, pass.rgba.size() / 1000) << name << ": worst difference " << worst;
+    }
     EXPECT_VALIDATION_SILENT();
 }
 

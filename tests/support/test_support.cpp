@@ -51,7 +51,7 @@ FrameRenderer::FrameRenderer(const engine::Scene& scene, const RenderRequest& re
     const VkSampleCountFlagBits samples = engine::supportedSampleCount(context_, request.samples);
     renderer_ = std::make_unique<engine::Renderer>(context_, samples);
     if (request.panorama) renderer_->setPanorama(engine::radianceFromSrgb(*request.panorama));
-    engine::GpuScene gpuScene(context_, scene);
+    engine::GpuScene gpuScene(context_, scene, request.upload);
     scene_ = request.probes ? std::make_unique<engine::LiveScene>(context_, std::move(gpuScene), *request.probes)
                             : std::make_unique<engine::LiveScene>(context_, std::move(gpuScene));
     renderer_->warmUp(*scene_, request.settings, {request.post, request.width, request.height, request.supersampling});

@@ -37,6 +37,7 @@ struct RenderRequest {
     engine::RenderSettings settings;
     std::optional<engine::Image> panorama;  // the environment instead of the sky gradient
     std::optional<engine::ProbeOptions> probes;  // live probes (none unless asked for)
+    engine::GpuSceneOptions upload;
 };
 
 // One scene on the GPU with its renderer and target, on the shared validated

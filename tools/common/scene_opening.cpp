@@ -68,10 +68,11 @@ int chooseAnimation(const engine::Scene& scene, const std::filesystem::path& pat
                         (animations.empty() ? " (it has none)" : " (it has " + listOfNames(names) + ")"));
 }
 
-std::unique_ptr<engine::LiveScene> uploadScene(const engine::Context& context, engine::Scene scene, float anisotropy,
+std::unique_ptr<engine::LiveScene> uploadScene(const engine::Context& context, engine::Scene scene,
+                                               const engine::GpuSceneOptions& upload,
                                                const engine::ProbeOptions& probes) {
-    auto live = std::make_unique<engine::LiveScene>(
-        context, engine::GpuScene(context, std::move(scene), engine::GpuSceneOptions{anisotropy}), probes);
+    auto live =
+        std::make_unique<engine::LiveScene>(context, engine::GpuScene(context, std::move(scene), upload), probes);
     if (const size_t left = live->probesLeftOut())
         std::fprintf(stderr, "warning: %zu more objects want a probe; the first %zu have one (--no-probe chooses)\n",
                      left, engine::kMaxProbes);

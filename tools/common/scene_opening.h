@@ -43,7 +43,8 @@ void applyVariant(engine::Scene& scene, const std::filesystem::path& path, const
 
 // Uploads a loaded scene and chooses its probes; when more objects want one
 // than there can be, says so on stderr. Warming up is the caller's.
-std::unique_ptr<engine::LiveScene> uploadScene(const engine::Context& context, engine::Scene scene, float anisotropy,
+std::unique_ptr<engine::LiveScene> uploadScene(const engine::Context& context, engine::Scene scene,
+                                               const engine::GpuSceneOptions& upload,
                                                const engine::ProbeOptions& probes);
 
 // 3, after one line on stderr, when validation was asked for and saw

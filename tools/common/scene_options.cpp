@@ -88,6 +88,9 @@ std::string sceneOptionsUsage(const std::string& antiAliasingLines) {
                          by name or index (default: none, the file's materials)
 )" + antiAliasingLines + R"(  --samples N            the same as --aa msaaN (--samples 1: --aa none)
   --anisotropy N         anisotropic texture filtering, 1 to 16 (default 1)
+  --deformation WHERE    where skins and morph targets pose vertices: compute
+                         (default: once a frame, in a compute pass) or vertex
+                         (in every draw's vertex shader)
   --tonemap MODE         neutral (default), aces or none
   --exposure EV          exposure in stops (default 0)
 )") + debugViewUsage() + R"(  --no-normal-maps       ignore normal textures
@@ -154,7 +157,12 @@ bool SceneOptionParser::parse(const std::string& arg, const std::function<std::s
                                      : AntiAliasing::Msaa8;
         samplesGiven_ = true;
     }
-    else if (arg == "--anisotropy") o.anisotropy = float(parseInt(arg, value(), 1, 16));
+    else if (arg == "--anisotropy") o.upload.maxAnisotropy = float(parseInt(arg, value(), 1, 16));
+    else if (arg == "--deformation")
+        o.upload.deformation = parseChoice(
+            arg, value(),
+            std::map<std::string, engine::DeformationStage>{{"compute", engine::DeformationStage::ComputePass},
+                                                            {"vertex", engine::DeformationStage::VertexShader}});
     else if (arg == "--tonemap") o.settings.tonemap = parseChoice(arg, value(), choiceMap(tonemapNames(), true));
     else if (arg == "--exposure") {
         o.settings.exposure = parseFloat(arg, value());

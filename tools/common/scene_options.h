@@ -15,6 +15,7 @@
 #include "common/anti_aliasing.h"
 #include "reflect/scene/probe_sites.h"
 #include "reflect/scene/render_settings.h"
+#include "reflect/upload/gpu_scene.h"
 
 namespace cli {
 
@@ -38,7 +39,7 @@ struct SceneOptions {
     std::string variant;            // KHR_materials_variants: a name or an index; empty: none
     // Each tool sets its own default before parsing (render's is here).
     AntiAliasing antiAliasing = AntiAliasing::Msaa4;
-    float anisotropy = 1.0f;
+    engine::GpuSceneOptions upload;  // texture filtering, where skins and morphs are posed
     engine::RenderSettings settings;
     engine::ProbeOptions probes;
     bool validate = false;

@@ -28,6 +28,7 @@ struct SceneFigures {
     double cpuRecordMs = 0.0;   // Renderer::record on the CPU
     double frameMs = 0.0;       // submit to fence
     double gpuFrameMs = 0.0;    // all the renderer recorded
+    double gpuDeformMs = 0.0;   // FrameTimings::deformMs: the deformation pass
     double gpuProbesMs = 0.0;   // FrameTimings::probeMs
     double gpuMainMs = 0.0;     // FrameTimings::mainMs
     double gpuPostMs = 0.0;     // FrameTimings::postMs: the anti-aliasing post pass

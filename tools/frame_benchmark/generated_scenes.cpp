@@ -1,14 +1,22 @@
 #include "generated_scenes.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "reflect/base/error.h"
 #include "reflect/load/height_to_normal.h"
+#include "reflect/load/scene_loader.h"
+#include "walker.h"
 
 namespace {
 
@@ -243,5 +251,25 @@ engine::Scene mirrorSpheresScene() {
                         glm::translate(glm::mat4(1.0f), at));
         }
     addSun(scene, {-0.5f, -1.0f, -0.4f}, 3.0f);
+    return scene;
+}
+
+engine::Scene denseWalkerScene() {
+    // Through the loader, as a file: the skin, its joints and the animations
+    // are the loader's to build.
+    const gltf::GltfBuilder document = walker::buildWalkerScene(8);
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("reflect-frame-benchmark-" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path path = dir / "walker.glb";
+    {
+        const std::vector<uint8_t> glb = gltf::encodeGlb(document.glbJson(), document.bin.bytes());
+        std::ofstream out(path, std::ios::binary);
+        out.write(reinterpret_cast<const char*>(glb.data()), std::streamsize(glb.size()));
+        if (!out) throw engine::Error("cannot write " + path.string());
+    }
+    engine::Scene scene = engine::loadScene(path);
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
     return scene;
 }

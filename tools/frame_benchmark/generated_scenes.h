@@ -11,3 +11,7 @@ engine::Scene torusKnotScene();
 // Sixteen mirror spheres (metallic 1, roughness 0.05: each gets a probe) in
 // a 4 x 4 grid on a textured floor, under one directional light.
 engine::Scene mirrorSpheresScene();
+
+// The walker scene (scenes/walker) with its character eight times as finely
+// tessellated: 150,000 skinned triangles walking round a chrome ball.
+engine::Scene denseWalkerScene();

@@ -40,6 +40,11 @@ SceneChoice chooseScene(const std::string& name, const fs::path& assets) {
             if (!fs::exists(needed)) return {std::nullopt, "the shared asset " + needed.string() + " is absent"};
         return {BenchmarkScene{name, [model] { return cli::readScene(model); }, panorama}, {}};
     }
+    if (name == "walker") {
+        const fs::path path = cli::defaultScenePath().parent_path().parent_path() / "walker" / "walker.gltf";
+        return {BenchmarkScene{name, [path] { return cli::readScene(path); }, {}, true}, {}};
+    }
+    if (name == "walker150k") return {BenchmarkScene{name, denseWalkerScene, {}, true}, {}};
     if (name == "mesh100k") return {BenchmarkScene{name, torusKnotScene, {}}, {}};
     return {BenchmarkScene{name, mirrorSpheresScene, {}}, {}};
 }
@@ -62,7 +67,8 @@ int run(const BenchmarkOptions& options) {
                 "no post pass), on %s\n",
                 info.width, info.height, info.frames, info.antiAliasing.c_str(), info.samples, info.device.c_str());
 
-    RunSettings settings{options.width, options.height, options.frames, antiAliasing, options.images};
+    RunSettings settings{options.width, options.height, options.frames, antiAliasing, options.deformation,
+                         options.images};
     std::vector<SceneFigures> measured;
     SkippedScenes skipped;
     for (const std::string& name : options.scenes) {

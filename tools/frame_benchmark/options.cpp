@@ -38,7 +38,7 @@ std::vector<std::string> parseSceneList(const std::string& option, const std::st
 }  // namespace
 
 const std::vector<std::string>& sceneNames() {
-    static const std::vector<std::string> names = {"default", "helmet", "mesh100k", "probes16"};
+    static const std::vector<std::string> names = {"default", "helmet", "mesh100k", "probes16", "walker", "walker150k"};
     return names;
 }
 
@@ -59,6 +59,11 @@ BenchmarkOptions parseOptions(int argc, char** argv) {
             o.antiAliasing = found->second;
         }
         else if (arg == "--scenes") o.scenes = parseSceneList(arg, value());
+        else if (arg == "--deformation")
+            o.deformation = cli::parseChoice(
+                arg, value(),
+                std::map<std::string, engine::DeformationStage>{{"compute", engine::DeformationStage::ComputePass},
+                                                                {"vertex", engine::DeformationStage::VertexShader}});
         else if (arg == "--json") o.json = value();
         else if (arg == "--images") o.images = value();
         else if (arg == "--assets") o.assets = value();
@@ -78,8 +83,13 @@ frame, the frame from submission to fence, the time to the first frame and
 the memory, each beside a minimal reference drawn in the same run from the
 same draw lists (a constant colour; a naive shader with naive probe captures).
 
-  --scenes LIST          among default, helmet, mesh100k, probes16 (default: all;
-                         the helmet is skipped when the shared assets are absent)
+  --scenes LIST          among default, helmet, mesh100k, probes16, walker and
+                         walker150k (default: all; the helmet is skipped when
+                         the shared assets are absent). The walkers walk: the
+                         committed scene, and its character eight times as
+                         finely tessellated
+  --deformation WHERE    where skins are posed, as reflect-render's option:
+                         compute (default) or vertex
   --frames N             frames measured per scene (default 30)
   --width N, --height N  frame size in pixels (default 1280x720)
   --aa MODE              the renderer's anti-aliasing, as --aa of reflect-render

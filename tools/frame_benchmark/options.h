@@ -8,6 +8,7 @@
 
 #include "common/anti_aliasing.h"
 #include "common/cli_values.h"
+#include "reflect/upload/gpu_scene.h"
 
 struct BenchmarkOptions {
     uint32_t width = 1280;
@@ -15,6 +16,7 @@ struct BenchmarkOptions {
     uint32_t frames = 30;
     cli::AntiAliasing antiAliasing = cli::AntiAliasing::Fxaa;  // the viewer's default
     std::vector<std::string> scenes;  // in the order of sceneNames(), each once
+    engine::DeformationStage deformation = engine::DeformationStage::ComputePass;
     std::filesystem::path json;       // empty: no JSON
     std::filesystem::path images;     // empty: no images
     std::filesystem::path assets;     // the shared assets folder (the helmet and its panorama)

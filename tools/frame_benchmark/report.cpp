@@ -84,6 +84,7 @@ std::string sceneJson(const SceneFigures& f, const std::string& indent) {
                     {"cpu_record_ms", jsonNumber(f.cpuRecordMs)},
                     {"frame_ms", jsonNumber(f.frameMs)},
                     {"gpu_frame_ms", jsonNumber(f.gpuFrameMs)},
+                    {"gpu_deform_ms", jsonNumber(f.gpuDeformMs)},
                     {"gpu_probes_ms", jsonNumber(f.gpuProbesMs)},
                     {"gpu_main_ms", jsonNumber(f.gpuMainMs)},
                     {"gpu_post_ms", jsonNumber(f.gpuPostMs)},
@@ -105,6 +106,7 @@ void printScene(FILE* to, const SceneFigures& f) {
                  f.name.c_str(), f.triangles, f.probes, f.probeSize, f.firstFrameMs, f.loadMs, f.rendererMs, f.uploadMs,
                  f.warmMs, f.renderMs);
     std::fprintf(to, "  %-28s %10s %12s  %-17s %8s\n", "median", "ours ms", "reference ms", "reference", "ratio");
+    std::fprintf(to, "  %-28s %10.2f\n", "deformation pass (GPU)", f.gpuDeformMs);
     row(to, "probe captures (GPU)", f.gpuProbesMs, f.referenceCaptureMs, "naive captures", captureRatio(f));
     row(to, "main pass (GPU)", f.gpuMainMs, f.referenceNaiveMs, "naive shading", ratio(f.gpuMainMs, f.referenceNaiveMs));
     row(to, "", f.gpuMainMs, f.referenceConstantMs, "constant colour", ratio(f.gpuMainMs, f.referenceConstantMs));

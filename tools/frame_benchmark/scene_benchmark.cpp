@@ -15,6 +15,7 @@
 #include "reflect/passes/reference_pass.h"
 #include "reflect/passes/render_target.h"
 #include "reflect/passes/renderer.h"
+#include "reflect/scene/animate.h"
 #include "reflect/vulkan/fenced_commands.h"
 
 namespace {
@@ -50,7 +51,8 @@ size_t triangleCount(const engine::Scene& scene) {
 }
 
 struct Samples {
-    std::vector<double> cpuRecord, frame, gpuFrame, gpuProbes, gpuMain, gpuPost, gpuOther, readback, gpuReadback;
+    std::vector<double> cpuRecord, frame, gpuFrame, gpuDeform, gpuProbes, gpuMain, gpuPost, gpuOther;
+    std::vector<double> readback, gpuReadback;
     std::vector<double> referenceConstant, referenceCapture, referenceNaive, referenceFrame;
 };
 
@@ -79,7 +81,8 @@ SceneFigures benchmarkScene(const engine::Context& context, const BenchmarkScene
     figures.rendererMs = lap(mark);
 
     const engine::View view = cli::chooseView(cli::SceneOptions{}, scene, float(run.width) / float(run.height));
-    const std::unique_ptr<engine::LiveScene> live = cli::uploadScene(context, std::move(scene), 1.0f, engine::ProbeOptions{});
+    const std::unique_ptr<engine::LiveScene> live = cli::uploadScene(
+        context, std::move(scene), engine::GpuSceneOptions{.deformation = run.deformation}, engine::ProbeOptions{});
     figures.probes = live->probeCount();
     figures.probeSize = live->probeSize();
     figures.uploadMs = lap(mark);
@@ -107,6 +110,7 @@ SceneFigures benchmarkScene(const engine::Context& context, const BenchmarkScene
     Samples s;
     for (uint32_t frame = 0; frame < run.frames; ++frame) {
         const uint32_t slot = frame % engine::Renderer::kFramesInFlight;
+        if (source.animated) engine::animateScene(live->scene(), float(frame) / 30.0f);
         VkCommandBuffer cmd = commands.begin();
         const auto recording = Clock::now();
         stopwatch.reset(cmd);
@@ -118,6 +122,7 @@ SceneFigures benchmarkScene(const engine::Context& context, const BenchmarkScene
         const double gpuFrame = stopwatch.intervalsMs()[0];
         s.gpuFrame.push_back(gpuFrame);
         if (const std::optional<engine::FrameTimings> timings = renderer.timings(slot)) {
+            s.gpuDeform.push_back(timings->deformMs);
             s.gpuProbes.push_back(timings->probeMs);
             s.gpuMain.push_back(timings->mainMs);
             s.gpuPost.push_back(timings->postMs);
@@ -157,6 +162,7 @@ SceneFigures benchmarkScene(const engine::Context& context, const BenchmarkScene
     figures.cpuRecordMs = median(s.cpuRecord);
     figures.frameMs = median(s.frame);
     figures.gpuFrameMs = median(s.gpuFrame);
+    figures.gpuDeformMs = median(s.gpuDeform);
     figures.gpuProbesMs = median(s.gpuProbes);
     figures.gpuMainMs = median(s.gpuMain);
     figures.gpuPostMs = median(s.gpuPost);

@@ -12,6 +12,7 @@
 #include "common/anti_aliasing.h"
 #include "figures.h"
 #include "reflect/scene/scene.h"
+#include "reflect/upload/gpu_scene.h"
 
 namespace engine {
 class Context;
@@ -21,12 +22,15 @@ struct BenchmarkScene {
     std::string name;
     std::function<engine::Scene()> load;
     std::filesystem::path panorama;  // empty: the sky gradient
+    // Animated: frame n poses the scene's animations at n / 30 s.
+    bool animated = false;
 };
 
 struct RunSettings {
     uint32_t width = 0, height = 0;
     uint32_t frames = 0;
     cli::AntiAliasingSetup antiAliasing;
+    engine::DeformationStage deformation = engine::DeformationStage::ComputePass;
     std::filesystem::path images;  // empty: none written
 };
 

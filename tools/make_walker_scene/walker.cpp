@@ -39,9 +39,9 @@ glm::vec3 bindPosition(int joint) {
 struct Mesh {
     std::vector<float> positions, normals, tangents, colors, weights;
     std::vector<uint8_t> joints;
-    std::vector<uint16_t> indices;
+    std::vector<uint32_t> indices;
 
-    uint16_t vertexCount() const { return uint16_t(positions.size() / 3); }
+    uint32_t vertexCount() const { return uint32_t(positions.size() / 3); }
     void add(glm::vec3 p, glm::vec3 n, glm::vec3 t, glm::vec4 color, int joint0, int joint1, float weight1) {
         positions.insert(positions.end(), {p.x, p.y, p.z});
         normals.insert(normals.end(), {n.x, n.y, n.z});
@@ -54,14 +54,14 @@ struct Mesh {
 
 // A closed tube of `radius` along a bone from its joint to `end`; the rings
 // near the joint blend into the parent bone so that the skin bends smoothly.
-void addLimb(Mesh& mesh, int joint, glm::vec3 end, float radius, glm::vec4 color) {
-    constexpr int kSegments = 14, kRings = 8;
+void addLimb(Mesh& mesh, int joint, glm::vec3 end, float radius, glm::vec4 color, int detail) {
+    const int kSegments = 14 * detail, kRings = 8 * detail;
     const glm::vec3 start = bindPosition(joint);
     const glm::vec3 axis = glm::normalize(end - start);
     const glm::vec3 side = glm::normalize(glm::cross(std::abs(axis.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0), axis));
     const glm::vec3 front = glm::cross(axis, side);
     const int parent = kJoints[joint].parent;
-    const uint16_t first = mesh.vertexCount();
+    const uint32_t first = mesh.vertexCount();
     for (int r = 0; r <= kRings; ++r) {
         const float t = float(r) / kRings;
         // At the joint half the parent's, a quarter a ring later, none after.
@@ -76,22 +76,21 @@ void addLimb(Mesh& mesh, int joint, glm::vec3 end, float radius, glm::vec4 color
     }
     for (int r = 0; r < kRings; ++r)
         for (int s = 0; s < kSegments; ++s) {
-            const auto a = uint16_t(first + r * (kSegments + 1) + s), b = uint16_t(a + 1),
-                       c = uint16_t(a + kSegments + 1), d = uint16_t(c + 1);
+            const uint32_t a = first + r * (kSegments + 1) + s, b = a + 1, c = a + kSegments + 1, d = c + 1;
             mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
         }
     // Flat caps at both ends.
     for (int end_ = 0; end_ < 2; ++end_) {
         const glm::vec3 centre = end_ == 0 ? start : end;
         const glm::vec3 n = end_ == 0 ? -axis : axis;
-        const uint16_t hub = mesh.vertexCount();
+        const uint32_t hub = mesh.vertexCount();
         mesh.add(centre, n, side, color, joint, 0, 0.0f);
         for (int s = 0; s <= kSegments; ++s) {
             const float a = 2.0f * kPi * float(s) / kSegments;
             mesh.add(centre + radius * (std::cos(a) * side + std::sin(a) * front), n, side, color, joint, 0, 0.0f);
         }
         for (int s = 0; s < kSegments; ++s) {
-            const auto a = uint16_t(hub + 1 + s), b = uint16_t(a + 1);
+            const uint32_t a = hub + 1 + s, b = a + 1;
             if (end_ == 0) mesh.indices.insert(mesh.indices.end(), {hub, a, b});
             else mesh.indices.insert(mesh.indices.end(), {hub, b, a});
         }
@@ -99,9 +98,9 @@ void addLimb(Mesh& mesh, int joint, glm::vec3 end, float radius, glm::vec4 color
 }
 
 // A UV sphere moved by one joint.
-void addBall(Mesh& mesh, int joint, glm::vec3 centre, float radius, glm::vec4 color) {
-    constexpr int kSegments = 16, kRings = 10;
-    const uint16_t first = mesh.vertexCount();
+void addBall(Mesh& mesh, int joint, glm::vec3 centre, float radius, glm::vec4 color, int detail) {
+    const int kSegments = 16 * detail, kRings = 10 * detail;
+    const uint32_t first = mesh.vertexCount();
     for (int r = 0; r <= kRings; ++r) {
         const float polar = kPi * float(r) / kRings;
         for (int s = 0; s <= kSegments; ++s) {
@@ -112,23 +111,29 @@ void addBall(Mesh& mesh, int joint, glm::vec3 centre, float radius, glm::vec4 co
     }
     for (int r = 0; r < kRings; ++r)
         for (int s = 0; s < kSegments; ++s) {
-            const auto a = uint16_t(first + r * (kSegments + 1) + s), b = uint16_t(a + 1),
-                       c = uint16_t(a + kSegments + 1), d = uint16_t(c + 1);
+            const uint32_t a = first + r * (kSegments + 1) + s, b = a + 1, c = a + kSegments + 1, d = c + 1;
             mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
         }
 }
 
-Mesh characterMesh() {
+// 16-bit indices where they fit (the committed scene's), else 32-bit.
+int addIndices(gltf::GltfBuilder& g, const Mesh& mesh) {
+    if (mesh.vertexCount() > 65536) return g.addAccessor(mesh.indices, "SCALAR", gltf::kUnsignedInt);
+    const std::vector<uint16_t> shortIndices(mesh.indices.begin(), mesh.indices.end());
+    return g.addAccessor(shortIndices, "SCALAR", gltf::kUnsignedShort);
+}
+
+Mesh characterMesh(int detail) {
     const glm::vec4 shirt(0.15f, 0.35f, 0.8f, 1.0f), trousers(0.2f, 0.2f, 0.25f, 1.0f), skin(0.9f, 0.7f, 0.55f, 1.0f);
     Mesh mesh;
-    addLimb(mesh, 1, bindPosition(2) - glm::vec3(0, 0.03f, 0), 0.16f, shirt);  // torso
-    addBall(mesh, 2, bindPosition(2) + glm::vec3(0, 0.15f, 0), 0.13f, skin);
+    addLimb(mesh, 1, bindPosition(2) - glm::vec3(0, 0.03f, 0), 0.16f, shirt, detail);  // torso
+    addBall(mesh, 2, bindPosition(2) + glm::vec3(0, 0.15f, 0), 0.13f, skin, detail);
     for (int side = 0; side < 2; ++side) {
         const int upperLeg = 3 + 2 * side, upperArm = 7 + 2 * side;
-        addLimb(mesh, upperLeg, bindPosition(upperLeg + 1), 0.075f, trousers);
-        addLimb(mesh, upperLeg + 1, bindPosition(upperLeg + 1) - glm::vec3(0, 0.45f, 0), 0.06f, trousers);
-        addLimb(mesh, upperArm, bindPosition(upperArm + 1), 0.05f, shirt);
-        addLimb(mesh, upperArm + 1, bindPosition(upperArm + 1) + glm::vec3(0, -0.28f, 0.0f), 0.042f, skin);
+        addLimb(mesh, upperLeg, bindPosition(upperLeg + 1), 0.075f, trousers, detail);
+        addLimb(mesh, upperLeg + 1, bindPosition(upperLeg + 1) - glm::vec3(0, 0.45f, 0), 0.06f, trousers, detail);
+        addLimb(mesh, upperArm, bindPosition(upperArm + 1), 0.05f, shirt, detail);
+        addLimb(mesh, upperArm + 1, bindPosition(upperArm + 1) + glm::vec3(0, -0.28f, 0.0f), 0.042f, skin, detail);
     }
     return mesh;
 }
@@ -186,12 +191,12 @@ float elbow(float) { return -18.0f; }
 
 }  // namespace
 
-gltf::GltfBuilder buildWalkerScene() {
+gltf::GltfBuilder buildWalkerScene(int detail) {
     gltf::GltfBuilder g;
     g.asset = R"({"version":"2.0","generator":"reflect make_walker_scene"})";
 
     // Mesh 0: the character, one skinned primitive coloured per part.
-    const Mesh body = characterMesh();
+    const Mesh body = characterMesh(detail);
     glm::vec3 lo(1e9f), hi(-1e9f);
     for (size_t i = 0; i < body.positions.size(); i += 3) {
         const glm::vec3 p(body.positions[i], body.positions[i + 1], body.positions[i + 2]);
@@ -207,7 +212,7 @@ gltf::GltfBuilder buildWalkerScene() {
         std::to_string(g.addAccessor(body.colors, "VEC4", gltf::kFloat)) + R"(,"JOINTS_0":)" +
         std::to_string(g.addAccessor(body.joints, "VEC4", gltf::kUnsignedByte)) + R"(,"WEIGHTS_0":)" +
         std::to_string(g.addAccessor(body.weights, "VEC4", gltf::kFloat));
-    g.addMesh(attributes, R"("indices":)" + std::to_string(g.addAccessor(body.indices, "SCALAR", gltf::kUnsignedShort)) +
+    g.addMesh(attributes, R"("indices":)" + std::to_string(addIndices(g, body)) +
                               R"(,"material":0)");
     g.meshes.back().insert(1, R"("name":"walker",)");
     // Mesh 1: the floor; mesh 2: the ball.
@@ -218,13 +223,12 @@ gltf::GltfBuilder buildWalkerScene() {
     g.addMesh(R"("POSITION":)" + std::to_string(floorPositions) + R"(,"NORMAL":)" + std::to_string(floorNormals),
               R"("indices":)" + std::to_string(floorIndices) + R"(,"material":1)");
     Mesh ball;
-    addBall(ball, 0, glm::vec3(0.0f), 0.6f, glm::vec4(1.0f));
+    addBall(ball, 0, glm::vec3(0.0f), 0.6f, glm::vec4(1.0f), 1);
     g.addMesh(R"("POSITION":)" +
                   std::to_string(g.addAccessor(ball.positions, "VEC3", gltf::kFloat, false,
                                                R"("min":[-0.6,-0.6,-0.6],"max":[0.6,0.6,0.6])")) +
                   R"(,"NORMAL":)" + std::to_string(g.addAccessor(ball.normals, "VEC3", gltf::kFloat)),
-              R"("indices":)" + std::to_string(g.addAccessor(ball.indices, "SCALAR", gltf::kUnsignedShort)) +
-                  R"(,"material":2)");
+              R"("indices":)" + std::to_string(addIndices(g, ball)) + R"(,"material":2)");
     g.materials = {
         R"({"name":"clothes and skin","pbrMetallicRoughness":{"metallicFactor":0,"roughnessFactor":0.6}})",
         R"({"name":"floor","pbrMetallicRoughness":{"baseColorFactor":[0.45,0.45,0.42,1],"metallicFactor":0,"roughnessFactor":0.85}})",

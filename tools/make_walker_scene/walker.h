@@ -8,7 +8,8 @@
 
 namespace walker {
 
-// The whole document, its binary buffer in builder.bin.
-gltf::GltfBuilder buildWalkerScene();
+// The whole document, its binary buffer in builder.bin. `detail` multiplies
+// the character's segments and rings (the committed scene's is 1).
+gltf::GltfBuilder buildWalkerScene(int detail = 1);
 
 }  // namespace walker

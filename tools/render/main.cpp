@@ -125,7 +125,7 @@ int run(const RenderOptions& options) {
     const engine::Context& context = *device.context;
     const double waitMs = millisecondsSince(t);
     const std::unique_ptr<engine::LiveScene> liveScene =
-        cli::uploadScene(context, std::move(scene), options.scene.anisotropy, options.scene.probes);
+        cli::uploadScene(context, std::move(scene), options.scene.upload, options.scene.probes);
     const double uploadMs = millisecondsSince(t);
     device.renderer->warmUp(*liveScene, options.scene.settings, {device.post, options.scene.width, options.scene.height,
                                          device.target->supersampling()});

@@ -22,8 +22,9 @@ engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLi
 }
 
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
-                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes,
-                        const engine::RenderSettings& settings, glm::uvec2 size, bool upscale) {
+                        const std::filesystem::path& path, const engine::GpuSceneOptions& upload,
+                        const engine::ProbeOptions& probes, const engine::RenderSettings& settings, glm::uvec2 size,
+                        bool upscale) {
     LoadedScene loaded;
     loaded.path = path;
     for (const engine::MeshInstance& instance : scene.meshInstances)
@@ -31,7 +32,7 @@ LoadedScene uploadScene(const engine::Context& context, engine::Renderer& render
             loaded.triangles += primitive.indexCount / 3;
     loaded.animated = !scene.animations.empty();
     if (loaded.animated) loaded.restNodes = scene.nodes;
-    loaded.live = cli::uploadScene(context, std::move(scene), anisotropy, probes);
+    loaded.live = cli::uploadScene(context, std::move(scene), upload, probes);
     renderer.warmUp(*loaded.live, settings,
                     {engine::PostFilter::Fxaa, std::max(size.x, 1u), std::max(size.y, 1u), 1, upscale});
     return loaded;

@@ -44,7 +44,8 @@ engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLi
 // Warms FXAA for targets of `size` too, whether it is on or not: X turns it
 // on at any time; and, where `upscale`, dynamic resolution's upscale.
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
-                        const std::filesystem::path& path, float anisotropy, const engine::ProbeOptions& probes,
-                        const engine::RenderSettings& settings, glm::uvec2 size, bool upscale);
+                        const std::filesystem::path& path, const engine::GpuSceneOptions& upload,
+                        const engine::ProbeOptions& probes, const engine::RenderSettings& settings, glm::uvec2 size,
+                        bool upscale);
 
 }  // namespace viewer

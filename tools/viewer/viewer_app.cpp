@@ -194,7 +194,7 @@ Viewer::Viewer(const ViewerOptions& options)
     if (!options.scene.environment.empty()) renderer_->setPanorama(engine::readRadianceImage(options.scene.environment));
     presenter_ = std::make_unique<Presenter>(*context_, window_, options.presentMode, samples_, postFilter());
     overlay_ = std::make_unique<Overlay>(*context_, window_, presenter_->overlayRenderPass(), Presenter::kFramesInFlight);
-    scene_ = uploadScene(*context_, *renderer_, std::move(initialScene_), scenePath_, options.scene.anisotropy,
+    scene_ = uploadScene(*context_, *renderer_, std::move(initialScene_), scenePath_, options.scene.upload,
                          options.scene.probes, settings_, window_.framebufferSize(), resolution_.enabled());
     scene_.animation = initialAnimation_;
     const glm::uvec2 size = window_.framebufferSize();
@@ -249,7 +249,7 @@ void Viewer::open(const fs::path& path, float aspect) {
     }
     presenter_->waitIdle();  // frames in flight still draw the old scene
     try {
-        LoadedScene next = uploadScene(*context_, *renderer_, std::move(scene), path, options_.scene.anisotropy,
+        LoadedScene next = uploadScene(*context_, *renderer_, std::move(scene), path, options_.scene.upload,
                                        probesForDroppedScene(options_.scene.probes), settings_,
                                        window_.framebufferSize(), resolution_.enabled());
         scene_ = std::move(next);

@@ -34,8 +34,9 @@ void beginAttachments(VkCommandBuffer cmd, const RenderTarget& target, const Gpu
 MainPass::MainPass(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkSampleCountFlagBits samples)
     : device_(device), layout_(layout), colorFormat_(colorFormat), samples_(samples) {}
 
-const PassPipelines& MainPass::pipelines(const RenderSettings& settings, const Scene& scene) {
-    const ShadingVariant variant{int32_t(settings.debugView), int32_t(settings.tonemap), materialLayers(scene)};
+const PassPipelines& MainPass::pipelines(const RenderSettings& settings, const LiveScene& scene) {
+    const ShadingVariant variant{int32_t(settings.debugView), int32_t(settings.tonemap), materialLayers(scene.scene()),
+                                 scene.gpu().deformsInVertexShader()};
     auto found = pipelines_.find(variant);
     if (found == pipelines_.end())
         found = pipelines_.emplace(variant, createPassPipelines(device_, layout_, colorFormat_, samples_, variant)).first;
@@ -55,7 +56,7 @@ void MainPass::record(VkCommandBuffer cmd, const FrameInputs& frame, const Rende
     beginAttachments(cmd, target, result);
     const bool msaa = target.samples() != VK_SAMPLE_COUNT_1_BIT;
     ScenePass pass{};
-    pass.pipelines = &pipelines(*frame.settings, scene.scene());
+    pass.pipelines = &pipelines(*frame.settings, scene);
     pass.color = msaa ? target.multisampled().view() : result.view();
     pass.resolve = msaa ? result.view() : VK_NULL_HANDLE;
     pass.depth = target.depth().view();

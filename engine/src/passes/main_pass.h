@@ -26,7 +26,7 @@ public:
                 bool probeReflections, const DrawPolicy& policy);
 
 private:
-    const PassPipelines& pipelines(const RenderSettings& settings, const Scene& scene);
+    const PassPipelines& pipelines(const RenderSettings& settings, const LiveScene& scene);
 
     VkDevice device_;
     VkPipelineLayout layout_;

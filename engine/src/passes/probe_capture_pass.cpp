@@ -80,12 +80,13 @@ void recordFaces(const PassPipelines& pipelines, VkCommandBuffer cmd, const Fram
 ProbeCapturePass::ProbeCapturePass(VkDevice device, VkPipelineLayout layout) : device_(device), layout_(layout) {}
 
 const PassPipelines& ProbeCapturePass::pipelines(const LiveScene& scene) const {
-    const int32_t layers = materialLayers(scene.scene());
-    auto found = pipelines_.find(layers);
+    const ShadingVariant variant{gpu::kDebugNone, gpu::kTonemapCapture, materialLayers(scene.scene()),
+                                 scene.gpu().deformsInVertexShader()};
+    auto found = pipelines_.find(variant);
     if (found == pipelines_.end())
         found = pipelines_
-                    .emplace(layers, createPassPipelines(device_, layout_, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT,
-                                                         ShadingVariant{gpu::kDebugNone, gpu::kTonemapCapture, layers}))
+                    .emplace(variant,
+                             createPassPipelines(device_, layout_, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT, variant))
                     .first;
     return found->second;
 }

@@ -41,7 +41,7 @@ private:
 
     VkDevice device_;
     VkPipelineLayout layout_;
-    mutable std::map<int32_t, PassPipelines> pipelines_;
+    mutable std::map<ShadingVariant, PassPipelines> pipelines_;
 };
 
 }  // namespace engine

@@ -35,10 +35,11 @@ Renderer::Renderer(const Context& context, VkSampleCountFlagBits samples)
       samples_(samples),
       frameLayout_(createFrameSetLayout(context.device())),
       materialLayout_(createMaterialSetLayout(context.device())),
-      environmentLayout_(createEnvironmentSetLayout(context.device())) {
-    static_assert(gpu::kFrameSet == 0 && gpu::kMaterialSet == 1 && gpu::kEnvironmentSet == 2);
-    const std::array<VkDescriptorSetLayout, 3> setLayouts = {frameLayout_.get(), materialLayout_.get(),
-                                                             environmentLayout_.get()};
+      environmentLayout_(createEnvironmentSetLayout(context.device())),
+      deformLayout_(createDeformDrawSetLayout(context.device())) {
+    static_assert(gpu::kFrameSet == 0 && gpu::kMaterialSet == 1 && gpu::kEnvironmentSet == 2 && gpu::kDeformSet == 3);
+    const std::array<VkDescriptorSetLayout, 4> setLayouts = {frameLayout_.get(), materialLayout_.get(),
+                                                             environmentLayout_.get(), deformLayout_.get()};
     const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                    sizeof(gpu::DrawConstants)};
     pipelineLayout_ = createPipelineLayout(context.device(), setLayouts, {&push, 1});

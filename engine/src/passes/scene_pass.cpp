@@ -2,6 +2,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "passes/deform_pass.h"
 #include "passes/pass_uniforms.h"
 #include "reflect/passes/live_scene.h"
 #include "reflect/passes/render_target.h"
@@ -32,10 +33,24 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
     VkBuffer vertexBuffer = gpuScene.vertexBuffer();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
     vkCmdBindIndexBuffer(cmd, gpuScene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+    const DeformPass* deform = gpuScene.deformsInVertexShader() ? live.deformPass() : nullptr;
+    if (deform) {
+        const VkDescriptorSet set = deform->drawSet();
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, frame.layout, gpu::kDeformSet, 1, &set, 0,
+                                nullptr);
+    }
 
     int boundMaterial = -2;
-    auto drawAll = [&](const std::vector<DrawItem>& items) {
+    VkPipeline boundPipeline = VK_NULL_HANDLE;
+    // Draws `items` with `rigid`, or `deformed` those that deform as they draw.
+    auto drawAll = [&](const std::vector<DrawItem>& items, const Pipeline& rigid, const Pipeline& deformed) {
         for (const DrawItem& item : items) {
+            const int deformedIndex = deform ? gpuScene.deformedIndex(item.instance, item.primitive) : -1;
+            const VkPipeline pipeline = deformedIndex >= 0 ? deformed.get() : rigid.get();
+            if (pipeline != boundPipeline) {
+                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+                boundPipeline = pipeline;
+            }
             const int materialIndex = item.primitive->material;
             const Material& material = materialIndex >= 0 ? scene.materials[materialIndex] : scene.defaultMaterial;
             if (materialIndex != boundMaterial) {
@@ -67,14 +82,15 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
             const bool clockwise = (determinant < 0.0f) != pass.mirrored;
             vkCmdSetFrontFace(cmd, clockwise ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
             vkCmdPushConstants(cmd, frame.layout, kPushStages, 0, sizeof(constants), &constants);
+            // A deforming draw's first instance selects its primitive's DeformConstants.
             vkCmdDrawIndexed(cmd, item.primitive->indexCount, 1, item.primitive->firstIndex,
-                             gpuScene.vertexOffset(item.instance, item.primitive), 0);
+                             gpuScene.vertexOffset(item.instance, item.primitive),
+                             deformedIndex >= 0 ? deform->drawInstance(frame.slot, deformedIndex) : 0);
         }
     };
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->mesh.opaque.get());
-    drawAll(draws.opaque);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->mesh.mask.get());
-    drawAll(draws.mask);
+    const PassPipelines& pipelines = *pass.pipelines;
+    drawAll(draws.opaque, pipelines.mesh.opaque, pipelines.deformedMesh.opaque);
+    drawAll(draws.mask, pipelines.mesh.mask, pipelines.deformedMesh.mask);
 
     // The background only shades the pixels no surface covered.
     if (boundEnvironment != frame.staticEnvironment) bindEnvironment(cmd, frame.layout, frame.staticEnvironment);
@@ -83,13 +99,13 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
     constants = {};
     constants.environmentScale = frame.environment.scale;
     vkCmdPushConstants(cmd, frame.layout, kPushStages, 0, sizeof(constants), &constants);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->background.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.background.get());
+    boundPipeline = pipelines.background.get();
     vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
     vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
     vkCmdDraw(cmd, 3, 1, 0, 0);
 
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines->mesh.blend.get());
-    drawAll(draws.blend);
+    drawAll(draws.blend, pipelines.mesh.blend, pipelines.deformedMesh.blend);
 }
 
 }  // namespace
@@ -109,8 +125,12 @@ PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFo
     background.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
     background.depthWrite = false;
     background.fragmentConstants = specializationConstants(variant, gpu::kAlphaOpaque);
-    return {createMeshPipelines(device, layout, colorFormat, kDepthFormat, samples, variant),
-            createGraphicsPipeline(device, background)};
+    PassPipelines pipelines;
+    pipelines.mesh = createMeshPipelines(device, layout, colorFormat, kDepthFormat, samples, variant, false);
+    if (variant.deformingVertices)
+        pipelines.deformedMesh = createMeshPipelines(device, layout, colorFormat, kDepthFormat, samples, variant, true);
+    pipelines.background = createGraphicsPipeline(device, background);
+    return pipelines;
 }
 
 void beginDepthTestedRendering(VkCommandBuffer cmd, const VkRenderingAttachmentInfo& color, VkImageView depthView,

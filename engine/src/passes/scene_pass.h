@@ -21,6 +21,7 @@ class LiveScene;
 
 struct PassPipelines {
     MeshPipelines mesh;
+    MeshPipelines deformedMesh;  // where the variant deforms vertices: for deformed instances
     Pipeline background;
 };
 PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,

@@ -80,7 +80,8 @@ void stageLevel(StagingRing& staging, const uint8_t* texels, const MipLevel& lev
 
 }  // namespace
 
-GpuScene::GpuScene(const Context& context, Scene scene, const GpuSceneOptions& options) : scene_(std::move(scene)) {
+GpuScene::GpuScene(const Context& context, Scene scene, const GpuSceneOptions& options)
+    : scene_(std::move(scene)), deformation_(options.deformation) {
     // Which decoded images are needed, and in which colour space.
     auto want = [&](const TextureRef& ref, bool srgb) {
         if (!ref.present()) return;
@@ -105,33 +106,44 @@ GpuScene::~GpuScene() = default;
 GpuScene::GpuScene(GpuScene&&) noexcept = default;
 
 void GpuScene::placePosedVertices(const Context& context) {
-    posedOffsets_.resize(scene_.meshInstances.size());
+    firstDeformed_.assign(scene_.meshInstances.size(), -1);
     // The deformation shader addresses the whole vertex buffer, the scene's
     // vertices and the posed ones, as one storage buffer of floats.
     const size_t limit = std::min<size_t>({size_t(INT32_MAX), (size_t{1} << 32) / sizeof(Vertex),
                                            context.properties().limits.maxStorageBufferRange / sizeof(Vertex)});
+    const bool copies = deformation_ == DeformationStage::ComputePass;
     size_t next = scene_.vertices.size();
     for (size_t i = 0; i < scene_.meshInstances.size(); ++i) {
         const MeshInstance& instance = scene_.meshInstances[i];
         if (!instance.deformed()) continue;
+        firstDeformed_[i] = int(deformed_.size());
         const Mesh& mesh = scene_.meshes[size_t(instance.mesh)];
         for (size_t p = 0; p < mesh.primitives.size(); ++p) {
             const Primitive& primitive = mesh.primitives[p];
+            if (!copies) {
+                deformed_.push_back({uint32_t(i), uint32_t(p), primitive.firstVertex});
+                continue;
+            }
             if (next + primitive.vertexCount > limit)
                 throw Error("the scene's vertices and its skinned and morphed instances' posed copies of theirs are "
                             "more than the " + std::to_string(limit) + " vertices this device can deform");
             deformed_.push_back({uint32_t(i), uint32_t(p), uint32_t(next)});
-            posedOffsets_[i].push_back(int32_t(next) - int32_t(primitive.firstVertex));
             next += primitive.vertexCount;
         }
     }
     posedVertices_ = uint32_t(next - scene_.vertices.size());
 }
 
+int GpuScene::deformedIndex(uint32_t instance, const Primitive* primitive) const {
+    const int first = firstDeformed_[instance];
+    if (first < 0) return -1;
+    return first + int(primitive - scene_.meshes[size_t(scene_.meshInstances[instance].mesh)].primitives.data());
+}
+
 int32_t GpuScene::vertexOffset(uint32_t instance, const Primitive* primitive) const {
-    const std::vector<int32_t>& offsets = posedOffsets_[instance];
-    if (offsets.empty()) return 0;
-    return offsets[size_t(primitive - scene_.meshes[size_t(scene_.meshInstances[instance].mesh)].primitives.data())];
+    const int index = deformedIndex(instance, primitive);
+    if (index < 0) return 0;
+    return int32_t(deformed_[size_t(index)].posedFirstVertex) - int32_t(primitive->firstVertex);
 }
 
 int GpuScene::gpuImageFor(int image, bool srgb) const {

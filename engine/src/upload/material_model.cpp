@@ -7,6 +7,7 @@
 #include "reflect/vulkan/pipeline.h"
 
 #include "spirv/mesh_frag.h"
+#include "spirv/mesh_deformed_vert.h"
 #include "spirv/mesh_vert.h"
 
 namespace engine {
@@ -88,8 +89,9 @@ std::vector<int32_t> specializationConstants(const ShadingVariant& variant, int3
 }
 
 MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
-                                  VkSampleCountFlagBits samples, const ShadingVariant& variant) {
-    ShaderModule vertexShader = createShaderModule(device, shaderCode(spirv_mesh_vert));
+                                  VkSampleCountFlagBits samples, const ShadingVariant& variant, bool deforming) {
+    ShaderModule vertexShader =
+        createShaderModule(device, deforming ? shaderCode(spirv_mesh_deformed_vert) : shaderCode(spirv_mesh_vert));
     ShaderModule fragmentShader = createShaderModule(device, shaderCode(spirv_mesh_frag));
     GraphicsPipelineDesc mesh;
     mesh.layout = layout;

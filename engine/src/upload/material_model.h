@@ -27,6 +27,7 @@ struct ShadingVariant {
     int32_t debugView = gpu::kDebugNone;
     int32_t tonemap = gpu::kTonemapNeutral;
     int32_t layers = 0;  // gpu::kLayer* bits (materialLayers)
+    bool deformingVertices = false;  // whether the scene deforms in the vertex shader
     auto operator<=>(const ShadingVariant&) const = default;
 };
 
@@ -38,8 +39,9 @@ struct MeshPipelines {
     Pipeline mask;
     Pipeline blend;
 };
+// `deforming`: with the vertex shader that deforms (mesh_deformed.vert).
 MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
-                                  VkSampleCountFlagBits samples, const ShadingVariant& variant);
+                                  VkSampleCountFlagBits samples, const ShadingVariant& variant, bool deforming);
 
 // The gpu::kLayer* features the scene's materials use.
 int32_t materialLayers(const Scene& scene);

@@ -63,6 +63,7 @@ public:
     const PassUniforms& uniforms() const { return *uniforms_; }
     // nullptr when nothing in the scene deforms.
     DeformPass* deformPass() { return deform_.get(); }
+    const DeformPass* deformPass() const { return deform_.get(); }
 
     // Level 0 of a probe's last capture; waits for the device to be idle.
     CubeFaces readProbe(uint32_t probe) const;

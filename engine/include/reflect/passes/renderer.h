@@ -101,6 +101,7 @@ private:
     DescriptorSetLayout frameLayout_;
     DescriptorSetLayout materialLayout_;
     DescriptorSetLayout environmentLayout_;
+    DescriptorSetLayout deformLayout_;  // of set kDeformSet, bound by draws that deform in the vertex shader
     PipelineLayout pipelineLayout_;
     std::unique_ptr<MainPass> mainPass_;
     std::unique_ptr<ProbeCapturePass> probePass_;  // made for the first scene with probes

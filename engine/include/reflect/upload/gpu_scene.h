@@ -5,10 +5,11 @@
 // the decoded pixels of its images and its deformation inputs are released
 // once uploaded (their sizes stay).
 //
-// Skinned and morphed mesh instances are drawn from posed copies of their
-// vertices, which the deformation pass writes each frame into the vertex
-// buffer after the scene's own vertices, from the skin influences and morph
-// deltas uploaded here.
+// Skinned and morphed mesh instances are posed from the skin influences and
+// morph deltas uploaded here, in one of two places (DeformationStage): by
+// default the deformation pass writes posed copies of their vertices each
+// frame into the vertex buffer after the scene's own vertices, and every
+// pass draws those; or the vertex shader of each draw poses what it draws.
 
 #include <memory>
 #include <vector>
@@ -23,8 +24,15 @@ namespace engine {
 class Context;
 class MaterialSets;
 
+// Where skinned and morphed vertices are posed. On lavapipe, with probes, a
+// compute pass that poses each vertex once per frame costs less than
+// posing it again in each of a frame's passes (reflect-frame-benchmark
+// --deformation measures both).
+enum class DeformationStage { ComputePass, VertexShader };
+
 struct GpuSceneOptions {
     float maxAnisotropy = 1.0f;  // 1: trilinear only
+    DeformationStage deformation = DeformationStage::ComputePass;
     // Uploads go through two staging buffers of this size (at least one row
     // of the widest texture) that take turns, whatever the scene's size.
     VkDeviceSize stagingSlotBytes = VkDeviceSize(8) << 20;
@@ -39,13 +47,20 @@ public:
     VkBuffer vertexBuffer() const { return vertices_.handle(); }
     VkBuffer indexBuffer() const { return indices_.handle(); }
 
-    // A primitive of a deformed instance and where its posed vertices go.
+    // A primitive of a deformed instance and where its posed vertices go
+    // (its own vertices when the vertex shader deforms).
     struct DeformedPrimitive {
         uint32_t instance;   // into Scene::meshInstances
         uint32_t primitive;  // into that instance's mesh's primitives
         uint32_t posedFirstVertex;
     };
     const std::vector<DeformedPrimitive>& deformedPrimitives() const { return deformed_; }
+    // The index among deformedPrimitives() of `primitive` (of the instance's
+    // mesh); -1 for a rigid instance.
+    int deformedIndex(uint32_t instance, const Primitive* primitive) const;
+    DeformationStage deformation() const { return deformation_; }
+    // Whether some draw poses its vertices in the vertex shader.
+    bool deformsInVertexShader() const { return deformation_ == DeformationStage::VertexShader && !deformed_.empty(); }
     VkBuffer influenceBuffer() const { return influences_.handle(); }
     VkBuffer morphDeltaBuffer() const { return morphDeltas_.handle(); }
     // The vertexOffset of a draw of `primitive` (of the instance's mesh): 0,
@@ -79,9 +94,10 @@ private:
     Buffer indices_;
     Buffer influences_;
     Buffer morphDeltas_;
+    DeformationStage deformation_;
     uint32_t posedVertices_ = 0;
     std::vector<DeformedPrimitive> deformed_;
-    std::vector<std::vector<int32_t>> posedOffsets_;  // per instance, per primitive; empty: rigid
+    std::vector<int> firstDeformed_;  // per instance: its first primitive's index in deformed_, or -1
     std::vector<ImageKey> imageKeys_;   // what each of images_ holds
     std::vector<GpuImage> images_;          // then white, for absent textures: linear, then sRGB
     std::vector<GpuSampler> samplers_;      // scene samplers, then the glTF default sampler
