@@ -55,7 +55,7 @@ TEST(FrameBenchmarkCli, TheWalkerWalksWithEitherDeformationAndValidationSilent) 
                                                        "--deformation ") + stage);
         EXPECT_EQ(result.exitCode, 0) << stage << ": " << result.err;
         EXPECT_TRUE(result.err.empty()) << stage << ": " << result.err;
-        EXPECT_NE(result.out.find("deformation pass (GPU)"), std::string::npos) << result.out;
+        EXPECT_NE(result.out.find("\nwalker: 2910 triangles, 1 probe(s)"), std::string::npos) << result.out;
     }
 }
 

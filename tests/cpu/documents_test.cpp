@@ -172,7 +172,8 @@ TEST(DocumentErrors, DataUriOfTheWrongLengthGivesAShortMessage) {
     g.bin.append(std::vector<uint8_t>(100000, 7));
     std::string json = g.json();
     const std::string length = R"("byteLength":)" + std::to_string(g.bin.bytes().size());
-    json.replace(json.find(length), length.size(), R"("byteLength":40)");
+    // Data shorter than byteLength (longer is allowed).
+    json.replace(json.find(length), length.size(), R"("byteLength":)" + std::to_string(g.bin.bytes().size() + 40));
     const std::string message = loadTextError(dir, json);
     EXPECT_NE(message.find("Failed to decode 'uri' : data:application/octet-stream;base64,AAAAAAAA..."),
               std::string::npos)

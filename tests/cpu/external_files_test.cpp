@@ -1,5 +1,7 @@
-// External files come only from the glTF file's own folder: a hostile URI
-// cannot make the loader read elsewhere.
+// External files are found relative to the glTF file's folder, never the
+// working directory; confined (LoadOptions::confineFilesToFolder), a hostile
+// URI cannot make the loader read outside that folder. A buffer's data may
+// be longer than its byteLength.
 
 #include <fstream>
 
@@ -9,7 +11,7 @@ using namespace loader_test;
 
 namespace {
 
-TEST(ExternalFiles, UrisLeadingOutOfTheFolderAreRefused) {
+TEST(ExternalFiles, UrisLeadingOutOfTheFolderAreReadUnlessFilesAreConfined) {
     TempDir dir;
     std::filesystem::create_directory(dir.path() / "scene");
     GltfBuilder g;
@@ -19,16 +21,63 @@ TEST(ExternalFiles, UrisLeadingOutOfTheFolderAreRefused) {
     dir.write("scene/inside.bin", g.bin.bytes());
     const std::filesystem::path escaping = dir.path() / "scene" / "escaping.gltf";
     std::ofstream(escaping) << g.json("../outside.bin");
-    const std::string message = loadError(escaping);
-    EXPECT_NE(message.find("outside.bin"), std::string::npos) << message;
+    // glTF allows it: a sibling folder of textures is common.
+    EXPECT_EQ(engine::loadScene(escaping).vertices.size(), 3u);
 
+    engine::LoadOptions confined;
+    confined.confineFilesToFolder = true;
+    const std::string message = loadError(escaping, confined);
+    EXPECT_NE(message.find("'../outside.bin' is outside the glTF file's folder, and files are confined to it"),
+              std::string::npos)
+        << message;
+
+    // An absolute path is joined to the folder, as tinygltf does, and not found.
     const std::filesystem::path absolute = dir.path() / "scene" / "absolute.gltf";
     std::ofstream(absolute) << g.json((dir.path() / "outside.bin").string());
     EXPECT_NE(loadError(absolute).find("outside.bin"), std::string::npos);
+    EXPECT_NE(loadError(absolute, confined).find("outside.bin"), std::string::npos);
 
     const std::filesystem::path inside = dir.path() / "scene" / "inside.gltf";
     std::ofstream(inside) << g.json("inside.bin");
-    EXPECT_EQ(engine::loadScene(inside).vertices.size(), 3u);
+    EXPECT_EQ(engine::loadScene(inside, confined).vertices.size(), 3u);
+}
+
+TEST(ExternalFiles, NotTheWorkingDirectory) {
+    TempDir dir;
+    std::filesystem::create_directory(dir.path() / "scene");
+    GltfBuilder g;
+    g.addMesh(R"("POSITION": )" + std::to_string(g.addPositions(kTriangle)));
+    dir.write("only_here.bin", g.bin.bytes());
+    const std::filesystem::path path = dir.path() / "scene" / "elsewhere.gltf";
+    std::ofstream(path) << g.json("only_here.bin");
+    const std::filesystem::path before = std::filesystem::current_path();
+    std::filesystem::current_path(dir.path());
+    const std::string message = loadError(path);
+    std::filesystem::current_path(before);
+    EXPECT_NE(message.find("only_here.bin"), std::string::npos) << message;
+}
+
+// glTF-Validator's BUFFER_BYTE_LENGTH_MISMATCH is for data shorter than
+// byteLength only; tinygltf wanted the two equal.
+TEST(ExternalFiles, ABuffersDataMayBeLongerThanItsByteLength) {
+    TempDir dir;
+    GltfBuilder g;
+    g.addMesh(R"("POSITION": )" + std::to_string(g.addPositions(kTriangle)));
+    std::vector<uint8_t> longer = g.bin.bytes();
+    longer.insert(longer.end(), 100, 0xAB);
+    dir.write("longer+1.bin", longer);
+    const engine::Scene external = engine::loadScene(dir.write("external.gltf", g.json("longer+1.bin")));
+    EXPECT_EQ(external.vertices.size(), 3u);
+    EXPECT_TRUE(external.warnings.empty()) << external.warnings.front();
+
+    const engine::Scene embedded = engine::loadScene(dir.write("embedded.gltf", g.json(gltf::dataUri(longer))));
+    EXPECT_EQ(embedded.vertices.size(), 3u);
+
+    // Shorter is still an error.
+    std::vector<uint8_t> shorter = g.bin.bytes();
+    shorter.resize(shorter.size() - 4);
+    dir.write("shorter.bin", shorter);
+    EXPECT_NE(loadError(dir.write("short.gltf", g.json("shorter.bin"))).find("shorter.bin"), std::string::npos);
 }
 
 // A '+' in a file name is itself, not a space (tinygltf would decode it as

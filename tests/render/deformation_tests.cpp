@@ -169,8 +169,9 @@ TEST(Deformation, AMorphedQuadDrawsWhereItsWeightsPutItMidAnimation) {
 
 TEST(Deformation, TheVertexShaderPosesWhatTheDeformationPassPoses) {
     // The walker, lit, in its probe's reflection too, at two times of its
-    // walk: skinned positions, normals and tangents (its normal map), drawn
-    // both ways, must give the same image but for rounding.
+    // walk, in both frame slots, and its tangents as a debug view: skinned
+    // positions, normals and tangents, drawn both ways, must give the same
+    // images but for rounding.
     const engine::Scene walker = engine::loadScene(test::sourceDir() / "scenes" / "walker" / "walker.gltf");
     std::vector<engine::Pixels> images[2];
     for (const auto stage : {engine::DeformationStage::ComputePass, engine::DeformationStage::VertexShader}) {
@@ -181,7 +182,7 @@ TEST(Deformation, TheVertexShaderPosesWhatTheDeformationPassPoses) {
         request.upload.deformation = stage;
         test::FrameRenderer frames(walker, request);
         ASSERT_GE(frames.scene().probeCount(), 1u);
-        for (float seconds : {0.3f, 2.7f}) {
+        for (float seconds : {0.3f, 2.7f, 1.1f}) {
             engine::Scene& scene = frames.scene().scene();
             engine::animateScene(scene, seconds);
             // Close up, the walker fills the frame, the ball behind it.
@@ -194,7 +195,9 @@ TEST(Deformation, TheVertexShaderPosesWhatTheDeformationPassPoses) {
             const glm::vec3 away = glm::normalize(glm::vec3(centre.x, 0.0f, centre.z)) * 2.5f;
             const engine::View view =
                 engine::viewLookAt(centre + away + glm::vec3(0, 0.3f, 0), centre, {0, 1, 0}, glm::radians(45.0f), 1.0f);
-            images[int(stage)].push_back(frames.frame(view));
+            const bool tangents = seconds == 1.1f;
+            frames.request().settings.debugView = tangents ? engine::DebugView::Tangent : engine::DebugView::None;
+            images[int(stage)].push_back(frames.frame(view, seconds == 2.7f ? 1 : 0));
         }
     }
     const std::filesystem::path dir = test::outputDir("vertex_deformation");

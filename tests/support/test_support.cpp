@@ -6,9 +6,11 @@
 
 #include "reflect/environment/environment_map.h"
 #include "reflect/output/headless.h"
+#include "reflect/output/readback.h"
 #include "reflect/passes/render_target.h"
 #include "reflect/passes/renderer.h"
 #include "reflect/upload/gpu_scene.h"
+#include "reflect/vulkan/commands.h"
 #include "validation.h"
 
 namespace test {
@@ -64,8 +66,15 @@ FrameRenderer::~FrameRenderer() {
     vkDeviceWaitIdle(context_.device());
 }
 
-engine::Pixels FrameRenderer::frame(const engine::View& view) {
-    return engine::renderToPixels(context_, *renderer_, *scene_, *target_, view, request_.settings);
+engine::Pixels FrameRenderer::frame(const engine::View& view, uint32_t slot) {
+    if (slot == 0) return engine::renderToPixels(context_, *renderer_, *scene_, *target_, view, request_.settings);
+    engine::Readback readback(context_, target_->width(), target_->height());
+    engine::OneShotCommands commands(context_);
+    commands.run([&](VkCommandBuffer cmd) {
+        renderer_->record(cmd, slot, *target_, *scene_, view, request_.settings);
+        readback.record(cmd, target_->color().handle());
+    });
+    return readback.pixels();
 }
 
 engine::Pixels render(const engine::Scene& scene, const engine::View& view, const RenderRequest& request) {

@@ -48,8 +48,9 @@ public:
     FrameRenderer(const engine::Scene& scene, const RenderRequest& request);
     ~FrameRenderer();
 
-    // Renders one frame and reads it back; the GPU is idle on return.
-    engine::Pixels frame(const engine::View& view);
+    // Renders one frame in frame slot `slot` and reads it back; the GPU is
+    // idle on return.
+    engine::Pixels frame(const engine::View& view, uint32_t slot = 0);
     engine::Renderer& renderer() { return *renderer_; }
     engine::LiveScene& scene() { return *scene_; }
     engine::Context& context() { return context_; }

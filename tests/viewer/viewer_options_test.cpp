@@ -88,7 +88,8 @@ TEST(ViewerOptions, SharedOptionsMeanWhatTheyMeanForRender) {
         parse({"--eye", "1,2,3", "--target", "0,1,0", "--fov", "30", "--time", "1.5", "--samples", "2", "--debug",
                "normal", "--tonemap", "aces", "--exposure", "-1", "--no-normal-maps", "--no-reflections",
                "--no-environment", "--probe-size", "64", "--probe", "a", "--no-probe", "b", "--probe-at", "0,1,0",
-               "--validate", "--device", "0", "--anisotropy", "8", "--deformation", "vertex"});
+               "--validate", "--device", "0", "--anisotropy", "8", "--deformation", "vertex",
+               "--confine-files"});
     ASSERT_TRUE(o.scene.explicitCamera);
     EXPECT_EQ(o.scene.explicitCamera->eye, glm::vec3(1, 2, 3));
     EXPECT_EQ(o.scene.explicitCamera->target, glm::vec3(0, 1, 0));
@@ -109,6 +110,7 @@ TEST(ViewerOptions, SharedOptionsMeanWhatTheyMeanForRender) {
     EXPECT_EQ(o.scene.device, 0);
     EXPECT_EQ(o.scene.upload.maxAnisotropy, 8.0f);
     EXPECT_EQ(o.scene.upload.deformation, engine::DeformationStage::VertexShader);
+    EXPECT_TRUE(o.scene.confineFiles);
 }
 
 TEST(ViewerOptions, MistakesAreUsageErrorsThatSayWhatIsWrong) {

@@ -17,9 +17,10 @@ std::filesystem::path scenePath(const SceneOptions& options) {
     return options.scene.empty() ? defaultScenePath() : std::filesystem::path(options.scene);
 }
 
-engine::Scene readScene(const std::filesystem::path& path, std::optional<int> sceneIndex) {
+engine::Scene readScene(const std::filesystem::path& path, std::optional<int> sceneIndex, bool confineFiles) {
     engine::LoadOptions options;
     options.scene = sceneIndex;
+    options.confineFilesToFolder = confineFiles;
     engine::Scene scene = engine::loadScene(path, options);
     printSceneWarnings(scene);
     return scene;

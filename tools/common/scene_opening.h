@@ -23,9 +23,11 @@ namespace cli {
 // The scene the options name, else the project's default scene.
 std::filesystem::path scenePath(const SceneOptions& options);
 
-// Loads a scene (the file's scene `sceneIndex`, or its default); its
-// warnings go to stderr, one "warning: ..." line each.
-engine::Scene readScene(const std::filesystem::path& path, std::optional<int> sceneIndex = std::nullopt);
+// Loads a scene (the file's scene `sceneIndex`, or its default; external
+// files only from its folder where `confineFiles`); its warnings go to
+// stderr, one "warning: ..." line each.
+engine::Scene readScene(const std::filesystem::path& path, std::optional<int> sceneIndex = std::nullopt,
+                        bool confineFiles = false);
 
 // The animation --animation names in a loaded scene: engine::kAllAnimations
 // for "all", else the index of the animation with that index or name. Throws

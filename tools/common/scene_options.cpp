@@ -86,6 +86,9 @@ std::string sceneOptionsUsage(const std::string& antiAliasingLines) {
                          a name
   --variant NAME         the material variant (KHR_materials_variants) to show,
                          by name or index (default: none, the file's materials)
+  --confine-files        read external files only from the scene file's folder
+                         and below (for files from untrusted sources; glTF
+                         allows URIs like ../textures/a.png)
 )" + antiAliasingLines + R"(  --samples N            the same as --aa msaaN (--samples 1: --aa none)
   --anisotropy N         anisotropic texture filtering, 1 to 16 (default 1)
   --deformation WHERE    where skins and morph targets pose vertices: compute
@@ -179,6 +182,7 @@ bool SceneOptionParser::parse(const std::string& arg, const std::function<std::s
     else if (arg == "--no-probe") o.probes.remove.push_back(value());
     else if (arg == "--probe-at") o.probes.position = parseVec3(arg, value());
     else if (arg == "--validate") o.validate = true;
+    else if (arg == "--confine-files") o.confineFiles = true;
     else if (arg == "--device") o.device = int(parseInt(arg, value(), 0, 64));
     else if (arg.empty()) throw UsageError("an empty argument is not a scene");
     else if (arg[0] == '-') return false;

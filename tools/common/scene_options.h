@@ -37,6 +37,7 @@ struct SceneOptions {
     std::optional<float> time;  // seconds into the scene's animations; none: the rest pose
     std::string animation = "all";  // which animations play: "all", an index or a name
     std::string variant;            // KHR_materials_variants: a name or an index; empty: none
+    bool confineFiles = false;      // external files only from the scene file's folder
     // Each tool sets its own default before parsing (render's is here).
     AntiAliasing antiAliasing = AntiAliasing::Msaa4;
     engine::GpuSceneOptions upload;  // texture filtering, where skins and morphs are posed

@@ -258,18 +258,21 @@ engine::Scene denseWalkerScene() {
     // Through the loader, as a file: the skin, its joints and the animations
     // are the loader's to build.
     const gltf::GltfBuilder document = walker::buildWalkerScene(8);
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / ("reflect-frame-benchmark-" + std::to_string(getpid()));
-    std::filesystem::create_directories(dir);
-    const std::filesystem::path path = dir / "walker.glb";
+    struct TempDir {
+        std::filesystem::path path =
+            std::filesystem::temp_directory_path() / ("reflect-frame-benchmark-" + std::to_string(getpid()));
+        ~TempDir() {
+            std::error_code ignored;
+            std::filesystem::remove_all(path, ignored);
+        }
+    } dir;
+    std::filesystem::create_directories(dir.path);
+    const std::filesystem::path path = dir.path / "walker.glb";
     {
         const std::vector<uint8_t> glb = gltf::encodeGlb(document.glbJson(), document.bin.bytes());
         std::ofstream out(path, std::ios::binary);
         out.write(reinterpret_cast<const char*>(glb.data()), std::streamsize(glb.size()));
         if (!out) throw engine::Error("cannot write " + path.string());
     }
-    engine::Scene scene = engine::loadScene(path);
-    std::error_code ignored;
-    std::filesystem::remove_all(dir, ignored);
-    return scene;
+    return engine::loadScene(path);
 }

@@ -89,7 +89,8 @@ same draw lists (a constant colour; a naive shader with naive probe captures).
                          committed scene, and its character eight times as
                          finely tessellated
   --deformation WHERE    where skins are posed, as reflect-render's option:
-                         compute (default) or vertex
+                         compute (default) or vertex (the reference then draws
+                         the rest pose)
   --frames N             frames measured per scene (default 30)
   --width N, --height N  frame size in pixels (default 1280x720)
   --aa MODE              the renderer's anti-aliasing, as --aa of reflect-render

@@ -116,9 +116,9 @@ void addBall(Mesh& mesh, int joint, glm::vec3 centre, float radius, glm::vec4 co
         }
 }
 
-// 16-bit indices where they fit (the committed scene's), else 32-bit.
+// 16-bit indices where they fit (the committed scene's; 65535 is not an index), else 32-bit.
 int addIndices(gltf::GltfBuilder& g, const Mesh& mesh) {
-    if (mesh.vertexCount() > 65536) return g.addAccessor(mesh.indices, "SCALAR", gltf::kUnsignedInt);
+    if (mesh.vertexCount() > 65535) return g.addAccessor(mesh.indices, "SCALAR", gltf::kUnsignedInt);
     const std::vector<uint16_t> shortIndices(mesh.indices.begin(), mesh.indices.end());
     return g.addAccessor(shortIndices, "SCALAR", gltf::kUnsignedShort);
 }

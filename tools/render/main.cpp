@@ -103,7 +103,7 @@ int run(const RenderOptions& options) {
     });
 
     auto t = start;
-    engine::Scene scene = cli::readScene(scenePath, options.scene.sceneIndex);
+    engine::Scene scene = cli::readScene(scenePath, options.scene.sceneIndex, options.scene.confineFiles);
     const double loadMs = millisecondsSince(t);
     if (options.listVariants) {
         // Names as the file has them, but each on one line.

@@ -172,7 +172,8 @@ private:
 Viewer::Viewer(const ViewerOptions& options)
     : options_(options),
       scenePath_(cli::scenePath(options.scene)),
-      initialScene_(withVariant(cli::readScene(checkedScreenshot(options, scenePath_), options.scene.sceneIndex),
+      initialScene_(withVariant(cli::readScene(checkedScreenshot(options, scenePath_), options.scene.sceneIndex,
+                                               options.scene.confineFiles),
                                 scenePath_, options.scene.variant)),
       initialAnimation_(cli::chooseAnimation(initialScene_, scenePath_, options.scene.animation)),
       window_(options.scene.width, options.scene.height, windowTitle(scenePath_)),
@@ -241,7 +242,7 @@ void Viewer::open(const fs::path& path, float aspect) {
     }
     engine::Scene scene;
     try {
-        scene = cli::readScene(path);
+        scene = cli::readScene(path, std::nullopt, options_.scene.confineFiles);
     } catch (const std::exception& e) {
         message_ = e.what();
         std::fprintf(stderr, "reflect-viewer: %s\n", e.what());

@@ -63,13 +63,16 @@ bool readWholeFile(const std::string& path, std::vector<unsigned char>& out, std
     return true;
 }
 
-// Where tinygltf may look for external files: only inside the glTF file's
-// folder (tinygltf also tries the working directory, which would make a
-// missing file depend on where the program runs).
-// Paths are compared after resolving "..", "." and links, so that a URI like
-// "../../etc/passwd" stays outside.
+// Where tinygltf may look for external files: relative to the glTF file's
+// folder, never the working directory (tinygltf tries it too, which would
+// make a missing file depend on where the program runs). Confined, only
+// inside that folder, compared after resolving "..", "." and links, so that
+// a URI like "../../etc/passwd" stays outside.
 struct FileAccess {
+    std::string prefix;             // the folder as tinygltf joins paths to it, with its '/'
     std::filesystem::path baseDir;  // canonical
+    bool confined = false;
+    std::vector<std::string> refused;  // files outside the folder asked for
 };
 
 bool insideBaseDir(const std::filesystem::path& baseDir, const std::string& path) {
@@ -83,8 +86,12 @@ bool insideBaseDir(const std::filesystem::path& baseDir, const std::string& path
 }
 
 bool fileExists(const std::string& path, void* user) {
-    const auto* access = static_cast<const FileAccess*>(user);
-    if (!insideBaseDir(access->baseDir, path)) return false;
+    auto* access = static_cast<FileAccess*>(user);
+    if (path.rfind(access->prefix, 0) != 0) return false;
+    if (access->confined && !insideBaseDir(access->baseDir, path)) {
+        access->refused.push_back(path.substr(access->prefix.size()));
+        return false;
+    }
     std::error_code ec;
     return std::filesystem::is_regular_file(path, ec);
 }
@@ -310,7 +317,7 @@ std::vector<unsigned char> withJsonChunk(const std::vector<unsigned char>& glb, 
 
 }  // namespace
 
-tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& diag) {
+tinygltf::Model parseDocument(const std::filesystem::path& path, bool confineFiles, Diagnostics& diag) {
     std::vector<unsigned char> bytes;
     std::string readError;
     if (!readWholeFile(path.string(), bytes, readError)) diag.fail("cannot read file: " + readError);
@@ -322,7 +329,9 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
 
     const std::string baseDir = path.has_parent_path() ? path.parent_path().string() : std::string(".");
     std::error_code canonicalError;
-    FileAccess access{std::filesystem::canonical(baseDir, canonicalError)};
+    // tinygltf's JoinPath.
+    FileAccess access{baseDir.back() == '/' ? baseDir : baseDir + '/', std::filesystem::canonical(baseDir, canonicalError),
+                      confineFiles};
     if (canonicalError) diag.fail("cannot resolve its folder: " + canonicalError.message());
 
     if (binary && hasGlbMagic(bytes) && bytes.size() >= kGlbHeaderSize) dropUnknownSecondChunk(bytes);
@@ -339,6 +348,19 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
     if (binary)
         if (std::optional<std::string> shortened = withUrilessBuffersShortened(jsonText(bytes, binary), 1))
             useJson(*shortened);
+    // Before the '+' signs are escaped: the file names are as the file gives them.
+    const auto fileSize = [&](const std::string& uri) -> std::optional<uint64_t> {
+        const std::string file = access.prefix + uri;
+        std::error_code ec;
+        const uintmax_t size = std::filesystem::file_size(file, ec);
+        if (ec || !fileExists(file, &access)) return std::nullopt;
+        return size;
+    };
+    std::optional<LengthenedBuffers> lengthened = withBuffersAsLongAsTheirData(jsonText(bytes, binary), fileSize);
+    if (lengthened) {
+        useJson(lengthened->json);
+        std::string().swap(lengthened->json);
+    }
     std::optional<EscapedUris> escaped = withPlusSignsEscaped(jsonText(bytes, binary));
     if (escaped) {
         useJson(escaped->json);
@@ -379,6 +401,8 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
         diag.fail(std::string("glTF parser failed: ") + e.what());
     }
 
+    if (!access.refused.empty())
+        diag.fail(gltf::quoted(access.refused.front()) + " is outside the glTF file's folder, and files are confined to it");
     err = withoutFalseErrors(err, diag);
     if (!ok)
         for (const std::string& extension : requiredExtensions(jsonText(bytes, binary)))
@@ -402,6 +426,7 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& di
     }
     restoreMissingViews(model, patchedAccessors);
     if (escaped) restorePlusSigns(model, *escaped);
+    if (lengthened) restoreBufferLengths(model, *lengthened);
     // In a GLB only buffer 0 may stand for the BIN chunk; tinygltf gives
     // every buffer without a uri (a byte of) it.
     if (binary)

@@ -15,6 +15,7 @@
 
 namespace engine::gltf {
 
-tinygltf::Model parseDocument(const std::filesystem::path& path, Diagnostics& diag);
+// `confineFiles`: external files only from the file's folder and below.
+tinygltf::Model parseDocument(const std::filesystem::path& path, bool confineFiles, Diagnostics& diag);
 
 }  // namespace engine::gltf

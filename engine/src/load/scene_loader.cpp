@@ -36,7 +36,7 @@ void checkExtensions(const tinygltf::Model& model, gltf::Diagnostics& diag) {
 }
 
 Scene load(const std::filesystem::path& path, const LoadOptions& options, gltf::Diagnostics& diag) {
-    tinygltf::Model model = gltf::parseDocument(path, diag);
+    tinygltf::Model model = gltf::parseDocument(path, options.confineFilesToFolder, diag);
     checkExtensions(model, diag);
     // Decoded first, so that everything after reads plain bufferViews and
     // accessors; meshopt first, since a Draco bufferView may itself be one.

@@ -11,9 +11,16 @@
 //   buffers are given a byteLength of 1 for the parse; they hold no data;
 // - a '+' in a file URI: tinygltf decodes it as a space (form encoding, not
 //   a URI's), so "a+b.png" is not found. It is given as "%2B" for the parse,
-//   and the model's URI gets its '+' back after it (restorePlusSigns).
+//   and the model's URI gets its '+' back after it (restorePlusSigns);
+// - a buffer whose data (its file or data URI) is longer than its
+//   byteLength: glTF allows it (only shorter data is an error), tinygltf
+//   wants the two equal. Such buffers are given their data's length for the
+//   parse, and their data is cut back to byteLength after it
+//   (restoreBufferLengths).
 
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -43,5 +50,16 @@ struct EscapedUris {
 };
 std::optional<EscapedUris> withPlusSignsEscaped(std::string_view json);
 void restorePlusSigns(tinygltf::Model& model, const EscapedUris& escaped);
+
+struct LengthenedBuffers {
+    std::string json;
+    std::vector<std::pair<int, uint64_t>> declared;  // each buffer given its data's length, and its byteLength
+};
+// `fileSize` is the length of the file a URI (as decoded from the JSON
+// string, percent escapes and all) names; nullopt where it cannot be read.
+// nullopt when no buffer's data is longer than it says.
+std::optional<LengthenedBuffers> withBuffersAsLongAsTheirData(
+    std::string_view json, const std::function<std::optional<uint64_t>(const std::string& uri)>& fileSize);
+void restoreBufferLengths(tinygltf::Model& model, const LengthenedBuffers& lengthened);
 
 }  // namespace engine::gltf

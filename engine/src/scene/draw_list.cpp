@@ -28,12 +28,15 @@ bool outsideFrustum(const Bounds& bounds, const glm::mat4& clipFromObject) {
            allOutside([](const glm::vec4& c) { return c.z < 0.0f; });   // beyond the far plane
 }
 
-// Keeps the first primitive of each material.
-void keepOnePerMaterial(std::vector<DrawItem>& items) {
+// Keeps the first primitive of each material, rigid and deformed apart
+// (their draws may go through pipelines of their own).
+void keepOnePerMaterial(const Scene& scene, std::vector<DrawItem>& items) {
     std::vector<DrawItem> kept;
+    const auto deformed = [&](const DrawItem& item) { return scene.meshInstances[item.instance].deformed(); };
     for (const DrawItem& item : items)
-        if (std::none_of(kept.begin(), kept.end(),
-                         [&](const DrawItem& k) { return k.primitive->material == item.primitive->material; }))
+        if (std::none_of(kept.begin(), kept.end(), [&](const DrawItem& k) {
+                return k.primitive->material == item.primitive->material && deformed(k) == deformed(item);
+            }))
             kept.push_back(item);
     items = std::move(kept);
 }
@@ -64,9 +67,9 @@ DrawList buildDrawList(const Scene& scene, const glm::mat4& viewProjection, cons
         }
     }
     if (policy.onePerMaterial) {
-        keepOnePerMaterial(list.opaque);
-        keepOnePerMaterial(list.mask);
-        keepOnePerMaterial(list.blend);
+        keepOnePerMaterial(scene, list.opaque);
+        keepOnePerMaterial(scene, list.mask);
+        keepOnePerMaterial(scene, list.blend);
     }
     const auto nearer = [](const DrawItem& a, const DrawItem& b) { return a.depth < b.depth; };
     std::stable_sort(list.opaque.begin(), list.opaque.end(), nearer);

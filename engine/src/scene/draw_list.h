@@ -27,7 +27,7 @@ struct DrawList {
 
 struct DrawPolicy {
     bool cull = true;             // leave out primitives outside the frustum
-    bool onePerMaterial = false;  // only the first primitive of each material (pipeline warm-up)
+    bool onePerMaterial = false;  // only the first rigid and deformed primitive of each material (pipeline warm-up)
     int excludedInstance = -1;    // a probe's owner, which its own capture must not show
 };
 

@@ -14,6 +14,9 @@ struct LoadOptions {
     int maxNodeDepth = 256;               // deeper hierarchies are rejected
     uint32_t maxImageDimension = 16384;   // per side, in pixels
     std::optional<int> scene;             // which of the file's scenes; none: its `scene`, else 0
+    // External files only from the glTF file's folder and below, for files
+    // from untrusted sources: glTF allows URIs like "../textures/a.png".
+    bool confineFilesToFolder = false;
 };
 
 Scene loadScene(const std::filesystem::path& path, const LoadOptions& options = {});

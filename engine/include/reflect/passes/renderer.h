@@ -49,7 +49,7 @@ struct PostWarmUp {
 // instances, the probe updates, the main pass and the post pass (0 without
 // a post filter).
 struct FrameTimings {
-    uint32_t posedPrimitives = 0;  // primitives the deformation pass posed in that frame
+    uint32_t posedPrimitives = 0;  // primitives posed in that frame (by the pass, or as drawn)
     uint32_t probeFaces = 0;       // probe faces captured in that frame
     double deformMs = 0.0;
     double probeMs = 0.0;

@@ -64,7 +64,8 @@ public:
     VkBuffer influenceBuffer() const { return influences_.handle(); }
     VkBuffer morphDeltaBuffer() const { return morphDeltas_.handle(); }
     // The vertexOffset of a draw of `primitive` (of the instance's mesh): 0,
-    // or, for a deformed instance, the distance to its posed vertices.
+    // or, for an instance the deformation pass poses, the distance to its
+    // posed vertices.
     int32_t vertexOffset(uint32_t instance, const Primitive* primitive) const;
     // material -1 is the glTF default material.
     VkDescriptorSet materialSet(int material) const;
