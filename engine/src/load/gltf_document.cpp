@@ -330,8 +330,8 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, bool confineFil
     const std::string baseDir = path.has_parent_path() ? path.parent_path().string() : std::string(".");
     std::error_code canonicalError;
     // tinygltf's JoinPath.
-    FileAccess access{baseDir.back() == '/' ? baseDir : baseDir + '/', std::filesystem::canonical(baseDir, canonicalError),
-                      confineFiles};
+    FileAccess access{baseDir.back() == '/' ? baseDir : baseDir + '/',
+                      std::filesystem::canonical(baseDir, canonicalError), confineFiles};
     if (canonicalError) diag.fail("cannot resolve its folder: " + canonicalError.message());
 
     if (binary && hasGlbMagic(bytes) && bytes.size() >= kGlbHeaderSize) dropUnknownSecondChunk(bytes);
@@ -402,7 +402,8 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, bool confineFil
     }
 
     if (!access.refused.empty())
-        diag.fail(gltf::quoted(access.refused.front()) + " is outside the glTF file's folder, and files are confined to it");
+        diag.fail(gltf::quoted(access.refused.front()) +
+                  " is outside the glTF file's folder, and files are confined to it");
     err = withoutFalseErrors(err, diag);
     if (!ok)
         for (const std::string& extension : requiredExtensions(jsonText(bytes, binary)))

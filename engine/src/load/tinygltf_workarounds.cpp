@@ -127,7 +127,8 @@ std::optional<LengthenedBuffers> withBuffersAsLongAsTheirData(
         const std::string_view value = json.substr(uri->valueBegin, uri->valueEnd - uri->valueBegin);
         std::optional<uint64_t> actual;
         if (value.rfind("\"data:", 0) == 0) {
-            if (value.find(";base64,") != std::string_view::npos) actual = base64Bytes(value.substr(1, value.size() - 2));
+            if (value.find(";base64,") != std::string_view::npos)
+                actual = base64Bytes(value.substr(1, value.size() - 2));
         } else if (const std::optional<std::string> name = decodedUri(value)) {
             actual = fileSize(*name);
         }
@@ -141,9 +142,11 @@ std::optional<LengthenedBuffers> withBuffersAsLongAsTheirData(
 }
 
 void restoreBufferLengths(tinygltf::Model& model, const LengthenedBuffers& lengthened) {
-    for (const auto& [index, declared] : lengthened.declared)
-        if (static_cast<size_t>(index) < model.buffers.size() && model.buffers[static_cast<size_t>(index)].data.size() > declared)
-            model.buffers[static_cast<size_t>(index)].data.resize(static_cast<size_t>(declared));
+    for (const auto& [index, declared] : lengthened.declared) {
+        if (static_cast<size_t>(index) >= model.buffers.size()) continue;
+        std::vector<unsigned char>& data = model.buffers[static_cast<size_t>(index)].data;
+        if (data.size() > declared) data.resize(static_cast<size_t>(declared));
+    }
 }
 
 }  // namespace engine::gltf
