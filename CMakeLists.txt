@@ -26,6 +26,7 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(draco CONFIG REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)
+find_package(embree 3 CONFIG REQUIRED)
 find_package(OpenImageIO 2.4 CONFIG REQUIRED)
 include(OpenImageIOFixup)
 

@@ -39,10 +39,11 @@ a normal map. Without a GPU, Mesa's lavapipe renders on the CPU.")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME reflect-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-  "libvulkan-dev (>= 1.3), libglm-dev, libtinygltf-dev, libpng-dev, libjpeg-dev, libmeshoptimizer-dev, reflect (= ${PROJECT_VERSION})")
+  "libvulkan-dev (>= 1.3), libglm-dev, libtinygltf-dev, libpng-dev, libjpeg-dev, libmeshoptimizer-dev, libembree-dev, reflect (= ${PROJECT_VERSION})")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SHLIBDEPS OFF)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_RECOMMENDS "mesa-vulkan-drivers | vulkan-icd")
 set(CPACK_DEBIAN_DEVELOPMENT_DESCRIPTION "reflect's renderer as a C++ library (development files)
 The reflect engine as static libraries with their headers and a CMake
-package: find_package(reflect CONFIG REQUIRED), then link reflect::engine.")
+package: find_package(reflect CONFIG REQUIRED), then link reflect::engine
+(or reflect::raytrace, the ray-traced reference).")
 include(CPack)

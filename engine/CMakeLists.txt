@@ -58,12 +58,22 @@ target_include_directories(engine PRIVATE src)
 target_link_libraries(engine PUBLIC engine_scene Vulkan::Vulkan PRIVATE $<BUILD_INTERFACE:shaders>)
 reflect_compile_options(engine)
 
+# engine_raytrace: the ray-traced reference (raytrace/), on the CPU with
+# Embree; it shades with the engine's own material and light packing.
+file(GLOB RAYTRACE_SOURCES CONFIGURE_DEPENDS src/raytrace/*.cpp)
+add_library(engine_raytrace STATIC ${RAYTRACE_SOURCES})
+target_include_directories(engine_raytrace PRIVATE src)
+target_link_libraries(engine_raytrace PUBLIC engine PRIVATE embree $<BUILD_INTERFACE:shaders>)
+reflect_compile_options(engine_raytrace)
+
 # Position-independent, so that a user may link them into a shared library.
-set_target_properties(engine_scene engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# Installed as libreflect_scene.a and libreflect_engine.a, imported as
-# reflect::scene and reflect::engine, headers as <reflect/STEP/...>.
+set_target_properties(engine_scene engine engine_raytrace PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Installed as libreflect_scene.a, libreflect_engine.a and
+# libreflect_raytrace.a, imported as reflect::scene, reflect::engine and
+# reflect::raytrace, headers as <reflect/STEP/...>.
 set_target_properties(engine_scene PROPERTIES OUTPUT_NAME reflect_scene EXPORT_NAME scene)
 set_target_properties(engine PROPERTIES OUTPUT_NAME reflect_engine EXPORT_NAME engine)
-install(TARGETS engine_scene engine EXPORT reflectTargets
+set_target_properties(engine_raytrace PROPERTIES OUTPUT_NAME reflect_raytrace EXPORT_NAME raytrace)
+install(TARGETS engine_scene engine engine_raytrace EXPORT reflectTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
 install(DIRECTORY include/reflect DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)

@@ -24,6 +24,10 @@ install_programs() {
   [ -s /tmp/packaged.tif ]
   reflect-viewer --version
   reflect-normalmap --help >/dev/null
+  # The ray-traced reference needs no device; reflect-compare measures against it.
+  reflect-render --raytrace --spp 1 --width 64 --height 36 -o /tmp/traced.png
+  reflect-render --width 64 --height 36 -o /tmp/raster.png --reference /tmp/traced.png --reference-threshold 255
+  reflect-compare /tmp/raster.png /tmp/traced.png --threshold 255 >/dev/null
 }
 
 consumer_against_the_package() {

@@ -9,6 +9,7 @@ set(TEST_DEFINITIONS
   REFLECT_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
   REFLECT_MESA_SHADER_CACHE="${CMAKE_BINARY_DIR}/mesa-shader-cache"
   REFLECT_RENDER_TOOL="$<TARGET_FILE:reflect-render>"
+  REFLECT_COMPARE_TOOL="$<TARGET_FILE:reflect-compare>"
   REFLECT_MAKE_SCENE_TOOL="$<TARGET_FILE:make_default_scene>"
   REFLECT_MAKE_WALKER_TOOL="$<TARGET_FILE:make_walker_scene>"
   REFLECT_DRACO_GRID_ENCODER="$<TARGET_FILE:draco_grid_encoder>"
@@ -55,11 +56,11 @@ gtest_discover_tests(cpu_tests PROPERTIES TIMEOUT 120)
 foreach(suite render cli)
   file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
   add_executable(${suite}_tests ${suite_sources})
-  target_link_libraries(${suite}_tests PRIVATE test_support GTest::gtest_main TinyGLTF::TinyGLTF)
+  target_link_libraries(${suite}_tests PRIVATE test_support engine_raytrace GTest::gtest_main TinyGLTF::TinyGLTF)
   reflect_compile_options(${suite}_tests)
   gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
-add_dependencies(cli_tests draco_grid_encoder reflect-render make_default_scene make_walker_scene reflect-normalmap reflect-benchmark reflect-frame-benchmark)
+add_dependencies(cli_tests draco_grid_encoder reflect-render reflect-compare make_default_scene make_walker_scene reflect-normalmap reflect-benchmark reflect-frame-benchmark)
 # Only the CLI tests write float images (EXR and HDR panoramas).
 target_link_libraries(cli_tests PRIVATE OpenImageIO::OpenImageIO)
 if(REFLECT_BUILD_VIEWER)

@@ -8,7 +8,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY $<1:${REFLECT_BUILD_BINDIR}>)
 # their data is, and what they say about their files and scenes. CPU only, so
 # that the viewer's tested core does without Vulkan.
 add_library(tool_common STATIC
-  common/anti_aliasing.cpp common/cli_values.cpp common/scene_options.cpp common/scene_view.cpp common/data_files.cpp common/tool_io.cpp)
+  common/anti_aliasing.cpp common/cli_values.cpp common/scene_options.cpp common/scene_view.cpp common/data_files.cpp
+  common/tool_io.cpp common/image_report.cpp)
 target_include_directories(tool_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tool_common PUBLIC engine_scene)
 target_compile_definitions(tool_common PRIVATE REFLECT_DATA_FROM_BINDIR="${REFLECT_DATA_FROM_BINDIR}")
@@ -23,9 +24,14 @@ reflect_compile_options(tool_scene_opening)
 # with another program on a user's PATH.
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 add_executable(reflect-render ${RENDER_SOURCES})
-target_link_libraries(reflect-render PRIVATE engine tool_scene_opening)
+target_link_libraries(reflect-render PRIVATE engine engine_raytrace tool_scene_opening)
 target_compile_definitions(reflect-render PRIVATE REFLECT_VERSION="${PROJECT_VERSION}")
 reflect_compile_options(reflect-render)
+
+# An image against its reference: error measures, a heat map, an exit status.
+add_executable(reflect-compare compare/main.cpp)
+target_link_libraries(reflect-compare PRIVATE tool_common)
+reflect_compile_options(reflect-compare)
 
 add_executable(reflect-benchmark benchmark/main.cpp)
 reflect_compile_options(reflect-benchmark)
@@ -43,7 +49,7 @@ add_executable(reflect-normalmap normalmap/main.cpp)
 target_link_libraries(reflect-normalmap PRIVATE engine_scene)
 reflect_compile_options(reflect-normalmap)
 
-install(TARGETS reflect-render reflect-benchmark reflect-normalmap
+install(TARGETS reflect-render reflect-compare reflect-benchmark reflect-normalmap
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
 # gltf_writer: glTF documents from JSON fragments, the one writer of glTF in

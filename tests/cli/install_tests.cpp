@@ -39,7 +39,7 @@ TEST(InstalledTree, ProgramsFindTheirDataAndAConsumerProjectRendersThroughTheLib
 
     // Names that cannot collide on a PATH, the default scene beside them, the
     // headers and the CMake package.
-    std::vector<std::string> programs = {"reflect-render", "reflect-normalmap", "reflect-benchmark"};
+    std::vector<std::string> programs = {"reflect-render", "reflect-compare", "reflect-normalmap", "reflect-benchmark"};
     if (REFLECT_VIEWER_BUILT) programs.push_back("reflect-viewer");
     for (const std::string& program : programs) {
         const fs::path file = prefix / "bin" / program;

@@ -33,6 +33,8 @@ int SceneBuilder::addMesh(const std::vector<engine::Vertex>& vertices, const std
     engine::Primitive primitive;
     primitive.firstIndex = uint32_t(scene_.indices.size());
     primitive.indexCount = uint32_t(indices.size());
+    primitive.firstVertex = base;
+    primitive.vertexCount = uint32_t(vertices.size());
     primitive.material = primitive.ownMaterial = material;
     for (const engine::Vertex& v : vertices) {
         scene_.vertices.push_back(v);

@@ -18,6 +18,8 @@
 #include "common/scene_view.h"
 #include "common/tool_io.h"
 #include "options.h"
+#include "ray_traced_render.h"
+#include "reference_check.h"
 #include "reflect/base/error.h"
 #include "reflect/base/huge_pages.h"
 #include "reflect/environment/cube_cross.h"
@@ -65,6 +67,7 @@ int run(const RenderOptions& options) {
     // Output problems are found before the work, not after it.
     for (const fs::path& path : {output, fs::path(options.dumpProbe), fs::path(options.dumpEnvironment)})
         if (!path.empty()) cli::requireWritableImage(path);
+    requireReadableReference(options);
 
     const auto start = Clock::now();
 
@@ -161,7 +164,9 @@ int run(const RenderOptions& options) {
             std::printf("post pass: %s %.1f ms\n", device.post == engine::PostFilter::Fxaa ? "fxaa" : "downsample",
                         gpu->postMs);
     }
-    return cli::validationExitStatus(context, options.scene.validate, "reflect-render");
+    const int reference = checkAgainstReference(options, pixels, output);
+    const int validation = cli::validationExitStatus(context, options.scene.validate, "reflect-render");
+    return validation != 0 ? validation : reference;
 }
 
 }  // namespace
@@ -205,7 +210,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     try {
-        return run(options);
+        return options.raytrace ? renderRayTraced(options) : run(options);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "reflect-render: %s\n", e.what());
         return 1;

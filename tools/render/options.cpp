@@ -10,10 +10,23 @@ RenderOptions parseOptions(int argc, char** argv) {
         else if (arg == "--dump-probe") o.dumpProbe = value();
         else if (arg == "--dump-environment") o.dumpEnvironment = value();
         else if (arg == "--list-variants") o.listVariants = true;
+        else if (arg == "--raytrace") o.raytrace = true;
+        else if (arg == "--reference") o.reference = value();
+        else if (arg == "--reference-threshold") {
+            o.referenceThreshold = cli::parseFloat(arg, value());
+            if (!(o.referenceThreshold >= 0.0)) throw cli::UsageError("--reference-threshold must not be negative");
+        }
+        else if (arg == "--spp") o.samplesPerPixel = uint32_t(cli::parseInt(arg, value(), 1, 1 << 16));
+        else if (arg == "--bounces") o.bounces = uint32_t(cli::parseInt(arg, value(), 0, 64));
+        else if (arg == "--seed") o.seed = uint32_t(cli::parseInt(arg, value(), 0, INT32_MAX));
         else return shared.parse(arg, value);
         return true;
     });
     shared.finish();
+    if (o.raytrace && o.scene.settings.debugView != engine::DebugView::None)
+        throw cli::UsageError("--raytrace has no debug views (--debug is the raster path's)");
+    if (o.raytrace && (!o.dumpProbe.empty() || !o.dumpEnvironment.empty()))
+        throw cli::UsageError("--raytrace has no probes to dump");
     return o;
 }
 
@@ -39,6 +52,26 @@ the project's default scene.
                          10-40% but softens texture detail)
 )") +
                                     R"(
+The ray-traced reference (on the CPU, no device needed):
+  --raytrace             trace what surfaces reflect and transmit (Embree)
+                         instead of reading probes and the environment's mip
+                         levels; all else is shaded as the raster path shades
+                         it (the same BRDF, unshadowed lights, the
+                         environment's diffuse light and display transform)
+  --spp N                samples per pixel, stratified (default 16); they are
+                         its anti-aliasing and its texture filtering
+  --bounces N            reflections and transmissions followed (default 4)
+  --seed N               the random sequences' seed (default 1): the same
+                         input and seed give the same image
+
+Against a reference image (the ray-traced one, say):
+  --reference REF        compare the output with REF (the same size): print its
+                         MAE, RMSE, PSNR and the share of pixels off by more
+                         than 8 of 255; above the threshold, write the heat map
+                         beside the output (OUT.diff.png) and exit 1
+  --reference-threshold T  the largest RMSE, in 8-bit units, that passes
+                         (default 2); reflect-compare compares any two images
+
 Looking at what the probes saw:
   --dump-probe FILE      write the first probe's six faces as a labelled cross
                          (the environment's when no probe is live)

@@ -13,6 +13,12 @@ struct RenderOptions {
     std::string dumpProbe;        // where to write the first probe's faces as a cross; empty: nowhere
     std::string dumpEnvironment;  // likewise for the static environment
     bool listVariants = false;    // print the scene's material variants and exit
+    bool raytrace = false;        // the ray-traced reference instead of the raster path
+    uint32_t samplesPerPixel = 16;
+    uint32_t bounces = 4;
+    uint32_t seed = 1;
+    std::string reference;           // an image to compare the output with; empty: none
+    double referenceThreshold = 2.0;  // the largest RMSE (8-bit units) that passes
     bool help = false;
     bool version = false;
 };

@@ -11,7 +11,6 @@
 #include "spirv/mesh_vert.h"
 
 namespace engine {
-namespace {
 
 gpu::MaterialUniforms packMaterial(const Material& m) {
     gpu::MaterialUniforms u{};
@@ -59,8 +58,6 @@ gpu::MaterialUniforms packMaterial(const Material& m) {
     u.emissiveTexCoord = m.emissiveTexture.texCoord;
     return u;
 }
-
-}  // namespace
 
 DescriptorSetLayout createMaterialSetLayout(VkDevice device) {
     std::array<VkDescriptorSetLayoutBinding, 1 + gpu::kTextureSlots> bindings{};

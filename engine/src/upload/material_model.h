@@ -43,6 +43,9 @@ struct MeshPipelines {
 MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
                                   VkSampleCountFlagBits samples, const ShadingVariant& variant, bool deforming);
 
+// What the mesh shaders read of a material (the ray tracer reads it too).
+gpu::MaterialUniforms packMaterial(const Material& material);
+
 // The gpu::kLayer* features the scene's materials use.
 int32_t materialLayers(const Scene& scene);
 

@@ -1,0 +1,90 @@
+// compare: how far an image is from its reference (a render from the ray-traced
+// truth, say): the error measures, a heat map, and an exit status for scripts.
+
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "common/cli_values.h"
+#include "common/image_report.h"
+#include "reflect/image/image_difference.h"
+#include "reflect/image/image_io.h"
+
+namespace {
+
+struct Options {
+    std::string image, reference, heatMap;
+    double threshold = 2.0;  // RMSE, in 8-bit units
+    int pixelThreshold = 8;
+    bool help = false;
+};
+
+const char* usageText() {
+    return R"(usage: reflect-compare IMAGE REFERENCE [--threshold RMSE] [--heatmap DIFF.png]
+
+Compares two images of the same size over their RGB channels, in 8-bit units,
+and prints one line: the mean absolute error, the root mean square error, the
+peak signal-to-noise ratio and the share of pixels whose largest channel
+difference exceeds the pixel threshold. Exits 0 when the RMSE is at most the
+threshold, 1 when it is above (or an image cannot be read), 2 for a bad
+command line.
+
+  --threshold RMSE       the largest RMSE that passes (default 2)
+  --pixel-threshold N    a pixel differs when a channel differs by more than N
+                         (default 8)
+  --heatmap FILE         write each pixel's largest channel difference as a
+                         heat map: black (none), blue, red, yellow, white (255),
+                         in equal steps of its square root (8 is dark blue)
+  -h, --help             this text
+)";
+}
+
+Options parseOptions(int argc, char** argv) {
+    Options o;
+    cli::forEachArgument(argc, argv, [&](const std::string& arg, const std::function<std::string()>& value) {
+        if (arg == "-h" || arg == "--help") o.help = true;
+        else if (arg == "--threshold") {
+            o.threshold = cli::parseFloat(arg, value());
+            if (!(o.threshold >= 0.0)) throw cli::UsageError("--threshold must not be negative");
+        }
+        else if (arg == "--pixel-threshold") o.pixelThreshold = int(cli::parseInt(arg, value(), 0, 255));
+        else if (arg == "--heatmap") o.heatMap = value();
+        else if (!arg.empty() && arg[0] == '-') return false;
+        else if (o.image.empty()) o.image = arg;
+        else if (o.reference.empty()) o.reference = arg;
+        else throw cli::UsageError("two images, not also " + arg);
+        return true;
+    });
+    if (!o.help && o.reference.empty()) throw cli::UsageError("two images are needed: IMAGE REFERENCE (see --help)");
+    return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options options;
+    try {
+        options = parseOptions(argc, argv);
+    } catch (const cli::UsageError& e) {
+        std::fprintf(stderr, "reflect-compare: %s\n", e.what());
+        return 2;
+    }
+    if (options.help) {
+        std::fputs(usageText(), stdout);
+        return 0;
+    }
+    try {
+        const engine::ImageDifference d = engine::compareImages(engine::readImage(options.image),
+                                                                engine::readImage(options.reference),
+                                                                options.pixelThreshold);
+        if (!options.heatMap.empty()) engine::writeImage(options.heatMap, d.heatMap);
+        const bool passes = d.rootMeanSquareError <= options.threshold;
+        std::printf("%s against %s: %s: %s\n", options.image.c_str(), options.reference.c_str(),
+                    cli::describeDifference(d, options.pixelThreshold).c_str(),
+                    passes ? "within the threshold" : "above the threshold");
+        return passes ? 0 : 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "reflect-compare: %s\n", e.what());
+        return 1;
+    }
+}
