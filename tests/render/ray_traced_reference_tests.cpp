@@ -4,6 +4,7 @@
 // where nothing but the environment is reflected it agrees with the raster
 // path, whose shading it shares.
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -136,6 +137,65 @@ TEST(RayTracedReference, AMirrorSphereReflectsTheEnvironmentWhereTheReflectedRay
             ++checked;
         }
     EXPECT_GT(checked, 40);
+}
+
+// The single-scattering albedo of the GGX lobe (height-correlated Smith,
+// Fresnel 1) seen head on, by quadrature over the outgoing hemisphere:
+// the integral of D(h) G2(l, v) / 4 over l, with v = n.
+float directionalAlbedoHeadOn(float alpha) {
+    const float a2 = alpha * alpha;
+    const int steps = 20000;
+    double sum = 0.0;
+    for (int i = 0; i < steps; ++i) {
+        const double theta = (i + 0.5) / steps * 0.5 * 3.14159265358979;
+        const double nDotL = std::cos(theta);
+        const double nDotH = std::cos(theta / 2.0);  // h halves the angle between v = n and l
+        const double d = nDotH * nDotH * (a2 - 1.0) + 1.0;
+        const double D = a2 / (3.14159265358979 * d * d);
+        // Height-correlated G2 = 4 nl nv V with nv = 1.
+        const double V =
+            0.5 / (nDotL * std::sqrt(1.0 * (1.0 - a2) + a2) + 1.0 * std::sqrt(nDotL * nDotL * (1.0 - a2) + a2));
+        const double g2 = 4.0 * nDotL * V;
+        // dω_l = sin θ dθ dφ, integrated over φ.
+        sum += D * g2 / 4.0 * std::sin(theta) * (0.5 * 3.14159265358979 / steps) * 2.0 * 3.14159265358979;
+    }
+    return float(sum);
+}
+
+TEST(RayTracedReference, AGlossyMetalInAUniformEnvironmentReflectsItsDirectionalAlbedo) {
+    // A furnace: a white environment of radiance 1 and a white metal (f0 = 1)
+    // of roughness 0.5 seen head on reflect the GGX lobe's albedo.
+    test::SceneBuilder b;
+    engine::Material metal = mirrorMaterial(1.0f);
+    metal.roughnessFactor = 0.5f;
+    b.addQuad({0, 0, 0}, 4.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(metal));
+    b.addNoLight();
+    engine::RenderSettings settings;
+    settings.tonemap = engine::Tonemap::None;
+    settings.sky = engine::SkyGradient{glm::vec3(1.0f), glm::vec3(1.0f), glm::vec3(1.0f), 1.0f};
+    const engine::Pixels p =
+        engine::rayTrace(b.build(), frontView(), settings, skyCube(settings), traceOptions(4, 1024, 1));
+    const float albedo = directionalAlbedoHeadOn(0.25f);
+    EXPECT_GT(albedo, 0.85f);
+    EXPECT_LT(albedo, 0.99f);
+    expectColour(p, 2, 2, glm::vec3(albedo), 0.02f, "the furnace");
+}
+
+TEST(RayTracedReference, ASingleSidedSurfaceIsSeenFromItsFrontOnly) {
+    // A square facing away from the camera: single-sided it is culled (as
+    // the raster path culls it), double-sided its back shows its emission.
+    for (bool doubleSided : {false, true}) {
+        test::SceneBuilder b;
+        engine::Material m = test::emissiveMaterial(glm::vec3(0.2f, 0.7f, 0.4f));
+        m.doubleSided = doubleSided;
+        b.addQuad({0, 0, 0}, 4.0f, {0, 0, -1}, {1, 0, 0}, b.addMaterial(m));
+        b.addNoLight();
+        const engine::RenderSettings settings = darkSettings();
+        const engine::Pixels p =
+            engine::rayTrace(b.build(), frontView(), settings, skyCube(settings), traceOptions(8, 1, 2));
+        expectColour(p, 4, 4, doubleSided ? glm::vec3(0.2f, 0.7f, 0.4f) : glm::vec3(0.0f), 0.01f,
+                     doubleSided ? "double-sided" : "single-sided");
+    }
 }
 
 TEST(RayTracedReference, TheImageDependsOnItsInputsAndSeedAlone) {

@@ -20,7 +20,7 @@ struct Options {
 };
 
 const char* usageText() {
-    return R"(usage: reflect-compare IMAGE REFERENCE [--threshold RMSE] [--heatmap DIFF.png]
+    return R"(usage: reflect-compare IMAGE REFERENCE [--threshold RMSE] [--pixel-threshold N] [--heatmap DIFF.png]
 
 Compares two images of the same size over their RGB channels, in 8-bit units,
 and prints one line: the mean absolute error, the root mean square error, the
@@ -34,7 +34,7 @@ command line.
                          (default 8)
   --heatmap FILE         write each pixel's largest channel difference as a
                          heat map: black (none), blue, red, yellow, white (255),
-                         in equal steps of its square root (8 is dark blue)
+                         in equal steps of its square root (8 is mid-blue)
   -h, --help             this text
 )";
 }
@@ -42,17 +42,23 @@ command line.
 Options parseOptions(int argc, char** argv) {
     Options o;
     cli::forEachArgument(argc, argv, [&](const std::string& arg, const std::function<std::string()>& value) {
-        if (arg == "-h" || arg == "--help") o.help = true;
+        if (arg == "-h" || arg == "--help")
+            o.help = true;
         else if (arg == "--threshold") {
             o.threshold = cli::parseFloat(arg, value());
             if (!(o.threshold >= 0.0)) throw cli::UsageError("--threshold must not be negative");
-        }
-        else if (arg == "--pixel-threshold") o.pixelThreshold = int(cli::parseInt(arg, value(), 0, 255));
-        else if (arg == "--heatmap") o.heatMap = value();
-        else if (!arg.empty() && arg[0] == '-') return false;
-        else if (o.image.empty()) o.image = arg;
-        else if (o.reference.empty()) o.reference = arg;
-        else throw cli::UsageError("two images, not also " + arg);
+        } else if (arg == "--pixel-threshold")
+            o.pixelThreshold = int(cli::parseInt(arg, value(), 0, 255));
+        else if (arg == "--heatmap")
+            o.heatMap = value();
+        else if (!arg.empty() && arg[0] == '-')
+            return false;
+        else if (o.image.empty())
+            o.image = arg;
+        else if (o.reference.empty())
+            o.reference = arg;
+        else
+            throw cli::UsageError("two images, not also " + arg);
         return true;
     });
     if (!o.help && o.reference.empty()) throw cli::UsageError("two images are needed: IMAGE REFERENCE (see --help)");
@@ -74,9 +80,8 @@ int main(int argc, char** argv) {
         return 0;
     }
     try {
-        const engine::ImageDifference d = engine::compareImages(engine::readImage(options.image),
-                                                                engine::readImage(options.reference),
-                                                                options.pixelThreshold);
+        const engine::ImageDifference d = engine::compareImages(
+            engine::readImage(options.image), engine::readImage(options.reference), options.pixelThreshold);
         if (!options.heatMap.empty()) engine::writeImage(options.heatMap, d.heatMap);
         const bool passes = d.rootMeanSquareError <= options.threshold;
         std::printf("%s against %s: %s: %s\n", options.image.c_str(), options.reference.c_str(),

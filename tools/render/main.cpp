@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     try {
-        return options.raytrace ? renderRayTraced(options) : run(options);
+        return options.raytrace && !options.listVariants ? renderRayTraced(options) : run(options);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "reflect-render: %s\n", e.what());
         return 1;

@@ -1,8 +1,11 @@
 #include "options.h"
 
+#include <filesystem>
+
 RenderOptions parseOptions(int argc, char** argv) {
     RenderOptions o;
     cli::SceneOptionParser shared(o.scene);
+    std::string traceOption;  // one of the ray tracer's options, when given
     cli::forEachArgument(argc, argv, [&](const std::string& arg, const std::function<std::string()>& value) {
         if (arg == "-h" || arg == "--help") o.help = true;
         else if (arg == "--version") o.version = true;
@@ -16,9 +19,18 @@ RenderOptions parseOptions(int argc, char** argv) {
             o.referenceThreshold = cli::parseFloat(arg, value());
             if (!(o.referenceThreshold >= 0.0)) throw cli::UsageError("--reference-threshold must not be negative");
         }
-        else if (arg == "--spp") o.samplesPerPixel = uint32_t(cli::parseInt(arg, value(), 1, 1 << 16));
-        else if (arg == "--bounces") o.bounces = uint32_t(cli::parseInt(arg, value(), 0, 64));
-        else if (arg == "--seed") o.seed = uint32_t(cli::parseInt(arg, value(), 0, INT32_MAX));
+        else if (arg == "--spp") {
+            o.samplesPerPixel = uint32_t(cli::parseInt(arg, value(), 1, 1 << 16));
+            traceOption = arg;
+        }
+        else if (arg == "--bounces") {
+            o.bounces = uint32_t(cli::parseInt(arg, value(), 0, 64));
+            traceOption = arg;
+        }
+        else if (arg == "--seed") {
+            o.seed = uint32_t(cli::parseInt(arg, value(), 0, INT32_MAX));
+            traceOption = arg;
+        }
         else return shared.parse(arg, value);
         return true;
     });
@@ -27,6 +39,9 @@ RenderOptions parseOptions(int argc, char** argv) {
         throw cli::UsageError("--raytrace has no debug views (--debug is the raster path's)");
     if (o.raytrace && (!o.dumpProbe.empty() || !o.dumpEnvironment.empty()))
         throw cli::UsageError("--raytrace has no probes to dump");
+    if (!o.raytrace && !traceOption.empty()) throw cli::UsageError(traceOption + " is an option of --raytrace");
+    if (!o.reference.empty() && !o.output.empty() && std::filesystem::path(o.reference) == std::filesystem::path(o.output))
+        throw cli::UsageError("--reference names the output itself");
     return o;
 }
 
@@ -60,7 +75,9 @@ The ray-traced reference (on the CPU, no device needed):
                          environment's diffuse light and display transform)
   --spp N                samples per pixel, stratified (default 16); they are
                          its anti-aliasing and its texture filtering
-  --bounces N            reflections and transmissions followed (default 4)
+  --bounces N            reflections followed, and total internal reflections
+                         inside a volume (default 4); transmitted and blended
+                         layers are followed up to 32 in a row
   --seed N               the random sequences' seed (default 1): the same
                          input and seed give the same image
 

@@ -10,8 +10,8 @@ StaticEnvironment::StaticEnvironment(const Context& context, uint32_t framesInFl
     : context_(context), framesInFlight_(framesInFlight), layout_(createEnvironmentSetLayout(context.device())) {}
 
 void StaticEnvironment::setPanorama(const RadianceImage& panorama, uint32_t cubeSize) {
-    use(std::make_unique<GpuEnvironment>(context_, cubeFromPanorama(panorama, cubeSize)));
-    panorama_ = true;
+    panorama_ = std::make_unique<CubeFaces>(cubeFromPanorama(panorama, cubeSize));
+    use(std::make_unique<GpuEnvironment>(context_, *panorama_, filter_));
 }
 
 void StaticEnvironment::prepare(const RenderSettings& settings) {
@@ -19,8 +19,12 @@ void StaticEnvironment::prepare(const RenderSettings& settings) {
     // intensity scales the environment as the shaders sample it.
     SkyGradient colours = settings.sky;
     colours.intensity = 1.0f;
-    if (!panorama_ && (!current_.environment || !(sky_ == colours))) {
-        use(std::make_unique<GpuEnvironment>(context_, cubeFromSky(colours, 64)));
+    const bool refilter = settings.environmentFilter != filter_;
+    filter_ = settings.environmentFilter;
+    if (panorama_) {
+        if (refilter) use(std::make_unique<GpuEnvironment>(context_, *panorama_, filter_));
+    } else if (!current_.environment || !(sky_ == colours) || refilter) {
+        use(std::make_unique<GpuEnvironment>(context_, cubeFromSky(colours, 64), filter_));
         sky_ = colours;
     }
     scale_ = settings.environment ? settings.sky.intensity : 0.0f;

@@ -1,7 +1,7 @@
 #pragma once
 // The static environment: what every surface without a probe reflects, the
 // background and the ambient light. A panorama's cube map, or the sky
-// gradient's, remade only when its colours change. Each has a descriptor set
+// gradient's, remade only when its colours or its mip filter change. Each has a descriptor set
 // of its own, so that no set a frame in flight reads is ever rewritten, and
 // one that is replaced stays alive until every frame slot has been recorded
 // again. (Making the new one waits for its own upload.)
@@ -56,7 +56,8 @@ private:
     DescriptorSetLayout layout_;
     Bound current_;
     std::vector<Bound> retired_;
-    bool panorama_ = false;
+    std::unique_ptr<CubeFaces> panorama_;  // level 0 of the panorama's cube, kept to filter again
+    MipFilter filter_ = RenderSettings{}.environmentFilter;  // of current_
     SkyGradient sky_;     // what current_ was made from, when not a panorama
     float scale_ = 1.0f;  // on the environment's radiance
     uint64_t generation_ = 0;

@@ -1,6 +1,7 @@
 #include "reflect/raytrace/ray_tracer.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -97,9 +98,27 @@ private:
         return std::clamp(trace::baseAlpha(scene_, *hit.primitive, hit.uv0, hit.uv1, hit.color.a), 0.0f, 1.0f);
     }
 
+    // One of the lobes with a share, picked with probability share / sum:
+    // its factor is the inverse of that chance, the others' 0.
+    static std::array<float, 3> pickOne(const std::array<float, 3>& shares, Random& random) {
+        const float sum = shares[0] + shares[1] + shares[2];
+        std::array<float, 3> scale = {0.0f, 0.0f, 0.0f};
+        if (!(sum > 0.0f)) return scale;
+        float u = random.uniform() * sum;
+        for (size_t i = 0; i < shares.size(); ++i) {
+            if (shares[i] <= 0.0f) continue;
+            if (u < shares[i] || i == shares.size() - 1) {
+                scale[i] = sum / shares[i];
+                return scale;
+            }
+            u -= shares[i];
+        }
+        return scale;
+    }
+
     // A point just off the surface, on the side `direction` leaves toward.
     static glm::vec3 offset(const HitPoint& hit, const glm::vec3& direction) {
-        const float scale = 1e-4f * (1.0f + trace::maxComponent(glm::abs(hit.position)));
+        const float scale = 2e-5f * (1.0f + trace::maxComponent(glm::abs(hit.position)));
         return hit.position + hit.faceNormal * (glm::dot(hit.faceNormal, direction) >= 0.0f ? scale : -scale);
     }
 
@@ -109,11 +128,12 @@ private:
                        uint32_t layers = 0) const {
         HitPoint hit;
         if (!traced_.intersect(origin, direction, 0.0f, false, hit)) return environment(direction);
-        const glm::vec3 surface = shade(hit, direction, depth, random, layers);
+        // A blended surface, or what is behind it, by the chance alpha: one
+        // path, however many layers.
         const float alpha = blendAlpha(hit);
-        if (alpha >= 1.0f || layers >= kMaxLayers) return surface;
-        return alpha * surface +
-               (1.0f - alpha) * radiance(offset(hit, direction), direction, depth, random, layers + 1);
+        if (alpha >= 1.0f || layers >= kMaxLayers || random.uniform() < alpha)
+            return shade(hit, direction, depth, random, layers);
+        return radiance(offset(hit, direction), direction, depth, random, layers + 1);
     }
 
     // One sample of the light a GGX lobe about n (of roughness alpha, with
@@ -170,7 +190,7 @@ private:
             inside = glm::reflect(inside, -outward);
             origin = offset(exit, inside);
         }
-        return glm::vec3(0.0f);
+        return environment(inside) * absorbed;
     }
 
     // mesh.frag, with its environment lookups traced.
@@ -209,28 +229,44 @@ private:
         const glm::vec2 brdf = trace::environmentBrdf(nDotV, s.roughness);
         const float f90 = glm::mix(sp.specularWeight, 1.0f, sp.metallic);
         const float unreflected = 1.0f - sp.specularWeight * trace::maxComponent(s.dielectricF0 * brdf.x + brdf.y);
-        glm::vec3 ambient = sp.diffuseColor * unreflected * trace::irradiance(frame_, nWorld) +
-                            reflection(hit, nWorld, vWorld, sp.alpha, sp.f0, glm::vec3(f90), depth, random);
-        if (s.transmission > 0.0f)
-            ambient += dielectricBase * s.transmission * unreflected *
-                       transmitted(hit, direction, nWorld, depth, random, layers);
+        const glm::vec3 transmittedWeight = dielectricBase * s.transmission * unreflected;
+
+        const glm::vec3 nc = s.clearcoatNormal;
+        const float ncDotV = std::clamp(glm::dot(nc, vWorld), 1e-4f, 1.0f);
+        const float coatAlpha = s.clearcoatRoughness * s.clearcoatRoughness;
+        const glm::vec2 coatBrdf = trace::environmentBrdf(ncDotV, s.clearcoatRoughness);
+        const float coatFresnel = trace::fresnelSchlick(glm::vec3(0.04f), ncDotV).x;
+        const float beneath = 1.0f - s.clearcoat * coatFresnel;  // what the coat lets through
+
+        // The traced lobes, each with about the share of the colour it
+        // carries. The camera's first hit traces every lobe; below it one is
+        // picked by its share (and weighted by its inverse chance), so that a
+        // path does not branch into every lobe at every hit.
+        const std::array<float, 3> shares = {trace::maxComponent(sp.f0 * brdf.x + f90 * brdf.y) * s.occlusion * beneath,
+                                             trace::maxComponent(transmittedWeight) * s.occlusion * beneath,
+                                             s.clearcoat * (0.04f * coatBrdf.x + coatBrdf.y) * s.occlusion};
+        std::array<float, 3> scale = {float(shares[0] > 0.0f), float(shares[1] > 0.0f), float(shares[2] > 0.0f)};
+        if (depth > 0 || layers > 0) scale = pickOne(shares, random);
+
+        glm::vec3 ambient = sp.diffuseColor * unreflected * trace::irradiance(frame_, nWorld);
+        if (scale[0] > 0.0f)
+            ambient += reflection(hit, nWorld, vWorld, sp.alpha, sp.f0, glm::vec3(f90), depth, random) * scale[0];
+        if (scale[1] > 0.0f)
+            ambient += transmittedWeight * transmitted(hit, direction, nWorld, depth, random, layers) * scale[1];
         color += ambient * s.occlusion;
         color += s.emissive;
 
         if (s.clearcoat > 0.0f) {
-            const glm::vec3 nc = s.clearcoatNormal;
-            const float ncDotV = std::clamp(glm::dot(nc, vWorld), 1e-4f, 1.0f);
-            const float coatAlpha = s.clearcoatRoughness * s.clearcoatRoughness;
             glm::vec3 coat(0.0f);
             for (int i = 0; i < frame_.lightCount; ++i) {
                 const gpu::Light& light = frame_.lights[i];
                 coat += trace::shadeClearcoat(nc, vWorld, glm::normalize(trace::towardLight(light, hit.position)),
                                               coatAlpha, trace::incidentRadiance(light, hit.position));
             }
-            coat +=
-                reflection(hit, nc, vWorld, coatAlpha, glm::vec3(0.04f), glm::vec3(1.0f), depth, random) * s.occlusion;
-            const float coatFresnel = trace::fresnelSchlick(glm::vec3(0.04f), ncDotV).x;
-            color = color * (1.0f - s.clearcoat * coatFresnel) + s.clearcoat * coat;
+            if (scale[2] > 0.0f)
+                coat += reflection(hit, nc, vWorld, coatAlpha, glm::vec3(0.04f), glm::vec3(1.0f), depth, random) *
+                        s.occlusion * scale[2];
+            color = color * beneath + s.clearcoat * coat;
         }
         return color;
     }
@@ -271,7 +307,7 @@ Pixels rayTrace(const Scene& scene, const View& view, const RenderSettings& sett
         const glm::vec4 p = inverseViewProjection * glm::vec4(ndc, depth, 1.0f);
         return glm::vec3(p) / p.w;
     };
-    const uint32_t grid = uint32_t(std::ceil(std::sqrt(double(options.samplesPerPixel))));
+    const uint32_t grid = uint32_t(std::floor(std::sqrt(double(options.samplesPerPixel))));
 
     Pixels pixels;
     pixels.width = options.width;
@@ -288,9 +324,13 @@ Pixels rayTrace(const Scene& scene, const View& view, const RenderSettings& sett
                     Random random(options.seed, uint64_t(y) * options.width + x);
                     glm::vec3 sum(0.0f);
                     for (uint32_t i = 0; i < options.samplesPerPixel; ++i) {
-                        // Stratified: sample i in its cell of a grid over the pixel.
-                        const float sx = (float(i % grid) + random.uniform()) / float(grid);
-                        const float sy = (float((i / grid) % grid) + random.uniform()) / float(grid);
+                        // Stratified: the first grid x grid samples one in each cell
+                        // over the pixel, any more anywhere in it.
+                        const bool inGrid = i < grid * grid;
+                        const float sx =
+                            ((inGrid ? float(i % grid) : 0.0f) + random.uniform()) / (inGrid ? float(grid) : 1.0f);
+                        const float sy =
+                            ((inGrid ? float(i / grid) : 0.0f) + random.uniform()) / (inGrid ? float(grid) : 1.0f);
                         const glm::vec2 ndc((float(x) + sx) / float(options.width) * 2.0f - 1.0f,
                                             (float(y) + sy) / float(options.height) * 2.0f - 1.0f);
                         const glm::vec3 nearPoint = unproject(ndc, 1.0f);
@@ -311,14 +351,16 @@ Pixels rayTrace(const Scene& scene, const View& view, const RenderSettings& sett
         }
     };
     const uint32_t threads =
-        std::max(1u, options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> workers;
-    for (uint32_t t = 0; t < threads; ++t) workers.emplace_back(work);
-    while (rowsDone < options.height && !failed) {
-        if (options.progress) options.progress(double(rowsDone) / options.height);
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        std::clamp(options.threads ? options.threads : std::thread::hardware_concurrency(), 1u, 256u);
+    {
+        // jthreads: however this scope is left, the workers are joined first.
+        std::vector<std::jthread> workers;
+        for (uint32_t t = 0; t < threads; ++t) workers.emplace_back(work);
+        while (rowsDone < options.height && !failed) {
+            if (options.progress) options.progress(double(rowsDone) / options.height);
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
     }
-    for (std::thread& worker : workers) worker.join();
     if (failure) std::rethrow_exception(failure);
     if (options.progress) options.progress(1.0);
     return pixels;

@@ -138,8 +138,18 @@ TracedScene::TracedScene(const Scene& scene) : scene_(scene) {
         const Mesh& mesh = scene.meshes[size_t(instance.mesh)];
         const float determinant = glm::determinant(glm::mat3(instance.world));
         const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(instance.world));
-        for (const Primitive& primitive : mesh.primitives) {
-            if (primitive.indexCount < 3 || primitive.vertexCount == 0) continue;
+        for (Primitive primitive : mesh.primitives) {
+            if (primitive.indexCount < 3 ||
+                primitive.firstIndex + uint64_t(primitive.indexCount) > scene.indices.size())
+                continue;
+            if (primitive.vertexCount == 0) {
+                // A scene built by hand may leave the range to its indices (they are absolute).
+                const auto first = scene.indices.begin() + primitive.firstIndex;
+                const auto [lo, hi] = std::minmax_element(first, first + primitive.indexCount);
+                primitive.firstVertex = *lo;
+                primitive.vertexCount = *hi - *lo + 1;
+            }
+            if (primitive.firstVertex + uint64_t(primitive.vertexCount) > scene.vertices.size()) continue;
             TracedPrimitive traced;
             traced.material =
                 primitive.material >= 0 ? &scene.materials[size_t(primitive.material)] : &scene.defaultMaterial;
@@ -167,13 +177,17 @@ TracedScene::TracedScene(const Scene& scene) : scene_(scene) {
         }
     }
 
-    device_ = rtcNewDevice(nullptr);
+    device_.reset(rtcNewDevice(nullptr));
     if (!device_)
         throw Error("Embree could not make a device (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
-    embreeScene_ = rtcNewScene(device_);
+    if (!rtcGetDeviceProperty(device_.get(), RTC_DEVICE_PROPERTY_FILTER_FUNCTION_SUPPORTED) ||
+        rtcGetDeviceProperty(device_.get(), RTC_DEVICE_PROPERTY_BACKFACE_CULLING_ENABLED))
+        throw Error(
+            "this Embree has no intersection filters, or culls back faces itself: it cannot trace the reference");
+    embreeScene_.reset(rtcNewScene(device_.get()));
     for (uint32_t id = 0; id < primitives_.size(); ++id) {
         TracedPrimitive& p = primitives_[id];
-        RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+        RTCGeometry geometry = rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
         // Embree reads vertices 16 bytes at a time: one float of padding each.
         auto* positions = static_cast<float*>(rtcSetNewGeometryBuffer(
             geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 4 * sizeof(float), p.vertices.size()));
@@ -185,22 +199,23 @@ TracedScene::TracedScene(const Scene& scene) : scene_(scene) {
         }
         auto* triangles = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
             geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), p.indices.size() / 3));
+        if (!positions || !triangles) {
+            rtcReleaseGeometry(geometry);
+            throw Error("Embree could not hold a primitive of " + std::to_string(p.vertices.size()) + " vertices");
+        }
         std::copy(p.indices.begin(), p.indices.end(), triangles);
         rtcSetGeometryUserData(geometry, &p);
         rtcSetGeometryIntersectFilterFunction(geometry, acceptHit);
         rtcCommitGeometry(geometry);
-        rtcAttachGeometryByID(embreeScene_, geometry, id);
+        rtcAttachGeometryByID(embreeScene_.get(), geometry, id);
         rtcReleaseGeometry(geometry);
     }
-    rtcCommitScene(embreeScene_);
-    if (const RTCError error = rtcGetDeviceError(device_); error != RTC_ERROR_NONE)
+    rtcCommitScene(embreeScene_.get());
+    if (const RTCError error = rtcGetDeviceError(device_.get()); error != RTC_ERROR_NONE)
         throw Error("Embree could not build the scene (error " + std::to_string(int(error)) + ")");
 }
 
-TracedScene::~TracedScene() {
-    if (embreeScene_) rtcReleaseScene(embreeScene_);
-    if (device_) rtcReleaseDevice(device_);
-}
+TracedScene::~TracedScene() = default;
 
 bool TracedScene::intersect(const glm::vec3& origin, const glm::vec3& direction, float tnear, bool backFaces,
                             HitPoint& hit) const {
@@ -219,7 +234,7 @@ bool TracedScene::intersect(const glm::vec3& origin, const glm::vec3& direction,
     rayHit.ray.tfar = std::numeric_limits<float>::infinity();
     rayHit.ray.mask = 0xffffffffu;
     rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(embreeScene_, &context.embree, &rayHit);
+    rtcIntersect1(embreeScene_.get(), &context.embree, &rayHit);
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
 
     const TracedPrimitive& p = primitives_[rayHit.hit.geomID];
@@ -230,8 +245,7 @@ bool TracedScene::intersect(const glm::vec3& origin, const glm::vec3& direction,
     hit.position = origin + direction * rayHit.ray.tfar;
     const glm::vec3 n = interpolate(p, triangle, u, v, &Vertex::normal);
     hit.normal = glm::dot(n, n) > 1e-20f ? glm::normalize(n) : frontNormal(p, triangle);
-    hit.tangent = interpolate(p, triangle, u, v, &Vertex::tangent);
-    hit.tangent.w = p.vertices[p.indices[3 * triangle]].tangent.w;
+    hit.tangent = interpolate(p, triangle, u, v, &Vertex::tangent);  // w's sign: the handedness, as interpolated
     hit.uv0 = interpolate(p, triangle, u, v, &Vertex::uv0);
     hit.uv1 = interpolate(p, triangle, u, v, &Vertex::uv1);
     hit.color = interpolate(p, triangle, u, v, &Vertex::color);

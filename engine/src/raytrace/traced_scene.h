@@ -8,6 +8,7 @@
 // are masked texels below their cutoff.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -62,9 +63,15 @@ public:
 
 private:
     const Scene& scene_;
+    struct ReleaseDevice {
+        void operator()(RTCDevice device) const { rtcReleaseDevice(device); }
+    };
+    struct ReleaseScene {
+        void operator()(RTCScene scene) const { rtcReleaseScene(scene); }
+    };
     std::vector<TracedPrimitive> primitives_;  // by Embree geometry id
-    RTCDevice device_ = nullptr;
-    RTCScene embreeScene_ = nullptr;
+    std::unique_ptr<RTCDeviceTy, ReleaseDevice> device_;
+    std::unique_ptr<RTCSceneTy, ReleaseScene> embreeScene_;  // released before the device
 };
 
 // The base colour's alpha at a point of a primitive (factor, texture, vertex colour).

@@ -1,5 +1,8 @@
 #include "raytrace/traced_textures.h"
 
+#include "reflect/environment/cube_filter.h"
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -36,6 +39,17 @@ int wrapIndex(int i, int size, Wrap wrap) {
     }
 }
 
+// A coordinate moved by whole periods of its wrap mode (clamped just
+// outside the edge for ClampToEdge): the same texels, small numbers.
+float reduce(float u, Wrap wrap) {
+    switch (wrap) {
+        case Wrap::ClampToEdge: return std::clamp(u, -1.0f, 2.0f);
+        case Wrap::MirroredRepeat: return u - 2.0f * std::floor(u * 0.5f);
+        case Wrap::Repeat:
+        default: return u - std::floor(u);
+    }
+}
+
 glm::vec4 texel(const Image& image, int x, int y, bool srgb) {
     const uint8_t* p = &image.rgba8[(size_t(y) * image.width + size_t(x)) * 4];
     if (!srgb) return glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f;
@@ -53,9 +67,9 @@ glm::vec4 sampleTexture(const Scene& scene, const Texture& texture, glm::vec2 uv
     const Sampler sampler = texture.sampler >= 0 ? scene.samplers[size_t(texture.sampler)] : Sampler{};
     const int w = int(image.width), h = int(image.height);
     if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) uv = glm::vec2(0.0f);
-    // Far outside [0, 1] a float loses the texel: wrap it close first.
-    if (std::abs(uv.x) > 1e6f) uv.x = std::fmod(uv.x, 1.0f);
-    if (std::abs(uv.y) > 1e6f) uv.y = std::fmod(uv.y, 1.0f);
+    // Into a period of the wrap mode first, so that texel coordinates stay
+    // small integers however far out the coordinate is.
+    uv = glm::vec2(reduce(uv.x, sampler.wrapS), reduce(uv.y, sampler.wrapT));
     const glm::vec2 position = uv * glm::vec2(w, h);
     if (sampler.magFilter == Filter::Nearest) {
         const int x = wrapIndex(int(std::floor(position.x)), w, sampler.wrapS);
@@ -73,42 +87,8 @@ glm::vec4 sampleTexture(const Scene& scene, const Texture& texture, glm::vec2 uv
     return glm::mix(top, bottom, f.y);
 }
 
-glm::vec3 sampleCube(const CubeFaces& cube, const glm::vec3& d) {
-    // Vulkan's face selection (the inverse of cubeDirection).
-    const glm::vec3 a = glm::abs(d);
-    int face;
-    float sc, tc, ma;
-    if (a.x >= a.y && a.x >= a.z) {
-        face = d.x >= 0.0f ? 0 : 1;
-        sc = d.x >= 0.0f ? -d.z : d.z;
-        tc = -d.y;
-        ma = a.x;
-    } else if (a.y >= a.z) {
-        face = d.y >= 0.0f ? 2 : 3;
-        sc = d.x;
-        tc = d.y >= 0.0f ? d.z : -d.z;
-        ma = a.y;
-    } else {
-        face = d.z >= 0.0f ? 4 : 5;
-        sc = d.z >= 0.0f ? d.x : -d.x;
-        tc = -d.y;
-        ma = a.z;
-    }
-    if (cube.size == 0 || !(ma > 0.0f)) return glm::vec3(0.0f);
-    const int n = int(cube.size);
-    const std::vector<glm::vec4>& texels = cube.levels0[size_t(face)];
-    const glm::vec2 p = (glm::vec2(sc, tc) / ma * 0.5f + 0.5f) * float(n) - 0.5f;
-    const glm::vec2 base = glm::floor(p);
-    const glm::vec2 f = p - base;
-    auto at = [&](int x, int y) {
-        x = x < 0 ? 0 : x >= n ? n - 1 : x;
-        y = y < 0 ? 0 : y >= n ? n - 1 : y;
-        return glm::vec3(texels[size_t(y) * size_t(n) + size_t(x)]);
-    };
-    const int x0 = int(base.x), y0 = int(base.y);
-    const glm::vec3 top = glm::mix(at(x0, y0), at(x0 + 1, y0), f.x);
-    const glm::vec3 bottom = glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), f.x);
-    return glm::mix(top, bottom, f.y);
+glm::vec3 sampleCube(const CubeFaces& cube, const glm::vec3& direction) {
+    return sampleCubeFaces(cube.levels0, cube.size, direction);
 }
 
 }  // namespace engine::trace

@@ -11,23 +11,8 @@
 #include "reflect/vulkan/object_creation.h"
 
 namespace engine {
-namespace {
 
-// One face's level below `from`, a 2x2 box filter in linear light.
-std::vector<glm::vec4> halve(const std::vector<glm::vec4>& from, uint32_t size) {
-    const uint32_t half = size / 2;
-    std::vector<glm::vec4> to(size_t(half) * half);
-    for (uint32_t y = 0; y < half; ++y)
-        for (uint32_t x = 0; x < half; ++x)
-            to[size_t(y) * half + x] = 0.25f * (from[size_t(2 * y) * size + 2 * x] + from[size_t(2 * y) * size + 2 * x + 1] +
-                                                from[size_t(2 * y + 1) * size + 2 * x] +
-                                                from[size_t(2 * y + 1) * size + 2 * x + 1]);
-    return to;
-}
-
-}  // namespace
-
-GpuEnvironment::GpuEnvironment(const Context& context, const CubeFaces& cube)
+GpuEnvironment::GpuEnvironment(const Context& context, const CubeFaces& cube, MipFilter filter)
     : irradiance_(irradianceCoefficients(cube)) {
     if (cube.size == 0 || (cube.size & (cube.size - 1)))
         throw Error("environment cube size " + std::to_string(cube.size) + " is not a power of two");
@@ -41,13 +26,13 @@ GpuEnvironment::GpuEnvironment(const Context& context, const CubeFaces& cube)
     image_ = GpuImage(context, desc);
 
     // Every level of every face, as half floats, one after another.
+    const CubeLevels filtered = filteredLevels(cube, filter);
     std::vector<uint64_t> texels;
     std::vector<VkBufferImageCopy> regions;
     for (uint32_t face = 0; face < 6; ++face) {
-        std::vector<glm::vec4> level = cube.levels0[face];
         for (uint32_t l = 0; l < desc.mipLevels; ++l) {
             const uint32_t size = levels[l].width;
-            if (l > 0) level = halve(level, size * 2);
+            const std::vector<glm::vec4>& level = filtered.levels[l][face];
             VkBufferImageCopy region{};
             region.bufferOffset = texels.size() * sizeof(uint64_t);
             region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, face, 1};

@@ -32,7 +32,9 @@ struct RayTraceOptions {
     uint32_t width = 1280;
     uint32_t height = 720;
     uint32_t samplesPerPixel = 16;  // stratified over the pixel
-    uint32_t bounces = 4;           // reflections and transmissions followed, per path
+    // Reflections followed per path (and total internal reflections inside
+    // a volume); transmitted and blended layers are followed up to 32 in a row.
+    uint32_t bounces = 4;
     uint32_t seed = 1;
     uint32_t threads = 0;  // 0: one per core
     // Called on the calling thread, now and then and once at the end, with

@@ -15,6 +15,9 @@ inline constexpr uint32_t kMaxLights = 8;
 
 enum class Tonemap { None = 0, Neutral = 1, Aces = 2 };
 
+// How the static environment's mip levels are made (environment/cube_filter.h).
+enum class MipFilter { Box, Ggx };
+
 // Views of one shading input at a time; the shaders know each by its value
 // (kDebug* in shaders/include/shader_interface.h, asserted to match).
 enum class DebugView {
@@ -83,6 +86,7 @@ struct RenderSettings {
     bool reflections = true;  // live probes; off: every surface reflects the static environment
     bool environment = true;  // off: a black background and no environment light
     SkyGradient sky;
+    MipFilter environmentFilter = MipFilter::Ggx;
     // Which probe faces a frame captures again (ProbeSchedule): `Always` makes
     // every frame exact on its own; `OnChange` captures a face only when
     // what it sees changed, at most probeFacesPerFrame of them (0: all).

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "reflect/environment/cube_filter.h"
 #include "reflect/environment/environment_map.h"
 #include "reflect/vulkan/resources.h"
 
@@ -19,7 +20,8 @@ GpuSampler createEnvironmentSampler(const Context& context);
 
 class GpuEnvironment {
 public:
-    GpuEnvironment(const Context& context, const CubeFaces& cube);
+    // Its mip levels filtered as `filter` says (cube_filter.h).
+    GpuEnvironment(const Context& context, const CubeFaces& cube, MipFilter filter = MipFilter::Box);
 
     const GpuImage& image() const { return image_; }  // SHADER_READ_ONLY_OPTIMAL
     VkImageView view() const { return image_.view(); }

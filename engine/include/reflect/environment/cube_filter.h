@@ -1,0 +1,37 @@
+#pragma once
+// The mip levels of a cube map, which rough surfaces read: level L stands
+// for roughness (L - log2(size) + 8) / 8 (shaders/include/environment.glsl),
+// so that a surface looks the same in a cube of any size.
+// - Box: each level the 2x2 average of the one above it, face by face; cheap,
+//   but its blur neither has the GGX lobe's shape nor crosses face edges.
+// - Ggx: each level the environment convolved with the GGX lobe of its
+//   roughness, the split-sum approximation's prefiltered radiance (Karis
+//   2013: the normal, the view and the reflected direction taken as one),
+//   importance-sampled, each sample read from the box chain at the level its
+//   solid angle covers (filtered importance sampling, Krivanek and Colbert
+//   2008), so that 16 to 64 samples a texel (the rougher, the more) do not
+//   alias.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "reflect/environment/environment_map.h"
+#include "reflect/scene/render_settings.h"
+
+namespace engine {
+
+// levels[l][face]: size >> l texels on a side, rows top to bottom; level 0 is the cube's own.
+struct CubeLevels {
+    uint32_t size = 0;
+    std::vector<std::array<std::vector<glm::vec4>, 6>> levels;
+};
+
+CubeLevels filteredLevels(const CubeFaces& cube, MipFilter filter);
+
+// Bilinear within the face a direction selects (Vulkan's face selection),
+// clamped at its edges; `faces` are `size` texels on a side.
+glm::vec3 sampleCubeFaces(const std::array<std::vector<glm::vec4>, 6>& faces, uint32_t size,
+                          const glm::vec3& direction);
+
+}  // namespace engine

@@ -1,0 +1,176 @@
+#include "reflect/environment/cube_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace engine {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+std::vector<glm::vec4> halve(const std::vector<glm::vec4>& from, uint32_t size) {
+    const uint32_t half = size / 2;
+    std::vector<glm::vec4> to(size_t(half) * half);
+    for (uint32_t y = 0; y < half; ++y)
+        for (uint32_t x = 0; x < half; ++x)
+            to[size_t(y) * half + x] =
+                0.25f * (from[size_t(2 * y) * size + 2 * x] + from[size_t(2 * y) * size + 2 * x + 1] +
+                         from[size_t(2 * y + 1) * size + 2 * x] + from[size_t(2 * y + 1) * size + 2 * x + 1]);
+    return to;
+}
+
+CubeLevels boxLevels(const CubeFaces& cube) {
+    CubeLevels out;
+    out.size = cube.size;
+    out.levels.push_back(cube.levels0);
+    for (uint32_t size = cube.size; size > 1; size /= 2) {
+        std::array<std::vector<glm::vec4>, 6> next;
+        for (int face = 0; face < 6; ++face) next[face] = halve(out.levels.back()[face], size);
+        out.levels.push_back(std::move(next));
+    }
+    return out;
+}
+
+// Trilinear in the box chain.
+glm::vec3 sampleLevels(const CubeLevels& box, const glm::vec3& direction, float lod) {
+    const float last = float(box.levels.size() - 1);
+    lod = std::clamp(lod, 0.0f, last);
+    const auto lower = uint32_t(lod);
+    const uint32_t upper = std::min(lower + 1, uint32_t(last));
+    const float f = lod - float(lower);
+    const glm::vec3 a = sampleCubeFaces(box.levels[lower], box.size >> lower, direction);
+    if (f == 0.0f || upper == lower) return a;
+    return glm::mix(a, sampleCubeFaces(box.levels[upper], box.size >> upper, direction), f);
+}
+
+// A unit vector's orthonormal basis (Duff et al.), columns t, b, n.
+glm::mat3 basisAround(const glm::vec3& n) {
+    const float sign = std::copysign(1.0f, n.z);
+    const float a = -1.0f / (sign + n.z);
+    const float b = n.x * n.y * a;
+    return glm::mat3(glm::vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x),
+                     glm::vec3(b, sign + n.y * n.y * a, -n.y), n);
+}
+
+float radicalInverse(uint32_t bits) {
+    bits = (bits << 16u) | (bits >> 16u);
+    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
+    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
+    bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
+    bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
+    return float(bits) * 2.3283064365386963e-10f;
+}
+
+// Samples a texel of a level of this roughness: a narrow lobe needs few,
+// each read from a sharp level.
+uint32_t samplesFor(float roughness) { return roughness <= 0.25f ? 16 : roughness <= 0.5f ? 32 : 64; }
+
+// The GGX-weighted radiance about n for roughness `roughness`.
+glm::vec3 prefiltered(const CubeLevels& box, const glm::vec3& n, float roughness) {
+    const uint32_t samples = samplesFor(roughness);
+    const float alpha = roughness * roughness, a2 = alpha * alpha;
+    const glm::mat3 basis = basisAround(n);
+    const float texelSolidAngle = 4.0f * kPi / (6.0f * float(box.size) * float(box.size));
+    glm::vec3 sum(0.0f);
+    float weight = 0.0f;
+    for (uint32_t i = 0; i < samples; ++i) {
+        const float u1 = (float(i) + 0.5f) / float(samples), u2 = radicalInverse(i);
+        const float cosTheta = std::sqrt((1.0f - u2) / (1.0f + (a2 - 1.0f) * u2));
+        const float sinTheta = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
+        const float phi = 2.0f * kPi * u1;
+        const glm::vec3 h = basis * glm::vec3(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
+        const glm::vec3 l = 2.0f * cosTheta * h - n;  // v = n
+        const float nDotL = glm::dot(n, l);
+        if (nDotL <= 0.0f) continue;
+        // pdf(l) = D(h) (n.h) / (4 v.h) = D / 4 with v = n.
+        const float d = cosTheta * cosTheta * (a2 - 1.0f) + 1.0f;
+        const float pdf = a2 / (kPi * d * d) / 4.0f;
+        const float sampleSolidAngle = 1.0f / (float(samples) * pdf);
+        const float lod = 0.5f * std::log2(sampleSolidAngle / texelSolidAngle);
+        sum += sampleLevels(box, l, lod) * nDotL;
+        weight += nDotL;
+    }
+    return weight > 0.0f ? sum / weight : sampleLevels(box, n, 0.0f);
+}
+
+CubeLevels ggxLevels(const CubeFaces& cube) {
+    const CubeLevels box = boxLevels(cube);
+    CubeLevels out;
+    out.size = cube.size;
+    out.levels.resize(box.levels.size());
+    out.levels[0] = cube.levels0;
+    const float log2Size = std::log2(float(cube.size));
+    for (size_t level = 1; level < box.levels.size(); ++level) {
+        const uint32_t size = cube.size >> level;
+        const float roughness = std::clamp((float(level) - log2Size + 8.0f) / 8.0f, 0.0f, 1.0f);
+        // Below roughness 0 the level stands for a mirror: the box chain is as sharp as it gets.
+        if (roughness <= 0.0f) {
+            out.levels[level] = box.levels[level];
+            continue;
+        }
+        for (int face = 0; face < 6; ++face) out.levels[level][face].resize(size_t(size) * size);
+        // Rows of all six faces shared between two threads.
+        const auto rows = [&](uint32_t first, uint32_t step) {
+            for (uint32_t row = first; row < 6 * size; row += step) {
+                const int face = int(row / size);
+                const uint32_t y = row % size;
+                for (uint32_t x = 0; x < size; ++x) {
+                    const glm::vec3 n = glm::normalize(
+                        cubeDirection(face, (float(x) + 0.5f) / float(size), (float(y) + 0.5f) / float(size)));
+                    out.levels[level][face][size_t(y) * size + x] = glm::vec4(prefiltered(box, n, roughness), 1.0f);
+                }
+            }
+        };
+        std::thread other(rows, 1u, 2u);
+        rows(0u, 2u);
+        other.join();
+    }
+    return out;
+}
+
+}  // namespace
+
+CubeLevels filteredLevels(const CubeFaces& cube, MipFilter filter) {
+    return filter == MipFilter::Ggx ? ggxLevels(cube) : boxLevels(cube);
+}
+
+glm::vec3 sampleCubeFaces(const std::array<std::vector<glm::vec4>, 6>& faces, uint32_t size, const glm::vec3& d) {
+    // Vulkan's face selection (the inverse of cubeDirection).
+    const glm::vec3 a = glm::abs(d);
+    int face;
+    float sc, tc, ma;
+    if (a.x >= a.y && a.x >= a.z) {
+        face = d.x >= 0.0f ? 0 : 1;
+        sc = d.x >= 0.0f ? -d.z : d.z;
+        tc = -d.y;
+        ma = a.x;
+    } else if (a.y >= a.z) {
+        face = d.y >= 0.0f ? 2 : 3;
+        sc = d.x;
+        tc = d.y >= 0.0f ? d.z : -d.z;
+        ma = a.y;
+    } else {
+        face = d.z >= 0.0f ? 4 : 5;
+        sc = d.z >= 0.0f ? d.x : -d.x;
+        tc = -d.y;
+        ma = a.z;
+    }
+    if (size == 0 || !(ma > 0.0f)) return glm::vec3(0.0f);
+    const int n = int(size);
+    const std::vector<glm::vec4>& texels = faces[size_t(face)];
+    const glm::vec2 p = (glm::vec2(sc, tc) / ma * 0.5f + 0.5f) * float(n) - 0.5f;
+    const glm::vec2 base = glm::floor(p);
+    const glm::vec2 f = p - base;
+    const auto at = [&](int x, int y) {
+        x = std::clamp(x, 0, n - 1);
+        y = std::clamp(y, 0, n - 1);
+        return glm::vec3(texels[size_t(y) * size_t(n) + size_t(x)]);
+    };
+    const int x0 = int(base.x), y0 = int(base.y);
+    const glm::vec3 top = glm::mix(at(x0, y0), at(x0 + 1, y0), f.x);
+    const glm::vec3 bottom = glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), f.x);
+    return glm::mix(top, bottom, f.y);
+}
+
+}  // namespace engine
