@@ -172,7 +172,8 @@ bool SceneOptionParser::parse(const std::string& arg, const std::function<std::s
                                                             {"vertex", engine::DeformationStage::VertexShader}});
     else if (arg == "--mip-filter")
         o.settings.environmentFilter = parseChoice(
-            arg, value(), std::map<std::string, engine::MipFilter>{{"box", engine::MipFilter::Box}, {"ggx", engine::MipFilter::Ggx}});
+            arg, value(),
+            std::map<std::string, engine::MipFilter>{{"box", engine::MipFilter::Box}, {"ggx", engine::MipFilter::Ggx}});
     else if (arg == "--tonemap") o.settings.tonemap = parseChoice(arg, value(), choiceMap(tonemapNames(), true));
     else if (arg == "--exposure") {
         o.settings.exposure = parseFloat(arg, value());

@@ -40,7 +40,8 @@ RenderOptions parseOptions(int argc, char** argv) {
     if (o.raytrace && (!o.dumpProbe.empty() || !o.dumpEnvironment.empty()))
         throw cli::UsageError("--raytrace has no probes to dump");
     if (!o.raytrace && !traceOption.empty()) throw cli::UsageError(traceOption + " is an option of --raytrace");
-    if (!o.reference.empty() && !o.output.empty() && std::filesystem::path(o.reference) == std::filesystem::path(o.output))
+    if (!o.reference.empty() && !o.output.empty() &&
+        std::filesystem::path(o.reference) == std::filesystem::path(o.output))
         throw cli::UsageError("--reference names the output itself");
     return o;
 }
