@@ -4,6 +4,8 @@
 #include <cmath>
 #include <thread>
 
+#include "base/orthonormal_basis.h"
+
 namespace engine {
 namespace {
 
@@ -42,15 +44,6 @@ glm::vec3 sampleLevels(const CubeLevels& box, const glm::vec3& direction, float 
     const glm::vec3 a = sampleCubeFaces(box.levels[lower], box.size >> lower, direction);
     if (f == 0.0f || upper == lower) return a;
     return glm::mix(a, sampleCubeFaces(box.levels[upper], box.size >> upper, direction), f);
-}
-
-// A unit vector's orthonormal basis (Duff et al.), columns t, b, n.
-glm::mat3 basisAround(const glm::vec3& n) {
-    const float sign = std::copysign(1.0f, n.z);
-    const float a = -1.0f / (sign + n.z);
-    const float b = n.x * n.y * a;
-    return glm::mat3(glm::vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x),
-                     glm::vec3(b, sign + n.y * n.y * a, -n.y), n);
 }
 
 float radicalInverse(uint32_t bits) {

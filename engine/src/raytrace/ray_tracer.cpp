@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "base/orthonormal_basis.h"
 #include "passes/frame_uniforms.h"
 #include "raytrace/traced_scene.h"
 #include "raytrace/traced_shading.h"
@@ -44,15 +45,6 @@ private:
     uint64_t state_ = 0;
     uint64_t increment_;
 };
-
-// A unit vector's orthonormal basis (Duff et al.), columns t, b, n.
-glm::mat3 basisAround(const glm::vec3& n) {
-    const float sign = std::copysign(1.0f, n.z);
-    const float a = -1.0f / (sign + n.z);
-    const float b = n.x * n.y * a;
-    return glm::mat3(glm::vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x),
-                     glm::vec3(b, sign + n.y * n.y * a, -n.y), n);
-}
 
 // Past this many blended or transmissive layers in a row, a ray stops.
 constexpr uint32_t kMaxLayers = 32;
