@@ -4,6 +4,8 @@
 #ifndef BRDF_GLSL
 #define BRDF_GLSL
 
+#include "frame.glsl"
+
 const float PI = 3.14159265358979;
 
 float distributionGgx(float nDotH, float alpha) {
@@ -72,14 +74,18 @@ vec3 shadeClearcoat(vec3 n, vec3 v, vec3 l, float alpha, vec3 radiance) {
            radiance * nDotL;
 }
 
-// Lazarov's analytic fit of the split-sum environment BRDF: the scale and
-// bias applied to f0 for image-based specular light.
+// The split-sum approximation's scale and bias on f0 for image-based
+// specular light: bilinear between the texel centres of the frame's table,
+// as engine::splitSumLookup reads it.
+vec2 splitSumEntry(int column, int row) { return frame.splitSum[row * kSplitSumSide + column].xy; }
 vec2 environmentBrdf(float nDotV, float roughness) {
-    const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
-    const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
-    vec4 r = roughness * c0 + c1;
-    float a004 = min(r.x * r.x, exp2(-9.28 * nDotV)) * r.x + r.y;
-    return vec2(-1.04, 1.04) * a004 + r.zw;
+    float last = float(kSplitSumSide - 1);
+    vec2 p = clamp(vec2(nDotV, roughness) * float(kSplitSumSide) - 0.5, vec2(0.0), vec2(last));
+    ivec2 i0 = ivec2(p);
+    ivec2 i1 = min(i0 + 1, ivec2(kSplitSumSide - 1));
+    vec2 f = p - vec2(i0);
+    vec2 top = mix(splitSumEntry(i0.x, i0.y), splitSumEntry(i1.x, i0.y), f.x);
+    vec2 bottom = mix(splitSumEntry(i0.x, i1.y), splitSumEntry(i1.x, i1.y), f.x);
+    return mix(top, bottom, f.y);
 }
-
 #endif

@@ -33,6 +33,8 @@ SHADER_CONSTANT(kDeformSet, 3);  // where vertex shaders deform: deform_interfac
 
 // Punctual lights shaded per pass; a scene's further lights are ignored.
 SHADER_CONSTANT(kMaxLights, 8);
+SHADER_CONSTANT(kSplitSumSide, 16);  // engine::kSplitSumSize
+SHADER_CONSTANT(kSplitSumEntries, 256);
 SHADER_CONSTANT(kLightDirectional, 0);
 SHADER_CONSTANT(kLightPoint, 1);
 SHADER_CONSTANT(kLightSpot, 2);
@@ -124,6 +126,10 @@ struct FrameUniforms {
     int normalMaps;  // 0: normal textures are ignored
     int padding0, padding1, padding2, padding3, padding4;
     Light lights[kMaxLights];
+    // The split-sum table (engine/include/reflect/environment/split_sum_table.h),
+    // 16 x 16 (A, B) pairs in xy (zw unused: a lookup reads each entry
+    // whole): rows of n.v, roughness down.
+    vec4 splitSum[kSplitSumEntries];
 };
 
 struct MaterialUniforms {

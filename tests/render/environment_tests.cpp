@@ -76,7 +76,7 @@ TEST(Environment, MirrorSphereReflectsWhereTheReflectedRayPoints) {
             const glm::vec3 r = 2.0f * n.z * n - glm::vec3(0, 0, 1);
             const glm::vec3 expected = test::directionColour(r);
             const glm::vec3 actual = test::pixelLinear(p, px, py);
-            // A mirror (f0 = 1) reflects all but the environment-BRDF fit's few percent.
+            // A mirror (f0 = 1) reflects all but the split-sum table's few percent.
             EXPECT_LT(glm::length(actual - expected), 0.06f) << "pixel " << px << "," << py;
             ++checked;
         }

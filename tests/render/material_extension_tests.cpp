@@ -351,8 +351,8 @@ TEST(MaterialExtensions, ASmoothClearcoatMirrorsTheLiveScene) {
     const engine::Scene scene = b.build();
     test::FrameRenderer live(scene, request);
     ASSERT_EQ(live.scene().probeCount(), 1u);  // the coated square's
-    // Lazarov's fit of the split sum, which the renderer uses, gives a
-    // smooth dielectric 0.0447 for 0.04 at normal incidence.
+    // The split-sum table gives a smooth dielectric very nearly its f0 of
+    // 0.04 at normal incidence.
     const glm::vec3 reflected = test::pixelLinear(live.frame(view), 16, 16);
     EXPECT_NEAR(reflected.r, 0.04f, 0.006f);
     EXPECT_NEAR(reflected.g, 0.0f, 0.003f);

@@ -256,7 +256,7 @@ TEST(Probes, MirrorSphereShowsWhatItsReflectedRaysHit) {
             if (!robust) continue;
             ++checked;
             coloured += expected != glm::vec3(0.0f);
-            // A mirror (f0 = 1) reflects all but the environment-BRDF fit's few percent.
+            // A mirror (f0 = 1) reflects all but the split-sum table's few percent.
             const glm::vec3 actual = test::pixelLinear(p, px, py);
             EXPECT_LT(glm::length(actual - expected), 0.08f)
                 << "pixel " << px << "," << py << ": expected " << expected.r << "," << expected.g << "," << expected.b

@@ -5,6 +5,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "reflect/environment/split_sum_table.h"
+
 namespace engine {
 namespace {
 
@@ -60,6 +62,8 @@ gpu::FrameUniforms frameUniforms(const Scene& scene, const View& view, const Vie
     }
     u.lightCount = int(lightCount);
     u.normalMaps = settings.normalMaps ? 1 : 0;
+    const std::vector<glm::vec2>& splitSum = splitSumTable();
+    for (size_t i = 0; i < splitSum.size(); ++i) u.splitSum[i] = glm::vec4(splitSum[i], 0.0f, 0.0f);
     return u;
 }
 

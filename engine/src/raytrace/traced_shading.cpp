@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "raytrace/traced_textures.h"
+#include "reflect/environment/split_sum_table.h"
 #include "upload/material_model.h"
 
 namespace engine::trace {
@@ -30,13 +31,7 @@ glm::vec3 fresnelSchlick(const glm::vec3& f0, float vDotH) {
 
 float maxComponent(const glm::vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
 
-glm::vec2 environmentBrdf(float nDotV, float roughness) {
-    const glm::vec4 c0(-1.0f, -0.0275f, -0.572f, 0.022f);
-    const glm::vec4 c1(1.0f, 0.0425f, 1.04f, -0.04f);
-    const glm::vec4 r = roughness * c0 + c1;
-    const float a004 = std::min(r.x * r.x, std::exp2(-9.28f * nDotV)) * r.x + r.y;
-    return glm::vec2(-1.04f, 1.04f) * a004 + glm::vec2(r.z, r.w);
-}
+glm::vec2 environmentBrdf(float nDotV, float roughness) { return splitSumLookup(nDotV, roughness); }
 
 glm::vec3 shadePunctual(const SurfacePoint& s, const glm::vec3& n, const glm::vec3& v, const glm::vec3& l,
                         const glm::vec3& radiance) {

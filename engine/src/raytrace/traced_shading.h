@@ -1,6 +1,6 @@
 #pragma once
 // The raster path's shading functions on the CPU, line for line:
-// shaders/include/brdf.glsl (the glTF BRDF, the split-sum fit),
+// shaders/include/brdf.glsl (the glTF BRDF, the split-sum table),
 // lights.glsl, environment.glsl's irradiance, tonemap.glsl and the
 // material inputs of surface.glsl. The ray tracer shades with these so that
 // its image differs from the raster one only where reflections do.

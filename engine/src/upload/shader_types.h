@@ -5,6 +5,7 @@
 
 #include <cstddef>
 
+#include "reflect/environment/split_sum_table.h"
 #include "reflect/scene/render_settings.h"
 #include "reflect/scene/scene.h"
 #include "shader_interface.h"
@@ -42,7 +43,9 @@ static_assert(offsetof(FrameUniforms, eye) == 256 && offsetof(FrameUniforms, per
               offsetof(FrameUniforms, forward) == 272 && offsetof(FrameUniforms, exposure) == 284 &&
               offsetof(FrameUniforms, irradianceSH) == 288 && offsetof(FrameUniforms, irradianceScale) == 432 &&
               offsetof(FrameUniforms, lightCount) == 436 && offsetof(FrameUniforms, normalMaps) == 440 &&
-              offsetof(FrameUniforms, lights) == 464 && sizeof(FrameUniforms) == 464 + kMaxLights * 64);
+              offsetof(FrameUniforms, lights) == 464 && offsetof(FrameUniforms, splitSum) == 464 + kMaxLights * 64 &&
+              sizeof(FrameUniforms) == 464 + kMaxLights * 64 + kSplitSumEntries * 16);
+static_assert(kSplitSumSide == int32_t(engine::kSplitSumSize) && kSplitSumEntries == kSplitSumSide * kSplitSumSide);
 
 static_assert(offsetof(MaterialUniforms, emissive) == 16 && offsetof(MaterialUniforms, alphaCutoff) == 28 &&
               offsetof(MaterialUniforms, metallic) == 32 && offsetof(MaterialUniforms, occlusionStrength) == 44 &&
