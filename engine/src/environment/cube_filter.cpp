@@ -4,7 +4,7 @@
 #include <cmath>
 #include <thread>
 
-#include "base/orthonormal_basis.h"
+#include "base/lobe_sampling.h"
 
 namespace engine {
 namespace {
@@ -44,15 +44,6 @@ glm::vec3 sampleLevels(const CubeLevels& box, const glm::vec3& direction, float 
     const glm::vec3 a = sampleCubeFaces(box.levels[lower], box.size >> lower, direction);
     if (f == 0.0f || upper == lower) return a;
     return glm::mix(a, sampleCubeFaces(box.levels[upper], box.size >> upper, direction), f);
-}
-
-float radicalInverse(uint32_t bits) {
-    bits = (bits << 16u) | (bits >> 16u);
-    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
-    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
-    bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
-    bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
-    return float(bits) * 2.3283064365386963e-10f;
 }
 
 // Samples a texel of a level of this roughness: a narrow lobe needs few,

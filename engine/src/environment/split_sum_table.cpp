@@ -3,20 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/lobe_sampling.h"
+
 namespace engine {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
 constexpr uint32_t kSamples = 2048;
-
-float radicalInverse(uint32_t bits) {
-    bits = (bits << 16u) | (bits >> 16u);
-    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
-    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
-    bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
-    bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
-    return float(bits) * 2.3283064365386963e-10f;
-}
 
 // A and B by importance-sampling the GGX distribution of half vectors: the
 // lobe's V * 4 n.l v.h / n.h, split by Schlick's (1 - Fc) f0 + Fc f90.

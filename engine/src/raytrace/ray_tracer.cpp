@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "base/orthonormal_basis.h"
+#include "base/lobe_sampling.h"
 #include "passes/frame_uniforms.h"
 #include "raytrace/traced_scene.h"
 #include "raytrace/traced_shading.h"
