@@ -182,7 +182,6 @@ Surface evaluateSurface(const Scene& scene, const HitPoint& hit, const glm::mat3
     if (backFace) n = -n;
     s.tangentNormal = n;
     s.normal = glm::normalize(worldFrame * n);
-    s.worldFrame = backFace ? -worldFrame : worldFrame;
 
     s.clearcoat = m.clearcoat;
     if (s.clearcoat > 0.0f) {

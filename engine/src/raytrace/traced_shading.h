@@ -44,7 +44,6 @@ struct Surface {
     glm::vec4 baseColor;
     float metallic, roughness, occlusion;
     glm::vec3 emissive;
-    glm::mat3 worldFrame;  // tangent, bitangent, normal in world space, turned to the viewer's side
     glm::vec3 tangentNormal, normal;
     float clearcoat = 0.0f, clearcoatRoughness = 0.0f;
     glm::vec3 clearcoatNormal{0.0f};

@@ -58,7 +58,6 @@ public:
     // The index among deformedPrimitives() of `primitive` (of the instance's
     // mesh); -1 for a rigid instance.
     int deformedIndex(uint32_t instance, const Primitive* primitive) const;
-    DeformationStage deformation() const { return deformation_; }
     // Whether some draw poses its vertices in the vertex shader.
     bool deformsInVertexShader() const { return deformation_ == DeformationStage::VertexShader && !deformed_.empty(); }
     VkBuffer influenceBuffer() const { return influences_.handle(); }
