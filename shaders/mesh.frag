@@ -77,7 +77,7 @@ void main() {
     vec3 vWorld = worldFrame * v;  // v is in the front frame's coordinates
     float nDotV = clamp(dot(n, v), 1e-4, 1.0);
     vec3 r = reflect(-vWorld, nWorld);
-    vec3 specularLight = environmentRadiance(r, s.roughness);
+    vec3 specularLight = environmentRadiance(lookupDirection(vWorldPosition, r), s.roughness);
     vec2 brdf = environmentBrdf(nDotV, s.roughness);
     float f90 = mix(sp.specularWeight, 1.0, sp.metallic);  // the dielectric's grazing reflection is weighted too
     vec3 reflected = sp.f0 * brdf.x + brdf.y * f90;
@@ -99,7 +99,7 @@ void main() {
             // pow(0, 0) is undefined: no thickness absorbs nothing.
             absorbed = s.thickness > 0.0 ? pow(material.attenuationPerUnit, vec3(s.thickness)) : vec3(1.0);
         }
-        vec3 behind = environmentRadiance(through, s.roughness) * absorbed;
+        vec3 behind = environmentRadiance(lookupDirection(vWorldPosition, through), s.roughness) * absorbed;
         ambient += dielectricBase * s.transmission * unreflected * behind;
     }
     color += ambient * s.occlusion;
@@ -117,8 +117,8 @@ void main() {
             coat += shadeClearcoat(nc, vWorld, normalize(towardLight(frame.lights[i])), coatAlpha,
                                    incidentRadiance(frame.lights[i], vWorldPosition));
         vec2 coatBrdf = environmentBrdf(ncDotV, s.clearcoatRoughness);
-        coat += environmentRadiance(reflect(-vWorld, nc), s.clearcoatRoughness) * (0.04 * coatBrdf.x + coatBrdf.y) *
-                s.occlusion;
+        coat += environmentRadiance(lookupDirection(vWorldPosition, reflect(-vWorld, nc)), s.clearcoatRoughness) *
+                (0.04 * coatBrdf.x + coatBrdf.y) * s.occlusion;
         float coatFresnel = fresnelSchlick(vec3(0.04), ncDotV).x;
         color = color * (1.0 - s.clearcoat * coatFresnel) + s.clearcoat * coat;
     }

@@ -1,6 +1,6 @@
 // The environment: a cube map of linear radiance bound per draw, either the
 // static one (a panorama or the sky gradient), which is also the background,
-// or the live capture of an object's probe. The static environment's
+// or the live capture of an object's probe, with the room it captured. The static environment's
 // irradiance comes as spherical harmonics (engine/src/environment/environment_map.cpp).
 #ifndef ENVIRONMENT_GLSL
 #define ENVIRONMENT_GLSL
@@ -18,6 +18,22 @@ vec3 environmentRadiance(vec3 direction, float roughness) {
     float lastLevel = float(textureQueryLevels(environmentMap) - 1);
     float lod = roughness * 8.0 + log2(float(textureSize(environmentMap, 0).x)) - 8.0;
     return textureLod(environmentMap, direction, clamp(lod, 0.0, lastLevel)).rgb * draw.environmentScale;
+}
+
+// The direction to read the bound cube along for the ray from `position`
+// along `direction`. A probe with a box (parallax correction) is read toward
+// where the ray leaves the box, as its centre sees that point, so that a wall
+// shows where the ray meets it; anything else is read along the ray, as if
+// what it meets were far away.
+vec3 lookupDirection(vec3 position, vec3 direction) {
+    if (draw.probe < 0) return direction;
+    ProbeBox box = frame.probeBoxes[draw.probe];
+    if (box.bounded == 0 || any(lessThan(position, box.boxMin)) || any(greaterThan(position, box.boxMax)))
+        return direction;
+    // Components too small to divide by become a harmless +1e-6.
+    vec3 d = mix(direction, vec3(1e-6), lessThan(abs(direction), vec3(1e-6)));
+    vec3 exits = max((box.boxMax - position) / d, (box.boxMin - position) / d);
+    return position + d * min(min(exits.x, exits.y), exits.z) - box.centre;
 }
 
 // Cosine-convolved environment divided by pi: the diffuse light a surface

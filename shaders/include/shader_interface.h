@@ -35,6 +35,7 @@ SHADER_CONSTANT(kDeformSet, 3);  // where vertex shaders deform: deform_interfac
 SHADER_CONSTANT(kMaxLights, 8);
 SHADER_CONSTANT(kSplitSumSide, 16);  // engine::kSplitSumSize
 SHADER_CONSTANT(kSplitSumEntries, 256);
+SHADER_CONSTANT(kMaxProbes, 16);  // engine::kMaxProbes
 SHADER_CONSTANT(kLightDirectional, 0);
 SHADER_CONSTANT(kLightPoint, 1);
 SHADER_CONSTANT(kLightSpot, 2);
@@ -111,6 +112,17 @@ struct Light {
     float padding0, padding1, padding2;
 };
 
+// Where a probe captured from and the room its reflections are projected
+// onto (engine/include/reflect/scene/probe_box.h), in world space.
+struct ProbeBox {
+    vec3 centre;
+    int bounded;  // 0: no box, reflections are looked up along their own direction
+    vec3 boxMin;
+    float padding0;
+    vec3 boxMax;
+    float padding1;
+};
+
 struct FrameUniforms {
     mat4 view;
     mat4 projection;
@@ -130,6 +142,7 @@ struct FrameUniforms {
     // 16 x 16 (A, B) pairs in xy (zw unused: a lookup reads each entry
     // whole): rows of n.v, roughness down.
     vec4 splitSum[kSplitSumEntries];
+    ProbeBox probeBoxes[kMaxProbes];  // the main pass's probes (captures draw with none)
 };
 
 struct MaterialUniforms {
@@ -190,7 +203,7 @@ struct DrawConstants {
     // intensity for the static environment, 1 for a probe's capture.
     float environmentScale;
     vec3 normalColumn2;
-    float padding0;
+    int probe;  // the probe whose capture is bound, into FrameUniforms::probeBoxes; -1: the static environment
 };
 
 // The post pass (post_aa.frag, downsample.frag): the main pass's image,

@@ -89,7 +89,7 @@ TEST(ViewerOptions, SharedOptionsMeanWhatTheyMeanForRender) {
                "normal", "--tonemap", "aces", "--exposure", "-1", "--no-normal-maps", "--no-reflections",
                "--no-environment", "--probe-size", "64", "--probe", "a", "--no-probe", "b", "--probe-at", "0,1,0",
                "--validate", "--device", "0", "--anisotropy", "8", "--deformation", "vertex",
-               "--confine-files"});
+               "--confine-files", "--probe-box", "none"});
     ASSERT_TRUE(o.scene.explicitCamera);
     EXPECT_EQ(o.scene.explicitCamera->eye, glm::vec3(1, 2, 3));
     EXPECT_EQ(o.scene.explicitCamera->target, glm::vec3(0, 1, 0));
@@ -106,6 +106,8 @@ TEST(ViewerOptions, SharedOptionsMeanWhatTheyMeanForRender) {
     EXPECT_EQ(o.scene.probes.add, std::vector<std::string>{"a"});
     EXPECT_EQ(o.scene.probes.remove, std::vector<std::string>{"b"});
     EXPECT_EQ(o.scene.probes.position, glm::vec3(0, 1, 0));
+    EXPECT_EQ(o.scene.probes.parallax, engine::ProbeParallax::None);
+    EXPECT_EQ(parse({}).scene.probes.parallax, engine::ProbeParallax::Box);
     EXPECT_TRUE(o.scene.validate);
     EXPECT_EQ(o.scene.device, 0);
     EXPECT_EQ(o.scene.upload.maxAnisotropy, 8.0f);
@@ -136,6 +138,7 @@ TEST(ViewerOptions, MistakesAreUsageErrorsThatSayWhatIsWrong) {
     EXPECT_NE(message({"--script-key", "PrintScreen"}).find("--script-key expects a key"), std::string::npos);
     EXPECT_NE(message({"--probe-update", "never"}).find("on-change"), std::string::npos);
     EXPECT_NE(message({"--probe-faces-per-frame", "7"}).find("--probe-faces-per-frame"), std::string::npos);
+    EXPECT_NE(message({"--probe-box", "fit"}).find("--probe-box"), std::string::npos);
     EXPECT_NE(message({"--target-fps", "-1"}).find("--target-fps"), std::string::npos);
 }
 

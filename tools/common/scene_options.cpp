@@ -112,6 +112,12 @@ scene around them (without themselves) into a cube map every frame.
   --probe-size N         texels along a probe face, 16 to 2048 (default 256)
   --probe-at X,Y,Z       capture from this point instead of the centre of each
                          probe's object
+  --probe-box MODE       what probes' reflections are projected onto: box
+                         (default: the owner node's extras.probeBox, else a
+                         box fitted to the walls around the probe, so that a
+                         surface shows what its own reflected ray meets) or
+                         none (read from the probe's centre, as if everything
+                         reflected were far away)
   --validate             run with the Vulkan validation layer; exit 3 if it
                          reports any warning or error
   --device N             use Vulkan device N (default: the best one)
@@ -189,6 +195,10 @@ bool SceneOptionParser::parse(const std::string& arg, const std::function<std::s
     else if (arg == "--probe") o.probes.add.push_back(value());
     else if (arg == "--no-probe") o.probes.remove.push_back(value());
     else if (arg == "--probe-at") o.probes.position = parseVec3(arg, value());
+    else if (arg == "--probe-box")
+        o.probes.parallax = parseChoice(arg, value(),
+                                        std::map<std::string, engine::ProbeParallax>{
+                                            {"box", engine::ProbeParallax::Box}, {"none", engine::ProbeParallax::None}});
     else if (arg == "--validate") o.validate = true;
     else if (arg == "--confine-files") o.confineFiles = true;
     else if (arg == "--device") o.device = int(parseInt(arg, value(), 0, 64));

@@ -18,6 +18,22 @@ glm::vec<N, float> toVec(const std::vector<double>& values, glm::vec<N, float> f
     return out;
 }
 
+template <int N>
+std::optional<glm::vec<N, float>> vecMember(const tinygltf::Value& object, const std::string& key,
+                                            const Diagnostics& diag, const std::string& what) {
+    if (!object.Has(key)) return std::nullopt;
+    const std::string problem = what + ": '" + key + "' is not an array of " + std::to_string(N) + " numbers";
+    const tinygltf::Value& value = object.Get(key);
+    if (!value.IsArray() || value.ArrayLen() != N) diag.fail(problem);
+    glm::vec<N, float> out;
+    for (int i = 0; i < N; ++i) {
+        const tinygltf::Value& element = value.Get(i);
+        if (!element.IsNumber()) diag.fail(problem);
+        out[i] = toFloat(element.GetNumberAsDouble(), diag, what + " '" + key + "'");
+    }
+    return out;
+}
+
 }  // namespace
 
 float toFloat(double value, const Diagnostics& diag, const std::string& what) {
@@ -68,16 +84,12 @@ std::optional<int> intMember(const tinygltf::Value& object, const std::string& k
 
 std::optional<glm::vec2> vec2Member(const tinygltf::Value& object, const std::string& key, const Diagnostics& diag,
                                     const std::string& what) {
-    if (!object.Has(key)) return std::nullopt;
-    const tinygltf::Value& value = object.Get(key);
-    if (!value.IsArray() || value.ArrayLen() != 2) diag.fail(what + ": '" + key + "' is not an array of 2 numbers");
-    glm::vec2 out;
-    for (int i = 0; i < 2; ++i) {
-        const tinygltf::Value& element = value.Get(i);
-        if (!element.IsNumber()) diag.fail(what + ": '" + key + "' is not an array of 2 numbers");
-        out[i] = toFloat(element.GetNumberAsDouble(), diag, what + " '" + key + "'");
-    }
-    return out;
+    return vecMember<2>(object, key, diag, what);
+}
+
+std::optional<glm::vec3> vec3Member(const tinygltf::Value& object, const std::string& key, const Diagnostics& diag,
+                                    const std::string& what) {
+    return vecMember<3>(object, key, diag, what);
 }
 
 size_t requireIndex(int index, size_t count, const Diagnostics& diag, const std::string& what,

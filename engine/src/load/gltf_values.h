@@ -36,6 +36,8 @@ std::optional<int> intMember(const tinygltf::Value& object, const std::string& k
                              const std::string& what);
 std::optional<glm::vec2> vec2Member(const tinygltf::Value& object, const std::string& key, const Diagnostics& diag,
                                     const std::string& what);
+std::optional<glm::vec3> vec3Member(const tinygltf::Value& object, const std::string& key, const Diagnostics& diag,
+                                    const std::string& what);
 
 // An index into a glTF array of `count` `targetKind`s that must be in range.
 size_t requireIndex(int index, size_t count, const Diagnostics& diag, const std::string& what,

@@ -53,6 +53,18 @@ bool isFinite(const glm::mat4& m) {
     return true;
 }
 
+std::optional<Bounds> probeBox(const tinygltf::Value& extras, const Diagnostics& diag, const std::string& what) {
+    if (!extras.IsObject() || !extras.Has("probeBox")) return std::nullopt;
+    const std::string where = what + " extras.probeBox";
+    const tinygltf::Value& box = extras.Get("probeBox");
+    if (!box.IsObject()) diag.fail(where + " is not an object");
+    const std::optional<glm::vec3> min = vec3Member(box, "min", diag, where);
+    const std::optional<glm::vec3> max = vec3Member(box, "max", diag, where);
+    if (!min || !max) diag.fail(where + " needs both min and max");
+    if (glm::any(glm::greaterThanEqual(*min, *max))) diag.fail(where + ": min is not below max on every axis");
+    return Bounds{*min, *max};
+}
+
 class NodeGraph {
 public:
     NodeGraph(const tinygltf::Model& model, const Diagnostics& diag, Scene& scene)
@@ -74,6 +86,7 @@ public:
             out.weights = morphWeights(in, out.mesh >= 0 ? &scene.meshes[size_t(out.mesh)] : nullptr, what);
             out.camera = checkIndex(in.camera, scene.cameras.size(), diag_, what, "camera");
             out.light = nodeLight(in, scene.lights.size(), diag_, what);
+            out.probeBox = probeBox(in.extras, diag_, what);
             linkChildren(i);
         }
     }

@@ -46,8 +46,17 @@ const PassPipelines& MainPass::pipelines(const RenderSettings& settings, const L
 void MainPass::record(VkCommandBuffer cmd, const FrameInputs& frame, const RenderTarget& target, LiveScene& scene,
                       bool probeReflections, const DrawPolicy& policy) {
     const View& view = *frame.view;
-    scene.uniforms().write(frame.slot, PassUniforms::kMainPass,
-                           frameUniforms(scene.scene(), view, view, *frame.settings, frame.environment, false));
+    gpu::FrameUniforms uniforms = frameUniforms(scene.scene(), view, view, *frame.settings, frame.environment, false);
+    for (uint32_t probe = 0; probe < scene.probeCount(); ++probe) {
+        gpu::ProbeBox& box = uniforms.probeBoxes[probe];
+        box.centre = scene.probeCentre(probe);
+        if (const std::optional<Bounds>& room = scene.probeBox(probe)) {
+            box.bounded = 1;
+            box.boxMin = room->min;
+            box.boxMax = room->max;
+        }
+    }
+    scene.uniforms().write(frame.slot, PassUniforms::kMainPass, uniforms);
     const DrawList draws = buildDrawList(scene.scene(), view.projection * view.view, view.view, policy);
 
     // With a post filter, the main pass draws the scene image for it.

@@ -62,8 +62,8 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
             }
             // A probe's owner reflects the probe's capture, already at scene
             // radiance; everything else the static environment.
-            const VkDescriptorSet probe = pass.probeReflections ? live.probeEnvironment(item.instance) : VK_NULL_HANDLE;
-            const VkDescriptorSet environment = probe ? probe : frame.staticEnvironment;
+            const int probe = pass.probeReflections ? live.probeOf(item.instance) : -1;
+            const VkDescriptorSet environment = probe >= 0 ? live.probeEnvironment(item.instance) : frame.staticEnvironment;
             if (environment != boundEnvironment) {
                 bindEnvironment(cmd, frame.layout, environment);
                 boundEnvironment = environment;
@@ -76,7 +76,8 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
             constants.normalColumn1 = normalMatrix[1];
             constants.normalColumn2 = normalMatrix[2];
             constants.determinantSign = determinant < 0.0f ? -1.0f : 1.0f;
-            constants.environmentScale = probe ? 1.0f : frame.environment.scale;
+            constants.environmentScale = probe >= 0 ? 1.0f : frame.environment.scale;
+            constants.probe = probe;
             // glTF: a mirroring transform turns the winding around; so does
             // a cube face's projection.
             const bool clockwise = (determinant < 0.0f) != pass.mirrored;
@@ -98,6 +99,7 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
     boundMaterial = -2;
     constants = {};
     constants.environmentScale = frame.environment.scale;
+    constants.probe = -1;
     vkCmdPushConstants(cmd, frame.layout, kPushStages, 0, sizeof(constants), &constants);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.background.get());
     boundPipeline = pipelines.background.get();

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "reflect/base/error.h"
+#include "reflect/scene/probe_box.h"
 
 namespace engine {
 namespace {
@@ -56,6 +57,13 @@ std::vector<ProbeSite> chooseProbeSites(const Scene& scene, const ProbeOptions& 
     }
     if (left) *left = sites.size() > kMaxProbes ? sites.size() - kMaxProbes : 0;
     if (sites.size() > kMaxProbes) sites.resize(kMaxProbes);
+    if (options.parallax == ProbeParallax::Box)
+        for (ProbeSite& site : sites) {
+            const MeshInstance& owner = scene.meshInstances[site.instance];
+            const std::optional<Bounds> authored = owner.node >= 0 ? scene.nodes[owner.node].probeBox : std::nullopt;
+            site.box = authored ? authored
+                                : fitProbeBox(scene, site.instance, options.position.value_or(instanceCentre(scene, owner)));
+        }
     return sites;
 }
 

@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "reflect/environment/split_sum_table.h"
+#include "reflect/scene/probe_sites.h"
 #include "reflect/scene/render_settings.h"
 #include "reflect/scene/scene.h"
 #include "shader_interface.h"
@@ -44,7 +45,10 @@ static_assert(offsetof(FrameUniforms, eye) == 256 && offsetof(FrameUniforms, per
               offsetof(FrameUniforms, irradianceSH) == 288 && offsetof(FrameUniforms, irradianceScale) == 432 &&
               offsetof(FrameUniforms, lightCount) == 436 && offsetof(FrameUniforms, normalMaps) == 440 &&
               offsetof(FrameUniforms, lights) == 464 && offsetof(FrameUniforms, splitSum) == 464 + kMaxLights * 64 &&
-              sizeof(FrameUniforms) == 464 + kMaxLights * 64 + kSplitSumEntries * 16);
+              offsetof(FrameUniforms, probeBoxes) == 464 + kMaxLights * 64 + kSplitSumEntries * 16 &&
+              sizeof(FrameUniforms) == 464 + kMaxLights * 64 + kSplitSumEntries * 16 + kMaxProbes * 48);
+static_assert(offsetof(ProbeBox, bounded) == 12 && offsetof(ProbeBox, boxMin) == 16 && offsetof(ProbeBox, boxMax) == 32 &&
+              sizeof(ProbeBox) == 48 && size_t(kMaxProbes) == engine::kMaxProbes);
 static_assert(kSplitSumSide == int32_t(engine::kSplitSumSize) && kSplitSumEntries == kSplitSumSide * kSplitSumSide);
 
 static_assert(offsetof(MaterialUniforms, emissive) == 16 && offsetof(MaterialUniforms, alphaCutoff) == 28 &&
@@ -60,7 +64,8 @@ static_assert(offsetof(MaterialUniforms, emissive) == 16 && offsetof(MaterialUni
 
 static_assert(offsetof(DrawConstants, normalColumn0) == 64 && offsetof(DrawConstants, determinantSign) == 76 &&
               offsetof(DrawConstants, normalColumn1) == 80 && offsetof(DrawConstants, environmentScale) == 92 &&
-              offsetof(DrawConstants, normalColumn2) == 96 && sizeof(DrawConstants) == 112);
+              offsetof(DrawConstants, normalColumn2) == 96 && offsetof(DrawConstants, probe) == 108 &&
+              sizeof(DrawConstants) == 112);
 
 static_assert(sizeof(PostConstants) == 12);
 static_assert(offsetof(PostConstants, drawnWidth) == 4 && offsetof(PostConstants, drawnHeight) == 8);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -48,13 +49,16 @@ public:
     size_t probesLeftOut() const { return probesLeftOut_; }
     const EnvironmentProbe& probe(uint32_t probe) const { return *probes_[probe]; }
     int probeOwner(uint32_t probe) const { return sites_[probe].instance; }
+    // The room a probe's reflections are projected onto; nullopt: none.
+    const std::optional<Bounds>& probeBox(uint32_t probe) const { return sites_[probe].box; }
     // Where a probe captures from, as the scene is posed now.
     glm::vec3 probeCentre(uint32_t probe) const;
     // The near plane of every probe face, fixed from the scene's bounds as
     // loaded: bounds that move with an animation must not change every face's
     // projection, and with it its content key, every frame.
     float probeNearPlane() const { return probeNearPlane_; }
-    // The set of the probe a mesh instance reflects; VK_NULL_HANDLE for none.
+    // The probe a mesh instance reflects, -1 for none, and its set.
+    int probeOf(uint32_t instance) const { return probeOfInstance_[instance]; }
     VkDescriptorSet probeEnvironment(uint32_t instance) const;
     // Which of the probes' faces each frame captures, and how many so far.
     ProbeSchedule& probeSchedule() { return schedule_; }

@@ -237,6 +237,10 @@ struct Node {
     std::vector<float> weights;
     int camera = -1;
     int light = -1;
+    // extras.probeBox {"min": [x, y, z], "max": [x, y, z]}: the room, as a
+    // world-space box, that the reflections of this node's probe are
+    // projected onto (parallax correction).
+    std::optional<Bounds> probeBox;
 };
 
 // One animated property of one node: keyframe times (ascending, seconds) and
