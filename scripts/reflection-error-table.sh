@@ -1,42 +1,71 @@
 #!/bin/sh
 # The error of the raster path's reflections against the ray-traced reference,
-# as a Markdown table: for each of the project's scenes, each way of
-# reflecting (live cube probes or the static environment alone, with GGX or box
-# mip levels), the MAE, RMSE and PSNR of its image against
-# `reflect-render --raytrace` of the same view, and the render's time.
+# as a Markdown table: for each of the project's scenes and each way of
+# reflecting (live cube probes projected onto their box or read from their
+# centre, or the static environment alone, with GGX or box mip levels), the
+# MAE, RMSE and PSNR of its image against `reflect-render --raytrace` of the
+# same view, the probes' GPU time and memory, and the render's time.
 #
 #   scripts/reflection-error-table.sh [BUILD_DIR] [SPP]
 #
 # BUILD_DIR defaults to build, SPP (the reference's samples per pixel) to 64.
-# Images go to $TMPDIR/reflection-errors (default /tmp/...).
+# Images, and a heat map of each one's difference, go to
+# $TMPDIR/reflection-errors (default /tmp/...); crops/ there holds, for each
+# scene and the probes with and without their box, the part of the image
+# where the difference shows beside the reference's and the heat map.
 set -eu
 cd "$(dirname "$0")/.."
 build=${1:-build}
 spp=${2:-64}
 render="$build/bin/reflect-render"
+compare="$build/bin/reflect-compare"
+rooms="$build/share/reflect/scenes/reflections"
 out="${TMPDIR:-/tmp}/reflection-errors"
-mkdir -p "$out"
+mkdir -p "$out/crops"
 size="--width 640 --height 360"
 
-# scene name, then its reflect-render arguments
-scenes="default|
-walker|scenes/walker/walker.gltf --time 2.25"
+# scene name, the region to crop (X,Y,W,H; none: no crop), its reflect-render arguments
+scenes="default|240,150,160,150|
+walker|none|scenes/walker/walker.gltf --time 2.25
+mirror room|260,90,180,160|$rooms/mirror_room.gltf
+facing mirrors|190,95,210,160|$rooms/facing_mirrors.gltf
+concave mirror|190,35,270,260|$rooms/concave_mirror.gltf
+rough spheres|20,125,600,115|$rooms/rough_spheres.gltf"
 
-printf '| scene | reflections | MAE | RMSE | PSNR (dB) | render (ms) |\n|---|---|---|---|---|---|\n'
-echo "$scenes" | while IFS='|' read -r name arguments; do
+# way of reflecting, then its options
+ways="live probes, box-projected, GGX levels|
+live probes from their centre, GGX levels|--probe-box none
+live probes, box-projected, box levels|--mip-filter box
+static environment, GGX levels|--no-reflections
+static environment, box levels|--no-reflections --mip-filter box"
+
+printf '| scene | reflections | MAE | RMSE | PSNR (dB) | probes (ms) | probe memory (MiB) | render (ms) |\n'
+printf '|---|---|---|---|---|---|---|---|\n'
+echo "$scenes" | while IFS='|' read -r name region arguments; do
+    file=$(echo "$name" | tr ' ' '-')
     # shellcheck disable=SC2086
-    "$render" $arguments $size --raytrace --spp "$spp" -o "$out/$name-reference.png" >/dev/null
-    for way in "live probes, GGX levels|" "live probes, box levels|--mip-filter box" \
-               "static environment, GGX levels|--no-reflections" \
-               "static environment, box levels|--no-reflections --mip-filter box"; do
-        label=${way%%|*}
-        options=${way#*|}
-        image="$out/$name-$(echo "$label" | tr -c 'a-zA-Z0-9\n' '-').png"
+    "$render" $arguments $size --raytrace --spp "$spp" -o "$out/$file-reference.png" >/dev/null
+    echo "$ways" | while IFS='|' read -r label options; do
+        image="$out/$file-$(echo "$label" | tr -c 'a-zA-Z0-9\n' '-').png"
         # shellcheck disable=SC2086
-        report=$("$render" $arguments $size $options -o "$image" --reference "$out/$name-reference.png" \
+        report=$("$render" $arguments $size $options -o "$image" --reference "$out/$file-reference.png" \
                  --reference-threshold 255)
+        "$compare" "$image" "$out/$file-reference.png" --threshold 255 --heatmap "${image%.png}.heat.png" >/dev/null
+        case "$region|$label" in
+            none\|*) ;;
+            *"|live probes, box-projected, GGX levels" | *"|live probes from their centre, GGX levels")
+                "$compare" "$image" "$out/$file-reference.png" --threshold 255 --region "$region" \
+                    --side-by-side "$out/crops/$(basename "$image")" >/dev/null ;;
+        esac
         total=$(echo "$report" | sed -n 's/.*total \([0-9]*\) ms.*/\1/p')
         measures=$(echo "$report" | sed -n 's/^reference [^:]*: MAE \([0-9.]*\), RMSE \([0-9.]*\), PSNR \([0-9.inf]*\) dB.*/\1 | \2 | \3/p')
-        printf '| %s | %s | %s | %s |\n' "$name" "$label" "$measures" "$total"
+        # "GPU: N probe(s) of S x S x 6 in T ms": an RGBA16F cube with its mip chain is 4/3 of 6 S^2 8 bytes.
+        probes=$(echo "$report" | sed -n 's/.*GPU: \([0-9]*\) probe(s) of \([0-9]*\) x .* in \([0-9.]*\) ms.*/\1 \2 \3/p')
+        if [ -n "$probes" ]; then
+            cost=$(echo "$probes" | awk '{ printf "%s | %.1f", $3, $1 * $2 * $2 * 6 * 8 * 4 / 3 / 1048576 }')
+        else
+            cost="0 | 0"
+        fi
+        printf '| %s | %s | %s | %s | %s |\n' "$name" "$label" "$measures" "$cost" "$total"
     done
 done

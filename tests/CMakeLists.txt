@@ -12,6 +12,7 @@ set(TEST_DEFINITIONS
   REFLECT_COMPARE_TOOL="$<TARGET_FILE:reflect-compare>"
   REFLECT_MAKE_SCENE_TOOL="$<TARGET_FILE:make_default_scene>"
   REFLECT_MAKE_WALKER_TOOL="$<TARGET_FILE:make_walker_scene>"
+  REFLECT_MAKE_REFLECTION_SCENES_TOOL="$<TARGET_FILE:make_reflection_scenes>"
   REFLECT_DRACO_GRID_ENCODER="$<TARGET_FILE:draco_grid_encoder>"
   REFLECT_NORMALMAP_TOOL="$<TARGET_FILE:reflect-normalmap>"
   REFLECT_FRAME_BENCHMARK_TOOL="$<TARGET_FILE:reflect-frame-benchmark>"
@@ -60,7 +61,7 @@ foreach(suite render cli)
   reflect_compile_options(${suite}_tests)
   gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
-add_dependencies(cli_tests draco_grid_encoder reflect-render reflect-compare make_default_scene make_walker_scene reflect-normalmap reflect-benchmark reflect-frame-benchmark)
+add_dependencies(cli_tests draco_grid_encoder reflect-render reflect-compare make_default_scene make_walker_scene make_reflection_scenes reflect-normalmap reflect-benchmark reflect-frame-benchmark)
 # Only the CLI tests write float images (EXR and HDR panoramas).
 target_link_libraries(cli_tests PRIVATE OpenImageIO::OpenImageIO)
 if(REFLECT_BUILD_VIEWER)

@@ -29,7 +29,8 @@ target_compile_definitions(reflect-render PRIVATE REFLECT_VERSION="${PROJECT_VER
 reflect_compile_options(reflect-render)
 
 # An image against its reference: error measures, a heat map, an exit status.
-add_executable(reflect-compare compare/main.cpp)
+file(GLOB COMPARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cpp)
+add_executable(reflect-compare ${COMPARE_SOURCES})
 target_link_libraries(reflect-compare PRIVATE tool_common)
 reflect_compile_options(reflect-compare)
 
@@ -58,11 +59,25 @@ add_library(gltf_writer STATIC gltf_writer/gltf_writer.cpp)
 target_include_directories(gltf_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gltf_writer)
 reflect_compile_options(gltf_writer)
 
+# What the scene generators share: procedural meshes, a glTF document
+# builder, and a check that what they wrote reads back.
+file(GLOB SCENE_GENERATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene_generation/*.cpp)
+add_library(scene_generation STATIC ${SCENE_GENERATION_SOURCES})
+target_include_directories(scene_generation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene_generation)
+target_link_libraries(scene_generation PUBLIC gltf_writer glm::glm PRIVATE TinyGLTF::TinyGLTF)
+reflect_compile_options(scene_generation)
+
 # The default scene's generator, a tool of the project's own (not installed).
 file(GLOB MAKE_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_default_scene/*.cpp)
 add_executable(make_default_scene ${MAKE_SCENE_SOURCES})
-target_link_libraries(make_default_scene PRIVATE engine gltf_writer TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
+target_link_libraries(make_default_scene PRIVATE engine scene_generation TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
 reflect_compile_options(make_default_scene)
+
+# The generator of scenes/reflections, the error table's scenes, likewise.
+file(GLOB MAKE_REFLECTION_SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_reflection_scenes/*.cpp)
+add_executable(make_reflection_scenes ${MAKE_REFLECTION_SCENES_SOURCES})
+target_link_libraries(make_reflection_scenes PRIVATE scene_generation)
+reflect_compile_options(make_reflection_scenes)
 
 # The walker scene's generator (scenes/walker), likewise; the frame
 # benchmark builds a denser walker with the same code.

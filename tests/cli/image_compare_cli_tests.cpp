@@ -67,6 +67,36 @@ TEST(ImageCompareCli, TheMeasuresAreThoseOfTheDifference) {
     EXPECT_EQ(test::runTool(REFLECT_COMPARE_TOOL, quoted(dir / "a.png")).exitCode, 2);
 }
 
+TEST(ImageCompareCli, ARegionIsComparedAloneAndCroppedSideBySide) {
+    const fs::path dir = test::outputDir("image_compare_region_cli");
+    // 8x8, one pixel at (6, 1) 40 levels off: inside the region 4,0,4,3 it
+    // is one of 12 pixels; the region 0,4,4,4 holds no difference.
+    engine::Pixels a = grey(8, 100);
+    a.rgba[(1 * 8 + 6) * 4] = 140;
+    engine::writeImage(dir / "a.png", a);
+    engine::writeImage(dir / "b.png", grey(8, 100));
+    const std::string images = quoted(dir / "a.png") + " " + quoted(dir / "b.png");
+    const test::ToolResult inside = test::runTool(
+        REFLECT_COMPARE_TOOL, images + " --region 4,0,4,3 --side-by-side " + quoted(dir / "crops.png"));
+    EXPECT_EQ(inside.exitCode, 1) << inside.err;
+    EXPECT_NE(inside.out.find("8.33% of pixels over 8 (largest 40)"), std::string::npos) << inside.out;
+    // The image, the reference and the heat map, each 4x3, with gaps of 4.
+    const engine::Pixels crops = engine::readImage(dir / "crops.png");
+    EXPECT_EQ(crops.width, 3u * 4u + 2u * 4u);
+    EXPECT_EQ(crops.height, 3u);
+    EXPECT_EQ(crops.at(2, 1)[0], 140) << "the differing pixel, in the image's crop";
+    EXPECT_EQ(crops.at(10, 1)[0], 100) << "the same pixel, in the reference's";
+    EXPECT_EQ(crops.at(5, 1)[0], 0) << "the gap";
+
+    const test::ToolResult outside = test::runTool(REFLECT_COMPARE_TOOL, images + " --region 0,4,4,4");
+    EXPECT_EQ(outside.exitCode, 0) << outside.err;
+    EXPECT_NE(outside.out.find("MAE 0.00"), std::string::npos) << outside.out;
+    const test::ToolResult beyond = test::runTool(REFLECT_COMPARE_TOOL, images + " --region 6,6,4,4");
+    EXPECT_EQ(beyond.exitCode, 1);
+    EXPECT_NE(beyond.err.find("is not inside the 8x8 image"), std::string::npos) << beyond.err;
+    EXPECT_EQ(test::runTool(REFLECT_COMPARE_TOOL, images + " --region 1,2,3").exitCode, 2);
+}
+
 TEST(ImageCompareCli, RenderAgainstAReferenceExitsOneAboveItsThreshold) {
     const fs::path dir = test::outputDir("render_reference_cli");
     const std::string common = " --width 48 --height 32 --samples 1";

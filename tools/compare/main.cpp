@@ -3,17 +3,20 @@
 
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <string>
 
 #include "common/cli_values.h"
 #include "common/image_report.h"
+#include "crops.h"
 #include "reflect/image/image_difference.h"
 #include "reflect/image/image_io.h"
 
 namespace {
 
 struct Options {
-    std::string image, reference, heatMap;
+    std::string image, reference, heatMap, sideBySide;
+    std::optional<compare::Region> region;
     double threshold = 2.0;  // RMSE, in 8-bit units
     int pixelThreshold = 8;
     bool help = false;
@@ -21,6 +24,7 @@ struct Options {
 
 const char* usageText() {
     return R"(usage: reflect-compare IMAGE REFERENCE [--threshold RMSE] [--pixel-threshold N] [--heatmap DIFF.png]
+                       [--region X,Y,W,H] [--side-by-side CROPS.png]
 
 Compares two images of the same size over their RGB channels, in 8-bit units,
 and prints one line: the mean absolute error, the root mean square error, the
@@ -35,6 +39,10 @@ command line.
   --heatmap FILE         write each pixel's largest channel difference as a
                          heat map: black (none), blue, red, yellow, white (255),
                          in equal steps of its square root (8 is mid-blue)
+  --region X,Y,W,H       compare only this rectangle of both images (pixels,
+                         from the top left corner); the heat map is of it
+  --side-by-side FILE    write the image, the reference and the heat map of
+                         what was compared (the region, or all) side by side
   -h, --help             this text
 )";
 }
@@ -51,6 +59,10 @@ Options parseOptions(int argc, char** argv) {
             o.pixelThreshold = int(cli::parseInt(arg, value(), 0, 255));
         else if (arg == "--heatmap")
             o.heatMap = value();
+        else if (arg == "--region")
+            o.region = compare::parseRegion(arg, value());
+        else if (arg == "--side-by-side")
+            o.sideBySide = value();
         else if (!arg.empty() && arg[0] == '-')
             return false;
         else if (o.image.empty())
@@ -80,9 +92,15 @@ int main(int argc, char** argv) {
         return 0;
     }
     try {
-        const engine::ImageDifference d = engine::compareImages(
-            engine::readImage(options.image), engine::readImage(options.reference), options.pixelThreshold);
+        engine::Pixels image = engine::readImage(options.image), reference = engine::readImage(options.reference);
+        if (options.region) {
+            image = compare::crop(image, *options.region);
+            reference = compare::crop(reference, *options.region);
+        }
+        const engine::ImageDifference d = engine::compareImages(image, reference, options.pixelThreshold);
         if (!options.heatMap.empty()) engine::writeImage(options.heatMap, d.heatMap);
+        if (!options.sideBySide.empty())
+            engine::writeImage(options.sideBySide, compare::sideBySide({&image, &reference, &d.heatMap}));
         const bool passes = d.rootMeanSquareError <= options.threshold;
         std::printf("%s against %s: %s: %s\n", options.image.c_str(), options.reference.c_str(),
                     cli::describeDifference(d, options.pixelThreshold).c_str(),

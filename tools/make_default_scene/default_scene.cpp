@@ -23,12 +23,6 @@ constexpr float kWallHeight = 4.0f;
 
 glm::quat yaw(float degrees) { return glm::angleAxis(glm::radians(degrees), glm::vec3(0.0f, 1.0f, 0.0f)); }
 
-// The rotation that turns a node's -Z (where cameras and lights point)
-// toward `direction`, keeping its +Y as close to world up as possible.
-glm::quat facing(const glm::vec3& direction) {
-    return glm::quatLookAtRH(glm::normalize(direction), glm::vec3(0.0f, 1.0f, 0.0f));
-}
-
 int addImageTexture(DocumentBuilder& builder, const TextureImage& image, int sampler) {
     const std::string name = image.fileName.substr(0, image.fileName.rfind('.'));
     return builder.addTexture(name, builder.addImage(name, image.fileName), sampler);

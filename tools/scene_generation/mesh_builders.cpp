@@ -147,6 +147,21 @@ MeshData makeSphere(float radius, int segments, int rings) {
     return mesh;
 }
 
+MeshData makeSphericalCap(float radius, float halfAngle, int segments, int rings) {
+    MeshData mesh;
+    appendGrid(mesh, segments, rings, true, false, [&](float u, float v) {
+        const float theta = kTwoPi * u;
+        const float polar = halfAngle * v;
+        const glm::vec3 fromCentre{std::sin(polar) * std::cos(theta), std::sin(polar) * std::sin(theta),
+                                   -std::cos(polar)};
+        const glm::vec3 p = glm::vec3(0.0f, 0.0f, radius) + fromCentre * radius;
+        // d(position)/du, normalised; defined at the pole too.
+        const glm::vec3 t{-std::sin(theta), std::cos(theta), 0.0f};
+        return SurfacePoint{p, -fromCentre, t};
+    });
+    return mesh;
+}
+
 MeshData makeTorus(float ringRadius, float tubeRadius, int ringSegments, int tubeSegments) {
     MeshData mesh;
     appendGrid(mesh, ringSegments, tubeSegments, false, false, [&](float u, float v) {

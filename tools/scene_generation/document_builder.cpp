@@ -31,6 +31,10 @@ std::string numberArray(const std::vector<double>& values) {
 
 }  // namespace
 
+glm::quat facing(const glm::vec3& direction) {
+    return glm::quatLookAtRH(glm::normalize(direction), glm::vec3(0.0f, 1.0f, 0.0f));
+}
+
 double round6(double value) {
     const double r = std::round(value * 1e6) / 1e6;
     return r == 0.0 ? 0.0 : r;  // no "-0.0" in the JSON

@@ -38,6 +38,11 @@ MeshData makeColoredBox(const glm::vec3& size, const std::array<glm::vec4, 6>& f
 // the north pole (v = 0) to the south pole (v = 1).
 MeshData makeSphere(float radius, int segments, int rings);
 
+// The inside of a sphere of `radius` around its pole at the origin: the
+// concave side faces +Z, toward the sphere's centre at (0, 0, radius), out to
+// `halfAngle` (radians) from the pole. u runs around the pole, v outward.
+MeshData makeSphericalCap(float radius, float halfAngle, int segments, int rings);
+
 // A torus around +Y: u runs around the ring (as for the sphere), v around the
 // tube, starting at the outer equator.
 MeshData makeTorus(float ringRadius, float tubeRadius, int ringSegments, int tubeSegments);

@@ -23,6 +23,10 @@ double round6(double value);
 std::string roundedArray(const glm::vec3& v);
 std::string roundedArray(const glm::vec4& v);
 
+// The rotation that turns a node's -Z (where cameras and lights point)
+// toward `direction`, keeping its +Y as close to world up as possible.
+glm::quat facing(const glm::vec3& direction);
+
 struct Transform {
     glm::vec3 translation{0.0f};
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
