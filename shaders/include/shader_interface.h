@@ -218,6 +218,19 @@ struct PostConstants {
     int drawnHeight;
 };
 
+// A probe's GGX prefilter (probe_filter.comp): one dispatch per mip level.
+SHADER_CONSTANT(kProbeFilterSourceBinding, 0);  // the probe's box-filtered cube, sampled
+SHADER_CONSTANT(kProbeFilterTargetBinding, 1);  // the level written, as a 2D array of six faces
+
+struct ProbeFilterConstants {
+    int level;        // the level written
+    int size;         // its texels along a side
+    int sourceSize;   // level 0's
+    float roughness;  // the level's (engine/include/reflect/environment/cube_filter.h); 0: copied from the box chain
+    int samples;      // per texel (engine::prefilterSamples)
+    int padding0, padding1, padding2;
+};
+
 #undef SHADER_CONSTANT
 #ifdef __cplusplus
 }  // namespace engine::gpu

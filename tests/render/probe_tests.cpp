@@ -14,7 +14,10 @@
 
 #include "analytic_scenes.h"
 #include "reflect/environment/cube_cross.h"
+#include "reflect/environment/cube_filter.h"
 #include "reflect/environment/environment_map.h"
+#include "reflect/output/cube_readback.h"
+#include "reflect/passes/environment_probe.h"
 #include "reflect/passes/frames_in_flight.h"
 #include "reflect/passes/render_target.h"
 #include "scene_builder.h"
@@ -388,6 +391,52 @@ TEST(Probes, FramesInFlightKeepSynchronisationValidationSilent) {
         inFlight.submit();
     }
     ASSERT_EQ(vkDeviceWaitIdle(device), VK_SUCCESS);
+}
+
+TEST(Probes, GgxLevelsAreTheCpuFilterOfTheCaptureUpToTheRoughestThatReadsThem) {
+    // A rough metal (0.6) reads up to level 0.6 * 8 + log2(64) - 8 = 2.8 of a
+    // 64 probe: levels 1 to 3 are prefiltered on the GPU, each as
+    // engine::filteredLevels filters the capture's level 0 on the CPU.
+    engine::Material rough = mirrorMaterial();
+    rough.roughnessFactor = 0.6f;
+    rough.reflective = true;
+    ProbeScene s = makeProbeScene(axisBalls(), rough);
+    test::RenderRequest request = probeRequest(64);
+    ASSERT_EQ(request.probes->mipFilter, engine::MipFilter::Ggx) << "the default";
+    test::FrameRenderer renderer(s.builder.build(), request);
+    renderer.frame(engine::viewLookAt({0, 0, 1.5f}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f));
+    const engine::EnvironmentProbe& probe = renderer.scene().probe(0);
+    ASSERT_TRUE(probe.prefiltered());
+    EXPECT_EQ(probe.filteredLevels(), 3u);
+    const engine::CubeFaces capture = engine::readCubeFaces(renderer.context(), probe.cube());
+    const engine::CubeLevels ggx = engine::filteredLevels(capture, engine::MipFilter::Ggx);
+    const engine::CubeLevels box = engine::filteredLevels(capture, engine::MipFilter::Box);
+    // The sum of the texels' differences from `expected`'s, over the sum of their lengths.
+    auto relativeDifference = [](const engine::CubeFaces& gpu, const engine::CubeLevels& expected, uint32_t level) {
+        double difference = 0.0, total = 0.0;
+        for (int face = 0; face < 6; ++face)
+            for (size_t i = 0; i < gpu.levels0[face].size(); ++i) {
+                const glm::vec3 a(gpu.levels0[face][i]), b(expected.levels[level][face][i]);
+                difference += glm::length(a - b);
+                total += glm::length(b);
+            }
+        return difference / total;
+    };
+    for (uint32_t level = 0; level <= 3; ++level) {
+        const engine::CubeFaces gpu = engine::readCubeFaces(renderer.context(), probe.sampled(), level);
+        // The GPU's cube filtering is seamless, the CPU's clamps at face
+        // edges: they agree to about 1%, where box levels are further off.
+        const double fromGgx = relativeDifference(gpu, ggx, level);
+        EXPECT_LT(fromGgx, 0.02) << "level " << level;
+        if (level > 0) {
+            EXPECT_GT(relativeDifference(gpu, box, level), 3.0 * fromGgx) << "level " << level;
+        }
+    }
+    // A 256 mirror (the shading's 0.03 floor) reads levels 0 and 1; a 64 one level 0 alone, as with box levels.
+    EXPECT_EQ(engine::EnvironmentProbe(renderer.context(), 256, engine::MipFilter::Ggx, 0.03f).filteredLevels(), 1u);
+    EXPECT_FALSE(engine::EnvironmentProbe(renderer.context(), 64, engine::MipFilter::Ggx, 0.03f).prefiltered());
+    EXPECT_FALSE(engine::EnvironmentProbe(renderer.context(), 64, engine::MipFilter::Box, 1.0f).prefiltered());
+    EXPECT_VALIDATION_SILENT();
 }
 
 // Probes that capture only what changed (ProbeUpdate::OnChange). The balls

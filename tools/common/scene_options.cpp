@@ -95,10 +95,11 @@ std::string sceneOptionsUsage(const std::string& antiAliasingLines) {
                          (default: once a frame, in a compute pass) or vertex
                          (in every draw's vertex shader)
   --tonemap MODE         neutral (default), aces or none
-  --mip-filter MODE      how the environment's mip levels, which rough surfaces
-                         read, are made: ggx (default: the GGX lobe of each
-                         level's roughness, importance-sampled across faces)
-                         or box (2x2 averages, face by face)
+  --mip-filter MODE      how the mip levels of the environment and of live
+                         probes, which rough surfaces read, are made: ggx
+                         (default: the GGX lobe of each level's roughness,
+                         importance-sampled across faces) or box (2x2
+                         averages, face by face)
   --exposure EV          exposure in stops (default 0)
 )") + debugViewUsage() + R"(  --no-normal-maps       ignore normal textures
   --no-environment       a black background and no environment light
@@ -176,10 +177,13 @@ bool SceneOptionParser::parse(const std::string& arg, const std::function<std::s
             arg, value(),
             std::map<std::string, engine::DeformationStage>{{"compute", engine::DeformationStage::ComputePass},
                                                             {"vertex", engine::DeformationStage::VertexShader}});
-    else if (arg == "--mip-filter")
+    else if (arg == "--mip-filter") {
+        // The static environment's levels and the live probes' alike.
         o.settings.environmentFilter = parseChoice(
             arg, value(),
             std::map<std::string, engine::MipFilter>{{"box", engine::MipFilter::Box}, {"ggx", engine::MipFilter::Ggx}});
+        o.probes.mipFilter = o.settings.environmentFilter;
+    }
     else if (arg == "--tonemap") o.settings.tonemap = parseChoice(arg, value(), choiceMap(tonemapNames(), true));
     else if (arg == "--exposure") {
         o.settings.exposure = parseFloat(arg, value());

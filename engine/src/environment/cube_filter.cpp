@@ -46,13 +46,9 @@ glm::vec3 sampleLevels(const CubeLevels& box, const glm::vec3& direction, float 
     return glm::mix(a, sampleCubeFaces(box.levels[upper], box.size >> upper, direction), f);
 }
 
-// Samples a texel of a level of this roughness: a narrow lobe needs few,
-// each read from a sharp level.
-uint32_t samplesFor(float roughness) { return roughness <= 0.25f ? 16 : roughness <= 0.5f ? 32 : 64; }
-
 // The GGX-weighted radiance about n for roughness `roughness`.
 glm::vec3 prefiltered(const CubeLevels& box, const glm::vec3& n, float roughness) {
-    const uint32_t samples = samplesFor(roughness);
+    const uint32_t samples = prefilterSamples(roughness);
     const float alpha = roughness * roughness, a2 = alpha * alpha;
     const glm::mat3 basis = basisAround(n);
     const float texelSolidAngle = 4.0f * kPi / (6.0f * float(box.size) * float(box.size));
@@ -84,11 +80,9 @@ CubeLevels ggxLevels(const CubeFaces& cube) {
     out.size = cube.size;
     out.levels.resize(box.levels.size());
     out.levels[0] = cube.levels0;
-    const float log2Size = std::log2(float(cube.size));
     for (size_t level = 1; level < box.levels.size(); ++level) {
         const uint32_t size = cube.size >> level;
-        const float roughness = std::clamp((float(level) - log2Size + 8.0f) / 8.0f, 0.0f, 1.0f);
-        // Below roughness 0 the level stands for a mirror: the box chain is as sharp as it gets.
+        const float roughness = mipLevelRoughness(uint32_t(level), cube.size);
         if (roughness <= 0.0f) {
             out.levels[level] = box.levels[level];
             continue;
@@ -118,6 +112,16 @@ CubeLevels ggxLevels(const CubeFaces& cube) {
 CubeLevels filteredLevels(const CubeFaces& cube, MipFilter filter) {
     return filter == MipFilter::Ggx ? ggxLevels(cube) : boxLevels(cube);
 }
+
+float mipLevelRoughness(uint32_t level, uint32_t size) {
+    return std::clamp((float(level) - std::log2(float(size)) + 8.0f) / 8.0f, 0.0f, 1.0f);
+}
+
+uint32_t prefilterSamples(float roughness) {
+    return roughness <= 0.125f ? 4 : roughness <= 0.25f ? 16 : roughness <= 0.5f ? 32 : 64;
+}
+
+float mipLevelFor(float roughness, uint32_t size) { return roughness * 8.0f + std::log2(float(size)) - 8.0f; }
 
 glm::vec3 sampleCubeFaces(const std::array<std::vector<glm::vec4>, 6>& faces, uint32_t size, const glm::vec3& d) {
     // Vulkan's face selection (the inverse of cubeDirection).

@@ -1,17 +1,29 @@
 #include "reflect/passes/environment_probe.h"
 
 #include <algorithm>
+#include <cmath>
 
+#include "passes/probe_filter.h"
+#include "reflect/environment/cube_filter.h"
 #include "reflect/image/mip_chain.h"
 #include "reflect/passes/render_target.h"
 #include "reflect/upload/gpu_environment.h"
 #include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
+#include "upload/shader_types.h"
 
 namespace engine {
+namespace {
 
-EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size) {
+// Who reads a probe's capture between updates: the draws that reflect it,
+// the blits of its chain and the prefilter.
+constexpr VkPipelineStageFlags2 kCubeReaders =
+    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+
+}  // namespace
+
+EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFilter filter, float roughest) {
     ImageDesc color;
     color.format = kProbeColorFormat;
     color.width = color.height = size;
@@ -37,20 +49,67 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size) {
         faceViews_[face] = createImageView(context.device(), info);
     }
     sampler_ = createEnvironmentSampler(context);
+    // Trilinear filtering reads up to the level above the fractional one.
+    const float levelsRead = std::ceil(std::clamp(mipLevelFor(roughest, size), 0.0f, float(color.mipLevels - 1)));
+    if (filter == MipFilter::Ggx && levelsRead >= 1.0f) createPrefilteredCube(context, uint32_t(levelsRead));
 
     // Until its first update the probe is sampled as black, not as garbage.
     OneShotCommands commands(context);
     commands.run([&](VkCommandBuffer cmd) {
-        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_CLEAR_BIT,
-                           VK_ACCESS_2_TRANSFER_WRITE_BIT});
-        VkClearColorValue black{};
-        VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS};
-        vkCmdClearColorImage(cmd, cube_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &all);
-        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+        for (const GpuImage* image : {&cube_, &filtered_}) {
+            if (image->handle() == VK_NULL_HANDLE) continue;
+            imageBarrier(cmd, {image->handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                               VK_ACCESS_2_TRANSFER_WRITE_BIT});
+            VkClearColorValue black{};
+            VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, VK_REMAINING_MIP_LEVELS, 0,
+                                        VK_REMAINING_ARRAY_LAYERS};
+            vkCmdClearColorImage(cmd, image->handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &all);
+            imageBarrier(cmd, {image->handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                               VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                               VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+        }
     });
+}
+
+void EnvironmentProbe::createPrefilteredCube(const Context& context, uint32_t filteredLevels) {
+    ImageDesc desc = cube_.desc();
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT;  // read back by tests
+    filtered_ = GpuImage(context, desc);
+    const VkDevice device = context.device();
+    filterSetLayout_ = createProbeFilterSetLayout(device);
+    // Level 0 is copied, not filtered: a set per filtered level below it.
+    const std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, filteredLevels},
+                                                     {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, filteredLevels}}};
+    filterPool_ = createDescriptorPool(device, filteredLevels, sizes);
+    const std::vector<VkDescriptorSetLayout> layouts(filteredLevels, filterSetLayout_.get());
+    filterSets_ = allocateDescriptorSets(device, filterPool_.get(), layouts);
+    for (uint32_t level = 1; level <= filteredLevels; ++level) {
+        VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        info.image = filtered_.handle();
+        info.viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+        info.format = kProbeColorFormat;
+        info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, 6};
+        levelViews_.push_back(createImageView(device, info));
+        const VkDescriptorImageInfo source{sampler_.get(), cube_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        const VkDescriptorImageInfo target{VK_NULL_HANDLE, levelViews_.back().get(), VK_IMAGE_LAYOUT_GENERAL};
+        std::array<VkWriteDescriptorSet, 2> writes{};
+        for (VkWriteDescriptorSet& write : writes) {
+            write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+            write.dstSet = filterSet(level);
+            write.descriptorCount = 1;
+        }
+        writes[0].dstBinding = uint32_t(gpu::kProbeFilterSourceBinding);
+        writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        writes[0].pImageInfo = &source;
+        writes[1].dstBinding = uint32_t(gpu::kProbeFilterTargetBinding);
+        writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+        writes[1].pImageInfo = &target;
+        vkUpdateDescriptorSets(device, uint32_t(writes.size()), writes.data(), 0, nullptr);
+    }
 }
 
 void EnvironmentProbe::beginCapture(VkCommandBuffer cmd, uint32_t faces) const {
@@ -59,12 +118,12 @@ void EnvironmentProbe::beginCapture(VkCommandBuffer cmd, uint32_t faces) const {
         if ((faces & (1u << face)) == 0) continue;
         // Its old content is redrawn whole: no need to keep it.
         imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE,
+                           kCubeReaders, VK_ACCESS_2_NONE,
                            VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                            {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, face, 1}});
         if (levels > 1)
             imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE,
+                               kCubeReaders, VK_ACCESS_2_NONE,
                                VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                                {VK_IMAGE_ASPECT_COLOR_BIT, 1, levels - 1, face, 1}});
     }
@@ -83,9 +142,11 @@ void EnvironmentProbe::finishCapture(VkCommandBuffer cmd, uint32_t faces) const 
     const uint32_t levels = cube_.desc().mipLevels;
     for (uint32_t face = 0; face < 6; ++face) {
         if ((faces & (1u << face)) == 0) continue;
+        // Level 0 is read by the blit of level 1 and, with GGX levels, by its copy.
+        constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_BLIT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
         imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                            VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                           VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                           kReaders, VK_ACCESS_2_TRANSFER_READ_BIT,
                            {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, face, 1}});
         int32_t size = int32_t(this->size());
         for (uint32_t level = 1; level < levels; ++level) {
@@ -108,11 +169,33 @@ void EnvironmentProbe::finishCapture(VkCommandBuffer cmd, uint32_t faces) const 
                                VK_ACCESS_2_TRANSFER_READ_BIT, {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, face, 1}});
             size = half;
         }
+        if (prefiltered()) copyLevel0(cmd, face);
         imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                           {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, face, 1}});
+                           kReaders, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, face, 1}});
     }
+}
+
+void EnvironmentProbe::copyLevel0(VkCommandBuffer cmd, uint32_t face) const {
+    const VkImageSubresourceRange level0{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, face, 1};
+    imageBarrier(cmd, {filtered_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                       VK_ACCESS_2_TRANSFER_WRITE_BIT, level0});
+    VkImageCopy2 region{VK_STRUCTURE_TYPE_IMAGE_COPY_2};
+    region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, face, 1};
+    region.extent = {size(), size(), 1};
+    VkCopyImageInfo2 copy{VK_STRUCTURE_TYPE_COPY_IMAGE_INFO_2};
+    copy.srcImage = cube_.handle();
+    copy.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    copy.dstImage = filtered_.handle();
+    copy.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    copy.regionCount = 1;
+    copy.pRegions = &region;
+    vkCmdCopyImage2(cmd, &copy);
+    imageBarrier(cmd, {filtered_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, level0});
 }
 
 }  // namespace engine

@@ -30,9 +30,10 @@ LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions&
     probeLayout_ = createEnvironmentSetLayout(context.device());
     probeOfInstance_.assign(gpu_.scene().meshInstances.size(), -1);
     for (size_t i = 0; i < sites_.size(); ++i) {
-        probes_.push_back(std::make_unique<EnvironmentProbe>(context, options_.size));
+        probes_.push_back(
+            std::make_unique<EnvironmentProbe>(context, options_.size, options_.mipFilter, sites_[i].roughness));
         bindings_.push_back(std::make_unique<EnvironmentBinding>(context, probeLayout_.get()));
-        bindings_.back()->bind(context.device(), probes_.back()->cube().view(), probes_.back()->sampler());
+        bindings_.back()->bind(context.device(), probes_.back()->sampled().view(), probes_.back()->sampler());
         probeOfInstance_[sites_[i].instance] = int(i);
     }
     uniforms_ = std::make_unique<PassUniforms>(context, Renderer::kFramesInFlight, probeCount());

@@ -53,8 +53,9 @@ uint64_t contentKey(const FacePass& pass, const LiveScene& scene, const FrameInp
     return hash.value();
 }
 
-void recordFaces(const PassPipelines& pipelines, VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene,
-                 uint32_t probe, const EnvironmentProbe& images, const std::array<FacePass, 6>& passes, uint32_t faces) {
+void recordFaces(const PassPipelines& pipelines, const ProbeFilter& filter, VkCommandBuffer cmd,
+                 const FrameInputs& frame, LiveScene& scene, uint32_t probe, const EnvironmentProbe& images,
+                 const std::array<FacePass, 6>& passes, uint32_t faces) {
     images.beginCapture(cmd, faces);
     for (uint32_t face = 0; face < 6; ++face) {
         if ((faces & (1u << face)) == 0) continue;
@@ -73,11 +74,13 @@ void recordFaces(const PassPipelines& pipelines, VkCommandBuffer cmd, const Fram
         recordScenePass(cmd, frame, pass, passes[face].draws, scene);
     }
     images.finishCapture(cmd, faces);
+    if (images.prefiltered()) filter.record(cmd, images);
 }
 
 }  // namespace
 
-ProbeCapturePass::ProbeCapturePass(VkDevice device, VkPipelineLayout layout) : device_(device), layout_(layout) {}
+ProbeCapturePass::ProbeCapturePass(VkDevice device, VkPipelineLayout layout)
+    : device_(device), layout_(layout), filter_(device) {}
 
 const PassPipelines& ProbeCapturePass::pipelines(const LiveScene& scene) const {
     const ShadingVariant variant{gpu::kDebugNone, gpu::kTonemapCapture, materialLayers(scene.scene()),
@@ -100,7 +103,7 @@ void ProbeCapturePass::record(VkCommandBuffer cmd, const FrameInputs& frame, Liv
     std::array<FacePass, 6> passes;
     for (uint32_t face = 0; face < 6; ++face)
         if ((faces & (1u << face)) != 0) passes[face] = facePass(frame, scene, face, centre, policy);
-    recordFaces(pipelines(scene), cmd, frame, scene, probe, images, passes, faces);
+    recordFaces(pipelines(scene), filter_, cmd, frame, scene, probe, images, passes, faces);
 }
 
 std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, const FrameInputs& frame,
@@ -124,7 +127,7 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
         for (const ProbeFace& face : chosen)
             if (face.probe == probe) faces |= 1u << face.face;
         if (faces == 0) continue;
-        recordFaces(pipelines(scene), cmd, frame, scene, probe, scene.probe(probe), passes[probe], faces);
+        recordFaces(pipelines(scene), filter_, cmd, frame, scene, probe, scene.probe(probe), passes[probe], faces);
     }
     return chosen;
 }

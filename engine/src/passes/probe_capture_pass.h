@@ -1,6 +1,7 @@
 #pragma once
 // The probe captures: a live probe's cube faces, rendered from its centre
-// without its owner, in scene-linear radiance, then their mip chains; each
+// without its owner, in scene-linear radiance, then their mip chains (box
+// filtered, then with GGX levels prefiltered from those); each
 // frame the faces the scene's ProbeSchedule picks (under OnChange, those
 // whose key of everything their capture depends on changed).
 
@@ -11,6 +12,7 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
+#include "passes/probe_filter.h"
 #include "passes/scene_pass.h"
 #include "reflect/scene/probe_schedule.h"
 
@@ -42,6 +44,7 @@ private:
     VkDevice device_;
     VkPipelineLayout layout_;
     mutable std::map<ShadingVariant, PassPipelines> pipelines_;
+    ProbeFilter filter_;
 };
 
 }  // namespace engine

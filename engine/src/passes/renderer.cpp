@@ -80,9 +80,10 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
     DrawPolicy policy;
     policy.cull = false;
     policy.onePerMaterial = true;
-    // A tiny probe goes through the probe pipelines and the mip blits.
+    // A tiny probe goes through the probe pipelines, the mip blits and the prefilter.
     std::unique_ptr<EnvironmentProbe> probe;
-    if (settings.reflections && scene.probeCount() > 0) probe = std::make_unique<EnvironmentProbe>(context_, 8);
+    if (settings.reflections && scene.probeCount() > 0)
+        probe = std::make_unique<EnvironmentProbe>(context_, 8, scene.probeMipFilter());
     const ProbeCapturePass* probes = probe ? &probePass() : nullptr;
     OneShotCommands commands(context_);
     commands.run([&](VkCommandBuffer cmd) {

@@ -16,6 +16,22 @@ bool instanceWantsProbe(const Scene& scene, const MeshInstance& instance) {
     return false;
 }
 
+// Roughness textures only scale their factors down: the factors bound what is read.
+float roughestLobe(const Scene& scene, const MeshInstance& instance) {
+    float roughest = 0.0f;
+    auto take = [&](int index) {
+        const Material& m = index >= 0 ? scene.materials[index] : scene.defaultMaterial;
+        roughest = std::max(roughest, m.roughnessFactor);
+        if (m.clearcoatFactor > 0.0f) roughest = std::max(roughest, m.clearcoatRoughnessFactor);
+    };
+    for (const Primitive& primitive : scene.meshes[instance.mesh].primitives) {
+        take(primitive.material);
+        take(primitive.ownMaterial);
+        for (const auto& [variant, material] : primitive.variantMaterials) take(material);
+    }
+    return std::min(roughest, 1.0f);
+}
+
 const std::string& nodeName(const Scene& scene, const MeshInstance& instance) {
     static const std::string unnamed;
     return instance.node >= 0 ? scene.nodes[instance.node].name : unnamed;
@@ -53,7 +69,8 @@ std::vector<ProbeSite> chooseProbeSites(const Scene& scene, const ProbeOptions& 
         const MeshInstance& instance = scene.meshInstances[i];
         const std::string& name = nodeName(scene, instance);
         if (listed(options.remove, name)) continue;
-        if (listed(options.add, name) || instanceWantsProbe(scene, instance)) sites.push_back({int(i), name});
+        if (listed(options.add, name) || instanceWantsProbe(scene, instance))
+            sites.push_back({int(i), name, std::nullopt, roughestLobe(scene, instance)});
     }
     if (left) *left = sites.size() > kMaxProbes ? sites.size() - kMaxProbes : 0;
     if (sites.size() > kMaxProbes) sites.resize(kMaxProbes);

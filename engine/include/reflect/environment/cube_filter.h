@@ -29,6 +29,17 @@ struct CubeLevels {
 
 CubeLevels filteredLevels(const CubeFaces& cube, MipFilter filter);
 
+// The roughness level `level` of a cube of `size` stands for, 0 to 1: at or
+// below 0 the level is a mirror's, and the box chain's is as sharp as it gets.
+float mipLevelRoughness(uint32_t level, uint32_t size);
+// The samples a GGX level of this roughness takes per texel: a narrow lobe
+// needs few, each read from a sharp level (at 0.125, the first level of a
+// 256 cube, the lobe is little more than a texel wide).
+uint32_t prefilterSamples(float roughness);
+// mipLevelRoughness's inverse: the (fractional) level a surface of `roughness` reads, before
+// it is clamped to the chain; trilinear filtering reads the two around it.
+float mipLevelFor(float roughness, uint32_t size);
+
 // Bilinear within the face a direction selects (Vulkan's face selection),
 // clamped at its edges; `faces` are `size` texels on a side.
 glm::vec3 sampleCubeFaces(const std::array<std::vector<glm::vec4>, 6>& faces, uint32_t size,

@@ -1,5 +1,5 @@
 #pragma once
-// Reads level 0 of an RGBA16F cube map back to the host, for tests and for
+// Reads a level of an RGBA16F cube map back to the host, for tests and for
 // looking at what a probe saw (reflect-render --dump-probe).
 
 #include "reflect/environment/environment_map.h"
@@ -10,7 +10,7 @@ namespace engine {
 class Context;
 
 // `cube` must be idle on the device and in SHADER_READ_ONLY_OPTIMAL, where it
-// is left; the result is in linear radiance.
-CubeFaces readCubeFaces(const Context& context, const GpuImage& cube);
+// is left; the result (`level`'s six faces) is in linear radiance.
+CubeFaces readCubeFaces(const Context& context, const GpuImage& cube, uint32_t level = 0);
 
 }  // namespace engine

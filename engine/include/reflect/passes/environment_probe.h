@@ -3,13 +3,18 @@
 // chain (six 2D views of level 0 to render into, one cube view to sample),
 // and the depth buffer its face passes share. The renderer records the
 // passes (Renderer::record); this class records the barriers around them and
-// the mip chains after them, for any subset of the faces.
+// the mip chains after them, for any subset of the faces. With GGX levels, a
+// second cube holds what surfaces sample: the chain prefiltered from the
+// first's box-filtered one (passes/probe_filter.h), with its views and sets.
 
 #include <array>
 #include <cstdint>
 
 #include <vulkan/vulkan.h>
 
+#include <vector>
+
+#include "reflect/scene/render_settings.h"
 #include "reflect/vulkan/resources.h"
 
 namespace engine {
@@ -20,10 +25,20 @@ constexpr VkFormat kProbeColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
 class EnvironmentProbe {
 public:
-    EnvironmentProbe(const Context& context, uint32_t size);
+    // With GGX levels, those that surfaces of at most `roughest` roughness
+    // read are prefiltered; a probe that only mirrors read needs none.
+    EnvironmentProbe(const Context& context, uint32_t size, MipFilter filter = MipFilter::Box, float roughest = 1.0f);
 
     uint32_t size() const { return cube_.desc().width; }
-    const GpuImage& cube() const { return cube_; }  // SHADER_READ_ONLY_OPTIMAL between updates
+    // The capture and its box-filtered chain; SHADER_READ_ONLY_OPTIMAL between updates.
+    const GpuImage& cube() const { return cube_; }
+    // What surfaces reflect: the GGX-prefiltered cube, or with box levels the capture's own.
+    bool prefiltered() const { return filtered_.handle() != VK_NULL_HANDLE; }
+    const GpuImage& sampled() const { return prefiltered() ? filtered_ : cube_; }
+    // The prefiltered levels: 1 to filteredLevels(), each with its set
+    // (createProbeFilterSetLayout); those past them are never read.
+    uint32_t filteredLevels() const { return uint32_t(filterSets_.size()); }
+    VkDescriptorSet filterSet(uint32_t level) const { return filterSets_[level - 1]; }
     VkImageView faceView(int face) const { return faceViews_[face].get(); }
     const GpuImage& depth() const { return depth_; }
     VkSampler sampler() const { return sampler_.get(); }
@@ -39,15 +54,25 @@ public:
     // face's depth tests.
     void beginFace(VkCommandBuffer cmd) const;
     // After those faces' passes: each of their levels is blitted from the one
-    // above (a box filter, face by face), then they are made ready for
-    // fragment shaders again.
+    // above (a box filter, face by face), level 0 copied to the prefiltered
+    // cube, then they are made ready for fragment and compute shaders again.
     void finishCapture(VkCommandBuffer cmd, uint32_t faces) const;
 
 private:
+    void createPrefilteredCube(const Context& context, uint32_t levels);
+    // With GGX levels: level 0 of `face`, as captured, into the prefiltered cube.
+    void copyLevel0(VkCommandBuffer cmd, uint32_t face) const;
+
     GpuImage cube_;
     GpuImage depth_;
     std::array<ImageView, 6> faceViews_;
     GpuSampler sampler_;
+    // With GGX levels:
+    GpuImage filtered_;
+    std::vector<ImageView> levelViews_;  // each level's six faces from 1 up, as storage
+    DescriptorSetLayout filterSetLayout_;
+    DescriptorPool filterPool_;
+    std::vector<VkDescriptorSet> filterSets_;
 };
 
 }  // namespace engine

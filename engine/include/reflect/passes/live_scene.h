@@ -45,6 +45,7 @@ public:
 
     uint32_t probeCount() const { return uint32_t(probes_.size()); }
     uint32_t probeSize() const { return options_.size; }
+    MipFilter probeMipFilter() const { return options_.mipFilter; }
     // How many objects wanted a probe beyond kMaxProbes (and have none).
     size_t probesLeftOut() const { return probesLeftOut_; }
     const EnvironmentProbe& probe(uint32_t probe) const { return *probes_[probe]; }

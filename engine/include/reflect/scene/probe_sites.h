@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "reflect/scene/render_settings.h"
 #include "reflect/scene/scene.h"
 
 namespace engine {
@@ -24,6 +25,7 @@ struct ProbeOptions {
     std::vector<std::string> remove;   // node names that never get one
     std::optional<glm::vec3> position; // where every probe sits; none: the centre of its object's bounds
     ProbeParallax parallax = ProbeParallax::Box;
+    MipFilter mipFilter = MipFilter::Ggx;  // of the levels rough surfaces read (RenderSettings::environmentFilter's kinds)
 };
 
 constexpr uint32_t kMinProbeSize = 16;
@@ -42,6 +44,9 @@ struct ProbeSite {
     // World space, with ProbeParallax::Box: the room its reflections are
     // projected onto, fixed at load (rooms do not move); nullopt: none.
     std::optional<Bounds> box;
+    // The roughest lobe that reads the probe (base or clear coat, in any
+    // material variant): the levels past what it reads are never filtered.
+    float roughness = 1.0f;
 };
 
 // The mesh instances that get a probe: those with a primitive whose material

@@ -1,0 +1,35 @@
+#pragma once
+// The GGX prefilter of live probes (shaders/probe_filter.comp): after a
+// capture, every level but 0 (the capture's own, copied by
+// EnvironmentProbe::finishCapture) of the probe's prefiltered cube is made
+// from its box-filtered chain, all six faces, since a rough texel's lobe
+// reaches into the faces around it.
+
+#include <vulkan/vulkan.h>
+
+#include "reflect/vulkan/resources.h"
+
+namespace engine {
+
+class EnvironmentProbe;
+
+// The layout of a level's set (the box chain sampled, the level as storage);
+// identically defined each call, and so compatible.
+DescriptorSetLayout createProbeFilterSetLayout(VkDevice device);
+
+class ProbeFilter {
+public:
+    explicit ProbeFilter(VkDevice device);
+
+    // Levels 1 and up of `probe`'s prefiltered cube, after its capture's mip
+    // blits (EnvironmentProbe::finishCapture); they are then ready for
+    // fragment shaders.
+    void record(VkCommandBuffer cmd, const EnvironmentProbe& probe) const;
+
+private:
+    DescriptorSetLayout setLayout_;
+    PipelineLayout layout_;
+    Pipeline pipeline_;
+};
+
+}  // namespace engine
