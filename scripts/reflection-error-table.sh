@@ -2,7 +2,8 @@
 # The error of the raster path's reflections against the ray-traced reference,
 # as a Markdown table: for each of the project's scenes and each way of
 # reflecting (live cube probes projected onto their box or read from their
-# centre, or the static environment alone, with GGX or box mip levels), the
+# centre, sphere or paraboloid maps instead of cubes, or the static
+# environment alone, with GGX or box mip levels), the
 # MAE, RMSE and PSNR of its image against `reflect-render --raytrace` of the
 # same view, the probes' GPU time and memory, and the render's time.
 #
@@ -35,6 +36,8 @@ rough spheres|20,125,600,115|$rooms/rough_spheres.gltf"
 # way of reflecting, then its options
 ways="live probes, box-projected, GGX levels|
 live probes from their centre, GGX levels|--probe-box none
+sphere maps, box-projected, GGX levels|--env-map sphere
+paraboloid maps, box-projected, GGX levels|--env-map paraboloid
 live probes, box-projected, box levels|--mip-filter box
 static environment, GGX levels|--no-reflections
 static environment, box levels|--no-reflections --mip-filter box"
@@ -59,13 +62,9 @@ echo "$scenes" | while IFS='|' read -r name region arguments; do
         esac
         total=$(echo "$report" | sed -n 's/.*total \([0-9]*\) ms.*/\1/p')
         measures=$(echo "$report" | sed -n 's/^reference [^:]*: MAE \([0-9.]*\), RMSE \([0-9.]*\), PSNR \([0-9.inf]*\) dB.*/\1 | \2 | \3/p')
-        # "GPU: N probe(s) of S x S x 6 in T ms": an RGBA16F cube with its mip chain is 4/3 of 6 S^2 8 bytes.
-        probes=$(echo "$report" | sed -n 's/.*GPU: \([0-9]*\) probe(s) of \([0-9]*\) x .* in \([0-9.]*\) ms.*/\1 \2 \3/p')
-        if [ -n "$probes" ]; then
-            cost=$(echo "$probes" | awk '{ printf "%s | %.1f", $3, $1 * $2 * $2 * 6 * 8 * 4 / 3 / 1048576 }')
-        else
-            cost="0 | 0"
-        fi
+        # "GPU: N probe(s) of S x S x 6 (M MiB) in T ms"
+        cost=$(echo "$report" | sed -n 's/.*GPU: [0-9]* probe(s) of .* (\([0-9.]*\) MiB) in \([0-9.]*\) ms.*/\2 | \1/p')
+        [ -n "$cost" ] || cost="0 | 0"
         printf '| %s | %s | %s | %s | %s |\n' "$name" "$label" "$measures" "$cost" "$total"
     done
 done

@@ -13,5 +13,8 @@ void main() {
     vec4 nearPoint = frame.inverseViewProjection * vec4(inNdc, 1.0, 1.0);
     vec4 midPoint = frame.inverseViewProjection * vec4(inNdc, 0.5, 1.0);
     vec3 direction = normalize(midPoint.xyz / midPoint.w - nearPoint.xyz / nearPoint.w);
-    outColor = vec4(displayTransform(environmentRadiance(direction, 0.0), frame.exposure, pipelineTonemap), 1.0);
+    // The cube, whatever reflections read: a sphere map's singularity lies
+    // straight ahead of the camera, where most of the background is.
+    vec3 radiance = textureLod(environmentMap, direction, 0.0).rgb * draw.environmentScale;
+    outColor = vec4(displayTransform(radiance, frame.exposure, pipelineTonemap), 1.0);
 }

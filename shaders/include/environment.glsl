@@ -6,18 +6,31 @@
 #define ENVIRONMENT_GLSL
 
 #include "draw.glsl"
+#include "environment_maps.glsl"
 #include "frame.glsl"
+#include "pipeline_constants.glsl"
 
-layout(set = kEnvironmentSet, binding = kEnvironmentBinding) uniform samplerCube environmentMap;  // linear radiance, with a mip chain
+// Linear radiance, with mip chains: the cube map, or with sphere and
+// paraboloid maps (pipelineEnvironmentMap) what was resampled from it.
+layout(set = kEnvironmentSet, binding = kEnvironmentBinding) uniform samplerCube environmentMap;
+layout(set = kEnvironmentSet, binding = kEnvironmentAtlasBinding) uniform sampler2DArray environmentAtlas;
 
 // Radiance arriving from `direction`, blurred as much as `roughness` asks:
 // as much as level roughness * 8 of a 256-texel cube (0: the sharpest, 1: a
 // single texel a face), whatever this cube's size, so that a surface looks
-// the same through a probe of any size or the static environment.
+// the same through a probe of any size or the static environment. A map's
+// levels blur as its cube's (environment_resample.comp), by its own size.
 vec3 environmentRadiance(vec3 direction, float roughness) {
-    float lastLevel = float(textureQueryLevels(environmentMap) - 1);
-    float lod = roughness * 8.0 + log2(float(textureSize(environmentMap, 0).x)) - 8.0;
-    return textureLod(environmentMap, direction, clamp(lod, 0.0, lastLevel)).rgb * draw.environmentScale;
+    if (pipelineEnvironmentMap == kEnvironmentCube) {
+        float lastLevel = float(textureQueryLevels(environmentMap) - 1);
+        float lod = roughness * 8.0 + log2(float(textureSize(environmentMap, 0).x)) - 8.0;
+        return textureLod(environmentMap, direction, clamp(lod, 0.0, lastLevel)).rgb * draw.environmentScale;
+    }
+    float lastLevel = float(textureQueryLevels(environmentAtlas) - 1);
+    float lod = roughness * 8.0 + log2(float(textureSize(environmentAtlas, 0).x)) - 8.0;
+    vec3 d = normalize(mat3(frame.environmentFrame) * direction);
+    vec3 coordinates = environmentMapCoordinates(pipelineEnvironmentMap, d);
+    return textureLod(environmentAtlas, coordinates, clamp(lod, 0.0, lastLevel)).rgb * draw.environmentScale;
 }
 
 // The direction to read the bound cube along for the ray from `position`

@@ -1,7 +1,7 @@
 // The specialization constants of the scene pipelines (their ids in
-// shader_interface.h): the alpha mode, debug view, display transform and the
-// material layers the scene uses are fixed per pipeline, so the compiler
-// removes what a pipeline never runs.
+// shader_interface.h): the alpha mode, debug view, display transform, the
+// material layers the scene uses and how environments are stored are fixed
+// per pipeline, so the compiler removes what a pipeline never runs.
 #ifndef PIPELINE_CONSTANTS_GLSL
 #define PIPELINE_CONSTANTS_GLSL
 
@@ -11,6 +11,7 @@ layout(constant_id = kSpecAlphaMode) const int pipelineAlphaMode = kAlphaOpaque;
 layout(constant_id = kSpecDebugView) const int pipelineDebugView = kDebugNone;
 layout(constant_id = kSpecTonemap) const int pipelineTonemap = kTonemapNeutral;
 layout(constant_id = kSpecLayers) const int pipelineLayers = kLayerClearcoat | kLayerTransmission | kLayerSpecularTextures;
+layout(constant_id = kSpecEnvironmentMap) const int pipelineEnvironmentMap = kEnvironmentCube;
 
 bool pipelineHas(int layer) { return (pipelineLayers & layer) != 0; }
 

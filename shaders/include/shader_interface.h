@@ -27,8 +27,9 @@ SHADER_CONSTANT(kFrameBinding, 0);
 SHADER_CONSTANT(kMaterialSet, 1);
 SHADER_CONSTANT(kMaterialUniformBinding, 0);  // MaterialUniforms
 SHADER_CONSTANT(kMaterialTextureBinding, 1);  // the first of kTextureSlots consecutive samplers
-SHADER_CONSTANT(kEnvironmentSet, 2);          // the one cube map a draw reflects
-SHADER_CONSTANT(kEnvironmentBinding, 0);
+SHADER_CONSTANT(kEnvironmentSet, 2);          // the one environment a draw reflects
+SHADER_CONSTANT(kEnvironmentBinding, 0);      // its cube map
+SHADER_CONSTANT(kEnvironmentAtlasBinding, 1);  // its sphere or dual-paraboloid map (a cube's faces where it has none)
 SHADER_CONSTANT(kDeformSet, 3);  // where vertex shaders deform: deform_interface.h's buffers
 
 // Punctual lights shaded per pass; a scene's further lights are ignored.
@@ -78,6 +79,14 @@ SHADER_CONSTANT(kSpecAlphaMode, 0);  // kAlpha*: opaque (no discard), mask or bl
 SHADER_CONSTANT(kSpecDebugView, 1);  // kDebug*
 SHADER_CONSTANT(kSpecTonemap, 2);    // kTonemap*
 SHADER_CONSTANT(kSpecLayers, 3);     // kLayer* bits: the material features some material of the scene uses
+SHADER_CONSTANT(kSpecEnvironmentMap, 4);  // kEnvironment*: how environments are stored and read
+
+// How an environment is stored (engine::EnvironmentMap): a cube map; a
+// sphere map (one layer, centred on the main camera's view axis); a dual
+// paraboloid map (layer 0 the +Z hemisphere, layer 1 the -Z one).
+SHADER_CONSTANT(kEnvironmentCube, 0);
+SHADER_CONSTANT(kEnvironmentSphere, 1);
+SHADER_CONSTANT(kEnvironmentParaboloid, 2);
 
 // The costlier material features, compiled into a scene's pipelines only
 // where one of its materials has them (lavapipe runs both sides of a branch).
@@ -143,6 +152,9 @@ struct FrameUniforms {
     // whole): rows of n.v, roughness down.
     vec4 splitSum[kSplitSumEntries];
     ProbeBox probeBoxes[kMaxProbes];  // the main pass's probes (captures draw with none)
+    // World to the frame sphere and paraboloid maps are stored in: the main
+    // camera's view rotation for sphere maps, the identity for paraboloids.
+    mat4 environmentFrame;
 };
 
 struct MaterialUniforms {
@@ -216,6 +228,19 @@ struct PostConstants {
     int supersampling;  // downsample.frag: scene texels along each side of an output pixel
     int drawnWidth;     // upscale.frag: the corner of the scene image the main pass drew
     int drawnHeight;
+};
+
+// A cube resampled into a sphere or dual-paraboloid map
+// (environment_resample.comp): one dispatch per level.
+SHADER_CONSTANT(kResampleSourceBinding, 0);  // the cube, sampled
+SHADER_CONSTANT(kResampleTargetBinding, 1);  // the level written, as a 2D array of the map's layers
+
+struct ResampleConstants {
+    mat4 environmentFrame;  // FrameUniforms::environmentFrame
+    int kind;               // kEnvironmentSphere or kEnvironmentParaboloid
+    int size;               // the level's texels along a side
+    float sourceLod;        // the cube's level whose texels are as large
+    int padding0;
 };
 
 // A probe's GGX prefilter (probe_filter.comp): one dispatch per mip level.

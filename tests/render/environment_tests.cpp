@@ -48,10 +48,13 @@ TEST(Environment, PanoramaBackgroundShowsEachDirectionsOwnColour) {
     EXPECT_VALIDATION_SILENT();
 }
 
-TEST(Environment, MirrorSphereReflectsWhereTheReflectedRayPoints) {
+class EnvironmentMaps : public testing::TestWithParam<engine::EnvironmentMap> {};
+
+TEST_P(EnvironmentMaps, MirrorSphereReflectsWhereTheReflectedRayPoints) {
     // Seen straight on (orthographically, along -Z), the point (x, y, z) of a
     // unit mirror sphere has normal n = (x, y, z) and reflects the direction
-    // r = 2 (n . v) n - v with v = +Z: its colour is that direction's.
+    // r = 2 (n . v) n - v with v = +Z: its colour is that direction's, as
+    // the cube holds it or as a sphere or paraboloid map resampled from it.
     test::SceneBuilder b;
     engine::Material mirror;
     mirror.metallicFactor = 1.0f;
@@ -65,8 +68,11 @@ TEST(Environment, MirrorSphereReflectsWhereTheReflectedRayPoints) {
     view.perspective = false;
     view.projection = engine::orthographicReverseZ(1.0f, 1.0f, 0.1f, 10.0f);
     test::RenderRequest request = environmentOnly(size);
+    request.settings.environmentMap = GetParam();
     const engine::Pixels p = test::render(b.build(), view, request);
-    engine::writeImage(test::outputDir("environment_mirror_sphere") / "mirror_sphere.png", p);
+    engine::writeImage(test::outputDir("environment_mirror_sphere_" + std::to_string(int(GetParam()))) /
+                           "mirror_sphere.png",
+                       p);
     int checked = 0;
     for (uint32_t py = 4; py < size; py += 6)
         for (uint32_t px = 4; px < size; px += 6) {
@@ -83,6 +89,16 @@ TEST(Environment, MirrorSphereReflectsWhereTheReflectedRayPoints) {
     EXPECT_GT(checked, 40);
     EXPECT_VALIDATION_SILENT();
 }
+
+std::string mapName(const testing::TestParamInfo<engine::EnvironmentMap>& info) {
+    static const char* const names[] = {"cube", "sphere", "paraboloid"};
+    return names[int(info.param)];
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, EnvironmentMaps,
+                         testing::Values(engine::EnvironmentMap::Cube, engine::EnvironmentMap::Sphere,
+                                         engine::EnvironmentMap::Paraboloid),
+                         mapName);
 
 TEST(Environment, SkyChangesWhileFramesAreInFlightShowAtOnceAndRaceNothing) {
     // As the viewer's sky colours change: each frame a new zenith colour, so

@@ -144,12 +144,15 @@ Agreement measure(const engine::Pixels& image, const engine::View& view) {
     return a;
 }
 
-test::RenderRequest probeRequest(engine::ProbeParallax parallax) {
+test::RenderRequest probeRequest(engine::ProbeParallax parallax,
+                                 engine::EnvironmentMap map = engine::EnvironmentMap::Cube) {
     test::RenderRequest r;
     r.width = r.height = kSize;
     r.settings = darkSettings();
+    r.settings.environmentMap = map;
     r.probes = engine::ProbeOptions{};
     r.probes->parallax = parallax;
+    r.probes->environmentMap = map;
     return r;
 }
 
@@ -170,6 +173,19 @@ TEST(MirrorSphereRoom, WithoutABoxTheProbeShowsTheRoomFromItsCentre) {
     engine::writeImage(test::outputDir("mirror_sphere_room_no_box") / "no_box.png", image);
     const Agreement a = measure(image, roomView());
     EXPECT_LT(a.share(), 0.9) << a;
+    EXPECT_VALIDATION_SILENT();
+}
+
+TEST(MirrorSphereRoom, SphereAndParaboloidMapsProjectedOntoTheBoxShowItToo) {
+    // Resampled from the probe's cube, each loses a little sharpness: a
+    // sphere map at its rim (behind the ball, singular), a paraboloid at its seam.
+    for (const engine::EnvironmentMap map : {engine::EnvironmentMap::Sphere, engine::EnvironmentMap::Paraboloid}) {
+        const engine::Pixels image =
+            test::render(mirrorSphereRoom(), roomView(), probeRequest(engine::ProbeParallax::Box, map));
+        engine::writeImage(test::outputDir("mirror_sphere_room_map_" + std::to_string(int(map))) / "map.png", image);
+        const Agreement a = measure(image, roomView());
+        EXPECT_GE(a.share(), 0.95) << a;
+    }
     EXPECT_VALIDATION_SILENT();
 }
 

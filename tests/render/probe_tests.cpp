@@ -364,11 +364,16 @@ TEST(Probes, NormalMapDisturbsTheReflectionOnlyWhereItIsNotFlat) {
     EXPECT_VALIDATION_SILENT();
 }
 
-TEST(Probes, FramesInFlightKeepSynchronisationValidationSilent) {
+class ProbeMaps : public testing::TestWithParam<engine::EnvironmentMap> {};
+
+TEST_P(ProbeMaps, FramesInFlightKeepSynchronisationValidationSilent) {
     // As the viewer renders: two frames in flight, each waiting only for the
-    // frame that last used its slot, with the scene moving in between.
+    // frame that last used its slot, with the scene moving in between; with
+    // sphere maps, remade every frame, and paraboloids, remade on capture.
     ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
-    test::FrameRenderer frames(s.builder.build(), probeRequest(32));
+    test::RenderRequest request = probeRequest(32);
+    request.settings.environmentMap = request.probes->environmentMap = GetParam();
+    test::FrameRenderer frames(s.builder.build(), request);
     engine::Context& context = frames.context();
     VkDevice device = context.device();
     engine::RenderTarget target(context, 64, 64, VK_SAMPLE_COUNT_1_BIT);
@@ -391,7 +396,12 @@ TEST(Probes, FramesInFlightKeepSynchronisationValidationSilent) {
         inFlight.submit();
     }
     ASSERT_EQ(vkDeviceWaitIdle(device), VK_SUCCESS);
+    EXPECT_VALIDATION_SILENT();
 }
+
+INSTANTIATE_TEST_SUITE_P(Kinds, ProbeMaps,
+                         testing::Values(engine::EnvironmentMap::Cube, engine::EnvironmentMap::Sphere,
+                                         engine::EnvironmentMap::Paraboloid));
 
 TEST(Probes, GgxLevelsAreTheCpuFilterOfTheCaptureUpToTheRoughestThatReadsThem) {
     // A rough metal (0.6) reads up to level 0.6 * 8 + log2(64) - 8 = 2.8 of a

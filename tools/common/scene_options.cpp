@@ -100,6 +100,11 @@ std::string sceneOptionsUsage(const std::string& antiAliasingLines) {
                          (default: the GGX lobe of each level's roughness,
                          importance-sampled across faces) or box (2x2
                          averages, face by face)
+  --env-map KIND         how the environment and live probes are stored and
+                         read: cube (default), sphere (one map resampled
+                         from the cube, centred on the camera's view axis,
+                         remade every frame) or paraboloid (two maps, one per
+                         hemisphere about world Z, resampled from the cube)
   --exposure EV          exposure in stops (default 0)
 )") + debugViewUsage() + R"(  --no-normal-maps       ignore normal textures
   --no-environment       a black background and no environment light
@@ -183,6 +188,13 @@ bool SceneOptionParser::parse(const std::string& arg, const std::function<std::s
             arg, value(),
             std::map<std::string, engine::MipFilter>{{"box", engine::MipFilter::Box}, {"ggx", engine::MipFilter::Ggx}});
         o.probes.mipFilter = o.settings.environmentFilter;
+    } else if (arg == "--env-map") {
+        o.settings.environmentMap =
+            parseChoice(arg, value(),
+                        std::map<std::string, engine::EnvironmentMap>{{"cube", engine::EnvironmentMap::Cube},
+                                                                      {"sphere", engine::EnvironmentMap::Sphere},
+                                                                      {"paraboloid", engine::EnvironmentMap::Paraboloid}});
+        o.probes.environmentMap = o.settings.environmentMap;
     }
     else if (arg == "--tonemap") o.settings.tonemap = parseChoice(arg, value(), choiceMap(tonemapNames(), true));
     else if (arg == "--exposure") {

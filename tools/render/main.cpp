@@ -150,8 +150,9 @@ int run(const RenderOptions& options) {
         // A single frame captures every face of every probe.
         const uint32_t probes = gpu->probeFaces / 6;
         if (probes > 0)
-            std::printf("  GPU: %u probe(s) of %u x %u x 6 in %.1f ms (%.1f ms each), ", probes,
-                        liveScene->probeSize(), liveScene->probeSize(), gpu->probeMs, gpu->probeMs / probes);
+            std::printf("  GPU: %u probe(s) of %u x %u x 6 (%.1f MiB) in %.1f ms (%.1f ms each), ", probes,
+                        liveScene->probeSize(), liveScene->probeSize(),
+                        double(liveScene->probeMemoryBytes()) / (1024.0 * 1024.0), gpu->probeMs, gpu->probeMs / probes);
         else
             std::printf("  GPU: no probes, ");
         // "NAME N ms" pairs, as reflect-benchmark reads them.

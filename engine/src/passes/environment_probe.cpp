@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "passes/environment_atlas.h"
 #include "passes/probe_filter.h"
 #include "reflect/environment/cube_filter.h"
 #include "reflect/image/mip_chain.h"
@@ -16,14 +17,15 @@
 namespace engine {
 namespace {
 
-// Who reads a probe's capture between updates: the draws that reflect it,
-// the blits of its chain and the prefilter.
+// Who reads a probe's images between updates: the draws that reflect them,
+// the blits of the chain, the prefilter and the sphere or paraboloid map.
 constexpr VkPipelineStageFlags2 kCubeReaders =
     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 
 }  // namespace
 
-EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFilter filter, float roughest) {
+EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFilter filter, float roughest,
+                                   EnvironmentMap map) {
     ImageDesc color;
     color.format = kProbeColorFormat;
     color.width = color.height = size;
@@ -52,6 +54,7 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFil
     // Trilinear filtering reads up to the level above the fractional one.
     const float levelsRead = std::ceil(std::clamp(mipLevelFor(roughest, size), 0.0f, float(color.mipLevels - 1)));
     if (filter == MipFilter::Ggx && levelsRead >= 1.0f) createPrefilteredCube(context, uint32_t(levelsRead));
+    if (map != EnvironmentMap::Cube) atlas_ = std::make_unique<EnvironmentAtlas>(context, map, sampled(), sampler_.get());
 
     // Until its first update the probe is sampled as black, not as garbage.
     OneShotCommands commands(context);
@@ -74,8 +77,26 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFil
     });
 }
 
+EnvironmentProbe::~EnvironmentProbe() = default;
+
+uint64_t EnvironmentProbe::memoryBytes() const {
+    const auto bytes = [](const GpuImage& image, uint64_t texelBytes) {
+        const ImageDesc& d = image.desc();
+        uint64_t texels = 0;
+        for (uint32_t level = 0; level < d.mipLevels; ++level)
+            texels += uint64_t(std::max(1u, d.width >> level)) * std::max(1u, d.height >> level);
+        return texels * (d.cube ? 6 : std::max(1u, d.layers)) * texelBytes;
+    };
+    constexpr uint64_t kColorTexel = 8;  // kProbeColorFormat
+    uint64_t total = bytes(cube_, kColorTexel) + bytes(depth_, 4);
+    if (prefiltered()) total += bytes(filtered_, kColorTexel);
+    if (atlas_) total += bytes(atlas_->image(), kColorTexel);
+    return total;
+}
+
 void EnvironmentProbe::createPrefilteredCube(const Context& context, uint32_t filteredLevels) {
     ImageDesc desc = cube_.desc();
+    desc.mipLevels = filteredLevels + 1;  // none that nothing reads
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                  VK_IMAGE_USAGE_TRANSFER_SRC_BIT;  // read back by tests
     filtered_ = GpuImage(context, desc);
@@ -180,7 +201,7 @@ void EnvironmentProbe::finishCapture(VkCommandBuffer cmd, uint32_t faces) const 
 void EnvironmentProbe::copyLevel0(VkCommandBuffer cmd, uint32_t face) const {
     const VkImageSubresourceRange level0{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, face, 1};
     imageBarrier(cmd, {filtered_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                       kCubeReaders, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
                        VK_ACCESS_2_TRANSFER_WRITE_BIT, level0});
     VkImageCopy2 region{VK_STRUCTURE_TYPE_IMAGE_COPY_2};
     region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, face, 1};
@@ -195,7 +216,8 @@ void EnvironmentProbe::copyLevel0(VkCommandBuffer cmd, uint32_t face) const {
     vkCmdCopyImage2(cmd, &copy);
     imageBarrier(cmd, {filtered_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                        VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, level0});
+                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, level0});
 }
 
 }  // namespace engine

@@ -5,6 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "passes/environment_atlas.h"
 #include "reflect/environment/split_sum_table.h"
 
 namespace engine {
@@ -62,6 +63,8 @@ gpu::FrameUniforms frameUniforms(const Scene& scene, const View& view, const Vie
     }
     u.lightCount = int(lightCount);
     u.normalMaps = settings.normalMaps ? 1 : 0;
+    // A sphere map faces the main camera in every pass, captures included.
+    u.environmentFrame = environmentFrame(settings.environmentMap, lightingView.view);
     const std::vector<glm::vec2>& splitSum = splitSumTable();
     for (size_t i = 0; i < splitSum.size(); ++i) u.splitSum[i] = glm::vec4(splitSum[i], 0.0f, 0.0f);
     return u;

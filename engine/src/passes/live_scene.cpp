@@ -30,10 +30,11 @@ LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions&
     probeLayout_ = createEnvironmentSetLayout(context.device());
     probeOfInstance_.assign(gpu_.scene().meshInstances.size(), -1);
     for (size_t i = 0; i < sites_.size(); ++i) {
-        probes_.push_back(
-            std::make_unique<EnvironmentProbe>(context, options_.size, options_.mipFilter, sites_[i].roughness));
+        probes_.push_back(std::make_unique<EnvironmentProbe>(context, options_.size, options_.mipFilter,
+                                                             sites_[i].roughness, options_.environmentMap));
+        const EnvironmentProbe& probe = *probes_.back();
         bindings_.push_back(std::make_unique<EnvironmentBinding>(context, probeLayout_.get()));
-        bindings_.back()->bind(context.device(), probes_.back()->sampled().view(), probes_.back()->sampler());
+        bindings_.back()->bind(context.device(), probe.sampled(), probe.atlas(), probe.sampler());
         probeOfInstance_[sites_[i].instance] = int(i);
     }
     uniforms_ = std::make_unique<PassUniforms>(context, Renderer::kFramesInFlight, probeCount());
@@ -47,6 +48,12 @@ LiveScene::~LiveScene() = default;
 glm::vec3 LiveScene::probeCentre(uint32_t probe) const {
     const Scene& s = gpu_.scene();
     return options_.position.value_or(instanceCentre(s, s.meshInstances[sites_[probe].instance]));
+}
+
+uint64_t LiveScene::probeMemoryBytes() const {
+    uint64_t total = 0;
+    for (const auto& probe : probes_) total += probe->memoryBytes();
+    return total;
 }
 
 VkDescriptorSet LiveScene::probeEnvironment(uint32_t instance) const {

@@ -36,7 +36,7 @@ MainPass::MainPass(VkDevice device, VkPipelineLayout layout, VkFormat colorForma
 
 const PassPipelines& MainPass::pipelines(const RenderSettings& settings, const LiveScene& scene) {
     const ShadingVariant variant{int32_t(settings.debugView), int32_t(settings.tonemap), materialLayers(scene.scene()),
-                                 scene.gpu().deformsInVertexShader()};
+                                 scene.gpu().deformsInVertexShader(), int32_t(settings.environmentMap)};
     auto found = pipelines_.find(variant);
     if (found == pipelines_.end())
         found = pipelines_.emplace(variant, createPassPipelines(device_, layout_, colorFormat_, samples_, variant)).first;

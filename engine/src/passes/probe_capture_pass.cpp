@@ -53,9 +53,16 @@ uint64_t contentKey(const FacePass& pass, const LiveScene& scene, const FrameInp
     return hash.value();
 }
 
-void recordFaces(const PassPipelines& pipelines, const ProbeFilter& filter, VkCommandBuffer cmd,
-                 const FrameInputs& frame, LiveScene& scene, uint32_t probe, const EnvironmentProbe& images,
-                 const std::array<FacePass, 6>& passes, uint32_t faces) {
+// A probe's sphere or paraboloid map, made from what its owner reflects.
+void recordResample(const ResamplePass& resample, VkCommandBuffer cmd, const FrameInputs& frame,
+                    const EnvironmentProbe& images) {
+    if (images.atlas())
+        resample.record(cmd, *images.atlas(), environmentFrame(frame.settings->environmentMap, frame.view->view));
+}
+
+void recordFaces(const PassPipelines& pipelines, const ProbeFilter& filter, const ResamplePass& resample,
+                 VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene, uint32_t probe,
+                 const EnvironmentProbe& images, const std::array<FacePass, 6>& passes, uint32_t faces) {
     images.beginCapture(cmd, faces);
     for (uint32_t face = 0; face < 6; ++face) {
         if ((faces & (1u << face)) == 0) continue;
@@ -75,16 +82,17 @@ void recordFaces(const PassPipelines& pipelines, const ProbeFilter& filter, VkCo
     }
     images.finishCapture(cmd, faces);
     if (images.prefiltered()) filter.record(cmd, images);
+    recordResample(resample, cmd, frame, images);
 }
 
 }  // namespace
 
-ProbeCapturePass::ProbeCapturePass(VkDevice device, VkPipelineLayout layout)
-    : device_(device), layout_(layout), filter_(device) {}
+ProbeCapturePass::ProbeCapturePass(VkDevice device, VkPipelineLayout layout, const ResamplePass& resample)
+    : device_(device), layout_(layout), filter_(device), resample_(resample) {}
 
-const PassPipelines& ProbeCapturePass::pipelines(const LiveScene& scene) const {
+const PassPipelines& ProbeCapturePass::pipelines(const LiveScene& scene, EnvironmentMap environmentMap) const {
     const ShadingVariant variant{gpu::kDebugNone, gpu::kTonemapCapture, materialLayers(scene.scene()),
-                                 scene.gpu().deformsInVertexShader()};
+                                 scene.gpu().deformsInVertexShader(), int32_t(environmentMap)};
     auto found = pipelines_.find(variant);
     if (found == pipelines_.end())
         found = pipelines_
@@ -103,7 +111,7 @@ void ProbeCapturePass::record(VkCommandBuffer cmd, const FrameInputs& frame, Liv
     std::array<FacePass, 6> passes;
     for (uint32_t face = 0; face < 6; ++face)
         if ((faces & (1u << face)) != 0) passes[face] = facePass(frame, scene, face, centre, policy);
-    recordFaces(pipelines(scene), filter_, cmd, frame, scene, probe, images, passes, faces);
+    recordFaces(pipelines(scene, frame.settings->environmentMap), filter_, resample_, cmd, frame, scene, probe, images, passes, faces);
 }
 
 std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, const FrameInputs& frame,
@@ -126,8 +134,13 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
         uint32_t faces = 0;
         for (const ProbeFace& face : chosen)
             if (face.probe == probe) faces |= 1u << face.face;
-        if (faces == 0) continue;
-        recordFaces(pipelines(scene), filter_, cmd, frame, scene, probe, scene.probe(probe), passes[probe], faces);
+        if (faces == 0) {
+            // A sphere map follows the camera, even where nothing it shows changed.
+            const EnvironmentAtlas* atlas = scene.probe(probe).atlas();
+            if (atlas && atlas->followsCamera()) recordResample(resample_, cmd, frame, scene.probe(probe));
+            continue;
+        }
+        recordFaces(pipelines(scene, frame.settings->environmentMap), filter_, resample_, cmd, frame, scene, probe, scene.probe(probe), passes[probe], faces);
     }
     return chosen;
 }

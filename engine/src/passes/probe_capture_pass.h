@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
+#include "passes/environment_atlas.h"
 #include "passes/probe_filter.h"
 #include "passes/scene_pass.h"
 #include "reflect/scene/probe_schedule.h"
@@ -23,7 +24,8 @@ class LiveScene;
 
 class ProbeCapturePass {
 public:
-    ProbeCapturePass(VkDevice device, VkPipelineLayout layout);
+    // `resample` makes the probes' sphere or paraboloid maps, and must outlive it.
+    ProbeCapturePass(VkDevice device, VkPipelineLayout layout, const ResamplePass& resample);
 
     // Faces `faces` (EnvironmentProbe::kAllFaces: all six) into `images`,
     // from `centre`, leaving out mesh instance `owner` (-1: none), with the
@@ -37,14 +39,15 @@ public:
                                            ProbeUpdate update, uint32_t faceBudget) const;
 
 private:
-    // Per set of material layers the scenes use (materialLayers), made at
-    // first use.
-    const PassPipelines& pipelines(const LiveScene& scene) const;
+    // Per set of material layers the scenes use (materialLayers) and way of
+    // storing environments, made at first use.
+    const PassPipelines& pipelines(const LiveScene& scene, EnvironmentMap environmentMap) const;
 
     VkDevice device_;
     VkPipelineLayout layout_;
     mutable std::map<ShadingVariant, PassPipelines> pipelines_;
     ProbeFilter filter_;
+    const ResamplePass& resample_;
 };
 
 }  // namespace engine

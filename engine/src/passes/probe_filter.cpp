@@ -35,8 +35,10 @@ void ProbeFilter::record(VkCommandBuffer cmd, const EnvironmentProbe& probe) con
     const uint32_t levels = probe.filteredLevels();
     // Every level is written whole: what the last frame's draws read of it can go.
     const VkImageSubresourceRange written{VK_IMAGE_ASPECT_COLOR_BIT, 1, levels, 0, 6};
-    imageBarrier(cmd, {filtered.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+    // Read by the draws that reflect the probe, and by its sphere or paraboloid map.
+    constexpr VkPipelineStageFlags2 kReaders =
+        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    imageBarrier(cmd, {filtered.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, kReaders, VK_ACCESS_2_NONE,
                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, written});
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
     for (uint32_t level = 1; level <= levels; ++level) {
@@ -54,7 +56,7 @@ void ProbeFilter::record(VkCommandBuffer cmd, const EnvironmentProbe& probe) con
     }
     imageBarrier(cmd, {filtered.handle(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, written});
+                       kReaders, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, written});
 }
 
 }  // namespace engine

@@ -24,7 +24,7 @@ ReferenceCube::ReferenceCube(const Context& context, uint32_t size, VkDescriptor
         info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, uint32_t(face), 1};
         faceViews_[face] = createImageView(context.device(), info);
     }
-    binding_.bind(context.device(), cube_.view(), sampler);
+    binding_.bind(context.device(), cube_, nullptr, sampler);
 }
 
 void ReferenceCube::beginCapture(VkCommandBuffer cmd) const {

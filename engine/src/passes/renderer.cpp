@@ -3,6 +3,7 @@
 #include <string>
 
 #include "passes/deform_pass.h"
+#include "passes/environment_atlas.h"
 #include "passes/environment_binding.h"
 #include "passes/main_pass.h"
 #include "passes/pass_uniforms.h"
@@ -60,8 +61,14 @@ FrameInputs Renderer::frameInputs(uint32_t slot, const View& view, const RenderS
 }
 
 const ProbeCapturePass& Renderer::probePass() {
-    if (!probePass_) probePass_ = std::make_unique<ProbeCapturePass>(context_.device(), pipelineLayout_.get());
+    if (!probePass_)
+        probePass_ = std::make_unique<ProbeCapturePass>(context_.device(), pipelineLayout_.get(), resamplePass());
     return *probePass_;
+}
+
+const ResamplePass& Renderer::resamplePass() {
+    if (!resamplePass_) resamplePass_ = std::make_unique<ResamplePass>(context_.device());
+    return *resamplePass_;
 }
 
 const PostAaPass& Renderer::postPass() {
@@ -83,11 +90,12 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
     // A tiny probe goes through the probe pipelines, the mip blits and the prefilter.
     std::unique_ptr<EnvironmentProbe> probe;
     if (settings.reflections && scene.probeCount() > 0)
-        probe = std::make_unique<EnvironmentProbe>(context_, 8, scene.probeMipFilter());
+        probe = std::make_unique<EnvironmentProbe>(context_, 8, scene.probeMipFilter(), 1.0f, scene.probeEnvironmentMap());
     const ProbeCapturePass* probes = probe ? &probePass() : nullptr;
     OneShotCommands commands(context_);
     commands.run([&](VkCommandBuffer cmd) {
         if (DeformPass* deform = scene.deformPass()) deform->record(cmd, 0, scene.gpu());
+        environment_->recordResample(cmd, resamplePass(), environmentFrame(settings.environmentMap, view.view));
         if (probes) probes->record(cmd, frame, scene, 0, *probe, view.eye, -1, policy, EnvironmentProbe::kAllFaces);
         mainPass_->record(cmd, frame, target, scene, probe != nullptr, policy);
         if (postAa) postAa->record(cmd, 0, target, target.drawnExtent(settings.resolutionScale));
@@ -109,7 +117,10 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarge
     DeformPass* deform = scene.deformPass();
     posedInSlot_[frameSlot] = deform ? deform->record(cmd, frameSlot, scene.gpu()) : 0;
     timer_->mark(cmd, frameSlot, 1);
+    environment_->recordResample(cmd, resamplePass(), environmentFrame(settings.environmentMap, view.view));
     const bool liveProbes = settings.reflections && scene.probeCount() > 0;
+    if (liveProbes && settings.environmentMap != scene.probeEnvironmentMap())
+        throw Error("the scene's probes store their environment otherwise than the settings read it");
     probeFacesInSlot_[frameSlot] = 0;
     if (liveProbes)
         probeFacesInSlot_[frameSlot] =

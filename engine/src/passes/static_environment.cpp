@@ -19,8 +19,9 @@ void StaticEnvironment::prepare(const RenderSettings& settings) {
     // intensity scales the environment as the shaders sample it.
     SkyGradient colours = settings.sky;
     colours.intensity = 1.0f;
-    const bool refilter = settings.environmentFilter != filter_;
+    const bool refilter = settings.environmentFilter != filter_ || settings.environmentMap != map_;
     filter_ = settings.environmentFilter;
+    map_ = settings.environmentMap;
     if (panorama_) {
         if (refilter) use(std::make_unique<GpuEnvironment>(context_, *panorama_, filter_));
     } else if (!current_.environment || !(sky_ == colours) || refilter) {
@@ -30,6 +31,12 @@ void StaticEnvironment::prepare(const RenderSettings& settings) {
     scale_ = settings.environment ? settings.sky.intensity : 0.0f;
 }
 
+void StaticEnvironment::recordResample(VkCommandBuffer cmd, const ResamplePass& resample, const glm::mat4& frame) {
+    if (!current_.atlas || (current_.resampled && !current_.atlas->followsCamera())) return;
+    resample.record(cmd, *current_.atlas, frame);
+    current_.resampled = true;
+}
+
 void StaticEnvironment::releaseUnused(uint32_t slot) {
     for (Bound& bound : retired_) bound.slotsToRecord &= ~(1u << slot);
     std::erase_if(retired_, [](const Bound& bound) { return bound.slotsToRecord == 0; });
@@ -37,8 +44,10 @@ void StaticEnvironment::releaseUnused(uint32_t slot) {
 
 void StaticEnvironment::use(std::unique_ptr<GpuEnvironment> environment) {
     Bound bound;
+    if (map_ != EnvironmentMap::Cube)
+        bound.atlas = std::make_unique<EnvironmentAtlas>(context_, map_, environment->image(), environment->sampler());
     bound.binding = std::make_unique<EnvironmentBinding>(context_, layout_.get());
-    bound.binding->bind(context_.device(), environment->view(), environment->sampler());
+    bound.binding->bind(context_.device(), environment->image(), bound.atlas.get(), environment->sampler());
     bound.environment = std::move(environment);
     ++generation_;
     // The frames in flight may read the old one until each of their slots

@@ -12,6 +12,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "passes/environment_atlas.h"
 #include "passes/environment_binding.h"
 #include "passes/frame_uniforms.h"
 #include "reflect/environment/environment_map.h"
@@ -39,6 +40,11 @@ public:
     // Counts the environments made: a new one, a new number.
     uint64_t generation() const { return generation_; }
 
+    // With sphere maps every frame, with paraboloid maps once: the map
+    // surfaces read, made from the cube (`frame`: environmentFrame of the
+    // main camera).
+    void recordResample(VkCommandBuffer cmd, const ResamplePass& resample, const glm::mat4& frame);
+
     const GpuEnvironment& environment() const { return *current_.environment; }
     VkDescriptorSet set() const { return current_.binding->set(); }
     EnvironmentLight light() const { return {&current_.environment->irradiance(), scale_}; }
@@ -46,6 +52,8 @@ public:
 private:
     struct Bound {
         std::unique_ptr<GpuEnvironment> environment;
+        std::unique_ptr<EnvironmentAtlas> atlas;  // with sphere or paraboloid maps
+        bool resampled = false;                   // whether the atlas was made from the cube yet
         std::unique_ptr<EnvironmentBinding> binding;
         uint32_t slotsToRecord = 0;  // once retired: a bit per frame slot to be recorded before it may go
     };
@@ -58,6 +66,7 @@ private:
     std::vector<Bound> retired_;
     std::unique_ptr<CubeFaces> panorama_;  // level 0 of the panorama's cube, kept to filter again
     MipFilter filter_ = RenderSettings{}.environmentFilter;  // of current_
+    EnvironmentMap map_ = RenderSettings{}.environmentMap;   // of current_
     SkyGradient sky_;     // what current_ was made from, when not a panorama
     float scale_ = 1.0f;  // on the environment's radiance
     uint64_t generation_ = 0;

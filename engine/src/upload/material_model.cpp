@@ -81,8 +81,8 @@ int32_t materialLayers(const Scene& scene) {
 
 std::vector<int32_t> specializationConstants(const ShadingVariant& variant, int32_t alphaMode) {
     static_assert(gpu::kSpecAlphaMode == 0 && gpu::kSpecDebugView == 1 && gpu::kSpecTonemap == 2 &&
-                  gpu::kSpecLayers == 3);
-    return {alphaMode, variant.debugView, variant.tonemap, variant.layers};
+                  gpu::kSpecLayers == 3 && gpu::kSpecEnvironmentMap == 4);
+    return {alphaMode, variant.debugView, variant.tonemap, variant.layers, variant.environmentMap};
 }
 
 MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,

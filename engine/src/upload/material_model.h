@@ -28,6 +28,7 @@ struct ShadingVariant {
     int32_t tonemap = gpu::kTonemapNeutral;
     int32_t layers = 0;  // gpu::kLayer* bits (materialLayers)
     bool deformingVertices = false;  // whether the scene deforms in the vertex shader
+    int32_t environmentMap = gpu::kEnvironmentCube;  // kEnvironment*
     auto operator<=>(const ShadingVariant&) const = default;
 };
 

@@ -46,7 +46,12 @@ static_assert(offsetof(FrameUniforms, eye) == 256 && offsetof(FrameUniforms, per
               offsetof(FrameUniforms, lightCount) == 436 && offsetof(FrameUniforms, normalMaps) == 440 &&
               offsetof(FrameUniforms, lights) == 464 && offsetof(FrameUniforms, splitSum) == 464 + kMaxLights * 64 &&
               offsetof(FrameUniforms, probeBoxes) == 464 + kMaxLights * 64 + kSplitSumEntries * 16 &&
-              sizeof(FrameUniforms) == 464 + kMaxLights * 64 + kSplitSumEntries * 16 + kMaxProbes * 48);
+              offsetof(FrameUniforms, environmentFrame) == 464 + kMaxLights * 64 + kSplitSumEntries * 16 + kMaxProbes * 48 &&
+              sizeof(FrameUniforms) == 464 + kMaxLights * 64 + kSplitSumEntries * 16 + kMaxProbes * 48 + 64);
+static_assert(int(EnvironmentMap::Cube) == kEnvironmentCube && int(EnvironmentMap::Sphere) == kEnvironmentSphere &&
+              int(EnvironmentMap::Paraboloid) == kEnvironmentParaboloid);
+static_assert(offsetof(ResampleConstants, kind) == 64 && offsetof(ResampleConstants, sourceLod) == 72 &&
+              sizeof(ResampleConstants) == 80);
 static_assert(offsetof(ProbeBox, bounded) == 12 && offsetof(ProbeBox, boxMin) == 16 && offsetof(ProbeBox, boxMax) == 32 &&
               sizeof(ProbeBox) == 48 && size_t(kMaxProbes) == engine::kMaxProbes);
 static_assert(kSplitSumSide == int32_t(engine::kSplitSumSize) && kSplitSumEntries == kSplitSumSide * kSplitSumSide);

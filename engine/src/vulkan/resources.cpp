@@ -1,5 +1,7 @@
 #include "reflect/vulkan/resources.h"
 
+#include <algorithm>
+
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
 #include "reflect/vulkan/vk_check.h"
@@ -59,7 +61,8 @@ GpuImage::GpuImage(const Context& context, const ImageDesc& desc)
     info.format = desc.format;
     info.extent = {desc.width, desc.height, 1};
     info.mipLevels = desc.mipLevels;
-    info.arrayLayers = desc.cube ? 6 : 1;
+    const uint32_t layers = desc.cube ? 6u : std::max(1u, desc.layers);
+    info.arrayLayers = layers;
     info.flags = (desc.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0) |
                  (desc.mutableFormat ? VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT : 0);
     info.samples = desc.samples;
@@ -77,9 +80,11 @@ GpuImage::GpuImage(const Context& context, const ImageDesc& desc)
 
         VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         viewInfo.image = image_;
-        viewInfo.viewType = desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_2D;
+        viewInfo.viewType = desc.cube           ? VK_IMAGE_VIEW_TYPE_CUBE
+                            : desc.layers == 0 ? VK_IMAGE_VIEW_TYPE_2D
+                                               : VK_IMAGE_VIEW_TYPE_2D_ARRAY;
         viewInfo.format = desc.format;
-        viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, desc.cube ? 6u : 1u};
+        viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, layers};
         view_ = createImageView(device_, viewInfo);
     } catch (...) {
         release();

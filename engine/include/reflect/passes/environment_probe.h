@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 
 #include <vulkan/vulkan.h>
 
@@ -20,6 +21,7 @@
 namespace engine {
 
 class Context;
+class EnvironmentAtlas;
 
 constexpr VkFormat kProbeColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
@@ -27,7 +29,10 @@ class EnvironmentProbe {
 public:
     // With GGX levels, those that surfaces of at most `roughest` roughness
     // read are prefiltered; a probe that only mirrors read needs none.
-    EnvironmentProbe(const Context& context, uint32_t size, MipFilter filter = MipFilter::Box, float roughest = 1.0f);
+    // With sphere or paraboloid maps, `map` of what surfaces reflect is made too.
+    EnvironmentProbe(const Context& context, uint32_t size, MipFilter filter = MipFilter::Box, float roughest = 1.0f,
+                     EnvironmentMap map = EnvironmentMap::Cube);
+    ~EnvironmentProbe();
 
     uint32_t size() const { return cube_.desc().width; }
     // The capture and its box-filtered chain; SHADER_READ_ONLY_OPTIMAL between updates.
@@ -39,6 +44,10 @@ public:
     // (createProbeFilterSetLayout); those past them are never read.
     uint32_t filteredLevels() const { return uint32_t(filterSets_.size()); }
     VkDescriptorSet filterSet(uint32_t level) const { return filterSets_[level - 1]; }
+    // The sphere or paraboloid map of sampled(); nullptr with cube maps.
+    const EnvironmentAtlas* atlas() const { return atlas_.get(); }
+    // Of all its images, mip chains included.
+    uint64_t memoryBytes() const;
     VkImageView faceView(int face) const { return faceViews_[face].get(); }
     const GpuImage& depth() const { return depth_; }
     VkSampler sampler() const { return sampler_.get(); }
@@ -73,6 +82,7 @@ private:
     DescriptorSetLayout filterSetLayout_;
     DescriptorPool filterPool_;
     std::vector<VkDescriptorSet> filterSets_;
+    std::unique_ptr<EnvironmentAtlas> atlas_;
 };
 
 }  // namespace engine

@@ -46,9 +46,11 @@ public:
     uint32_t probeCount() const { return uint32_t(probes_.size()); }
     uint32_t probeSize() const { return options_.size; }
     MipFilter probeMipFilter() const { return options_.mipFilter; }
+    EnvironmentMap probeEnvironmentMap() const { return options_.environmentMap; }
     // How many objects wanted a probe beyond kMaxProbes (and have none).
     size_t probesLeftOut() const { return probesLeftOut_; }
     const EnvironmentProbe& probe(uint32_t probe) const { return *probes_[probe]; }
+    uint64_t probeMemoryBytes() const;  // of every probe's images
     int probeOwner(uint32_t probe) const { return sites_[probe].instance; }
     // The room a probe's reflections are projected onto; nullopt: none.
     const std::optional<Bounds>& probeBox(uint32_t probe) const { return sites_[probe].box; }

@@ -31,6 +31,7 @@ class LiveScene;
 class MainPass;
 class PostAaPass;
 class ProbeCapturePass;
+class ResamplePass;
 class RenderTarget;
 class StaticEnvironment;
 struct FrameInputs;
@@ -95,6 +96,7 @@ private:
     FrameInputs frameInputs(uint32_t slot, const View& view, const RenderSettings& settings) const;
     const ProbeCapturePass& probePass();
     const PostAaPass& postPass();
+    const ResamplePass& resamplePass();
 
     const Context& context_;
     VkSampleCountFlagBits samples_;
@@ -106,6 +108,7 @@ private:
     std::unique_ptr<MainPass> mainPass_;
     std::unique_ptr<ProbeCapturePass> probePass_;  // made for the first scene with probes
     std::unique_ptr<PostAaPass> postPass_;         // made for the first target with a post filter
+    std::unique_ptr<ResamplePass> resamplePass_;   // made for the first sphere or paraboloid map
     std::unique_ptr<StaticEnvironment> environment_;
     std::unique_ptr<GpuTimer> timer_;
     std::array<uint32_t, kFramesInFlight> probeFacesInSlot_{};

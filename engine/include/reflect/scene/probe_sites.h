@@ -26,6 +26,7 @@ struct ProbeOptions {
     std::optional<glm::vec3> position; // where every probe sits; none: the centre of its object's bounds
     ProbeParallax parallax = ProbeParallax::Box;
     MipFilter mipFilter = MipFilter::Ggx;  // of the levels rough surfaces read (RenderSettings::environmentFilter's kinds)
+    EnvironmentMap environmentMap = EnvironmentMap::Cube;  // as RenderSettings::environmentMap must say when they draw
 };
 
 constexpr uint32_t kMinProbeSize = 16;

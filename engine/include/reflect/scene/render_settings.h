@@ -18,6 +18,12 @@ enum class Tonemap { None = 0, Neutral = 1, Aces = 2 };
 // How the static environment's mip levels are made (environment/cube_filter.h).
 enum class MipFilter { Box, Ggx };
 
+// How environments (the static one and live probes) are stored and read:
+// as cube maps, or resampled from them into sphere maps (one image, centred
+// on the main camera's view axis, singular behind what it reflects) or dual
+// paraboloid maps (one image per hemisphere).
+enum class EnvironmentMap { Cube = 0, Sphere = 1, Paraboloid = 2 };
+
 // Views of one shading input at a time; the shaders know each by its value
 // (kDebug* in shaders/include/shader_interface.h, asserted to match).
 enum class DebugView {
@@ -87,6 +93,8 @@ struct RenderSettings {
     bool environment = true;  // off: a black background and no environment light
     SkyGradient sky;
     MipFilter environmentFilter = MipFilter::Ggx;
+    // Live probes must store theirs the same way (ProbeOptions::environmentMap).
+    EnvironmentMap environmentMap = EnvironmentMap::Cube;
     // Which probe faces a frame captures again (ProbeSchedule): `Always` makes
     // every frame exact on its own; `OnChange` captures a face only when
     // what it sees changed, at most probeFacesPerFrame of them (0: all).

@@ -84,6 +84,7 @@ struct ImageDesc {
     uint32_t width = 1, height = 1;
     uint32_t mipLevels = 1;
     bool cube = false;  // six layers, cube-compatible, viewed as a cube
+    uint32_t layers = 0;  // not a cube: 0 is one layer viewed as a 2D image, N layers viewed as a 2D array
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;

@@ -1,0 +1,136 @@
+#include "passes/environment_atlas.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "reflect/image/mip_chain.h"
+#include "reflect/vulkan/commands.h"
+#include "reflect/vulkan/context.h"
+#include "reflect/vulkan/object_creation.h"
+#include "reflect/vulkan/pipeline.h"
+#include "upload/shader_types.h"
+
+#include "spirv/environment_resample_comp.h"
+
+namespace engine {
+namespace {
+
+// Identically defined each call, and so compatible.
+DescriptorSetLayout createResampleSetLayout(VkDevice device) {
+    std::array<VkDescriptorSetLayoutBinding, 2> bindings{};
+    bindings[0] = {uint32_t(gpu::kResampleSourceBinding), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                   VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    bindings[1] = {uint32_t(gpu::kResampleTargetBinding), VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
+                   VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    return createDescriptorSetLayout(device, bindings);
+}
+
+uint32_t layers(EnvironmentMap kind) { return kind == EnvironmentMap::Paraboloid ? 2 : 1; }
+
+// A sphere map spends its texels unevenly: at twice the cube's size its
+// centre is as sharp as a cube face's and its rim far less. A paraboloid at
+// the cube's size is 0.8 as sharp at its centre and 0.4 at its rim.
+uint32_t mapSize(EnvironmentMap kind, uint32_t cubeSize) {
+    return kind == EnvironmentMap::Sphere ? 2 * cubeSize : cubeSize;
+}
+
+}  // namespace
+
+glm::mat4 environmentFrame(EnvironmentMap kind, const glm::mat4& view) {
+    return kind == EnvironmentMap::Sphere ? glm::mat4(glm::mat3(view)) : glm::mat4(1.0f);
+}
+
+EnvironmentAtlas::EnvironmentAtlas(const Context& context, EnvironmentMap kind, const GpuImage& cube, VkSampler sampler)
+    : kind_(kind), cubeSize_(cube.desc().width) {
+    ImageDesc desc;
+    desc.format = cube.desc().format;
+    desc.width = desc.height = mapSize(kind, cubeSize_);
+    desc.layers = layers(kind);
+    desc.mipLevels = uint32_t(mipLayout(desc.width, desc.height).size());
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    image_ = GpuImage(context, desc);
+
+    const VkDevice device = context.device();
+    setLayout_ = createResampleSetLayout(device);
+    const uint32_t levels = desc.mipLevels;
+    const std::array<VkDescriptorPoolSize, 2> sizes{
+        {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, levels}, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, levels}}};
+    pool_ = createDescriptorPool(device, levels, sizes);
+    sets_ = allocateDescriptorSets(device, pool_.get(), std::vector<VkDescriptorSetLayout>(levels, setLayout_.get()));
+    for (uint32_t level = 0; level < levels; ++level) {
+        VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        info.image = image_.handle();
+        info.viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+        info.format = desc.format;
+        info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, desc.layers};
+        levelViews_.push_back(createImageView(device, info));
+        const VkDescriptorImageInfo source{sampler, cube.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        const VkDescriptorImageInfo target{VK_NULL_HANDLE, levelViews_.back().get(), VK_IMAGE_LAYOUT_GENERAL};
+        std::array<VkWriteDescriptorSet, 2> writes{};
+        for (VkWriteDescriptorSet& write : writes) {
+            write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+            write.dstSet = sets_[level];
+            write.descriptorCount = 1;
+        }
+        writes[0].dstBinding = uint32_t(gpu::kResampleSourceBinding);
+        writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        writes[0].pImageInfo = &source;
+        writes[1].dstBinding = uint32_t(gpu::kResampleTargetBinding);
+        writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+        writes[1].pImageInfo = &target;
+        vkUpdateDescriptorSets(device, uint32_t(writes.size()), writes.data(), 0, nullptr);
+    }
+
+    // Until its first resample the map is sampled as black, not as garbage.
+    OneShotCommands commands(context);
+    commands.run([&](VkCommandBuffer cmd) {
+        imageBarrier(cmd, {image_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                           VK_ACCESS_2_TRANSFER_WRITE_BIT});
+        VkClearColorValue black{};
+        VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, VK_REMAINING_MIP_LEVELS, 0,
+                                    VK_REMAINING_ARRAY_LAYERS};
+        vkCmdClearColorImage(cmd, image_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &all);
+        imageBarrier(cmd,
+                     {image_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    });
+}
+
+ResamplePass::ResamplePass(VkDevice device) : setLayout_(createResampleSetLayout(device)) {
+    const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::ResampleConstants)};
+    const VkDescriptorSetLayout setLayout = setLayout_.get();
+    layout_ = createPipelineLayout(device, {&setLayout, 1}, {&push, 1});
+    const ShaderModule shader = createShaderModule(device, shaderCode(spirv_environment_resample_comp));
+    pipeline_ = createComputePipeline(device, layout_.get(), shader.get());
+}
+
+void ResamplePass::record(VkCommandBuffer cmd, const EnvironmentAtlas& atlas, const glm::mat4& frame) const {
+    const GpuImage& image = atlas.image();
+    const uint32_t levels = image.desc().mipLevels, layers = image.desc().layers;
+    // Every level is written whole: what the last frame's draws read of it can go.
+    imageBarrier(cmd, {image.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
+    const float sizeRatio = std::log2(float(image.desc().width) / float(atlas.cubeSize_));
+    for (uint32_t level = 0; level < levels; ++level) {
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &atlas.sets_[level], 0,
+                                nullptr);
+        gpu::ResampleConstants constants{};
+        constants.environmentFrame = frame;
+        constants.kind = atlas.kind() == EnvironmentMap::Sphere ? gpu::kEnvironmentSphere : gpu::kEnvironmentParaboloid;
+        constants.size = int32_t(std::max(1u, image.desc().width >> level));
+        constants.sourceLod = float(level) - sizeRatio;
+        vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
+        const uint32_t groups = (uint32_t(constants.size) + 7) / 8;
+        vkCmdDispatch(cmd, groups, groups, layers);
+    }
+    imageBarrier(cmd, {image.handle(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+}
+
+}  // namespace engine
