@@ -8,8 +8,8 @@
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
-layout(set = 0, binding = kResampleSourceBinding) uniform samplerCube cube;
-layout(set = 0, binding = kResampleTargetBinding, rgba16f) uniform writeonly image2DArray level;
+layout(set = 0, binding = kLevelSourceBinding) uniform samplerCube cube;
+layout(set = 0, binding = kLevelTargetBinding, rgba16f) uniform writeonly image2DArray level;
 
 layout(push_constant, std430) uniform ResampleBlock {
     ResampleConstants pass;

@@ -230,11 +230,12 @@ struct PostConstants {
     int drawnHeight;
 };
 
-// A cube resampled into a sphere or dual-paraboloid map
-// (environment_resample.comp): one dispatch per level.
-SHADER_CONSTANT(kResampleSourceBinding, 0);  // the cube, sampled
-SHADER_CONSTANT(kResampleTargetBinding, 1);  // the level written, as a 2D array of the map's layers
+// The compute passes that write an image level by level from a cube map
+// (probe_filter.comp, environment_resample.comp): one dispatch per level.
+SHADER_CONSTANT(kLevelSourceBinding, 0);  // the cube, sampled
+SHADER_CONSTANT(kLevelTargetBinding, 1);  // the level written, as a 2D array of the image's layers
 
+// A cube resampled into a sphere or dual-paraboloid map.
 struct ResampleConstants {
     mat4 environmentFrame;  // FrameUniforms::environmentFrame
     int kind;               // kEnvironmentSphere or kEnvironmentParaboloid
@@ -243,10 +244,7 @@ struct ResampleConstants {
     int padding0;
 };
 
-// A probe's GGX prefilter (probe_filter.comp): one dispatch per mip level.
-SHADER_CONSTANT(kProbeFilterSourceBinding, 0);  // the probe's box-filtered cube, sampled
-SHADER_CONSTANT(kProbeFilterTargetBinding, 1);  // the level written, as a 2D array of six faces
-
+// A probe's GGX prefilter of its box-filtered cube.
 struct ProbeFilterConstants {
     int level;        // the level written
     int size;         // its texels along a side

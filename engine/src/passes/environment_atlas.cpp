@@ -1,7 +1,6 @@
 #include "passes/environment_atlas.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "reflect/image/mip_chain.h"
@@ -15,16 +14,6 @@
 
 namespace engine {
 namespace {
-
-// Identically defined each call, and so compatible.
-DescriptorSetLayout createResampleSetLayout(VkDevice device) {
-    std::array<VkDescriptorSetLayoutBinding, 2> bindings{};
-    bindings[0] = {uint32_t(gpu::kResampleSourceBinding), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                   VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-    bindings[1] = {uint32_t(gpu::kResampleTargetBinding), VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
-                   VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-    return createDescriptorSetLayout(device, bindings);
-}
 
 uint32_t layers(EnvironmentMap kind) { return kind == EnvironmentMap::Paraboloid ? 2 : 1; }
 
@@ -51,55 +40,13 @@ EnvironmentAtlas::EnvironmentAtlas(const Context& context, EnvironmentMap kind, 
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     image_ = GpuImage(context, desc);
 
-    const VkDevice device = context.device();
-    setLayout_ = createResampleSetLayout(device);
-    const uint32_t levels = desc.mipLevels;
-    const std::array<VkDescriptorPoolSize, 2> sizes{
-        {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, levels}, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, levels}}};
-    pool_ = createDescriptorPool(device, levels, sizes);
-    sets_ = allocateDescriptorSets(device, pool_.get(), std::vector<VkDescriptorSetLayout>(levels, setLayout_.get()));
-    for (uint32_t level = 0; level < levels; ++level) {
-        VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-        info.image = image_.handle();
-        info.viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
-        info.format = desc.format;
-        info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, desc.layers};
-        levelViews_.push_back(createImageView(device, info));
-        const VkDescriptorImageInfo source{sampler, cube.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        const VkDescriptorImageInfo target{VK_NULL_HANDLE, levelViews_.back().get(), VK_IMAGE_LAYOUT_GENERAL};
-        std::array<VkWriteDescriptorSet, 2> writes{};
-        for (VkWriteDescriptorSet& write : writes) {
-            write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-            write.dstSet = sets_[level];
-            write.descriptorCount = 1;
-        }
-        writes[0].dstBinding = uint32_t(gpu::kResampleSourceBinding);
-        writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        writes[0].pImageInfo = &source;
-        writes[1].dstBinding = uint32_t(gpu::kResampleTargetBinding);
-        writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-        writes[1].pImageInfo = &target;
-        vkUpdateDescriptorSets(device, uint32_t(writes.size()), writes.data(), 0, nullptr);
-    }
-
-    // Until its first resample the map is sampled as black, not as garbage.
+    targets_ = LevelTargets(context.device(), cube, sampler, image_, 0, desc.mipLevels - 1);
     OneShotCommands commands(context);
-    commands.run([&](VkCommandBuffer cmd) {
-        imageBarrier(cmd, {image_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_CLEAR_BIT,
-                           VK_ACCESS_2_TRANSFER_WRITE_BIT});
-        VkClearColorValue black{};
-        VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, VK_REMAINING_MIP_LEVELS, 0,
-                                    VK_REMAINING_ARRAY_LAYERS};
-        vkCmdClearColorImage(cmd, image_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &all);
-        imageBarrier(cmd,
-                     {image_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                      VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-    });
+    commands.run(
+        [&](VkCommandBuffer cmd) { clearToBlack(cmd, image_.handle(), VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT); });
 }
 
-ResamplePass::ResamplePass(VkDevice device) : setLayout_(createResampleSetLayout(device)) {
+ResamplePass::ResamplePass(VkDevice device) : setLayout_(createLevelPassSetLayout(device)) {
     const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::ResampleConstants)};
     const VkDescriptorSetLayout setLayout = setLayout_.get();
     layout_ = createPipelineLayout(device, {&setLayout, 1}, {&push, 1});
@@ -117,8 +64,8 @@ void ResamplePass::record(VkCommandBuffer cmd, const EnvironmentAtlas& atlas, co
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
     const float sizeRatio = std::log2(float(image.desc().width) / float(atlas.cubeSize_));
     for (uint32_t level = 0; level < levels; ++level) {
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &atlas.sets_[level], 0,
-                                nullptr);
+        const VkDescriptorSet set = atlas.targets_.set(level);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set, 0, nullptr);
         gpu::ResampleConstants constants{};
         constants.environmentFrame = frame;
         constants.kind = atlas.kind() == EnvironmentMap::Sphere ? gpu::kEnvironmentSphere : gpu::kEnvironmentParaboloid;

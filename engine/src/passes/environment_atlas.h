@@ -7,11 +7,11 @@
 // as before; the main pass reads the map instead.
 
 #include <cstdint>
-#include <vector>
 
 #include <vulkan/vulkan.h>
 #include <glm/glm.hpp>
 
+#include "passes/level_targets.h"
 #include "reflect/scene/render_settings.h"
 #include "reflect/vulkan/resources.h"
 
@@ -42,10 +42,7 @@ private:
     EnvironmentMap kind_;
     uint32_t cubeSize_;
     GpuImage image_;
-    DescriptorSetLayout setLayout_;
-    DescriptorPool pool_;
-    std::vector<ImageView> levelViews_;  // each level's layers, as storage
-    std::vector<VkDescriptorSet> sets_;  // per level
+    LevelTargets targets_;  // every level
 };
 
 class ResamplePass {

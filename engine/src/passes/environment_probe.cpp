@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "passes/environment_atlas.h"
-#include "passes/probe_filter.h"
+#include "passes/level_targets.h"
 #include "reflect/environment/cube_filter.h"
 #include "reflect/image/mip_chain.h"
 #include "reflect/passes/render_target.h"
@@ -12,7 +12,6 @@
 #include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
-#include "upload/shader_types.h"
 
 namespace engine {
 namespace {
@@ -59,21 +58,8 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFil
     // Until its first update the probe is sampled as black, not as garbage.
     OneShotCommands commands(context);
     commands.run([&](VkCommandBuffer cmd) {
-        for (const GpuImage* image : {&cube_, &filtered_}) {
-            if (image->handle() == VK_NULL_HANDLE) continue;
-            imageBarrier(cmd, {image->handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_CLEAR_BIT,
-                               VK_ACCESS_2_TRANSFER_WRITE_BIT});
-            VkClearColorValue black{};
-            VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, VK_REMAINING_MIP_LEVELS, 0,
-                                        VK_REMAINING_ARRAY_LAYERS};
-            vkCmdClearColorImage(cmd, image->handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &all);
-            imageBarrier(cmd, {image->handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
-                               VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                               VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-        }
+        for (const GpuImage* image : {&cube_, &filtered_})
+            if (image->handle() != VK_NULL_HANDLE) clearToBlack(cmd, image->handle(), kCubeReaders);
     });
 }
 
@@ -100,38 +86,11 @@ void EnvironmentProbe::createPrefilteredCube(const Context& context, uint32_t fi
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                  VK_IMAGE_USAGE_TRANSFER_SRC_BIT;  // read back by tests
     filtered_ = GpuImage(context, desc);
-    const VkDevice device = context.device();
-    filterSetLayout_ = createProbeFilterSetLayout(device);
-    // Level 0 is copied, not filtered: a set per filtered level below it.
-    const std::array<VkDescriptorPoolSize, 2> sizes{{{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, filteredLevels},
-                                                     {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, filteredLevels}}};
-    filterPool_ = createDescriptorPool(device, filteredLevels, sizes);
-    const std::vector<VkDescriptorSetLayout> layouts(filteredLevels, filterSetLayout_.get());
-    filterSets_ = allocateDescriptorSets(device, filterPool_.get(), layouts);
-    for (uint32_t level = 1; level <= filteredLevels; ++level) {
-        VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-        info.image = filtered_.handle();
-        info.viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY;
-        info.format = kProbeColorFormat;
-        info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, 0, 6};
-        levelViews_.push_back(createImageView(device, info));
-        const VkDescriptorImageInfo source{sampler_.get(), cube_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        const VkDescriptorImageInfo target{VK_NULL_HANDLE, levelViews_.back().get(), VK_IMAGE_LAYOUT_GENERAL};
-        std::array<VkWriteDescriptorSet, 2> writes{};
-        for (VkWriteDescriptorSet& write : writes) {
-            write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-            write.dstSet = filterSet(level);
-            write.descriptorCount = 1;
-        }
-        writes[0].dstBinding = uint32_t(gpu::kProbeFilterSourceBinding);
-        writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        writes[0].pImageInfo = &source;
-        writes[1].dstBinding = uint32_t(gpu::kProbeFilterTargetBinding);
-        writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-        writes[1].pImageInfo = &target;
-        vkUpdateDescriptorSets(device, uint32_t(writes.size()), writes.data(), 0, nullptr);
-    }
+    filterTargets_ =
+        std::make_unique<LevelTargets>(context.device(), cube_, sampler_.get(), filtered_, 1, filteredLevels);
 }
+
+uint32_t EnvironmentProbe::filteredLevels() const { return filterTargets_ ? filterTargets_->count() : 0; }
 
 void EnvironmentProbe::beginCapture(VkCommandBuffer cmd, uint32_t faces) const {
     const uint32_t levels = cube_.desc().mipLevels;

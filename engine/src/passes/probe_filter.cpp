@@ -1,6 +1,8 @@
 #include "passes/probe_filter.h"
 
-#include <array>
+#include <algorithm>
+
+#include "passes/level_targets.h"
 
 #include "reflect/environment/cube_filter.h"
 #include "reflect/passes/environment_probe.h"
@@ -13,16 +15,7 @@
 
 namespace engine {
 
-DescriptorSetLayout createProbeFilterSetLayout(VkDevice device) {
-    std::array<VkDescriptorSetLayoutBinding, 2> bindings{};
-    bindings[0] = {uint32_t(gpu::kProbeFilterSourceBinding), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                   VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-    bindings[1] = {uint32_t(gpu::kProbeFilterTargetBinding), VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
-                   VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-    return createDescriptorSetLayout(device, bindings);
-}
-
-ProbeFilter::ProbeFilter(VkDevice device) : setLayout_(createProbeFilterSetLayout(device)) {
+ProbeFilter::ProbeFilter(VkDevice device) : setLayout_(createLevelPassSetLayout(device)) {
     const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::ProbeFilterConstants)};
     const VkDescriptorSetLayout setLayout = setLayout_.get();
     layout_ = createPipelineLayout(device, {&setLayout, 1}, {&push, 1});
@@ -32,7 +25,7 @@ ProbeFilter::ProbeFilter(VkDevice device) : setLayout_(createProbeFilterSetLayou
 
 void ProbeFilter::record(VkCommandBuffer cmd, const EnvironmentProbe& probe) const {
     const GpuImage& filtered = probe.sampled();
-    const uint32_t levels = probe.filteredLevels();
+    const uint32_t levels = probe.filterTargets().count();
     // Every level is written whole: what the last frame's draws read of it can go.
     const VkImageSubresourceRange written{VK_IMAGE_ASPECT_COLOR_BIT, 1, levels, 0, 6};
     // Read by the draws that reflect the probe, and by its sphere or paraboloid map.
@@ -42,7 +35,7 @@ void ProbeFilter::record(VkCommandBuffer cmd, const EnvironmentProbe& probe) con
                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, written});
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
     for (uint32_t level = 1; level <= levels; ++level) {
-        const VkDescriptorSet set = probe.filterSet(level);
+        const VkDescriptorSet set = probe.filterTargets().set(level);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set, 0, nullptr);
         gpu::ProbeFilterConstants constants{};
         constants.level = int32_t(level);

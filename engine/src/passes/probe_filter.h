@@ -13,10 +13,6 @@ namespace engine {
 
 class EnvironmentProbe;
 
-// The layout of a level's set (the box chain sampled, the level as storage);
-// identically defined each call, and so compatible.
-DescriptorSetLayout createProbeFilterSetLayout(VkDevice device);
-
 class ProbeFilter {
 public:
     explicit ProbeFilter(VkDevice device);

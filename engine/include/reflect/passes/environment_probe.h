@@ -13,8 +13,6 @@
 
 #include <vulkan/vulkan.h>
 
-#include <vector>
-
 #include "reflect/scene/render_settings.h"
 #include "reflect/vulkan/resources.h"
 
@@ -22,6 +20,7 @@ namespace engine {
 
 class Context;
 class EnvironmentAtlas;
+class LevelTargets;
 
 constexpr VkFormat kProbeColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
@@ -40,10 +39,9 @@ public:
     // What surfaces reflect: the GGX-prefiltered cube, or with box levels the capture's own.
     bool prefiltered() const { return filtered_.handle() != VK_NULL_HANDLE; }
     const GpuImage& sampled() const { return prefiltered() ? filtered_ : cube_; }
-    // The prefiltered levels: 1 to filteredLevels(), each with its set
-    // (createProbeFilterSetLayout); those past them are never read.
-    uint32_t filteredLevels() const { return uint32_t(filterSets_.size()); }
-    VkDescriptorSet filterSet(uint32_t level) const { return filterSets_[level - 1]; }
+    // The prefiltered levels, 1 to filteredLevels() (what reads more has none).
+    uint32_t filteredLevels() const;
+    const LevelTargets& filterTargets() const { return *filterTargets_; }
     // The sphere or paraboloid map of sampled(); nullptr with cube maps.
     const EnvironmentAtlas* atlas() const { return atlas_.get(); }
     // Of all its images, mip chains included.
@@ -78,10 +76,7 @@ private:
     GpuSampler sampler_;
     // With GGX levels:
     GpuImage filtered_;
-    std::vector<ImageView> levelViews_;  // each level's six faces from 1 up, as storage
-    DescriptorSetLayout filterSetLayout_;
-    DescriptorPool filterPool_;
-    std::vector<VkDescriptorSet> filterSets_;
+    std::unique_ptr<LevelTargets> filterTargets_;
     std::unique_ptr<EnvironmentAtlas> atlas_;
 };
 

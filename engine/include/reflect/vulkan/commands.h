@@ -41,6 +41,11 @@ struct ImageBarrier {
 
 void imageBarrier(VkCommandBuffer cmd, const ImageBarrier& barrier);
 
+// Every level and layer of a new colour image cleared to black and left in
+// SHADER_READ_ONLY_OPTIMAL for shaders of `readers`: sampled as black, not as
+// garbage, before anything is drawn into it.
+void clearToBlack(VkCommandBuffer cmd, VkImage image, VkPipelineStageFlags2 readers);
+
 // Copies into `buffer` become visible to the host once the submission completes.
 void copiedToHostBarrier(VkCommandBuffer cmd, VkBuffer buffer);
 
