@@ -30,7 +30,7 @@ vec3 cubeDirection(uint face, vec2 st) {
 
 // base/lobe_sampling.h's basisAround and radicalInverse.
 mat3 basisAround(vec3 n) {
-    float s = n.z >= 0.0 ? 1.0 : -1.0;
+    float s = (floatBitsToUint(n.z) & 0x80000000u) != 0u ? -1.0 : 1.0;  // copysign(1, n.z), -0 included
     float a = -1.0 / (s + n.z);
     float b = n.x * n.y * a;
     return mat3(vec3(1.0 + s * n.x * n.x * a, s * b, -s * n.x), vec3(b, s + n.y * n.y * a, -n.y), n);

@@ -46,7 +46,10 @@ vec3 lookupDirection(vec3 position, vec3 direction) {
     // Components too small to divide by become a harmless +1e-6.
     vec3 d = mix(direction, vec3(1e-6), lessThan(abs(direction), vec3(1e-6)));
     vec3 exits = max((box.boxMax - position) / d, (box.boxMin - position) / d);
-    return position + d * min(min(exits.x, exits.y), exits.z) - box.centre;
+    float t = min(min(exits.x, exits.y), exits.z);
+    // (position + d t - centre) / t: the same direction, finite even toward
+    // open sides, where t is near 1e30 and the point itself would overflow.
+    return d + (position - box.centre) / t;
 }
 
 // Cosine-convolved environment divided by pi: the diffuse light a surface

@@ -95,6 +95,11 @@ TEST(ImageCompareCli, ARegionIsComparedAloneAndCroppedSideBySide) {
     EXPECT_EQ(beyond.exitCode, 1);
     EXPECT_NE(beyond.err.find("is not inside the 8x8 image"), std::string::npos) << beyond.err;
     EXPECT_EQ(test::runTool(REFLECT_COMPARE_TOOL, images + " --region 1,2,3").exitCode, 2);
+    engine::writeImage(dir / "small.png", grey(4, 100));
+    const test::ToolResult sizes =
+        test::runTool(REFLECT_COMPARE_TOOL, quoted(dir / "a.png") + " " + quoted(dir / "small.png") + " --region 0,0,2,2");
+    EXPECT_EQ(sizes.exitCode, 1);
+    EXPECT_NE(sizes.err.find("the images differ in size"), std::string::npos) << sizes.err;
 }
 
 TEST(ImageCompareCli, RenderAgainstAReferenceExitsOneAboveItsThreshold) {

@@ -93,6 +93,8 @@ int main(int argc, char** argv) {
     }
     try {
         engine::Pixels image = engine::readImage(options.image), reference = engine::readImage(options.reference);
+        if (options.region && (image.width != reference.width || image.height != reference.height))
+            engine::compareImages(image, reference, options.pixelThreshold);  // says how the sizes differ
         if (options.region) {
             image = compare::crop(image, *options.region);
             reference = compare::crop(reference, *options.region);

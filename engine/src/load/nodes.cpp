@@ -62,6 +62,10 @@ std::optional<Bounds> probeBox(const tinygltf::Value& extras, const Diagnostics&
     const std::optional<glm::vec3> max = vec3Member(box, "max", diag, where);
     if (!min || !max) diag.fail(where + " needs both min and max");
     if (glm::any(glm::greaterThanEqual(*min, *max))) diag.fail(where + ": min is not below max on every axis");
+    // Beyond this, the shaders' arithmetic on it would overflow.
+    constexpr float kLargest = 1e18f;
+    if (glm::any(glm::greaterThan(glm::max(glm::abs(*min), glm::abs(*max)), glm::vec3(kLargest))))
+        diag.fail(where + " reaches beyond 1e18");
     return Bounds{*min, *max};
 }
 

@@ -50,8 +50,11 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFil
         faceViews_[face] = createImageView(context.device(), info);
     }
     sampler_ = createEnvironmentSampler(context);
-    // Trilinear filtering reads up to the level above the fractional one.
-    const float levelsRead = std::ceil(std::clamp(mipLevelFor(roughest, size), 0.0f, float(color.mipLevels - 1)));
+    // Shading never reads sharper than roughness 0.03 (surface.glsl's floor),
+    // and trilinear filtering reads up to the level above the fractional one.
+    constexpr float kShadingRoughnessFloor = 0.03f;
+    const float lod = mipLevelFor(std::max(roughest, kShadingRoughnessFloor), size);
+    const float levelsRead = std::ceil(std::clamp(lod, 0.0f, float(color.mipLevels - 1)));
     if (filter == MipFilter::Ggx && levelsRead >= 1.0f) createPrefilteredCube(context, uint32_t(levelsRead));
     if (map != EnvironmentMap::Cube) atlas_ = std::make_unique<EnvironmentAtlas>(context, map, sampled(), sampler_.get());
 

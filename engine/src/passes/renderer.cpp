@@ -29,6 +29,13 @@ namespace {
 // post pass done.
 constexpr uint32_t kTimerMarks = 5;
 
+// The pipelines read environments as the settings say; the probes' images
+// were made as their options said.
+void requireMatchingMaps(const LiveScene& scene, const RenderSettings& settings) {
+    if (settings.reflections && scene.probeCount() > 0 && settings.environmentMap != scene.probeEnvironmentMap())
+        throw Error("the scene's probes store their environment otherwise than the settings read it");
+}
+
 }  // namespace
 
 Renderer::Renderer(const Context& context, VkSampleCountFlagBits samples)
@@ -77,6 +84,7 @@ const PostAaPass& Renderer::postPass() {
 }
 
 void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const PostWarmUp& post) {
+    requireMatchingMaps(scene, settings);
     // A tiny target whose sides are powers of two where the real ones are.
     auto side = [](uint32_t real) { return (real & (real - 1)) == 0 ? 8u : 6u; };
     RenderTarget target(context_, side(post.width), side(post.height), samples_, post.filter, post.supersampling);
@@ -109,6 +117,7 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
 void Renderer::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, LiveScene& scene,
                       const View& view, const RenderSettings& settings) {
     if (frameSlot >= kFramesInFlight) throw Error("frame slot " + std::to_string(frameSlot) + " does not exist");
+    requireMatchingMaps(scene, settings);
     environment_->releaseUnused(frameSlot);
     environment_->prepare(settings);
     const FrameInputs frame = frameInputs(frameSlot, view, settings);
@@ -119,8 +128,6 @@ void Renderer::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarge
     timer_->mark(cmd, frameSlot, 1);
     environment_->recordResample(cmd, resamplePass(), environmentFrame(settings.environmentMap, view.view));
     const bool liveProbes = settings.reflections && scene.probeCount() > 0;
-    if (liveProbes && settings.environmentMap != scene.probeEnvironmentMap())
-        throw Error("the scene's probes store their environment otherwise than the settings read it");
     probeFacesInSlot_[frameSlot] = 0;
     if (liveProbes)
         probeFacesInSlot_[frameSlot] =

@@ -83,8 +83,7 @@ std::optional<Bounds> fitProbeBox(const Scene& scene, int owner, const glm::vec3
     for (int face = 0; face < 6; ++face) {
         const int axis = face / 2;
         const float sign = face % 2 == 0 ? 1.0f : -1.0f;
-        float wall = 0.0f;
-        int hits = 0;
+        std::vector<float> hits;
         for (int j = 0; j < kRaysPerSide; ++j)
             for (int i = 0; i < kRaysPerSide; ++i) {
                 // Over the face's middle 80%, with the axis component 1, so
@@ -94,11 +93,13 @@ std::optional<Bounds> fitProbeBox(const Scene& scene, int owner, const glm::vec3
                 glm::vec3 direction = cubeDirection(face, s, t);
                 direction /= std::fabs(direction[axis]);
                 const float hit = nearestHit(scene, owner, {centre, direction});
-                if (!std::isfinite(hit)) continue;
-                wall = std::max(wall, hit);
-                ++hits;
+                if (std::isfinite(hit)) hits.push_back(hit);
             }
-        if (2 * hits <= kRaysPerSide * kRaysPerSide) continue;
+        if (2 * hits.size() <= size_t(kRaysPerSide * kRaysPerSide)) continue;
+        // The wall is where the farthest hits are, but a few rays through a
+        // doorway or window do not move it into the next room.
+        std::sort(hits.begin(), hits.end());
+        const float wall = hits[hits.size() - 1 - hits.size() / 5];
         anyWall = true;
         (sign > 0.0f ? box.max : box.min)[axis] = centre[axis] + sign * wall;
     }

@@ -26,7 +26,7 @@ float roughestLobe(const Scene& scene, const MeshInstance& instance) {
     };
     for (const Primitive& primitive : scene.meshes[instance.mesh].primitives) {
         take(primitive.material);
-        take(primitive.ownMaterial);
+        if (primitive.ownMaterial >= 0) take(primitive.ownMaterial);
         for (const auto& [variant, material] : primitive.variantMaterials) take(material);
     }
     return std::min(roughest, 1.0f);
