@@ -74,22 +74,6 @@ TEST(ProbeBox, FurnitureInFrontOfAWallDoesNotPullTheWallIn) {
     EXPECT_NEAR(box->max.x, 3.0f, 1e-4f);
 }
 
-TEST(ProbeBox, ADoorwayDoesNotPushTheWallIntoTheNextRoom) {
-    // The +X wall with a door 0.8 wide in its middle, a far wall at x = 6 behind it.
-    engine::Scene scene;
-    addRectangle(scene, {-3, 0, -3}, {0, 3, 0}, {0, 0, 6});   // -X
-    addRectangle(scene, {-3, 0, -3}, {6, 0, 0}, {0, 0, 6});   // floor
-    addRectangle(scene, {-3, 3, -3}, {6, 0, 0}, {0, 0, 6});   // ceiling
-    addRectangle(scene, {-3, 0, -3}, {6, 0, 0}, {0, 3, 0});   // -Z
-    addRectangle(scene, {-3, 0, 3}, {6, 0, 0}, {0, 3, 0});    // +Z
-    addRectangle(scene, {3, 0, -3}, {0, 3, 0}, {0, 0, 2.6f});  // +X, either side of the door
-    addRectangle(scene, {3, 0, 0.4f}, {0, 3, 0}, {0, 0, 2.6f});
-    addRectangle(scene, {6, -10, -10}, {0, 20, 0}, {0, 0, 20});
-    const std::optional<engine::Bounds> box = engine::fitProbeBox(scene, -1, {0, 1, 0});
-    ASSERT_TRUE(box);
-    EXPECT_NEAR(box->max.x, 3.0f, 1e-4f);
-}
-
 TEST(ProbeBox, SidesWithoutWallsStayOpenAndAnOwnerIsNotAWall) {
     engine::Scene scene;
     addRoom(scene, {-2, 0, -2}, {2, 2, 2}, false);

@@ -96,10 +96,10 @@ std::optional<Bounds> fitProbeBox(const Scene& scene, int owner, const glm::vec3
                 if (std::isfinite(hit)) hits.push_back(hit);
             }
         if (2 * hits.size() <= size_t(kRaysPerSide * kRaysPerSide)) continue;
-        // The wall is where the farthest hits are, but a few rays through a
-        // doorway or window do not move it into the next room.
-        std::sort(hits.begin(), hits.end());
-        const float wall = hits[hits.size() - 1 - hits.size() / 5];
+        // In a convex room every hit on a floor, ceiling or side wall, and on
+        // anything standing in the room, is nearer along the axis than the
+        // wall itself: the wall is the farthest hit.
+        const float wall = *std::max_element(hits.begin(), hits.end());
         anyWall = true;
         (sign > 0.0f ? box.max : box.min)[axis] = centre[axis] + sign * wall;
     }

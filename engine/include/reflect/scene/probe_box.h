@@ -18,10 +18,11 @@ constexpr float kOpenProbeBoxSide = 1e30f;
 
 // The walls around `centre` as seen from it, in world space. Along each of
 // the six axis directions, rays spread over that cube face are cast against
-// every rigid instance but `owner` as posed now. A side sits at the 80th
-// percentile of the hits' distances along its axis, so that furniture in
-// front of a wall does not pull the wall in and a doorway does not push it
-// out, or is open (kOpenProbeBoxSide) where most of its rays escape.
+// every rigid instance but `owner` as posed now. A side sits at the farthest
+// hit along its axis, so that furniture in front of a wall does not pull the
+// wall in, or is open (kOpenProbeBoxSide) where most of its rays escape. A
+// ray through a doorway or window pushes its side out to what it meets
+// beyond: such rooms are better given their node's extras.probeBox.
 // nullopt where every side is open.
 std::optional<Bounds> fitProbeBox(const Scene& scene, int owner, const glm::vec3& centre);
 
