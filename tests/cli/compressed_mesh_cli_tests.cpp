@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 const std::string kSize = " --width 96 --height 96 --samples 1";
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+using test::quoted;
 
 test::ToolResult render(const std::string& program, const fs::path& scene, const fs::path& image) {
     return test::runTool(program, quoted(scene) + " -o " + quoted(image) + kSize);

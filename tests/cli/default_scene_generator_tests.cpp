@@ -1,6 +1,5 @@
 // The committed default scene is exactly what its generator writes.
 
-#include <fstream>
 #include <iterator>
 
 #include <gtest/gtest.h>
@@ -12,10 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using test::readFile;
 
 TEST(DefaultSceneGenerator, ReproducesTheCommittedSceneByteForByte) {
     const fs::path dir = test::outputDir("generated_default_scene");

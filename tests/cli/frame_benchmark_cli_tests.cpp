@@ -3,9 +3,7 @@
 // the machine's speed is no property of the program.
 
 #include <algorithm>
-#include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,12 +20,7 @@ test::ToolResult frameBenchmark(const std::string& arguments) {
     return test::runTool(REFLECT_FRAME_BENCHMARK_TOOL, arguments);
 }
 
-std::string readFile(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using test::readFile;
 
 // The text of the JSON object that follows "name": in `json`, braces
 // included; empty when there is none.

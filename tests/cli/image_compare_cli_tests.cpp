@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+using test::quoted;
 
 engine::Pixels grey(uint32_t size, uint8_t value) {
     engine::Pixels p;

@@ -12,7 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+using test::quoted;
 
 // A quad filling the view, unlit red; the variant "blue" makes it blue.
 fs::path writeVariantScene(const fs::path& dir) {

@@ -18,7 +18,7 @@ test::ToolResult normalmap(const std::string& arguments) { return test::runTool(
 
 size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+using test::quoted;
 
 // A grey PNG, 6x5, black but for one white texel in the top-left corner.
 fs::path writeCornerBump(const fs::path& dir) {

@@ -2,8 +2,6 @@
 // and each renders with validation silent and its mirrors given probes, and
 // ray-traces.
 
-#include <fstream>
-#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -14,12 +12,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using test::readFile;
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+using test::quoted;
 
 struct TableScene {
     const char* name;

@@ -10,16 +10,14 @@
 #include <unistd.h>
 
 namespace test {
-namespace {
+std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
-std::string slurp(const std::filesystem::path& path) {
+std::string readFile(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
 }
-
-}  // namespace
 
 ToolResult runTool(const std::string& program, const std::string& arguments) {
     static std::atomic<int> counter{0};
@@ -30,8 +28,8 @@ ToolResult runTool(const std::string& program, const std::string& arguments) {
     const int status = std::system(command.c_str());
     ToolResult result;
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    result.out = slurp(outPath);
-    result.err = slurp(errPath);
+    result.out = readFile(outPath);
+    result.err = readFile(errPath);
     std::filesystem::remove(outPath);
     std::filesystem::remove(errPath);
     return result;

@@ -1,8 +1,6 @@
 // The walker scene: its generator reproduces the committed files, and render
 // poses its skinned character at --time, by --animation, validation silent.
 
-#include <fstream>
-#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -15,12 +13,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using test::readFile;
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+using test::quoted;
 
 const fs::path kWalker = test::sourceDir() / "scenes" / "walker" / "walker.gltf";
 
