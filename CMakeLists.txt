@@ -4,6 +4,11 @@ project(reflect VERSION 0.1.0 LANGUAGES CXX
 
 option(REFLECT_BUILD_TESTS "Build the test suite (needs GoogleTest)" ON)
 option(REFLECT_BUILD_VIEWER "Build the windowed viewer (needs GLFW and Dear ImGui)" ON)
+option(REFLECT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer, stopping at the first report" OFF)
+if(REFLECT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,7 +1,8 @@
 #!/bin/sh
 # CI, inside a fresh Debian 12 root (scripts/ci-fresh-root.sh --artifacts DIR):
 # the README's two commands as a newcomer runs them, with warnings as errors
-# and a configure that must print no CMake warning; then the Debian packages,
+# and a configure that must print no CMake warning; the CPU tests under the
+# sanitizers; then the Debian packages,
 # left in /src/artifacts for scripts/ci-package.sh to install in a root of
 # their own. Each step says how long it took.
 set -eu
@@ -17,6 +18,16 @@ quickstart_render() {
   no_cmake_warnings /tmp/quickstart.log
 }
 
+# The CPU library's tests (loading hostile and valid files, scenes, probe
+# boxes, environment maps) built with AddressSanitizer and
+# UndefinedBehaviorSanitizer; any report, a leak included, fails the step.
+sanitized_cpu_tests() {
+  cmake -S . -B build-sanitize -G Ninja -DREFLECT_SANITIZE=ON -DREFLECT_BUILD_VIEWER=OFF \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_COMPILE_WARNING_AS_ERROR=ON
+  cmake --build build-sanitize --target cpu_tests
+  ASAN_OPTIONS=detect_leaks=1 build-sanitize/tests/cpu_tests
+}
+
 make_packages() {
   (cd build && cpack -G DEB)
   cp build/reflect_*.deb build/reflect-dev_*.deb /src/artifacts/
@@ -25,4 +36,5 @@ make_packages() {
 
 step "quick start: install, build, render (scripts/quickstart-render.sh)" quickstart_render
 step "quick start: the test suite (scripts/quickstart-test.sh)" scripts/quickstart-test.sh
+step "sanitizers: the CPU tests under ASan and UBSan (-DREFLECT_SANITIZE=ON)" sanitized_cpu_tests
 step "Debian packages (cpack -G DEB)" make_packages
