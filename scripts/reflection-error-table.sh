@@ -2,8 +2,9 @@
 # The error of the raster path's reflections against the ray-traced reference,
 # as a Markdown table: for each of the project's scenes and each way of
 # reflecting (live cube probes projected onto their box or read from their
-# centre, sphere or paraboloid maps instead of cubes, or the static
-# environment alone, with GGX or box mip levels), the
+# centre, sphere or paraboloid maps instead of cubes, paraboloids resampled
+# from the cube or drawn directly, or the static environment alone, with GGX
+# or box mip levels), the
 # MAE, RMSE and PSNR of its image against `reflect-render --raytrace` of the
 # same view, the probes' GPU time and memory, and the render's time.
 #
@@ -38,6 +39,7 @@ ways="live probes, box-projected, GGX levels|
 live probes from their centre, GGX levels|--probe-box none
 sphere maps, box-projected, GGX levels|--env-map sphere
 paraboloid maps, box-projected, GGX levels|--env-map paraboloid
+paraboloid maps drawn directly, box-projected, box levels|--env-map paraboloid --paraboloid-capture warp
 live probes, box-projected, box levels|--mip-filter box
 static environment, GGX levels|--no-reflections
 static environment, box levels|--no-reflections --mip-filter box"
@@ -62,7 +64,7 @@ echo "$scenes" | while IFS='|' read -r name region arguments; do
         esac
         total=$(echo "$report" | sed -n 's/.*total \([0-9]*\) ms.*/\1/p')
         measures=$(echo "$report" | sed -n 's/^reference [^:]*: MAE \([0-9.]*\), RMSE \([0-9.]*\), PSNR \([0-9.inf]*\) dB.*/\1 | \2 | \3/p')
-        # "GPU: N probe(s) of S x S x 6 (M MiB) in T ms"
+        # "GPU: N probe(s) of S x S x 6 (M MiB) in T ms" (x 2 for paraboloids drawn directly)
         cost=$(echo "$report" | sed -n 's/.*GPU: [0-9]* probe(s) of .* (\([0-9.]*\) MiB) in \([0-9.]*\) ms.*/\2 | \1/p')
         [ -n "$cost" ] || cost="0 | 0"
         printf '| %s | %s | %s | %s | %s |\n' "$name" "$label" "$measures" "$cost" "$total"

@@ -5,6 +5,7 @@
 #include "draw.glsl"
 #include "frame.glsl"
 #include "mesh_varyings.glsl"
+#include "paraboloid_warp.glsl"
 #ifdef DEFORMED_VERTICES
 #define DEFORM_SET kDeformSet
 #include "deform.glsl"
@@ -19,6 +20,8 @@ layout(location = 2) in vec4 inTangent;
 layout(location = 3) in vec2 inUv0;
 layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
+
+out float gl_ClipDistance[1];
 
 // A unit vector perpendicular to n, for surfaces without a tangent. The
 // frame is interpolated, so it must turn smoothly across a surface: the
@@ -55,5 +58,10 @@ void main() {
     vWorldTangent = vec4(t, handedness);
     vUv = vec4(inUv0, inUv1);
     vColor = inColor;
-    gl_Position = frame.viewProjection * world;
+    if (frame.paraboloidNear > 0.0) {
+        gl_Position = paraboloidPosition((frame.view * world).xyz, frame.paraboloidNear, gl_ClipDistance[0]);
+    } else {
+        gl_Position = frame.viewProjection * world;
+        gl_ClipDistance[0] = 1.0;
+    }
 }

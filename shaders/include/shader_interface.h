@@ -145,7 +145,11 @@ struct FrameUniforms {
     float irradianceScale;  // 0: the environment is off
     int lightCount;
     int normalMaps;  // 0: normal textures are ignored
-    int padding0, padding1, padding2, padding3, padding4;
+    // Above 0: a probe capture into one paraboloid hemisphere, looking along
+    // +Z of `view` (shaders/include/paraboloid_warp.glsl), with this near
+    // distance; `projection` is unused.
+    float paraboloidNear;
+    int padding1, padding2, padding3, padding4;
     Light lights[kMaxLights];
     // The split-sum table (engine/include/reflect/environment/split_sum_table.h),
     // 16 x 16 (A, B) pairs in xy (zw unused: a lookup reads each entry

@@ -263,10 +263,12 @@ TEST(RenderCli, ReflectionOptionsChangeTheMirror) {
     };
     const auto live = at("live.png", ""), off = at("off.png", "--no-reflections"),
                removed = at("removed.png", "--no-probe mirror_sphere --no-probe gold_sphere_rough_0.05"),
-               elsewhere = at("elsewhere.png", "--probe-at 0,3,3");
+               elsewhere = at("elsewhere.png", "--probe-at 0,3,3"),
+               warped = at("warped.png", "--env-map paraboloid --paraboloid-capture warp");
     EXPECT_FALSE(live == off) << "the mirror should show the live room, not only the sky";
     EXPECT_TRUE(off == removed) << "removing every probe is the same as turning reflections off";
     EXPECT_FALSE(live == elsewhere) << "moving the probe should change what the mirror shows";
+    EXPECT_FALSE(warped == off) << "a paraboloid drawn directly should show the room too";
 }
 
 TEST(RenderCli, BadProbeOptionsAreOneLineErrors) {
@@ -279,6 +281,13 @@ TEST(RenderCli, BadProbeOptionsAreOneLineErrors) {
     auto size = render("--probe-size 8" + out);
     EXPECT_EQ(size.exitCode, 2);
     EXPECT_NE(size.err.find("--probe-size"), std::string::npos) << size.err;
+    auto warp = render("--paraboloid-capture warp" + out);
+    EXPECT_EQ(warp.exitCode, 2);
+    EXPECT_NE(warp.err.find("needs --env-map paraboloid"), std::string::npos) << warp.err;
+    auto dump = render("--env-map paraboloid --paraboloid-capture warp --dump-probe '" + (dir / "p.png").string() +
+                       "'" + out);
+    EXPECT_EQ(dump.exitCode, 2);
+    EXPECT_EQ(lineCount(dump.err), 1u) << dump.err;
     EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
 

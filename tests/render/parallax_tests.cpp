@@ -5,6 +5,7 @@
 // each measured by the share of the sphere's pixels they get right.
 
 #include <cmath>
+#include <iostream>
 #include <optional>
 #include <ostream>
 
@@ -48,8 +49,12 @@ glm::vec3 roomColour(const glm::vec3& origin, const glm::vec3& direction) {
     return wallColour(2 * axis + (direction[axis] > 0.0f ? 0 : 1), darkTileAt(hit, axis));
 }
 
-engine::Scene mirrorSphereRoom() {
-    test::SceneBuilder b;
+// How the room's walls are drawn: a quad per tile, or one per wall with the
+// tiles in an emissive texture (two triangles that span 90 degrees or more
+// as the sphere sees them).
+enum class Walls { QuadPerTile, QuadPerWall };
+
+void addTiledWalls(test::SceneBuilder& b) {
     int materials[6][2];
     for (int wall = 0; wall < 6; ++wall)
         for (int dark = 0; dark < 2; ++dark) {
@@ -74,6 +79,55 @@ engine::Scene mirrorSphereRoom() {
                 b.addQuad(centre, 1.0f, inward, tangent, materials[wall][darkTileAt(centre, axis) ? 1 : 0]);
             }
     }
+}
+
+void addTexturedWalls(test::SceneBuilder& b) {
+    // 16 texels a tile, so that filtering blurs only their edges; u runs
+    // along axis + 1, v along axis + 2, from the room's corner, whose
+    // coordinates are even: tile (i, j) is dark where i + j is odd.
+    const glm::vec3 size = kRoomMax - kRoomMin;
+    constexpr uint32_t kTexels = 64, kTile = 16;
+    engine::Image checker{"tiles", kTexels, kTexels, {}};
+    constexpr uint8_t kHalf = 188;  // sRGB of linear 0.5
+    for (uint32_t y = 0; y < kTexels; ++y)
+        for (uint32_t x = 0; x < kTexels; ++x) {
+            const uint8_t value = (x / kTile + y / kTile) % 2 != 0 ? kHalf : 255;
+            checker.rgba8.insert(checker.rgba8.end(), {value, value, value, 255});
+        }
+    const int texture = b.addTexture(checker);
+    for (int wall = 0; wall < 6; ++wall) {
+        engine::Material m = test::emissiveMaterial(wallColour(wall, false));
+        m.specularFactor = 0.0f;
+        m.emissiveTexture.texture = texture;
+        const int axis = wall / 2, a = (axis + 1) % 3, c = (axis + 2) % 3;
+        const bool positive = wall % 2 == 0;
+        std::vector<engine::Vertex> vertices;
+        for (const glm::vec2 corner : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(1, 1), glm::vec2(0, 1)}) {
+            engine::Vertex v;
+            v.position[axis] = positive ? kRoomMax[axis] : kRoomMin[axis];
+            v.position[a] = kRoomMin[a] + corner.x * size[a];
+            v.position[c] = kRoomMin[c] + corner.y * size[c];
+            v.normal = glm::vec3(0.0f);
+            v.normal[axis] = positive ? -1.0f : 1.0f;
+            v.tangent = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+            v.tangent[a] = 1.0f;
+            v.uv0 = v.uv1 = corner;
+            vertices.push_back(v);
+        }
+        // Counter-clockwise seen from inside the room.
+        const bool turned = (glm::cross(vertices[1].position - vertices[0].position,
+                                        vertices[2].position - vertices[0].position)[axis] > 0.0f) == positive;
+        b.addMesh(vertices, turned ? std::vector<uint32_t>{0, 2, 1, 0, 3, 2} : std::vector<uint32_t>{0, 1, 2, 0, 2, 3},
+                  b.addMaterial(m));
+    }
+}
+
+engine::Scene mirrorSphereRoom(Walls walls = Walls::QuadPerTile) {
+    test::SceneBuilder b;
+    if (walls == Walls::QuadPerTile)
+        addTiledWalls(b);
+    else
+        addTexturedWalls(b);
     engine::Material mirror;
     mirror.metallicFactor = 1.0f;
     mirror.roughnessFactor = 0.0f;
@@ -145,7 +199,8 @@ Agreement measure(const engine::Pixels& image, const engine::View& view) {
 }
 
 test::RenderRequest probeRequest(engine::ProbeParallax parallax,
-                                 engine::EnvironmentMap map = engine::EnvironmentMap::Cube) {
+                                 engine::EnvironmentMap map = engine::EnvironmentMap::Cube,
+                                 engine::ParaboloidCapture capture = engine::ParaboloidCapture::Resample) {
     test::RenderRequest r;
     r.width = r.height = kSize;
     r.settings = darkSettings();
@@ -153,6 +208,7 @@ test::RenderRequest probeRequest(engine::ProbeParallax parallax,
     r.probes = engine::ProbeOptions{};
     r.probes->parallax = parallax;
     r.probes->environmentMap = map;
+    r.probes->paraboloidCapture = capture;
     return r;
 }
 
@@ -186,6 +242,37 @@ TEST(MirrorSphereRoom, SphereAndParaboloidMapsProjectedOntoTheBoxShowItToo) {
         const Agreement a = measure(image, roomView());
         EXPECT_GE(a.share(), 0.95) << a;
     }
+    EXPECT_VALIDATION_SILENT();
+}
+
+TEST(MirrorSphereRoom, AParaboloidDrawnDirectlyShowsItWhereItsTrianglesAreSmall) {
+    // Drawn in a pass per hemisphere with each vertex warped into the map,
+    // a triangle's edges stay straight where the map bends them. Tiles of a
+    // quad each (at most about 60 degrees across as the sphere sees them)
+    // come out right; walls of one quad do not, though a cube captures them
+    // as well as the tiles.
+    struct Case {
+        Walls walls;
+        engine::ParaboloidCapture capture;
+        const char* name;
+    };
+    const Case cases[] = {{Walls::QuadPerTile, engine::ParaboloidCapture::Warp, "tiles_warp"},
+                          {Walls::QuadPerWall, engine::ParaboloidCapture::Warp, "walls_warp"},
+                          {Walls::QuadPerWall, engine::ParaboloidCapture::Resample, "walls_resample"}};
+    const std::filesystem::path out = test::outputDir("mirror_sphere_room_warp");
+    double shares[3];
+    for (size_t i = 0; i < 3; ++i) {
+        const engine::Pixels image = test::render(
+            mirrorSphereRoom(cases[i].walls), roomView(),
+            probeRequest(engine::ProbeParallax::Box, engine::EnvironmentMap::Paraboloid, cases[i].capture));
+        engine::writeImage(out / (std::string(cases[i].name) + ".png"), image);
+        const Agreement a = measure(image, roomView());
+        std::cout << cases[i].name << ": " << a << "\n";
+        shares[i] = a.share();
+    }
+    EXPECT_GE(shares[0], 0.98) << "tiles, warped";
+    EXPECT_LT(shares[1], 0.9) << "walls, warped";
+    EXPECT_GE(shares[2], 0.95) << "walls, resampled";
     EXPECT_VALIDATION_SILENT();
 }
 

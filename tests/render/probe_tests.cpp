@@ -364,15 +364,21 @@ TEST(Probes, NormalMapDisturbsTheReflectionOnlyWhereItIsNotFlat) {
     EXPECT_VALIDATION_SILENT();
 }
 
-class ProbeMaps : public testing::TestWithParam<engine::EnvironmentMap> {};
+struct ProbeMap {
+    engine::EnvironmentMap map;
+    engine::ParaboloidCapture capture = engine::ParaboloidCapture::Resample;
+};
+class ProbeMaps : public testing::TestWithParam<ProbeMap> {};
 
 TEST_P(ProbeMaps, FramesInFlightKeepSynchronisationValidationSilent) {
     // As the viewer renders: two frames in flight, each waiting only for the
     // frame that last used its slot, with the scene moving in between; with
-    // sphere maps, remade every frame, and paraboloids, remade on capture.
+    // sphere maps, remade every frame, and paraboloids, remade on capture or
+    // drawn directly.
     ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
     test::RenderRequest request = probeRequest(32);
-    request.settings.environmentMap = request.probes->environmentMap = GetParam();
+    request.settings.environmentMap = request.probes->environmentMap = GetParam().map;
+    request.probes->paraboloidCapture = GetParam().capture;
     test::FrameRenderer frames(s.builder.build(), request);
     engine::Context& context = frames.context();
     VkDevice device = context.device();
@@ -400,8 +406,11 @@ TEST_P(ProbeMaps, FramesInFlightKeepSynchronisationValidationSilent) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, ProbeMaps,
-                         testing::Values(engine::EnvironmentMap::Cube, engine::EnvironmentMap::Sphere,
-                                         engine::EnvironmentMap::Paraboloid));
+                         testing::Values(ProbeMap{engine::EnvironmentMap::Cube},
+                                         ProbeMap{engine::EnvironmentMap::Sphere},
+                                         ProbeMap{engine::EnvironmentMap::Paraboloid},
+                                         ProbeMap{engine::EnvironmentMap::Paraboloid,
+                                                  engine::ParaboloidCapture::Warp}));
 
 TEST(Probes, GgxLevelsAreTheCpuFilterOfTheCaptureUpToTheRoughestThatReadsThem) {
     // A rough metal (0.6) reads up to level 0.6 * 8 + log2(64) - 8 = 2.8 of a

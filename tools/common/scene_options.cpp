@@ -124,6 +124,13 @@ scene around them (without themselves) into a cube map every frame.
                          surface shows what its own reflected ray meets) or
                          none (read from the probe's centre, as if everything
                          reflected were far away)
+  --paraboloid-capture HOW  how probes' paraboloid maps (--env-map paraboloid)
+                         are drawn: resample (default: from the six faces of
+                         a cube) or warp (two passes, one per hemisphere,
+                         each vertex moved into the map; edges stay
+                         straight where the map bends them, so large
+                         triangles come out the wrong shape; box-filtered
+                         levels)
   --validate             run with the Vulkan validation layer; exit 3 if it
                          reports any warning or error
   --device N             use Vulkan device N (default: the best one)
@@ -215,6 +222,11 @@ bool SceneOptionParser::parse(const std::string& arg, const std::function<std::s
         o.probes.parallax = parseChoice(arg, value(),
                                         std::map<std::string, engine::ProbeParallax>{
                                             {"box", engine::ProbeParallax::Box}, {"none", engine::ProbeParallax::None}});
+    else if (arg == "--paraboloid-capture")
+        o.probes.paraboloidCapture =
+            parseChoice(arg, value(),
+                        std::map<std::string, engine::ParaboloidCapture>{{"resample", engine::ParaboloidCapture::Resample},
+                                                                         {"warp", engine::ParaboloidCapture::Warp}});
     else if (arg == "--validate") o.validate = true;
     else if (arg == "--confine-files") o.confineFiles = true;
     else if (arg == "--device") o.device = int(parseInt(arg, value(), 0, 64));
@@ -230,6 +242,9 @@ void SceneOptionParser::finish() {
     if (cameraDetail_ && !explicitEye_) throw UsageError("--target, --up and --fov need --eye");
     if (explicitEye_ && options_.camera) throw UsageError("--camera and --eye exclude each other");
     if (explicitEye_) options_.explicitCamera = camera_;
+    if (options_.probes.paraboloidCapture == engine::ParaboloidCapture::Warp &&
+        options_.probes.environmentMap != engine::EnvironmentMap::Paraboloid)
+        throw UsageError("--paraboloid-capture warp needs --env-map paraboloid");
 }
 
 }  // namespace cli

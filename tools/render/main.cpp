@@ -149,9 +149,12 @@ int run(const RenderOptions& options) {
     if (const std::optional<engine::FrameTimings> gpu = device.renderer->timings(0)) {
         // A single frame captures every face of every probe.
         const uint32_t probes = gpu->probeFaces / 6;
+        // A paraboloid drawn directly is two images (hemispheres), a cube six.
+        const bool warped = liveScene->probeEnvironmentMap() == engine::EnvironmentMap::Paraboloid &&
+                            liveScene->probeParaboloidCapture() == engine::ParaboloidCapture::Warp;
         if (probes > 0)
-            std::printf("  GPU: %u probe(s) of %u x %u x 6 (%.1f MiB) in %.1f ms (%.1f ms each), ", probes,
-                        liveScene->probeSize(), liveScene->probeSize(),
+            std::printf("  GPU: %u probe(s) of %u x %u x %u (%.1f MiB) in %.1f ms (%.1f ms each), ", probes,
+                        liveScene->probeSize(), liveScene->probeSize(), warped ? 2u : 6u,
                         double(liveScene->probeMemoryBytes()) / (1024.0 * 1024.0), gpu->probeMs, gpu->probeMs / probes);
         else
             std::printf("  GPU: no probes, ");

@@ -39,6 +39,8 @@ RenderOptions parseOptions(int argc, char** argv) {
         throw cli::UsageError("--raytrace has no debug views (--debug is the raster path's)");
     if (o.raytrace && (!o.dumpProbe.empty() || !o.dumpEnvironment.empty()))
         throw cli::UsageError("--raytrace has no probes to dump");
+    if (!o.dumpProbe.empty() && o.scene.probes.paraboloidCapture == engine::ParaboloidCapture::Warp)
+        throw cli::UsageError("--dump-probe shows a probe's cube, which --paraboloid-capture warp does not draw");
     if (!o.raytrace && !traceOption.empty()) throw cli::UsageError(traceOption + " is an option of --raytrace");
     if (!o.reference.empty() && !o.output.empty() &&
         std::filesystem::path(o.reference) == std::filesystem::path(o.output))

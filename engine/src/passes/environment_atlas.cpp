@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "reflect/image/mip_chain.h"
+#include "reflect/passes/environment_probe.h"
 #include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
@@ -44,6 +45,55 @@ EnvironmentAtlas::EnvironmentAtlas(const Context& context, EnvironmentMap kind, 
     OneShotCommands commands(context);
     commands.run(
         [&](VkCommandBuffer cmd) { clearToBlack(cmd, image_.handle(), VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT); });
+}
+
+EnvironmentAtlas::EnvironmentAtlas(const Context& context, uint32_t size)
+    : kind_(EnvironmentMap::Paraboloid), cubeSize_(size) {
+    ImageDesc desc;
+    desc.format = kProbeColorFormat;
+    desc.width = desc.height = size;
+    desc.layers = layers(kind_);
+    desc.mipLevels = uint32_t(mipLayout(size, size).size());
+    desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                 VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    image_ = GpuImage(context, desc);
+    for (uint32_t layer = 0; layer < desc.layers; ++layer) {
+        VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        info.image = image_.handle();
+        info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        info.format = desc.format;
+        info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, layer, 1};
+        layerViews_.push_back(createImageView(context.device(), info));
+    }
+    OneShotCommands commands(context);
+    commands.run(
+        [&](VkCommandBuffer cmd) { clearToBlack(cmd, image_.handle(), VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT); });
+}
+
+void EnvironmentAtlas::beginDrawing(VkCommandBuffer cmd) const {
+    const uint32_t levels = image_.desc().mipLevels, layers = image_.desc().layers;
+    // Every level is written whole: what the last frame's draws read of it can go.
+    imageBarrier(cmd, {image_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                       {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, layers}});
+    if (levels > 1)
+        imageBarrier(cmd, {image_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                           VK_ACCESS_2_TRANSFER_WRITE_BIT, {VK_IMAGE_ASPECT_COLOR_BIT, 1, levels - 1, 0, layers}});
+}
+
+void EnvironmentAtlas::finishDrawing(VkCommandBuffer cmd) const {
+    const uint32_t levels = image_.desc().mipLevels, layers = image_.desc().layers;
+    imageBarrier(cmd, {image_.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                       {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, layers}});
+    for (uint32_t layer = 0; layer < layers; ++layer)
+        blitMipChain(cmd, image_.handle(), image_.desc().width, levels, layer);
+    imageBarrier(cmd, {image_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
 }
 
 ResamplePass::ResamplePass(VkDevice device) : setLayout_(createLevelPassSetLayout(device)) {

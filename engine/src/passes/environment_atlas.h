@@ -4,9 +4,12 @@
 // twice the cube's size, centred on the main camera's view axis) or two (a
 // paraboloid per hemisphere, the cube's size), on the GPU
 // (shaders/environment_resample.comp). The cube is still made and filtered
-// as before; the main pass reads the map instead.
+// as before; the main pass reads the map instead. Or a paraboloid map drawn
+// directly (ParaboloidCapture::Warp), one pass per hemisphere, with its
+// levels box-filtered from level 0.
 
 #include <cstdint>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 #include <glm/glm.hpp>
@@ -29,6 +32,18 @@ class EnvironmentAtlas {
 public:
     // Of `cube` (sampled with `sampler`), which must outlive it; `kind` is not Cube.
     EnvironmentAtlas(const Context& context, EnvironmentMap kind, const GpuImage& cube, VkSampler sampler);
+    // A paraboloid map of side `size` to draw into.
+    EnvironmentAtlas(const Context& context, uint32_t size);
+
+    bool drawn() const { return !layerViews_.empty(); }
+    // Drawn maps: level 0 of `layer`, to render into.
+    VkImageView layerView(uint32_t layer) const { return layerViews_[layer].get(); }
+    // Drawn maps: level 0 becomes a colour attachment after every earlier
+    // read of the map.
+    void beginDrawing(VkCommandBuffer cmd) const;
+    // Drawn maps, after both layers' passes: each level is blitted from the
+    // one above, then the map is ready for fragment shaders again.
+    void finishDrawing(VkCommandBuffer cmd) const;
 
     EnvironmentMap kind() const { return kind_; }
     const GpuImage& image() const { return image_; }  // SHADER_READ_ONLY_OPTIMAL between updates
@@ -42,7 +57,8 @@ private:
     EnvironmentMap kind_;
     uint32_t cubeSize_;
     GpuImage image_;
-    LevelTargets targets_;  // every level
+    LevelTargets targets_;  // resampled maps: every level
+    std::vector<ImageView> layerViews_;  // drawn maps
 };
 
 class ResamplePass {

@@ -24,11 +24,14 @@ constexpr VkPipelineStageFlags2 kCubeReaders =
 }  // namespace
 
 EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFilter filter, float roughest,
-                                   EnvironmentMap map) {
+                                   EnvironmentMap map, ParaboloidCapture capture)
+    : size_(size) {
+    const bool warp = map == EnvironmentMap::Paraboloid && capture == ParaboloidCapture::Warp;
+    const uint32_t cubeSize = warp ? 1 : size;
     ImageDesc color;
     color.format = kProbeColorFormat;
-    color.width = color.height = size;
-    color.mipLevels = uint32_t(mipLayout(size, size).size());
+    color.width = color.height = cubeSize;
+    color.mipLevels = uint32_t(mipLayout(cubeSize, cubeSize).size());
     color.cube = true;
     color.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                   VK_IMAGE_USAGE_TRANSFER_DST_BIT;
@@ -55,8 +58,13 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFil
     constexpr float kShadingRoughnessFloor = 0.03f;
     const float lod = mipLevelFor(std::max(roughest, kShadingRoughnessFloor), size);
     const float levelsRead = std::ceil(std::clamp(lod, 0.0f, float(color.mipLevels - 1)));
-    if (filter == MipFilter::Ggx && levelsRead >= 1.0f) createPrefilteredCube(context, uint32_t(levelsRead));
-    if (map != EnvironmentMap::Cube) atlas_ = std::make_unique<EnvironmentAtlas>(context, map, sampled(), sampler_.get());
+    if (warp) {
+        atlas_ = std::make_unique<EnvironmentAtlas>(context, size);
+    } else {
+        if (filter == MipFilter::Ggx && levelsRead >= 1.0f) createPrefilteredCube(context, uint32_t(levelsRead));
+        if (map != EnvironmentMap::Cube)
+            atlas_ = std::make_unique<EnvironmentAtlas>(context, map, sampled(), sampler_.get());
+    }
 
     // Until its first update the probe is sampled as black, not as garbage.
     OneShotCommands commands(context);
@@ -67,6 +75,8 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFil
 }
 
 EnvironmentProbe::~EnvironmentProbe() = default;
+
+bool EnvironmentProbe::warped() const { return atlas_ && atlas_->drawn(); }
 
 uint64_t EnvironmentProbe::memoryBytes() const {
     const auto bytes = [](const GpuImage& image, uint64_t texelBytes) {
@@ -131,27 +141,7 @@ void EnvironmentProbe::finishCapture(VkCommandBuffer cmd, uint32_t faces) const 
                            VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                            kReaders, VK_ACCESS_2_TRANSFER_READ_BIT,
                            {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, face, 1}});
-        int32_t size = int32_t(this->size());
-        for (uint32_t level = 1; level < levels; ++level) {
-            const int32_t half = std::max(1, size / 2);
-            VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
-            region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, face, 1};
-            region.srcOffsets[1] = {size, size, 1};
-            region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, face, 1};
-            region.dstOffsets[1] = {half, half, 1};
-            VkBlitImageInfo2 blit{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
-            blit.srcImage = blit.dstImage = cube_.handle();
-            blit.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-            blit.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-            blit.regionCount = 1;
-            blit.pRegions = &region;
-            blit.filter = VK_FILTER_LINEAR;
-            vkCmdBlitImage2(cmd, &blit);
-            imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                               VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                               VK_ACCESS_2_TRANSFER_READ_BIT, {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, face, 1}});
-            size = half;
-        }
+        blitMipChain(cmd, cube_.handle(), size(), levels, face);
         if (prefiltered()) copyLevel0(cmd, face);
         imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                            kReaders, VK_ACCESS_2_TRANSFER_WRITE_BIT,

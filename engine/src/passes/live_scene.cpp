@@ -31,7 +31,8 @@ LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions&
     probeOfInstance_.assign(gpu_.scene().meshInstances.size(), -1);
     for (size_t i = 0; i < sites_.size(); ++i) {
         probes_.push_back(std::make_unique<EnvironmentProbe>(context, options_.size, options_.mipFilter,
-                                                             sites_[i].roughness, options_.environmentMap));
+                                                             sites_[i].roughness, options_.environmentMap,
+                                                             options_.paraboloidCapture));
         const EnvironmentProbe& probe = *probes_.back();
         bindings_.push_back(std::make_unique<EnvironmentBinding>(context, probeLayout_.get()));
         bindings_.back()->bind(context.device(), probe.sampled(), probe.atlas(), probe.sampler());
@@ -63,6 +64,7 @@ VkDescriptorSet LiveScene::probeEnvironment(uint32_t instance) const {
 
 CubeFaces LiveScene::readProbe(uint32_t probe) const {
     if (probe >= probes_.size()) throw Error("probe " + std::to_string(probe) + " does not exist");
+    if (probes_[probe]->warped()) throw Error("probe " + std::to_string(probe) + " draws a paraboloid map, not a cube");
     VK_CHECK(vkDeviceWaitIdle(context_.device()));
     return readCubeFaces(context_, probes_[probe]->cube());
 }

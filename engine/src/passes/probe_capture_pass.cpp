@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "base/content_hash.h"
 #include "passes/frame_uniforms.h"
 #include "passes/pass_uniforms.h"
@@ -34,6 +36,26 @@ FacePass facePass(const FrameInputs& frame, const LiveScene& scene, uint32_t fac
     return pass;
 }
 
+// A pass of a directly drawn paraboloid map's hemisphere `layer`: looking
+// along +Z (layer 0) or -Z (layer 1, turned half round Y so that the map's
+// formula for layer 0 holds in its frame: environment_maps.glsl). Nothing is
+// culled: the vertex shader's clip distance, not a frustum, cuts away what
+// lies behind.
+FacePass hemispherePass(const FrameInputs& frame, const LiveScene& scene, uint32_t layer, const glm::vec3& centre,
+                        DrawPolicy policy) {
+    FacePass pass;
+    const glm::mat4 turn = layer == 0 ? glm::mat4(1.0f) : glm::mat4(glm::mat3(-1, 0, 0, 0, 1, 0, 0, 0, -1));
+    pass.view.view = turn * glm::translate(glm::mat4(1.0f), -centre);
+    pass.view.eye = centre;
+    pass.view.forward = glm::vec3(0.0f, 0.0f, layer == 0 ? 1.0f : -1.0f);
+    pass.uniforms =
+        frameUniforms(scene.scene(), pass.view, *frame.view, *frame.settings, frame.environment, true);
+    pass.uniforms.paraboloidNear = scene.probeNearPlane();
+    policy.cull = false;
+    pass.draws = buildDrawList(scene.scene(), pass.view.view, pass.view.view, policy);
+    return pass;
+}
+
 // Everything a face's capture depends on: its uniforms (view, lights, the
 // environment's light), each draw in its frustum with the instance's
 // transform and pose, and which static environment the surfaces in it reflect.
@@ -56,8 +78,34 @@ uint64_t contentKey(const FacePass& pass, const LiveScene& scene, const FrameInp
 // A probe's sphere or paraboloid map, made from what its owner reflects.
 void recordResample(const ResamplePass& resample, VkCommandBuffer cmd, const FrameInputs& frame,
                     const EnvironmentProbe& images) {
-    if (images.atlas())
+    if (images.atlas() && !images.warped())
         resample.record(cmd, *images.atlas(), environmentFrame(frame.settings->environmentMap, frame.view->view));
+}
+
+// Both hemispheres of a directly drawn paraboloid map, then its levels.
+void recordHemispheres(const PassPipelines& pipelines, VkCommandBuffer cmd, const FrameInputs& frame,
+                       LiveScene& scene, uint32_t probe, const EnvironmentProbe& images, const glm::vec3& centre,
+                       const DrawPolicy& policy) {
+    const EnvironmentAtlas& atlas = *images.atlas();
+    atlas.beginDrawing(cmd);
+    for (uint32_t layer = 0; layer < 2; ++layer) {
+        const FacePass hemisphere = hemispherePass(frame, scene, layer, centre, policy);
+        const uint32_t uniforms = PassUniforms::probeFacePass(probe, layer);
+        scene.uniforms().write(frame.slot, uniforms, hemisphere.uniforms);
+        images.beginFace(cmd);
+        ScenePass pass{};
+        pass.pipelines = &pipelines;
+        pass.color = atlas.layerView(layer);
+        pass.resolve = VK_NULL_HANDLE;
+        pass.depth = images.depth().view();
+        pass.width = pass.height = images.size();
+        pass.uniforms = uniforms;
+        pass.mirrored = false;  // the map turns the view half round, it does not mirror it
+        pass.probeReflections = false;
+
+        recordScenePass(cmd, frame, pass, hemisphere.draws, scene);
+    }
+    atlas.finishDrawing(cmd);
 }
 
 void recordFaces(const PassPipelines& pipelines, const ProbeFilter& filter, const ResamplePass& resample,
@@ -108,10 +156,15 @@ void ProbeCapturePass::record(VkCommandBuffer cmd, const FrameInputs& frame, Liv
     // The owner cannot appear in its own environment map: it would wrap the
     // probe from inside.
     policy.excludedInstance = owner;
+    const PassPipelines& scenePipelines = pipelines(scene, frame.settings->environmentMap);
+    if (images.warped()) {
+        if (faces != 0) recordHemispheres(scenePipelines, cmd, frame, scene, probe, images, centre, policy);
+        return;
+    }
     std::array<FacePass, 6> passes;
     for (uint32_t face = 0; face < 6; ++face)
         if ((faces & (1u << face)) != 0) passes[face] = facePass(frame, scene, face, centre, policy);
-    recordFaces(pipelines(scene, frame.settings->environmentMap), filter_, resample_, cmd, frame, scene, probe, images, passes, faces);
+    recordFaces(scenePipelines, filter_, resample_, cmd, frame, scene, probe, images, passes, faces);
 }
 
 std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, const FrameInputs& frame,
@@ -140,7 +193,18 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
             if (atlas && atlas->followsCamera()) recordResample(resample_, cmd, frame, scene.probe(probe));
             continue;
         }
-        recordFaces(pipelines(scene, frame.settings->environmentMap), filter_, resample_, cmd, frame, scene, probe, scene.probe(probe), passes[probe], faces);
+        // A directly drawn paraboloid map is drawn whole when any face of
+        // the cube it stands for changed.
+        const PassPipelines& scenePipelines = pipelines(scene, frame.settings->environmentMap);
+        if (scene.probe(probe).warped()) {
+            DrawPolicy policy;
+            policy.excludedInstance = scene.probeOwner(probe);
+            recordHemispheres(scenePipelines, cmd, frame, scene, probe, scene.probe(probe), scene.probeCentre(probe),
+                              policy);
+        } else {
+            recordFaces(scenePipelines, filter_, resample_, cmd, frame, scene, probe, scene.probe(probe),
+                        passes[probe], faces);
+        }
     }
     return chosen;
 }

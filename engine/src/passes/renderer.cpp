@@ -98,7 +98,8 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
     // A tiny probe goes through the probe pipelines, the mip blits and the prefilter.
     std::unique_ptr<EnvironmentProbe> probe;
     if (settings.reflections && scene.probeCount() > 0)
-        probe = std::make_unique<EnvironmentProbe>(context_, 8, scene.probeMipFilter(), 1.0f, scene.probeEnvironmentMap());
+        probe = std::make_unique<EnvironmentProbe>(context_, 8, scene.probeMipFilter(), 1.0f, scene.probeEnvironmentMap(),
+                                                   scene.probeParaboloidCapture());
     const ProbeCapturePass* probes = probe ? &probePass() : nullptr;
     OneShotCommands commands(context_);
     commands.run([&](VkCommandBuffer cmd) {

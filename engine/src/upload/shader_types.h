@@ -44,6 +44,7 @@ static_assert(offsetof(FrameUniforms, eye) == 256 && offsetof(FrameUniforms, per
               offsetof(FrameUniforms, forward) == 272 && offsetof(FrameUniforms, exposure) == 284 &&
               offsetof(FrameUniforms, irradianceSH) == 288 && offsetof(FrameUniforms, irradianceScale) == 432 &&
               offsetof(FrameUniforms, lightCount) == 436 && offsetof(FrameUniforms, normalMaps) == 440 &&
+              offsetof(FrameUniforms, paraboloidNear) == 444 &&
               offsetof(FrameUniforms, lights) == 464 && offsetof(FrameUniforms, splitSum) == 464 + kMaxLights * 64 &&
               offsetof(FrameUniforms, probeBoxes) == 464 + kMaxLights * 64 + kSplitSumEntries * 16 &&
               offsetof(FrameUniforms, environmentFrame) == 464 + kMaxLights * 64 + kSplitSumEntries * 16 + kMaxProbes * 48 &&

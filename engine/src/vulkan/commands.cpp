@@ -1,5 +1,7 @@
 #include "reflect/vulkan/commands.h"
 
+#include <algorithm>
+
 namespace engine {
 
 void OneShotCommands::run(const std::function<void(VkCommandBuffer)>& record) {
@@ -41,6 +43,30 @@ void clearToBlack(VkCommandBuffer cmd, VkImage image, VkPipelineStageFlags2 read
     imageBarrier(cmd, {image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                        VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, readers,
                        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+}
+
+void blitMipChain(VkCommandBuffer cmd, VkImage image, uint32_t size, uint32_t levels, uint32_t layer) {
+    int32_t side = int32_t(size);
+    for (uint32_t level = 1; level < levels; ++level) {
+        const int32_t half = std::max(1, side / 2);
+        VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
+        region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, layer, 1};
+        region.srcOffsets[1] = {side, side, 1};
+        region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, layer, 1};
+        region.dstOffsets[1] = {half, half, 1};
+        VkBlitImageInfo2 blit{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
+        blit.srcImage = blit.dstImage = image;
+        blit.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        blit.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        blit.regionCount = 1;
+        blit.pRegions = &region;
+        blit.filter = VK_FILTER_LINEAR;
+        vkCmdBlitImage2(cmd, &blit);
+        imageBarrier(cmd, {image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                           VK_ACCESS_2_TRANSFER_READ_BIT, {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, layer, 1}});
+        side = half;
+    }
 }
 
 void copiedToHostBarrier(VkCommandBuffer cmd, VkBuffer buffer) {

@@ -39,7 +39,9 @@ int usableQueueFamily(VkPhysicalDevice device) {
     VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
     vkGetPhysicalDeviceFeatures2(device, &features);
-    if (!features13.dynamicRendering || !features13.synchronization2 || !features13.maintenance4) return -1;
+    if (!features13.dynamicRendering || !features13.synchronization2 || !features13.maintenance4 ||
+        !features.features.shaderClipDistance)
+        return -1;
 
     uint32_t familyCount = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(device, &familyCount, nullptr);
@@ -161,7 +163,7 @@ void Context::pickPhysicalDevice(const ContextOptions& options) {
         int family = usableQueueFamily(devices[options.deviceIndex]);
         if (family < 0)
             throw Error("device " + std::to_string(options.deviceIndex) +
-                        " lacks Vulkan 1.3 with dynamic rendering and synchronization2");
+                        " lacks Vulkan 1.3 with dynamic rendering, synchronization2 and clip distances");
         physicalDevice_ = devices[options.deviceIndex];
         queueFamily_ = uint32_t(family);
     } else {
@@ -178,7 +180,8 @@ void Context::pickPhysicalDevice(const ContextOptions& options) {
             }
         }
         if (!physicalDevice_)
-            throw Error("no Vulkan device offers Vulkan 1.3 with dynamic rendering and synchronization2");
+            throw Error(
+                "no Vulkan device offers Vulkan 1.3 with dynamic rendering, synchronization2 and clip distances");
     }
     vkGetPhysicalDeviceProperties(physicalDevice_, &properties_);
 }
@@ -196,6 +199,8 @@ void Context::createDevice(const ContextOptions& options) {
     features13.maintenance4 = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
     features.features.samplerAnisotropy = supported.samplerAnisotropy;
+    // The mesh vertex shader cuts a paraboloid capture at its hemisphere.
+    features.features.shaderClipDistance = VK_TRUE;
 
     float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -28,12 +28,17 @@ class EnvironmentProbe {
 public:
     // With GGX levels, those that surfaces of at most `roughest` roughness
     // read are prefiltered; a probe that only mirrors read needs none.
-    // With sphere or paraboloid maps, `map` of what surfaces reflect is made too.
+    // With sphere or paraboloid maps, `map` of what surfaces reflect is made
+    // too; a paraboloid map drawn directly (ParaboloidCapture::Warp) instead
+    // of the cube, which is then a placeholder of one texel that nothing reads.
     EnvironmentProbe(const Context& context, uint32_t size, MipFilter filter = MipFilter::Box, float roughest = 1.0f,
-                     EnvironmentMap map = EnvironmentMap::Cube);
+                     EnvironmentMap map = EnvironmentMap::Cube,
+                     ParaboloidCapture capture = ParaboloidCapture::Resample);
     ~EnvironmentProbe();
 
-    uint32_t size() const { return cube_.desc().width; }
+    uint32_t size() const { return size_; }
+    // Its paraboloid map is drawn directly, not resampled from the cube.
+    bool warped() const;
     // The capture and its box-filtered chain; SHADER_READ_ONLY_OPTIMAL between updates.
     const GpuImage& cube() const { return cube_; }
     // What surfaces reflect: the GGX-prefiltered cube, or with box levels the capture's own.
@@ -70,6 +75,7 @@ private:
     // With GGX levels: level 0 of `face`, as captured, into the prefiltered cube.
     void copyLevel0(VkCommandBuffer cmd, uint32_t face) const;
 
+    uint32_t size_;
     GpuImage cube_;
     GpuImage depth_;
     std::array<ImageView, 6> faceViews_;

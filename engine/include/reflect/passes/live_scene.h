@@ -47,6 +47,7 @@ public:
     uint32_t probeSize() const { return options_.size; }
     MipFilter probeMipFilter() const { return options_.mipFilter; }
     EnvironmentMap probeEnvironmentMap() const { return options_.environmentMap; }
+    ParaboloidCapture probeParaboloidCapture() const { return options_.paraboloidCapture; }
     // How many objects wanted a probe beyond kMaxProbes (and have none).
     size_t probesLeftOut() const { return probesLeftOut_; }
     const EnvironmentProbe& probe(uint32_t probe) const { return *probes_[probe]; }

@@ -27,6 +27,7 @@ struct ProbeOptions {
     ProbeParallax parallax = ProbeParallax::Box;
     MipFilter mipFilter = MipFilter::Ggx;  // of the levels rough surfaces read (RenderSettings::environmentFilter's kinds)
     EnvironmentMap environmentMap = EnvironmentMap::Cube;  // as RenderSettings::environmentMap must say when they draw
+    ParaboloidCapture paraboloidCapture = ParaboloidCapture::Resample;  // with paraboloid maps; Warp: box-filtered levels
 };
 
 constexpr uint32_t kMinProbeSize = 16;

@@ -24,6 +24,12 @@ enum class MipFilter { Box, Ggx };
 // paraboloid maps (one image per hemisphere).
 enum class EnvironmentMap { Cube = 0, Sphere = 1, Paraboloid = 2 };
 
+// How a live probe's paraboloid maps are drawn: from its cube's six faces,
+// resampled; or directly, in a pass per hemisphere that moves each vertex
+// to where its direction lies in the map (a third of the passes, but edges
+// stay straight where the map bends them: right for small triangles only).
+enum class ParaboloidCapture { Resample, Warp };
+
 // Views of one shading input at a time; the shaders know each by its value
 // (kDebug* in shaders/include/shader_interface.h, asserted to match).
 enum class DebugView {
