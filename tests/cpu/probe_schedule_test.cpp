@@ -114,6 +114,30 @@ TEST(ProbeSchedule, NoFaceWaitsLongerThanItsBound) {
     }
 }
 
+TEST(ProbeSchedule, AProbeDrawnWholeTakesAllItsFacesWhenOneIsDue) {
+    // Probe 1 is a paraboloid drawn directly: one changed face of it, under a
+    // budget of one, brings the other five; probe 0's faces go one by one.
+    ProbeSchedule schedule(2);
+    std::vector<FaceKeys> keys = unchanging(2);
+    schedule.next(keys, ProbeUpdate::OnChange, 1, 0b10);
+    keys[0][2] = keys[0][3] = 97;
+    keys[1][5] = 99;
+    EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 1, 0b10), (std::vector<ProbeFace>{{0, 2}}));
+    const std::vector<ProbeFace> whole{{0, 3}, {1, 0}, {1, 1}, {1, 2}, {1, 3}, {1, 4}, {1, 5}};
+    const std::vector<ProbeFace> second = schedule.next(keys, ProbeUpdate::OnChange, 1, 0b10);
+    EXPECT_TRUE(second == std::vector<ProbeFace>({{0, 3}}) || second == std::vector<ProbeFace>(whole.begin() + 1, whole.end()))
+        << "one due face a frame, the whole probe counting as one";
+    const std::vector<ProbeFace> third = schedule.next(keys, ProbeUpdate::OnChange, 1, 0b10);
+    std::vector<ProbeFace> both = second;
+    both.insert(both.end(), third.begin(), third.end());
+    std::sort(both.begin(), both.end(), [](const ProbeFace& a, const ProbeFace& b) {
+        return a.probe != b.probe ? a.probe < b.probe : a.face < b.face;
+    });
+    EXPECT_EQ(both, whole);
+    EXPECT_TRUE(schedule.next(keys, ProbeUpdate::OnChange, 1, 0b10).empty());
+    EXPECT_EQ(schedule.captures({1, 0}), 2u) << "captured whole, with the face that changed";
+}
+
 TEST(ProbeSchedule, KeysForAnotherNumberOfProbesAreAnError) {
     ProbeSchedule schedule(2);
     EXPECT_THROW(schedule.next(unchanging(3), ProbeUpdate::OnChange, 0), std::exception);

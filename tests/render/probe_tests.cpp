@@ -493,6 +493,23 @@ TEST(ProbeUpdates, AStaticSceneCapturesItsProbeOnceAndItsReflectionStays) {
     EXPECT_VALIDATION_SILENT();
 }
 
+TEST(ProbeUpdates, AParaboloidDrawnDirectlyIsDrawnWholeOnceAndAgainWhenAnyFaceChanges) {
+    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+    test::RenderRequest request = onChangeRequest(1);
+    request.settings.environmentMap = request.probes->environmentMap = engine::EnvironmentMap::Paraboloid;
+    request.probes->paraboloidCapture = engine::ParaboloidCapture::Warp;
+    test::FrameRenderer frames(s.builder.build(), request);
+    const engine::Pixels first = frames.frame(kProbeView);
+    for (int frame = 0; frame < 3; ++frame) EXPECT_EQ(frames.frame(kProbeView).rgba, first.rgba);
+    EXPECT_EQ(capturesPerFace(frames.scene()), std::vector<uint64_t>(6, 1));
+    // The +X ball moves: under a budget of one face, the whole map, once.
+    frames.scene().scene().meshInstances[s.ballInstances[0]].world = placed({3.0f, 0.3f, 0.0f}, 0.8f);
+    frames.frame(kProbeView);
+    frames.frame(kProbeView);
+    EXPECT_EQ(capturesPerFace(frames.scene()), std::vector<uint64_t>(6, 2));
+    EXPECT_VALIDATION_SILENT();
+}
+
 TEST(ProbeUpdates, AMovedObjectRecapturesExactlyTheFacesThatSawOrSeeIt) {
     ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
     test::FrameRenderer frames(s.builder.build(), onChangeRequest());

@@ -52,7 +52,9 @@ FacePass hemispherePass(const FrameInputs& frame, const LiveScene& scene, uint32
         frameUniforms(scene.scene(), pass.view, *frame.view, *frame.settings, frame.environment, true);
     pass.uniforms.paraboloidNear = scene.probeNearPlane();
     policy.cull = false;
-    pass.draws = buildDrawList(scene.scene(), pass.view.view, pass.view.view, policy);
+    // Sorted by depth along the pass's +Z (buildDrawList's view looks along -Z).
+    const glm::mat4 sortView = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 1.0f, -1.0f)) * pass.view.view;
+    pass.draws = buildDrawList(scene.scene(), sortView, sortView, policy);
     return pass;
 }
 
@@ -182,7 +184,10 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
             keys[probe][face] = contentKey(passes[probe][face], scene, frame);
         }
     }
-    const std::vector<ProbeFace> chosen = scene.probeSchedule().next(keys, update, faceBudget);
+    uint32_t warped = 0;
+    for (uint32_t probe = 0; probe < probes; ++probe)
+        if (scene.probe(probe).warped()) warped |= 1u << probe;
+    const std::vector<ProbeFace> chosen = scene.probeSchedule().next(keys, update, faceBudget, warped);
     for (uint32_t probe = 0; probe < probes; ++probe) {
         uint32_t faces = 0;
         for (const ProbeFace& face : chosen)
@@ -193,8 +198,8 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
             if (atlas && atlas->followsCamera()) recordResample(resample_, cmd, frame, scene.probe(probe));
             continue;
         }
-        // A directly drawn paraboloid map is drawn whole when any face of
-        // the cube it stands for changed.
+        // A directly drawn paraboloid map is drawn whole (the schedule
+        // chose all six faces of the cube it stands for).
         const PassPipelines& scenePipelines = pipelines(scene, frame.settings->environmentMap);
         if (scene.probe(probe).warped()) {
             DrawPolicy policy;

@@ -8,7 +8,8 @@ namespace engine {
 
 ProbeSchedule::ProbeSchedule(uint32_t probes) : faces_(probes) {}
 
-std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, ProbeUpdate policy, uint32_t faceBudget) {
+std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, ProbeUpdate policy, uint32_t faceBudget,
+                                           uint32_t wholeProbes) {
     if (keys.size() != faces_.size())
         throw Error("probe schedule: " + std::to_string(keys.size()) + " probes' keys for " +
                     std::to_string(faces_.size()) + " probes");
@@ -38,6 +39,14 @@ std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, Probe
         waiting.resize(faceBudget);
     }
     chosen.insert(chosen.end(), waiting.begin(), waiting.end());
+    for (uint32_t probe = 0; probe < faces_.size() && probe < 32; ++probe) {
+        if ((wholeProbes & (1u << probe)) == 0) continue;
+        const auto ofProbe = [&](const ProbeFace& f) { return f.probe == probe; };
+        if (std::none_of(chosen.begin(), chosen.end(), ofProbe)) continue;
+        for (uint32_t face = 0; face < 6; ++face)
+            if (std::find(chosen.begin(), chosen.end(), ProbeFace{probe, face}) == chosen.end())
+                chosen.push_back({probe, face});
+    }
     std::sort(chosen.begin(), chosen.end(),
               [](const ProbeFace& a, const ProbeFace& b) { return a.probe != b.probe ? a.probe < b.probe : a.face < b.face; });
     for (const ProbeFace& face : chosen) {

@@ -6,6 +6,8 @@
 // the mip chains after them, for any subset of the faces. With GGX levels, a
 // second cube holds what surfaces sample: the chain prefiltered from the
 // first's box-filtered one (passes/probe_filter.h), with its views and sets.
+// With a paraboloid map drawn directly (ParaboloidCapture::Warp) the map is
+// what the passes draw into and surfaces sample, and the cube a placeholder.
 
 #include <array>
 #include <cstdint>
@@ -47,7 +49,8 @@ public:
     // The prefiltered levels, 1 to filteredLevels() (what reads more has none).
     uint32_t filteredLevels() const;
     const LevelTargets& filterTargets() const { return *filterTargets_; }
-    // The sphere or paraboloid map of sampled(); nullptr with cube maps.
+    // The sphere or paraboloid map surfaces read (resampled from sampled(),
+    // or drawn directly); nullptr with cube maps.
     const EnvironmentAtlas* atlas() const { return atlas_.get(); }
     // Of all its images, mip chains included.
     uint64_t memoryBytes() const;

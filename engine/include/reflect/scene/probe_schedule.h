@@ -35,8 +35,11 @@ public:
     // on. A face never captured is always taken (a probe is never shown
     // black); of the others at most `faceBudget` (0: no limit), those that
     // have waited longest first, so that with D faces out of date no face
-    // waits more than ceil(D / faceBudget) frames.
-    std::vector<ProbeFace> next(std::span<const FaceKeys> keys, ProbeUpdate policy, uint32_t faceBudget);
+    // waits more than ceil(D / faceBudget) frames. Probe p with bit p of
+    // `wholeProbes` is drawn whole (a paraboloid map drawn directly): a face
+    // of it chosen brings its five others, beyond the budget.
+    std::vector<ProbeFace> next(std::span<const FaceKeys> keys, ProbeUpdate policy, uint32_t faceBudget,
+                                uint32_t wholeProbes = 0);
 
     // Faces captured since the schedule was made, in all and of one face:
     // what tests count.
