@@ -181,7 +181,7 @@ TEST(HierarchyErrors, DepthLimitIsEnforced) {
 
 TEST(HierarchyErrors, VeryDeepChainFailsWithoutRecursing) {
     TempDir dir;
-    const std::string message = loadError(dir.write("deep.gltf", chain(100000)));
+    const std::string message = loadError(dir.write("deep.gltf", chain(10000)));
     EXPECT_NE(message.find("more than the 256 allowed"), std::string::npos) << message;
 }
 

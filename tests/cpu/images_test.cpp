@@ -221,13 +221,21 @@ TEST(ImageErrors, JpegWithoutFrameHeader) {
 TEST(ImageErrors, DecodedImagesShareAMemoryBudget) {
     TempDir dir;
     // Four claim 1 GiB each, the fifth passes the 4 GiB budget; checked from
-    // the headers, before any pixel memory is taken.
-    const std::string bomb = embedded(pngClaimingSize(16384, 16384));
+    // the headers, before any pixel memory is taken. Each holds the 1 MiB
+    // that deflate needs at least for 1 GiB, so that it is not refused alone.
+    const std::string bomb = embedded(pngClaimingSize(16384, 16384, 1100000));
     const std::string message = loadTextError(dir, withImages({bomb, bomb, bomb, bomb, bomb}).json());
     EXPECT_NE(message.find("image 4 is 16384x16384 pixels, which takes the file's decoded images past the 4096 MiB "
                            "allowed"),
               std::string::npos)
         << message;
+}
+
+TEST(ImageErrors, AHeaderClaimingMoreThanItsBytesCanHoldIsRefused) {
+    // 4096 x 4096 RGBA: 64 MiB of filtered rows, which deflate cannot make of 64 bytes.
+    TempDir dir;
+    expectTextError(dir, withImages({embedded(pngClaimingSize(4096, 4096))}).json(),
+                    "image 0 claims 4096x4096 pixels, more than its");
 }
 
 TEST(ImageErrors, MaxImageDimensionOption) {

@@ -114,9 +114,9 @@ std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, int channels, co
     return png;
 }
 
-std::vector<uint8_t> pngClaimingSize(uint32_t width, uint32_t height) {
+std::vector<uint8_t> pngClaimingSize(uint32_t width, uint32_t height, size_t dataBytes) {
     std::vector<uint8_t> png = pngStart(width, height, 4);
-    putPngChunk(png, "IDAT", zlibStored(std::vector<uint8_t>(64, 0)));
+    putPngChunk(png, "IDAT", zlibStored(std::vector<uint8_t>(dataBytes, 0)));
     putPngChunk(png, "IEND", {});
     return png;
 }

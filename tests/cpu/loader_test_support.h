@@ -42,8 +42,8 @@ private:
 // alpha), 3 (RGB) or 4 (RGBA); pixels row by row, top first.
 std::vector<uint8_t> encodePng(uint32_t width, uint32_t height, int channels, const std::vector<uint8_t>& pixels);
 // A well-formed PNG header claiming width x height, followed by the pixel
-// data of a far smaller image.
-std::vector<uint8_t> pngClaimingSize(uint32_t width, uint32_t height);
+// data of a far smaller image: `dataBytes` of zeros.
+std::vector<uint8_t> pngClaimingSize(uint32_t width, uint32_t height, size_t dataBytes = 64);
 
 // Writes `json` as name in dir and loads it.
 engine::Scene loadText(const TempDir& dir, const std::string& json, const std::string& name = "scene.gltf",

@@ -5,6 +5,7 @@
 #include "load/tinygltf_workarounds.h"
 
 #include <algorithm>
+#include <vector>
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
@@ -22,6 +23,11 @@ namespace {
 // tinygltf recurses once per JSON nesting level and overflows the stack at a
 // few tens of thousands; real glTF files stay below ten.
 constexpr int kMaxJsonNesting = 128;
+// About 40 MiB parsed; a scene needs some ten values an item.
+constexpr uint64_t kMaxJsonValues = uint64_t{1} << 20;
+// A material, as tinygltf and then the scene hold it, takes about 5 KiB:
+// 16384 of them 80 MiB.
+constexpr uint64_t kMaxTopLevelItems = uint64_t{1} << 14;
 
 // tinygltf takes buffer lengths as unsigned int.
 constexpr uintmax_t kMaxFileSize = std::numeric_limits<unsigned int>::max();
@@ -118,10 +124,18 @@ bool hasGlbMagic(const std::vector<unsigned char>& bytes) {
     return bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
 }
 
-// Deepest nesting of arrays and objects, counting only until `limit` is passed.
-int jsonNesting(std::string_view json, int limit) {
-    int depth = 0;
-    int deepest = 0;
+// What parsing the JSON would build, found in one pass over its text
+// before anything is built.
+struct JsonShape {
+    int deepest = 0;               // nesting of arrays and objects
+    uint64_t values = 0;           // array elements and object members, about (their separators)
+    uint64_t largestTopArray = 0;  // elements of the largest array in the top-level object (nodes, accessors, ...)
+};
+
+JsonShape jsonShape(std::string_view json) {
+    JsonShape shape;
+    std::vector<char> open;  // the containers around the current character
+    uint64_t topArray = 0;
     bool inString = false;
     bool escaped = false;
     for (char c : json) {
@@ -137,15 +151,19 @@ int jsonNesting(std::string_view json, int limit) {
         if (c == '"') {
             inString = true;
         } else if (c == '[' || c == '{') {
-            if (++depth > deepest) {
-                deepest = depth;
-                if (deepest > limit) break;
-            }
+            open.push_back(c);
+            shape.deepest = std::max(shape.deepest, int(open.size()));
+            if (shape.deepest > kMaxJsonNesting) return shape;  // refused whatever the rest holds
+            if (open.size() == 2 && c == '[') topArray = 1;
         } else if (c == ']' || c == '}') {
-            --depth;
+            if (!open.empty()) open.pop_back();
+        } else if (c == ',') {
+            ++shape.values;
+            if (open.size() == 2 && open.back() == '[') shape.largestTopArray = std::max(shape.largestTopArray, ++topArray);
         }
     }
-    return deepest;
+    shape.largestTopArray = std::max(shape.largestTopArray, topArray);
+    return shape;
 }
 
 std::string_view jsonText(const std::vector<unsigned char>& bytes, bool binary) {
@@ -324,8 +342,16 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, bool confineFil
 
     const bool binary = hasGlbMagic(bytes) || hasGlbExtension(path);
     checkGlbContainerVersion(bytes, diag);
-    if (jsonNesting(jsonText(bytes, binary), kMaxJsonNesting) > kMaxJsonNesting)
+    // tinygltf's objects take far more memory than their text: what would
+    // not fit is refused before it is parsed.
+    const JsonShape shape = jsonShape(jsonText(bytes, binary));
+    if (shape.deepest > kMaxJsonNesting)
         diag.fail("JSON nesting is deeper than " + std::to_string(kMaxJsonNesting) + " levels");
+    if (shape.values > kMaxJsonValues)
+        diag.fail("its JSON has more than " + std::to_string(kMaxJsonValues) + " values");
+    if (shape.largestTopArray > kMaxTopLevelItems)
+        diag.fail("a top-level array (nodes, accessors, ...) has more than " + std::to_string(kMaxTopLevelItems) +
+                  " items");
 
     const std::string baseDir = path.has_parent_path() ? path.parent_path().string() : std::string(".");
     std::error_code canonicalError;

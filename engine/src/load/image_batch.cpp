@@ -47,6 +47,9 @@ void ImageBatch::readHeaders(uint32_t maxDimension, const Diagnostics& diag) {
         if (header.width > maxDimension || header.height > maxDimension)
             diag.fail(job.label + " is " + pixels + ", more than the " + std::to_string(maxDimension) +
                       " allowed per side");
+        if (job.encoded.size < header.leastEncodedBytes)
+            diag.fail(job.label + " claims " + pixels + ", more than its " + std::to_string(job.encoded.size) +
+                      " bytes can hold");
         total += uint64_t{header.width} * header.height * 4;
         if (total > kMaxDecodedBytes)
             diag.fail(job.label + " is " + pixels + ", which takes the file's decoded images past the " +

@@ -46,11 +46,30 @@ uint32_t bigEndian(const uint8_t* p, int bytes) {
     return value;
 }
 
-// PNG: the signature, then IHDR (length, type, width, height) as the first chunk.
+// The fewest bytes that hold `header`'s rows of `bitsPerPixel` (each with a
+// filter byte, as PNG has them), compressed at most `maxRatio` times.
+uint64_t leastBytes(const ImageHeader& header, uint32_t bitsPerPixel, uint64_t maxRatio) {
+    const uint64_t rowBytes = 1 + (uint64_t{header.width} * bitsPerPixel + 7) / 8;
+    return uint64_t{header.height} * rowBytes / maxRatio;
+}
+
+// Bits per pixel of PNG colour type `colourType` at `bitDepth` (0: unknown).
+uint32_t pngBitsPerPixel(uint8_t colourType, uint8_t bitDepth) {
+    const uint32_t channels = colourType == 0 ? 1 : colourType == 2 ? 3 : colourType == 3 ? 1
+                            : colourType == 4 ? 2 : colourType == 6 ? 4 : 0;
+    return channels * bitDepth;
+}
+
+// PNG: the signature, then IHDR (length, type, width, height, bit depth,
+// colour type) as the first chunk. Deflate expands at most 1032 times: the
+// file holds at least a 1032nd of its filtered rows.
 void readPngSize(const uint8_t* data, size_t size, ImageHeader& header) {
-    if (size < 24 || std::memcmp(data + 12, "IHDR", 4) != 0) throw ImageDecodeError("cannot be decoded: no PNG header");
+    if (size < 26 || std::memcmp(data + 12, "IHDR", 4) != 0) throw ImageDecodeError("cannot be decoded: no PNG header");
     header.width = bigEndian(data + 16, 4);
     header.height = bigEndian(data + 20, 4);
+    constexpr uint64_t kDeflateMaxRatio = 1032;
+    const uint32_t bits = pngBitsPerPixel(data[25], data[24]);
+    header.leastEncodedBytes = leastBytes(header, bits > 0 ? bits : 1, kDeflateMaxRatio);
 }
 
 // JPEG: segments (0xFF, marker, big-endian length counting itself) up to a
@@ -122,7 +141,13 @@ ImageHeader readImageHeader(const EncodedImage& encoded) {
     header.format = *format;
     switch (header.format) {
         case ImageFormat::Png: readPngSize(encoded.data, encoded.size, header); break;
-        case ImageFormat::Jpeg: readJpegSize(encoded.data, encoded.size, header); break;
+        case ImageFormat::Jpeg:
+            readJpegSize(encoded.data, encoded.size, header);
+            // Huffman coding spends at least 2 bits on each 8x8 block of each
+            // component, about 1/170 of a byte a pixel even with chroma
+            // subsampled; a quarter of that, for arithmetic coding's gains.
+            header.leastEncodedBytes = leastBytes(header, 8, 680);
+            break;
         case ImageFormat::WebP: readWebpSize(encoded.data, encoded.size, header); break;
     }
     if (header.width == 0 || header.height == 0) throw ImageDecodeError("has a zero width or height");

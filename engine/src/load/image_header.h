@@ -31,6 +31,9 @@ struct ImageHeader {
     ImageFormat format = ImageFormat::Png;
     uint32_t width = 0;
     uint32_t height = 0;
+    // The fewest encoded bytes that can hold width x height pixels: an image
+    // with fewer claims pixel memory its data cannot fill.
+    uint64_t leastEncodedBytes = 0;
 };
 
 // The format from the bytes' signature, else from the mime type or the URI's
