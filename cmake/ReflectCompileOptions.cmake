@@ -9,6 +9,6 @@
 # in the binaries (what Debian's dpkg-buildflags does too; a debugger run
 # elsewhere is pointed at the sources with `directory`).
 function(reflect_compile_options target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-missing-field-initializers -Wno-restrict
-    -ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-missing-field-initializers
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> -ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
 endfunction()

@@ -2,7 +2,7 @@
 # CI, inside a fresh Debian 12 root (scripts/ci-fresh-root.sh --artifacts DIR):
 # the README's two commands as a newcomer runs them, with warnings as errors
 # and a configure that must print no CMake warning; the CPU tests under the
-# sanitizers; then the Debian packages,
+# sanitizers; the loader fuzzer; then the Debian packages,
 # left in /src/artifacts for scripts/ci-package.sh to install in a root of
 # their own. Each step says how long it took.
 set -eu
@@ -30,6 +30,14 @@ sanitized_cpu_tests() {
   ASAN_OPTIONS=detect_leaks=0 build-sanitize/tests/cpu_tests
 }
 
+# The loader fuzzer for 60 s from its seed corpus (scripts/fuzz.sh), with
+# clang and its libFuzzer runtime, which the quick start does not need;
+# leak checking off, as above.
+fuzzed_loader() {
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev >/dev/null
+  ASAN_OPTIONS=detect_leaks=0 scripts/fuzz.sh 60
+}
+
 make_packages() {
   (cd build && cpack -G DEB)
   cp build/reflect_*.deb build/reflect-dev_*.deb /src/artifacts/
@@ -39,4 +47,5 @@ make_packages() {
 step "quick start: install, build, render (scripts/quickstart-render.sh)" quickstart_render
 step "quick start: the test suite (scripts/quickstart-test.sh)" scripts/quickstart-test.sh
 step "sanitizers: the CPU tests under ASan and UBSan (-DREFLECT_SANITIZE=ON)" sanitized_cpu_tests
+step "fuzzer: the loader for 60 s (scripts/fuzz.sh 60)" fuzzed_loader
 step "Debian packages (cpack -G DEB)" make_packages

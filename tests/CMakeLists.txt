@@ -81,3 +81,7 @@ if(REFLECT_BUILD_VIEWER)
   add_dependencies(viewer_tests reflect-viewer reflect-render)
   gtest_discover_tests(viewer_tests TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
+
+if(REFLECT_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,40 @@
+#!/bin/sh
+# The loader fuzzer (tests/fuzz/load_scene_fuzzer.cpp) for SECONDS (default
+# 60) on JOBS processes (default 1): builds build-fuzz with clang and
+# -DREFLECT_FUZZ=ON (libFuzzer, ASan, UBSan; Debian's clang and
+# libclang-rt-14-dev), writes the seed corpus, then fuzzes from it and from
+# the corpus earlier runs grew (build-fuzz/fuzz-corpus), with the glTF
+# dictionary. Prints libFuzzer's final figures; exits non-zero on any
+# finding (a crash, a sanitizer report, an input slower than 5 s or above
+# 2 GiB), whose input is left in build-fuzz/fuzz-findings/ to become a
+# regression test, and whose report ends build-fuzz/fuzz.log.
+#
+#   scripts/fuzz.sh [SECONDS] [JOBS]
+#
+# LeakSanitizer needs ptrace; where it is not allowed, run with
+# ASAN_OPTIONS=detect_leaks=0.
+set -eu
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+jobs=${2:-1}
+build=build-fuzz
+cmake -S . -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DREFLECT_FUZZ=ON -DREFLECT_BUILD_VIEWER=OFF \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build "$build" --target load_scene_fuzzer make_fuzz_seeds
+seeds="$build/fuzz-seeds"
+rm -rf "$seeds"
+mkdir -p "$build/fuzz-corpus" "$build/fuzz-findings"
+"$build/tests/fuzz/make_fuzz_seeds" "$seeds"
+fork=""
+[ "$jobs" -gt 1 ] && fork="-fork=$jobs"
+status=0
+# shellcheck disable=SC2086
+"$build/tests/fuzz/load_scene_fuzzer" $fork -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 \
+  -dict=tests/fuzz/gltf.dict -artifact_prefix="$build/fuzz-findings/" -print_final_stats=1 \
+  "$build/fuzz-corpus" "$seeds" >"$build/fuzz.log" 2>&1 || status=$?
+if [ "$status" -ne 0 ]; then
+  tail -n 60 "$build/fuzz.log"
+  echo "fuzz: finding (exit $status); its input is in $build/fuzz-findings/" >&2
+  exit "$status"
+fi
+grep -E "^#[0-9]+[[:space:]]+(INITED|DONE)|^stat::" "$build/fuzz.log"
