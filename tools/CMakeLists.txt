@@ -9,7 +9,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY $<1:${REFLECT_BUILD_BINDIR}>)
 # that the viewer's tested core does without Vulkan.
 add_library(tool_common STATIC
   common/anti_aliasing.cpp common/cli_values.cpp common/scene_options.cpp common/scene_view.cpp common/data_files.cpp
-  common/tool_io.cpp common/image_report.cpp)
+  common/tool_io.cpp common/image_report.cpp common/interrupts.cpp)
 target_include_directories(tool_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tool_common PUBLIC engine_scene)
 target_compile_definitions(tool_common PRIVATE REFLECT_DATA_FROM_BINDIR="${REFLECT_DATA_FROM_BINDIR}")

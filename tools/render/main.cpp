@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "common/interrupts.h"
 #include "common/scene_opening.h"
 #include "common/scene_view.h"
 #include "common/tool_io.h"
@@ -213,6 +214,7 @@ int main(int argc, char** argv) {
         std::printf("reflect-render %s\n", REFLECT_VERSION);
         return 0;
     }
+    cli::exitCleanlyOnInterrupt("reflect-render");
     try {
         return options.raytrace && !options.listVariants ? renderRayTraced(options) : run(options);
     } catch (const std::exception& e) {

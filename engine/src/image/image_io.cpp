@@ -20,6 +20,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "base/fault_injection.h"
 #include "image/image_module.h"
 #include "image/jpeg_codec.h"
 #include "image/png_codec.h"
@@ -194,6 +195,8 @@ void encodeInto(const fs::path& temporary, const fs::path& path, const Pixels& p
     } catch (const ImageCodecError& e) {
         throw Error(path.string() + ": cannot write: " + e.what());
     }
+    // As a full disk fails: part of the file written, then ENOSPC.
+    if (faultInjected(Fault::WriteFull)) throw Error(path.string() + ": cannot write: " + std::strerror(ENOSPC));
     const bool flushed = std::fflush(file.get()) == 0 && ::fsync(fileno(file.get())) == 0;
     const int flushError = errno;
     if (std::fclose(file.release()) != 0 || !flushed)
@@ -212,6 +215,31 @@ std::string imageFormatProblem(const fs::path& path) {
     return module->canWrite(path.c_str()) ? "" : unknown;
 }
 
+namespace {
+
+// writeImage's temporary file while it exists, for imageBeingWritten.
+char temporaryInProgress[4096] = "";
+
+// Names `temporary` in temporaryInProgress while it lives.
+class TemporaryInProgress {
+public:
+    explicit TemporaryInProgress(const fs::path& temporary) {
+        const std::string& name = temporary.native();
+        if (name.size() < sizeof temporaryInProgress) {
+            std::memcpy(temporaryInProgress, name.c_str(), name.size() + 1);
+            std::atomic_signal_fence(std::memory_order_seq_cst);
+        }
+    }
+    ~TemporaryInProgress() {
+        temporaryInProgress[0] = '\0';
+        std::atomic_signal_fence(std::memory_order_seq_cst);
+    }
+};
+
+}  // namespace
+
+const char* imageBeingWritten() { return temporaryInProgress; }
+
 void writeImage(const fs::path& path, const Pixels& pixels, bool keepAlpha) {
     const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
     if (!fs::is_directory(directory)) throw Error(path.string() + ": cannot write: directory " + directory.string() + " does not exist");
@@ -225,6 +253,7 @@ void writeImage(const fs::path& path, const Pixels& pixels, bool keepAlpha) {
     temporary.replace_filename("." + path.filename().string() + ".tmp" + std::to_string(getpid()) + "-" +
                                std::to_string(counter++) + path.extension().string());
     std::error_code ignored;
+    const TemporaryInProgress inProgress(temporary);
     try {
         encodeInto(temporary, path, pixels, keepAlpha);
     } catch (...) {

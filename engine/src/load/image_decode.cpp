@@ -4,6 +4,7 @@
 #include <span>
 #include <string>
 
+#include "base/fault_injection.h"
 #include "image/jpeg_codec.h"
 #include "image/image_module.h"
 #include "image/png_codec.h"
@@ -40,6 +41,7 @@ void decodeThroughModule(std::span<const uint8_t> bytes, Destination& destinatio
 }  // namespace
 
 Image decodeImage(const EncodedImage& encoded, const ImageHeader& header) {
+    if (faultInjected(Fault::ImageDecode)) throw ImageDecodeError("cannot be decoded: an injected fault");
     Image image;
     const auto destination = [&](uint32_t width, uint32_t height) {
         if (width != header.width || height != header.height)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "base/fault_injection.h"
 #include "base/range_allocator.h"
 #include "reflect/base/error.h"
 #include "reflect/base/huge_pages.h"
@@ -36,6 +37,8 @@ VkDeviceMemory MemoryAllocator::allocateMemory(uint32_t type, VkDeviceSize size,
     info.allocationSize = size;
     info.memoryTypeIndex = type;
     VkDeviceMemory memory = VK_NULL_HANDLE;
+    if (faultInjected(Fault::DeviceMemory))
+        throwVulkanError(VK_ERROR_OUT_OF_DEVICE_MEMORY, "vkAllocateMemory (an injected fault)", __FILE__, __LINE__);
     VK_CHECK(vkAllocateMemory(device_, &info, nullptr, &memory));
     *mapped = nullptr;
     if (properties_.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {

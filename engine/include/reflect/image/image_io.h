@@ -26,6 +26,11 @@ struct Pixels {
 // (.png, .jpg, .tif, .exr, ...); alpha is kept only where `keepAlpha`.
 void writeImage(const std::filesystem::path& path, const Pixels& pixels, bool keepAlpha = false);
 
+// The temporary file writeImage is writing at this moment, or "" when none:
+// what a signal handler removes before the process ends (reading it is
+// async-signal-safe).
+const char* imageBeingWritten();
+
 // Why writeImage cannot write the format of this path's extension (unknown,
 // or needing the image module, which is missing), or empty where it can.
 std::string imageFormatProblem(const std::filesystem::path& path);
