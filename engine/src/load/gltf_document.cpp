@@ -153,13 +153,14 @@ JsonShape jsonShape(std::string_view json) {
         } else if (c == '[' || c == '{') {
             open.push_back(c);
             shape.deepest = std::max(shape.deepest, int(open.size()));
-            if (shape.deepest > kMaxJsonNesting) return shape;  // refused whatever the rest holds
+            if (shape.deepest > kMaxJsonNesting) return shape;  // refused whatever the rest holds, as below
             if (open.size() == 2 && c == '[') topArray = 1;
         } else if (c == ']' || c == '}') {
             if (!open.empty()) open.pop_back();
         } else if (c == ',') {
             ++shape.values;
             if (open.size() == 2 && open.back() == '[') shape.largestTopArray = std::max(shape.largestTopArray, ++topArray);
+            if (shape.values > kMaxJsonValues || shape.largestTopArray > kMaxTopLevelItems) return shape;
         }
     }
     shape.largestTopArray = std::max(shape.largestTopArray, topArray);
