@@ -81,8 +81,8 @@ TEST(FaultsCli, SigintAndSigtermEndWithOneLineAndNoFile) {
         const fs::path dir = folderWithOldOutput("cli_fault_signal_" + std::to_string(signal));
         // A render of a few seconds, signalled while it works.
         const std::string command = test::quoted(REFLECT_RENDER_TOOL) + " -o " + test::quoted(dir / "out.png") +
-                                    " --width 3840 --height 2160 & pid=$!; sleep 0.7; kill -" +
-                                    std::to_string(signal) + " $pid; wait $pid";
+                                    " --width 3840 --height 2160 & pid=$!; sleep 0.7; kill -" + std::to_string(signal) +
+                                    " $pid; wait $pid";
         const test::ToolResult result = test::runTool("sh", "-c " + test::quoted(command));
         EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
         EXPECT_EQ(result.err, signal == SIGINT ? "reflect-render: interrupted (SIGINT)\n"

@@ -83,20 +83,19 @@ std::vector<uint8_t> glbWithImage(const std::vector<uint8_t>& image, const std::
     g.images = {R"({"bufferView":)" + std::to_string(view) + R"(,"mimeType":")" + mime + R"("})"};
     g.textures = {R"({"source":0})"};
     g.materials = {R"({"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}})"};
-    g.addMesh(R"("POSITION":)" + std::to_string(positions) + R"(,"TEXCOORD_0":)" + std::to_string(uvs), R"("material":0)");
+    g.addMesh(R"("POSITION":)" + std::to_string(positions) + R"(,"TEXCOORD_0":)" + std::to_string(uvs),
+              R"("material":0)");
     g.nodes = {R"({"mesh":0})"};
     g.scenes = {R"({"nodes":[0]})"};
     return encodeGlb(g.glbJson(), g.bin.bytes());
 }
 
-// A baseline JPEG's start of frame claiming width x height, then no scan data.
+// A baseline JPEG claiming width x height and holding no scan: SOI; SOF0
+// (length 17, 8 bits, height, width, three components); EOI.
 std::vector<uint8_t> jpegClaimingSize(uint16_t width, uint16_t height) {
-    std::vector<uint8_t> jpeg = {0xff, 0xd8,                                            // SOI
-                                 0xff, 0xc0, 0x00, 0x11, 0x08,                          // SOF0, length 17, 8 bits
-                                 uint8_t(height >> 8), uint8_t(height), uint8_t(width >> 8), uint8_t(width),
-                                 0x03, 0x01, 0x22, 0x00, 0x02, 0x11, 0x01, 0x03, 0x11, 0x01,  // three components
-                                 0xff, 0xd9};                                           // EOI
-    return jpeg;
+    const uint8_t h = uint8_t(height >> 8), l = uint8_t(height), wh = uint8_t(width >> 8), wl = uint8_t(width);
+    return {0xff, 0xd8, 0xff, 0xc0, 0x00, 0x11, 0x08, h,    l,    wh,   wl,  0x03,
+            0x01, 0x22, 0x00, 0x02, 0x11, 0x01, 0x03, 0x11, 0x01, 0xff, 0xd9};
 }
 
 std::string triangleWith(const std::string& members) {
@@ -130,7 +129,8 @@ TEST(HostileBounds, ImagesWhoseHeadersClaimHugeSizes) {
     // Within the 16384 a side that a texture may have, but not what the file holds.
     expectRefusedWithinBounds(dir.write("png.glb", glbWithImage(pngClaimingSize(16000, 16000), "image/png")));
     expectRefusedWithinBounds(dir.write("jpeg.glb", glbWithImage(jpegClaimingSize(16000, 16000), "image/jpeg")));
-    expectRefusedWithinBounds(dir.write("png_huge.glb", glbWithImage(pngClaimingSize(1u << 30, 1u << 30), "image/png")));
+    expectRefusedWithinBounds(
+        dir.write("png_huge.glb", glbWithImage(pngClaimingSize(1u << 30, 1u << 30), "image/png")));
 }
 
 TEST(HostileBounds, DeepAndWideNodeGraphs) {
@@ -142,12 +142,14 @@ TEST(HostileBounds, DeepAndWideNodeGraphs) {
     expectRefusedWithinBounds(dir.write("deep.gltf", deep + "]}"));
     // A node listed as its own descendant's child: a cycle.
     expectRefusedWithinBounds(dir.write(
-        "cycle.gltf", R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"children":[1]},{"children":[0]}]})"));
+        "cycle.gltf",
+        R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"children":[1]},{"children":[0]}]})"));
     std::string wide = R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"children":[)";
     for (int i = 1; i <= kNodes; ++i) wide += (i > 1 ? "," : "") + std::to_string(i);
     wide += "]}";
     for (int i = 1; i <= kNodes; ++i) wide += R"(,{"mesh":0})";
-    wide += R"(],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"accessors":[{"componentType":5126,"count":3,"type":"VEC3","max":[1,1,1],"min":[0,0,0]}]})";
+    wide +=
+        R"(],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"accessors":[{"componentType":5126,"count":3,"type":"VEC3","max":[1,1,1],"min":[0,0,0]}]})";
     expectRefusedWithinBounds(dir.write("wide.gltf", wide));
 }
 
@@ -158,8 +160,9 @@ TEST(HostileBounds, HugeSparseCounts) {
     const int indices = g.addView(g.bin.append(std::vector<uint32_t>{0, 1}), 8);
     const int values = g.addView(g.bin.append(std::vector<float>(6, 0.5f)), 24);
     g.accessors[0] = R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","sparse":{"count":3000000000,)"
-                     R"("indices":{"bufferView":)" + std::to_string(indices) +
-                     R"(,"componentType":5125},"values":{"bufferView":)" + std::to_string(values) + "}}}";
+                     R"("indices":{"bufferView":)" +
+                     std::to_string(indices) + R"(,"componentType":5125},"values":{"bufferView":)" +
+                     std::to_string(values) + "}}}";
     g.addMesh(R"("POSITION":0)");
     g.nodes = {R"({"mesh":0})"};
     g.scenes = {R"({"nodes":[0]})"};
@@ -168,8 +171,8 @@ TEST(HostileBounds, HugeSparseCounts) {
 
 TEST(HostileBounds, JsonNestedOrRepeatedWithoutEnd) {
     TempDir dir;
-    expectRefusedWithinBounds(dir.write("nested.gltf", R"({"asset":{"version":"2.0"},"extras":)" +
-                                                           std::string(10000000, '[')));
+    expectRefusedWithinBounds(
+        dir.write("nested.gltf", R"({"asset":{"version":"2.0"},"extras":)" + std::string(10000000, '[')));
     // 8 million numbers in one array: 16 MB of text.
     std::string repeated = R"({"asset":{"version":"2.0"},"extras":[0)";
     repeated.reserve(16100000);

@@ -59,20 +59,22 @@ gltf::GltfBuilder showcase(const std::vector<uint8_t>& png) {
     const size_t sparseIndices = g.bin.append(std::vector<uint16_t>{0, 2});
     const size_t sparseValues = g.bin.append(std::vector<float>{0, 0, 0.5f, 0.5f, 1, 0});
     const int indexView = g.addView(sparseIndices, 4), valueView = g.addView(sparseValues, 24);
-    const int sparse = g.addAccessorJson(
-        0, gltf::kFloat, 3, "VEC3", false,
-        R"("sparse":{"count":2,"indices":{"bufferView":)" + std::to_string(indexView) +
-            R"(,"componentType":5123},"values":{"bufferView":)" + std::to_string(valueView) + "}}");
+    const int sparse =
+        g.addAccessorJson(0, gltf::kFloat, 3, "VEC3", false,
+                          R"("sparse":{"count":2,"indices":{"bufferView":)" + std::to_string(indexView) +
+                              R"(,"componentType":5123},"values":{"bufferView":)" + std::to_string(valueView) + "}}");
     const size_t pngOffset = g.bin.appendBytes(png.data(), png.size(), 4);
     const int pngView = g.addView(pngOffset, png.size());
     g.images = {R"({"bufferView":)" + std::to_string(pngView) + R"(,"mimeType":"image/png"})",
                 R"({"uri":")" + gltf::dataUri(loader_test::kRedBlueJpeg, "image/jpeg") + R"("})"};
     g.samplers = {R"({"magFilter":9728,"minFilter":9987,"wrapS":33648,"wrapT":33071})"};
     g.textures = {R"({"source":0,"sampler":0})", R"({"source":1})"};
-    const std::string transform = R"("extensions":{"KHR_texture_transform":{"offset":[0.5,0],"rotation":0.3,"scale":[2,2],"texCoord":0}})";
+    const std::string transform =
+        R"("extensions":{"KHR_texture_transform":{"offset":[0.5,0],"rotation":0.3,"scale":[2,2],"texCoord":0}})";
     g.materials = {
         R"({"name":"everything","pbrMetallicRoughness":{"baseColorFactor":[1,0.5,0.5,0.8],"baseColorTexture":{"index":1,)" +
-            transform + R"(},"metallicFactor":0.5,"roughnessFactor":0.4,"metallicRoughnessTexture":{"index":0}},)"
+            transform +
+            R"(},"metallicFactor":0.5,"roughnessFactor":0.4,"metallicRoughnessTexture":{"index":0}},)"
             R"("normalTexture":{"index":0,"scale":0.7},"occlusionTexture":{"index":0,"strength":0.5},)"
             R"("emissiveTexture":{"index":1},"emissiveFactor":[0.1,0.1,0.1],"alphaMode":"MASK","alphaCutoff":0.4,)"
             R"("doubleSided":true,"extensions":{"KHR_materials_clearcoat":{"clearcoatFactor":0.5,"clearcoatTexture":{"index":0},)"
@@ -83,18 +85,21 @@ gltf::GltfBuilder showcase(const std::vector<uint8_t>& png) {
             R"("KHR_materials_emissive_strength":{"emissiveStrength":4}},"extras":{"reflective":true,"heightTexture":{"index":0,"scale":2}}})",
         R"({"name":"blended","alphaMode":"BLEND","extensions":{"KHR_materials_unlit":{}}})"};
     g.meshes = {R"({"primitives":[{"attributes":{"POSITION":)" + std::to_string(positions) + R"(,"NORMAL":)" +
-                    std::to_string(normals) + R"(,"TEXCOORD_0":)" + std::to_string(uvs) + R"(,"TEXCOORD_1":)" +
-                    std::to_string(uvs) + R"(,"COLOR_0":)" + std::to_string(colours) + R"(},"indices":)" +
-                    std::to_string(indices) + R"(,"material":0,"mode":4,)"
-                    R"("extensions":{"KHR_materials_variants":{"mappings":[{"material":1,"variants":[0]}]}}},)"
-                    R"({"attributes":{"POSITION":)" + std::to_string(sparse) + R"(},"mode":5,"material":1}]})"};
+                std::to_string(normals) + R"(,"TEXCOORD_0":)" + std::to_string(uvs) + R"(,"TEXCOORD_1":)" +
+                std::to_string(uvs) + R"(,"COLOR_0":)" + std::to_string(colours) + R"(},"indices":)" +
+                std::to_string(indices) +
+                R"(,"material":0,"mode":4,)"
+                R"("extensions":{"KHR_materials_variants":{"mappings":[{"material":1,"variants":[0]}]}}},)"
+                R"({"attributes":{"POSITION":)" +
+                std::to_string(sparse) + R"(},"mode":5,"material":1}]})"};
     g.cameras = {R"({"type":"perspective","perspective":{"yfov":0.8,"znear":0.1,"zfar":100,"aspectRatio":1.5}})",
                  R"({"type":"orthographic","orthographic":{"xmag":2,"ymag":1,"znear":0.1,"zfar":10}})"};
-    g.nodes = {R"({"name":"root","children":[1,2,3],"matrix":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,-2,1]})",
-               R"({"name":"mirror","mesh":0,"translation":[1,0,0],"rotation":[0,0.38268,0,0.92388],"scale":[1,-1,1],"extras":{"probeBox":{"min":[-5,-5,-5],"max":[5,5,5]}}})",
-               R"({"name":"camera","camera":0,"translation":[0,0,5]})",
-               R"({"name":"lamp","extensions":{"KHR_lights_punctual":{"light":1}},"translation":[0,3,0]})",
-               R"({"name":"other","camera":1})"};
+    g.nodes = {
+        R"({"name":"root","children":[1,2,3],"matrix":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,-2,1]})",
+        R"({"name":"mirror","mesh":0,"translation":[1,0,0],"rotation":[0,0.38268,0,0.92388],"scale":[1,-1,1],"extras":{"probeBox":{"min":[-5,-5,-5],"max":[5,5,5]}}})",
+        R"({"name":"camera","camera":0,"translation":[0,0,5]})",
+        R"({"name":"lamp","extensions":{"KHR_lights_punctual":{"light":1}},"translation":[0,3,0]})",
+        R"({"name":"other","camera":1})"};
     g.scenes = {R"({"nodes":[0]})", R"({"nodes":[4]})"};
     g.extraMembers =
         R"("scene":0,"extensionsUsed":["KHR_texture_transform","KHR_materials_clearcoat","KHR_materials_ior",)"

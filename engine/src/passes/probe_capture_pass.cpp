@@ -104,7 +104,6 @@ void recordHemispheres(const PassPipelines& pipelines, VkCommandBuffer cmd, cons
         pass.uniforms = uniforms;
         pass.mirrored = false;  // the map turns the view half round, it does not mirror it
         pass.probeReflections = false;
-
         recordScenePass(cmd, frame, pass, hemisphere.draws, scene);
     }
     atlas.finishDrawing(cmd);
