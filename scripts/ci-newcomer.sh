@@ -30,12 +30,15 @@ sanitized_cpu_tests() {
   ASAN_OPTIONS=detect_leaks=0 build-sanitize/tests/cpu_tests
 }
 
-# The loader fuzzer for 60 s from its seed corpus (scripts/fuzz.sh), with
-# clang and its libFuzzer runtime, which the quick start does not need;
-# leak checking off, as above.
+# The loader fuzzer from its seed corpus (scripts/fuzz.sh), with clang, its
+# libFuzzer runtime and llvm-symbolizer (for readable reports), which the
+# quick start does not need; leak checking off, as above. A fixed seed and
+# count of inputs make it nearly the same run every time: CI fails on a
+# change, not on the luck of the draw.
 fuzzed_loader() {
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev >/dev/null
-  ASAN_OPTIONS=detect_leaks=0 scripts/fuzz.sh 60
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev llvm-14 \
+    >/dev/null
+  ASAN_OPTIONS=detect_leaks=0 FUZZ_SEED=1 FUZZ_RUNS=20000 scripts/fuzz.sh 120
 }
 
 make_packages() {
@@ -47,5 +50,5 @@ make_packages() {
 step "quick start: install, build, render (scripts/quickstart-render.sh)" quickstart_render
 step "quick start: the test suite (scripts/quickstart-test.sh)" scripts/quickstart-test.sh
 step "sanitizers: the CPU tests under ASan and UBSan (-DREFLECT_SANITIZE=ON)" sanitized_cpu_tests
-step "fuzzer: the loader for 60 s (scripts/fuzz.sh 60)" fuzzed_loader
+step "fuzzer: the loader, 20,000 inputs from seed 1 (scripts/fuzz.sh)" fuzzed_loader
 step "Debian packages (cpack -G DEB)" make_packages

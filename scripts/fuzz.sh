@@ -11,6 +11,8 @@
 #
 #   scripts/fuzz.sh [SECONDS] [JOBS]
 #
+# FUZZ_SEED and FUZZ_RUNS, when set, fix libFuzzer's random seed and stop
+# after that many inputs: nearly the same run every time, as CI wants.
 # LeakSanitizer needs ptrace; where it is not allowed, run with
 # ASAN_OPTIONS=detect_leaks=0.
 set -eu
@@ -25,15 +27,23 @@ seeds="$build/fuzz-seeds"
 rm -rf "$seeds"
 mkdir -p "$build/fuzz-corpus" "$build/fuzz-findings"
 "$build/tests/fuzz/make_fuzz_seeds" "$seeds"
-fork=""
-[ "$jobs" -gt 1 ] && fork="-fork=$jobs"
+# Readable reports: ASan looks for llvm-symbolizer on PATH, and Debian's
+# llvm-14 keeps it in its own folder.
+if ! command -v llvm-symbolizer >/dev/null && [ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]; then
+  export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
+fi
+options=""
+[ "$jobs" -gt 1 ] && options="-fork=$jobs"
+[ -n "${FUZZ_SEED:-}" ] && options="$options -seed=$FUZZ_SEED"
+[ -n "${FUZZ_RUNS:-}" ] && options="$options -runs=$FUZZ_RUNS"
 status=0
 # shellcheck disable=SC2086
-"$build/tests/fuzz/load_scene_fuzzer" $fork -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 \
+"$build/tests/fuzz/load_scene_fuzzer" $options -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 \
   -dict=tests/fuzz/gltf.dict -artifact_prefix="$build/fuzz-findings/" -print_final_stats=1 \
   "$build/fuzz-corpus" "$seeds" >"$build/fuzz.log" 2>&1 || status=$?
 if [ "$status" -ne 0 ]; then
-  tail -n 60 "$build/fuzz.log"
+  # The report, from its first line.
+  sed -n '/ERROR: \|runtime error/,$p' "$build/fuzz.log" | head -n 80
   echo "fuzz: finding (exit $status); its input is in $build/fuzz-findings/" >&2
   exit "$status"
 fi
