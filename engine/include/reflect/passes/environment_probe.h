@@ -7,7 +7,8 @@
 // second cube holds what surfaces sample: the chain prefiltered from the
 // first's box-filtered one (passes/probe_filter.h), with its views and sets.
 // With a paraboloid map drawn directly (ParaboloidCapture::Warp) the map is
-// what the passes draw into and surfaces sample, and the cube a placeholder.
+// what the passes draw into and surfaces sample; the cube shrinks to one
+// texel, bound only because the environment set has a cube binding.
 
 #include <array>
 #include <cstdint>
@@ -32,7 +33,8 @@ public:
     // read are prefiltered; a probe that only mirrors read needs none.
     // With sphere or paraboloid maps, `map` of what surfaces reflect is made
     // too; a paraboloid map drawn directly (ParaboloidCapture::Warp) instead
-    // of the cube, which is then a placeholder of one texel that nothing reads.
+    // of the cube, which then has one texel: the environment set binds it,
+    // the shaders never read it.
     EnvironmentProbe(const Context& context, uint32_t size, MipFilter filter = MipFilter::Box, float roughest = 1.0f,
                      EnvironmentMap map = EnvironmentMap::Cube,
                      ParaboloidCapture capture = ParaboloidCapture::Resample);
