@@ -207,7 +207,19 @@ TEST(DocumentErrors, BadGlbChunks) {
 
     std::vector<uint8_t> binLength = good;
     putLittleEndian32(binLength, binHeader, 4000);
-    expectFileError(dir.write("bin-length.glb", binLength), "BIN Chunk data length exceeds the GLB size");
+    expectFileError(dir.write("bin-length.glb", binLength), "invalid GLB: its BIN chunk ends at byte");
+
+    // A BIN chunk whose length leaves no room for its own 8-byte header: the
+    // file ends 8 bytes before the chunk does (tinygltf 2.7 does not count
+    // the header, and read past the file's end for a buffer of that length).
+    std::string json = g.glbJson();
+    const std::string length = "\"byteLength\":" + std::to_string(g.bin.bytes().size());
+    ASSERT_NE(json.find(length), std::string::npos) << json;
+    json.replace(json.find(length), length.size(), "\"byteLength\":" + std::to_string(g.bin.bytes().size() + 8));
+    std::vector<uint8_t> binPastTheEnd = encodeGlb(json, g.bin.bytes());
+    const size_t binChunk = 20 + (json.size() + 3) / 4 * 4;
+    putLittleEndian32(binPastTheEnd, binChunk, static_cast<uint32_t>(binPastTheEnd.size() - binChunk));
+    expectFileError(dir.write("bin-past-the-end.glb", binPastTheEnd), "invalid GLB: its BIN chunk");
 
     std::vector<uint8_t> totalLength = good;
     putLittleEndian32(totalLength, 8, static_cast<uint32_t>(good.size() + 100));

@@ -317,6 +317,23 @@ void dropUnknownSecondChunk(std::vector<unsigned char>& glb) {
     std::memcpy(glb.data() + 8, &total, 4);
 }
 
+// tinygltf 2.7 checks a BIN chunk's length against the GLB's without its
+// 8-byte header, and so may read up to 8 bytes past the file's end.
+void checkBinChunkFits(const std::vector<unsigned char>& glb, Diagnostics& diag) {
+    uint32_t jsonLength = 0, declaredTotal = 0, binLength = 0, type = 0;
+    std::memcpy(&declaredTotal, glb.data() + 8, 4);
+    std::memcpy(&jsonLength, glb.data() + 12, 4);
+    const uint64_t second = kGlbHeaderSize + uint64_t{jsonLength};
+    if (second + 8 > glb.size()) return;
+    std::memcpy(&binLength, glb.data() + second, 4);
+    std::memcpy(&type, glb.data() + second + 4, 4);
+    const uint64_t end = second + 8 + binLength;
+    const uint64_t available = std::min<uint64_t>(declaredTotal, glb.size());
+    if (type == 0x004E4942 && end > available)
+        diag.fail("invalid GLB: its BIN chunk ends at byte " + std::to_string(end) + ", past the GLB's end at " +
+                  std::to_string(available));
+}
+
 // The GLB `glb` with `json` for its JSON chunk, the chunks after it kept.
 std::vector<unsigned char> withJsonChunk(const std::vector<unsigned char>& glb, std::string_view json) {
     uint32_t oldLength = 0;
@@ -361,7 +378,10 @@ tinygltf::Model parseDocument(const std::filesystem::path& path, bool confineFil
                       std::filesystem::canonical(baseDir, canonicalError), confineFiles};
     if (canonicalError) diag.fail("cannot resolve its folder: " + canonicalError.message());
 
-    if (binary && hasGlbMagic(bytes) && bytes.size() >= kGlbHeaderSize) dropUnknownSecondChunk(bytes);
+    if (binary && hasGlbMagic(bytes) && bytes.size() >= kGlbHeaderSize) {
+        dropUnknownSecondChunk(bytes);
+        checkBinChunkFits(bytes, diag);
+    }
     // What tinygltf would refuse, edited in the text (tinygltf_workarounds.h).
     const auto useJson = [&](const std::string& json) {
         bytes = binary ? withJsonChunk(bytes, json) : std::vector<unsigned char>(json.begin(), json.end());
