@@ -79,7 +79,12 @@ if(REFLECT_BUILD_VIEWER)
   target_compile_definitions(viewer_tests PRIVATE REFLECT_VIEWER_TOOL="$<TARGET_FILE:reflect-viewer>")
   reflect_compile_options(viewer_tests)
   add_dependencies(viewer_tests reflect-viewer reflect-render)
-  gtest_discover_tests(viewer_tests TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(viewer_tests TEST_PREFIX "viewer." TEST_FILTER "-ViewerSoak.*" DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600)
+  # The soak (soak_test.cpp), labelled: `ctest -L soak` runs it alone, and
+  # with REFLECT_SOAK=long in its long form.
+  gtest_discover_tests(viewer_tests TEST_PREFIX "viewer." TEST_FILTER "ViewerSoak.*" DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 1800 LABELS soak)
 endif()
 
 if(REFLECT_FUZZ)

@@ -37,6 +37,10 @@ bool haveXvfb() { return onPath("xvfb-run") && onPath("xauth"); }
 
 ToolResult runViewer(const std::string& arguments) { return runTool("xvfb-run", underXvfb(arguments)); }
 
+ToolResult runViewerWithEnvironment(const std::string& variables, const std::string& arguments) {
+    return runTool("env", variables + " xvfb-run " + underXvfb(arguments));
+}
+
 ToolResult runViewerIn(const std::filesystem::path& directory, const std::string& arguments) {
     return runTool("env", "-C '" + directory.string() + "' xvfb-run " + underXvfb(arguments));
 }

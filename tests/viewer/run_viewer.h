@@ -13,6 +13,8 @@ namespace test {
 bool haveXvfb();
 // `arguments` go to the viewer as they are (quote paths with spaces).
 ToolResult runViewer(const std::string& arguments);
+// The same with environment variables `variables` ("NAME=VALUE ...").
+ToolResult runViewerWithEnvironment(const std::string& variables, const std::string& arguments);
 // The same, in `directory` (where key screenshots, viewer-N.png, go).
 ToolResult runViewerIn(const std::filesystem::path& directory, const std::string& arguments);
 // Without a display: for what must fail before a window is opened.

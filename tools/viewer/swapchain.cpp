@@ -4,6 +4,7 @@
 #include <string>
 
 #include "reflect/base/error.h"
+#include "reflect/base/fault_injection.h"
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
 #include "reflect/vulkan/vk_check.h"
@@ -25,6 +26,9 @@ SwapStatus statusOf(VkResult result, const char* what) {
     if (result == VK_SUCCESS) return SwapStatus::Ok;
     if (result == VK_SUBOPTIMAL_KHR) return SwapStatus::Suboptimal;
     if (result == VK_ERROR_OUT_OF_DATE_KHR) return SwapStatus::OutOfDate;
+    // Nothing can be drawn into the window again; the run ends.
+    if (result == VK_ERROR_SURFACE_LOST_KHR)
+        throw engine::Error(std::string("the window was lost (") + what + " gave VK_ERROR_SURFACE_LOST_KHR)");
     engine::throwVulkanError(result, what, __FILE__, __LINE__);
 }
 
@@ -154,8 +158,11 @@ bool Swapchain::recreate(glm::uvec2 fallback) {
 }
 
 SwapStatus Swapchain::acquire(VkSemaphore signal, uint32_t& imageIndex) {
-    return statusOf(vkAcquireNextImageKHR(context_.device(), swapchain_, UINT64_MAX, signal, VK_NULL_HANDLE, &imageIndex),
-                    "vkAcquireNextImageKHR");
+    const VkResult result =
+        engine::faultInjected(engine::Fault::SurfaceLost)
+            ? VK_ERROR_SURFACE_LOST_KHR
+            : vkAcquireNextImageKHR(context_.device(), swapchain_, UINT64_MAX, signal, VK_NULL_HANDLE, &imageIndex);
+    return statusOf(result, "vkAcquireNextImageKHR");
 }
 
 SwapStatus Swapchain::present(VkSemaphore wait, uint32_t imageIndex) {

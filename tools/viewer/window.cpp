@@ -6,6 +6,7 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include "lost_display.h"
 #include "reflect/base/error.h"
 #include "reflect/vulkan/vk_check.h"
 
@@ -24,6 +25,7 @@ Window::Window(uint32_t width, uint32_t height, const std::string& title) {
     glfwSetErrorCallback(onGlfwError);
     if (!glfwInit())
         throw engine::Error("cannot open a window (" + lastGlfwError + "); without a display, run under xvfb-run -a");
+    endQuietlyOnLostDisplay();
     if (!glfwVulkanSupported()) {
         glfwTerminate();
         throw engine::Error("GLFW finds no Vulkan loader with window-system support (libvulkan1)");

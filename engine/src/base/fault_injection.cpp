@@ -1,43 +1,45 @@
-#include "base/fault_injection.h"
+#include "reflect/base/fault_injection.h"
 
 #include <atomic>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 namespace engine {
 namespace {
 
 struct Injection {
-    bool deviceMemory = false;
-    long deviceMemoryCall = 0;  // the failing call, counted from 1
-    bool imageDecode = false;
-    bool writeFull = false;
+    Fault fault{};
+    bool any = false;
+    long failingCall = 0;  // for the counted faults, from 1
 };
 
 Injection parse() {
-    Injection injection;
     const char* value = std::getenv("REFLECT_INJECT_FAULT");
-    if (!value) return injection;
+    if (!value) return {};
     const std::string fault = value;
-    const std::string deviceMemory = "device-memory:";
-    if (fault.rfind(deviceMemory, 0) == 0) {
-        injection.deviceMemory = true;
-        injection.deviceMemoryCall = std::strtol(fault.c_str() + deviceMemory.size(), nullptr, 10);
-    }
-    injection.imageDecode = fault == "image-decode";
-    injection.writeFull = fault == "write-full";
-    return injection;
+    const auto counted = [&](const std::string& name, Fault kind) -> std::optional<Injection> {
+        if (fault.rfind(name + ":", 0) != 0) return std::nullopt;
+        return Injection{kind, true, std::strtol(fault.c_str() + name.size() + 1, nullptr, 10)};
+    };
+    if (auto injection = counted("device-memory", Fault::DeviceMemory)) return *injection;
+    if (auto injection = counted("surface-lost", Fault::SurfaceLost)) return *injection;
+    if (fault == "image-decode") return {Fault::ImageDecode, true, 0};
+    if (fault == "write-full") return {Fault::WriteFull, true, 0};
+    return {};
 }
 
 }  // namespace
 
 bool faultInjected(Fault fault) {
     static const Injection injection = parse();
-    static std::atomic<long> deviceMemoryCalls{0};
+    static std::atomic<long> calls{0};
+    if (!injection.any || injection.fault != fault) return false;
     switch (fault) {
-        case Fault::DeviceMemory: return injection.deviceMemory && ++deviceMemoryCalls == injection.deviceMemoryCall;
-        case Fault::ImageDecode: return injection.imageDecode;
-        case Fault::WriteFull: return injection.writeFull;
+        case Fault::DeviceMemory:
+        case Fault::SurfaceLost: return ++calls == injection.failingCall;
+        case Fault::ImageDecode:
+        case Fault::WriteFull: return true;
     }
     return false;
 }

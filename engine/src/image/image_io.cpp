@@ -20,7 +20,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "base/fault_injection.h"
+#include "reflect/base/fault_injection.h"
 #include "image/image_module.h"
 #include "image/jpeg_codec.h"
 #include "image/png_codec.h"

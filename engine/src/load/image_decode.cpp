@@ -4,7 +4,7 @@
 #include <span>
 #include <string>
 
-#include "base/fault_injection.h"
+#include "reflect/base/fault_injection.h"
 #include "image/jpeg_codec.h"
 #include "image/image_module.h"
 #include "image/png_codec.h"

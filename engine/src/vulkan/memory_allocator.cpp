@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <optional>
 
-#include "base/fault_injection.h"
+#include "reflect/base/fault_injection.h"
 #include "base/range_allocator.h"
 #include "reflect/base/error.h"
 #include "reflect/base/huge_pages.h"

@@ -4,10 +4,11 @@
 //   device-memory:N  the N-th device-memory allocation fails, out of device memory
 //   image-decode     every image fails to decode
 //   write-full       writing an output image fails part-way, as on a full disk
+//   surface-lost:N   the viewer's N-th swapchain acquire finds its window's surface lost
 
 namespace engine {
 
-enum class Fault { DeviceMemory, ImageDecode, WriteFull };
+enum class Fault { DeviceMemory, ImageDecode, WriteFull, SurfaceLost };
 
 // Whether this call at `fault`'s site fails (each call counts).
 bool faultInjected(Fault fault);
