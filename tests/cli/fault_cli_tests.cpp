@@ -4,6 +4,7 @@
 // output with a broken one.
 
 #include <csignal>
+#include <sys/stat.h>
 #include <fstream>
 #include <string>
 
@@ -74,6 +75,27 @@ TEST(FaultsCli, AFullDiskKeepsTheOldOutput) {
     const test::ToolResult result = renderWithFault(dir, "write-full");
     expectCleanFailure(result, dir, "full disk");
     EXPECT_NE(result.err.find("No space left on device"), std::string::npos) << result.err;
+}
+
+// The rename that replaces an output would replace a FIFO or a device with
+// a file: such a target is refused before anything is rendered.
+TEST(FaultsCli, AnOutputThatIsNoRegularFileIsRefusedAndKept) {
+    const fs::path dir = test::outputDir("cli_fault_not_regular");
+    const fs::path fifo = dir / "out.png";
+    const fs::path folder = dir / "folder.png";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    fs::create_directory(folder);
+    for (const fs::path& target : {fifo, folder}) {
+        const test::ToolResult result =
+            test::runTool(REFLECT_RENDER_TOOL, "-o " + test::quoted(target) + " --width 16 --height 16");
+        EXPECT_EQ(result.exitCode, 1) << result.err;
+        EXPECT_NE(result.err.find(target.string() + ": cannot write: it exists and is not a regular file"),
+                  std::string::npos)
+            << result.err;
+        EXPECT_EQ(result.out, "") << "nothing is rendered";
+    }
+    EXPECT_TRUE(fs::is_fifo(fifo));
+    EXPECT_EQ(filesIn(dir), 2u);
 }
 
 TEST(FaultsCli, SigintAndSigtermEndWithOneLineAndNoFile) {

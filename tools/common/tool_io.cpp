@@ -10,12 +10,8 @@
 namespace cli {
 
 void requireWritableImage(const std::filesystem::path& path) {
-    namespace fs = std::filesystem;
-    if (const std::string problem = engine::imageFormatProblem(path); !problem.empty())
-        throw engine::Error(path.string() + ": " + problem);
-    const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-    if (!fs::is_directory(directory))
-        throw engine::Error(path.string() + ": cannot write: directory " + directory.string() + " does not exist");
+    if (const std::string problem = engine::imageTargetProblem(path); !problem.empty())
+        throw engine::Error(path.string() + ": cannot write: " + problem);
 }
 
 void printSceneWarnings(const engine::Scene& scene) {

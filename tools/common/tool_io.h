@@ -9,8 +9,8 @@
 
 namespace cli {
 
-// Throws engine::Error (one line, naming `path`) when its extension is no
-// image format the engine writes, or its directory does not exist.
+// Throws engine::Error (one line, naming `path`) where writeImage could not
+// write it (engine::imageTargetProblem), before any work is done.
 void requireWritableImage(const std::filesystem::path& path);
 
 // The loader's warnings, and the lights beyond those the renderer shades,

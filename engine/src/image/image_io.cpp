@@ -240,10 +240,19 @@ public:
 
 const char* imageBeingWritten() { return temporaryInProgress; }
 
-void writeImage(const fs::path& path, const Pixels& pixels, bool keepAlpha) {
+std::string imageTargetProblem(const fs::path& path) {
     const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-    if (!fs::is_directory(directory)) throw Error(path.string() + ": cannot write: directory " + directory.string() + " does not exist");
-    if (const std::string problem = imageFormatProblem(path); !problem.empty())
+    if (!fs::is_directory(directory)) return "directory " + directory.string() + " does not exist";
+    if (std::string problem = imageFormatProblem(path); !problem.empty()) return problem;
+    // writeImage's rename would replace a FIFO, a device or a socket with a file.
+    std::error_code statError;
+    const fs::file_status existing = fs::status(path, statError);
+    if (fs::exists(existing) && !fs::is_regular_file(existing)) return "it exists and is not a regular file";
+    return {};
+}
+
+void writeImage(const fs::path& path, const Pixels& pixels, bool keepAlpha) {
+    if (const std::string problem = imageTargetProblem(path); !problem.empty())
         throw Error(path.string() + ": cannot write: " + problem);
 
     // A name unique to this process and call, in the target's own directory so

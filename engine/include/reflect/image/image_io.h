@@ -34,6 +34,11 @@ const char* imageBeingWritten();
 // Why writeImage cannot write the format of this path's extension (unknown,
 // or needing the image module, which is missing), or empty where it can.
 std::string imageFormatProblem(const std::filesystem::path& path);
+// Why writeImage cannot write `path`: its directory is missing, its format
+// (imageFormatProblem), or it exists as something other than a regular file
+// (a FIFO, a device, a folder), which the rename would replace; empty where
+// it can.
+std::string imageTargetProblem(const std::filesystem::path& path);
 
 // Any of those images, as 8-bit RGBA; larger than maxDimension on a
 // side is an error, found from the header before any pixels are read.
