@@ -16,6 +16,11 @@ endif()
 if(REFLECT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's flow analysis sees the sanitizers' checks as paths that leave
+  # values unset, and warns inside the standard library (<regex>).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 set(CMAKE_CXX_STANDARD 20)

@@ -1,7 +1,7 @@
 #!/bin/sh
 # CI, inside a fresh Debian 12 root (scripts/ci-fresh-root.sh --artifacts DIR):
 # the README's two commands as a newcomer runs them, with warnings as errors
-# and a configure that must print no CMake warning; the CPU tests under the
+# and a configure that must print no CMake warning; the tests under the
 # sanitizers; the loader fuzzer; then the Debian packages,
 # left in /src/artifacts for scripts/ci-package.sh to install in a root of
 # their own. Each step says how long it took.
@@ -18,27 +18,24 @@ quickstart_render() {
   no_cmake_warnings /tmp/quickstart.log
 }
 
-# The CPU library's tests (loading hostile and valid files, scenes, probe
-# boxes, environment maps) built with AddressSanitizer and
-# UndefinedBehaviorSanitizer; any report fails the step. Leak checking is
-# off: LeakSanitizer stops the process's threads with ptrace, which this
-# root does not allow.
-sanitized_cpu_tests() {
-  cmake -S . -B build-sanitize -G Ninja -DREFLECT_SANITIZE=ON -DREFLECT_BUILD_VIEWER=OFF \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_COMPILE_WARNING_AS_ERROR=ON
-  cmake --build build-sanitize --target cpu_tests
-  ASAN_OPTIONS=detect_leaks=0 build-sanitize/tests/cpu_tests
+# The whole suite but the soak under AddressSanitizer, LeakSanitizer and
+# UndefinedBehaviorSanitizer (scripts/sanitized-tests.sh): the CPU library's,
+# the render tests on lavapipe, the tools and the viewer, each program built
+# sanitized; any report fails the step. llvm-symbolizer (llvm-14) makes the
+# reports readable.
+sanitized_tests() {
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends llvm-14 >/dev/null
+  scripts/sanitized-tests.sh
 }
 
-# The loader fuzzer from its seed corpus (scripts/fuzz.sh), with clang, its
-# libFuzzer runtime and llvm-symbolizer (for readable reports), which the
-# quick start does not need; leak checking off, as above. A fixed seed and
-# count of inputs make it nearly the same run every time: CI fails on a
+# The loader fuzzer from its seed corpus (scripts/fuzz.sh), with clang and
+# its libFuzzer runtime, which the quick start does not need. A fixed seed
+# and count of inputs make it nearly the same run every time: CI fails on a
 # change, not on the luck of the draw.
 fuzzed_loader() {
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev llvm-14 \
     >/dev/null
-  ASAN_OPTIONS=detect_leaks=0 FUZZ_SEED=1 FUZZ_RUNS=20000 scripts/fuzz.sh 120
+  FUZZ_SEED=1 FUZZ_RUNS=20000 scripts/fuzz.sh 120
 }
 
 make_packages() {
@@ -49,6 +46,6 @@ make_packages() {
 
 step "quick start: install, build, render (scripts/quickstart-render.sh)" quickstart_render
 step "quick start: the test suite (scripts/quickstart-test.sh)" scripts/quickstart-test.sh
-step "sanitizers: the CPU tests under ASan and UBSan (-DREFLECT_SANITIZE=ON)" sanitized_cpu_tests
+step "sanitizers: the tests under ASan, LSan and UBSan (scripts/sanitized-tests.sh)" sanitized_tests
 step "fuzzer: the loader, 20,000 inputs from seed 1 (scripts/fuzz.sh)" fuzzed_loader
 step "Debian packages (cpack -G DEB)" make_packages

@@ -13,8 +13,8 @@
 #
 # FUZZ_SEED and FUZZ_RUNS, when set, fix libFuzzer's random seed and stop
 # after that many inputs: nearly the same run every time, as CI wants.
-# LeakSanitizer needs ptrace; where it is not allowed, run with
-# ASAN_OPTIONS=detect_leaks=0.
+# The sanitizers' settings are scripts/sanitizer-env.sh's: leaks count as
+# findings where LeakSanitizer can run.
 set -eu
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -27,11 +27,9 @@ seeds="$build/fuzz-seeds"
 rm -rf "$seeds"
 mkdir -p "$build/fuzz-corpus" "$build/fuzz-findings"
 "$build/tests/fuzz/make_fuzz_seeds" "$seeds"
-# Readable reports: ASan looks for llvm-symbolizer on PATH, and Debian's
-# llvm-14 keeps it in its own folder.
-if ! command -v llvm-symbolizer >/dev/null && [ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]; then
-  export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
-fi
+. scripts/sanitizer-env.sh
+: >"$build/empty-input"
+sanitizer_environment "$build/tests/fuzz/load_scene_fuzzer" "$build/empty-input"
 options=""
 [ "$jobs" -gt 1 ] && options="-fork=$jobs"
 [ -n "${FUZZ_SEED:-}" ] && options="$options -seed=$FUZZ_SEED"

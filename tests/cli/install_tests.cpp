@@ -30,6 +30,9 @@ bool fileContains(const fs::path& file, const std::string& text) {
 }
 
 TEST(InstalledTree, ProgramsFindTheirDataAndAConsumerProjectRendersThroughTheLibrary) {
+    if (test::kSanitizedBuild)
+        GTEST_SKIP() << "a sanitized build is not for installing: its libraries need the sanitizers' runtime in "
+                        "every consumer";
     // What is found must be found from the install alone.
     unsetenv("REFLECT_DATA_DIR");
     const fs::path dir = test::outputDir("installed_tree");

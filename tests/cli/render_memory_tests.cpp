@@ -46,6 +46,7 @@ MeasuredRun runMeasured(const std::vector<std::string>& arguments) {
 }
 
 TEST(RenderMemory, DefaultScenePeakStaysUnderItsCeiling) {
+    if (test::kSanitizedBuild) GTEST_SKIP() << "the ceilings are an unsanitized build's (ASan doubles memory)";
     // About 180 MiB (1280x720, the default size), of which some 60 MiB is
     // LLVM and lavapipe.
     constexpr long kCeilingMiB = 240;
@@ -57,6 +58,7 @@ TEST(RenderMemory, DefaultScenePeakStaysUnderItsCeiling) {
 }
 
 TEST(RenderMemory, DamagedHelmetPeakStaysUnderItsCeiling) {
+    if (test::kSanitizedBuild) GTEST_SKIP() << "the ceilings are an unsanitized build's (ASan doubles memory)";
     const fs::path helmet = test::sharedAssetsDir() / "models" / "DamagedHelmet" / "DamagedHelmet.gltf";
     const fs::path panorama = test::sharedAssetsDir() / "environments" / "footprint_court.jpg";
     if (!fs::exists(helmet) || !fs::exists(panorama))

@@ -22,6 +22,14 @@
 
 namespace test {
 
+// -DREFLECT_SANITIZE=ON: AddressSanitizer's shadow memory and quarantine
+// change what a program takes, and its programs need its runtime.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitizedBuild = true;
+#else
+constexpr bool kSanitizedBuild = false;
+#endif
+
 std::filesystem::path sourceDir();
 std::filesystem::path sharedAssetsDir();  // may not exist
 // A fresh, empty directory for one test's files under the build's test-output.

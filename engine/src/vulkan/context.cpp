@@ -7,6 +7,7 @@
 
 #include "reflect/base/error.h"
 #include "reflect/vulkan/vk_check.h"
+#include "vulkan/leak_report_modules.h"
 
 namespace engine {
 namespace {
@@ -217,6 +218,7 @@ void Context::createDevice(const ContextOptions& options) {
     info.ppEnabledExtensionNames = extensions.data();
     VK_CHECK(vkCreateDevice(physicalDevice_, &info, nullptr, &device_));
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+    keepLoadedModulesForLeakReports();  // the driver and layers are loaded by now
 
     VkPhysicalDeviceMemoryProperties memoryProperties;
     vkGetPhysicalDeviceMemoryProperties(physicalDevice_, &memoryProperties);
