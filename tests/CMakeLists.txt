@@ -62,8 +62,9 @@ foreach(suite render cli)
   gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 add_dependencies(cli_tests draco_grid_encoder reflect-render reflect-compare make_default_scene make_walker_scene make_reflection_scenes reflect-normalmap reflect-benchmark reflect-frame-benchmark)
-# Only the CLI tests write float images (EXR and HDR panoramas).
-target_link_libraries(cli_tests PRIVATE OpenImageIO::OpenImageIO)
+# Only the CLI tests write float images (EXR and HDR panoramas). They test
+# the tools' sequence options directly too.
+target_link_libraries(cli_tests PRIVATE OpenImageIO::OpenImageIO tool_common)
 if(REFLECT_BUILD_VIEWER)
   add_dependencies(cli_tests reflect-viewer)
 endif()

@@ -5,11 +5,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY $<1:${REFLECT_BUILD_BINDIR}>)
 
 # What the command-line tools share: option values, the scene and camera
 # options render and viewer both take, how they pick the first view, where
-# their data is, and what they say about their files and scenes. CPU only, so
-# that the viewer's tested core does without Vulkan.
+# their data is, what they say about their files and scenes, and how a
+# sequence's frames and file names are given. CPU only, so that the viewer's
+# tested core does without Vulkan.
 add_library(tool_common STATIC
   common/anti_aliasing.cpp common/cli_values.cpp common/scene_options.cpp common/scene_view.cpp common/data_files.cpp
-  common/tool_io.cpp common/image_report.cpp common/interrupts.cpp)
+  common/tool_io.cpp common/image_report.cpp common/interrupts.cpp common/frame_list.cpp common/output_pattern.cpp)
 target_include_directories(tool_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tool_common PUBLIC engine_scene)
 target_compile_definitions(tool_common PRIVATE REFLECT_DATA_FROM_BINDIR="${REFLECT_DATA_FROM_BINDIR}")

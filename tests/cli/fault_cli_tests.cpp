@@ -37,8 +37,10 @@ test::ToolResult renderWithFault(const fs::path& dir, const std::string& fault) 
                                     test::quoted(dir / "out.png") + " --width 64 --height 48");
 }
 
-void expectCleanFailure(const test::ToolResult& result, const fs::path& dir, const std::string& what) {
-    EXPECT_EQ(result.exitCode, 1) << what << ": " << result.err;
+// `exitCode`: 1 for what the input causes, 4 for what the machine does
+// (retrying may help).
+void expectCleanFailure(const test::ToolResult& result, const fs::path& dir, const std::string& what, int exitCode) {
+    EXPECT_EQ(result.exitCode, exitCode) << what << ": " << result.err;
     EXPECT_EQ(result.err.rfind("reflect-render: ", 0), 0u) << what << ": " << result.err;
     EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << what << ": " << result.err;
     EXPECT_EQ(test::readFile(dir / "out.png"), kOld) << what;
@@ -55,7 +57,7 @@ TEST(FaultsCli, EachDeviceMemoryAllocationFailingInTurnEndsCleanly) {
     for (int n = 1; n <= 64; ++n) {
         const test::ToolResult result = renderWithFault(dir, "device-memory:" + std::to_string(n));
         if (result.exitCode == 0) break;
-        expectCleanFailure(result, dir, "allocation " + std::to_string(n));
+        expectCleanFailure(result, dir, "allocation " + std::to_string(n), 4);
         EXPECT_NE(result.err.find("VK_ERROR_OUT_OF_DEVICE_MEMORY"), std::string::npos) << result.err;
         ++failed;
     }
@@ -66,14 +68,14 @@ TEST(FaultsCli, EachDeviceMemoryAllocationFailingInTurnEndsCleanly) {
 TEST(FaultsCli, AFailedImageDecodeNamesTheImage) {
     const fs::path dir = folderWithOldOutput("cli_fault_decode");
     const test::ToolResult result = renderWithFault(dir, "image-decode");
-    expectCleanFailure(result, dir, "image decode");
+    expectCleanFailure(result, dir, "image decode", 1);
     EXPECT_NE(result.err.find("image 0"), std::string::npos) << result.err;
 }
 
 TEST(FaultsCli, AFullDiskKeepsTheOldOutput) {
     const fs::path dir = folderWithOldOutput("cli_fault_full");
     const test::ToolResult result = renderWithFault(dir, "write-full");
-    expectCleanFailure(result, dir, "full disk");
+    expectCleanFailure(result, dir, "full disk", 4);
     EXPECT_NE(result.err.find("No space left on device"), std::string::npos) << result.err;
 }
 

@@ -32,6 +32,7 @@
 #include "reflect/scene/camera.h"
 #include "reflect/upload/gpu_scene.h"
 #include "reflect/vulkan/context.h"
+#include "sequence.h"
 
 namespace {
 
@@ -64,11 +65,15 @@ void writeCubeDumps(const RenderOptions& options, const engine::Renderer& render
 int run(const RenderOptions& options) {
     namespace fs = std::filesystem;
     const fs::path scenePath = cli::scenePath(options.scene);
-    const fs::path output = options.output.empty() ? fs::path(scenePath.stem().string() + ".png") : fs::path(options.output);
+    const fs::path output = outputPath(options, scenePath, options.frames.empty() ? 0 : options.frames.front());
     // Output problems are found before the work, not after it.
     for (const fs::path& path : {output, fs::path(options.dumpProbe), fs::path(options.dumpEnvironment)})
         if (!path.empty()) cli::requireWritableImage(path);
     requireReadableReference(options);
+    if (options.skipExisting && options.frames.empty() && fs::exists(output)) {
+        std::printf("%s: exists, skipped (--skip-existing)\n", output.string().c_str());
+        return 0;
+    }
 
     const auto start = Clock::now();
 
@@ -121,9 +126,6 @@ int run(const RenderOptions& options) {
     }
     cli::applyVariant(scene, scenePath, options.scene.variant);
     const int animation = cli::chooseAnimation(scene, scenePath, options.scene.animation);
-    if (options.scene.time) engine::animateScene(scene, *options.scene.time, animation);
-    const engine::View view =
-        cli::chooseView(options.scene, scene, float(options.scene.width) / float(options.scene.height));
 
     Device device = deviceReady.get();
     const engine::Context& context = *device.context;
@@ -135,6 +137,22 @@ int run(const RenderOptions& options) {
                                          device.target->supersampling()});
     const double warmMs = millisecondsSince(t);
 
+    if (!options.frames.empty()) {
+        const size_t rendered =
+            renderSequence(options, scenePath, animation, {context, *device.renderer, *device.target}, *liveScene);
+        const double totalMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        std::printf("%zu frame(s) rendered, %zu skipped, %ux%u on %s | set-up %.0f ms, total %.0f ms\n", rendered,
+                    options.frames.size() - rendered, options.scene.width, options.scene.height,
+                    context.deviceName().c_str(), loadMs + waitMs + uploadMs + warmMs, totalMs);
+        return cli::validationExitStatus(context, options.scene.validate, "reflect-render");
+    }
+
+    // Posed after the upload, as each frame of a sequence is: the scene is
+    // uploaded at rest either way, so that a frame alone and the same frame
+    // in any sequence are the same.
+    if (options.scene.time) engine::animateScene(liveScene->scene(), *options.scene.time, animation);
+    const engine::View view =
+        cli::chooseView(options.scene, liveScene->scene(), float(options.scene.width) / float(options.scene.height));
     engine::Pixels pixels =
         engine::renderToPixels(context, *device.renderer, *liveScene, *device.target, view, options.scene.settings);
     const double renderMs = millisecondsSince(t);
@@ -217,6 +235,9 @@ int main(int argc, char** argv) {
     cli::exitCleanlyOnInterrupt("reflect-render");
     try {
         return options.raytrace && !options.listVariants ? renderRayTraced(options) : run(options);
+    } catch (const engine::TransientError& e) {
+        std::fprintf(stderr, "reflect-render: %s\n", e.what());
+        return 4;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "reflect-render: %s\n", e.what());
         return 1;

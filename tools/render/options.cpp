@@ -2,15 +2,31 @@
 
 #include <filesystem>
 
+#include "common/frame_list.h"
+#include "common/output_pattern.h"
+
 RenderOptions parseOptions(int argc, char** argv) {
     RenderOptions o;
     cli::SceneOptionParser shared(o.scene);
     std::string traceOption;  // one of the ray tracer's options, when given
+    std::string sequenceOption;  // one of --frames's options, when given
     cli::forEachArgument(argc, argv, [&](const std::string& arg, const std::function<std::string()>& value) {
         if (arg == "-h" || arg == "--help") o.help = true;
         else if (arg == "--version") o.version = true;
         else if (arg == "-o" || arg == "--output") o.output = value();
-        else if (arg == "--dump-probe") o.dumpProbe = value();
+        else if (arg == "--frames")
+            o.frames = cli::parseFrameList(value());
+        else if (arg == "--fps") {
+            o.fps = cli::parseFloat(arg, value());
+            if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw cli::UsageError("--fps expects more than 0 and up to 1000");
+            sequenceOption = arg;
+        } else if (arg == "--skip-existing")
+            o.skipExisting = true;
+        else if (arg == "--progress") {
+            o.jsonProgress = cli::parseChoice<bool>(arg, value(), {{"text", false}, {"json", true}});
+            sequenceOption = arg;
+        } else if (arg == "--dump-probe")
+            o.dumpProbe = value();
         else if (arg == "--dump-environment") o.dumpEnvironment = value();
         else if (arg == "--list-variants") o.listVariants = true;
         else if (arg == "--raytrace") o.raytrace = true;
@@ -42,10 +58,41 @@ RenderOptions parseOptions(int argc, char** argv) {
     if (!o.dumpProbe.empty() && o.scene.probes.paraboloidCapture == engine::ParaboloidCapture::Warp)
         throw cli::UsageError("--dump-probe shows a probe's cube, which --paraboloid-capture warp does not draw");
     if (!o.raytrace && !traceOption.empty()) throw cli::UsageError(traceOption + " is an option of --raytrace");
+    cli::checkOutputPattern(o.output);
+    if (o.frames.empty()) {
+        if (!sequenceOption.empty()) throw cli::UsageError(sequenceOption + " is an option of --frames");
+        if (cli::namesTheFrame(o.output)) throw cli::UsageError("--output's {frame} needs --frames");
+    } else {
+        if (!o.output.empty() && !cli::namesTheFrame(o.output))
+            throw cli::UsageError(
+                "--output must hold {frame} or {frame:04} with --frames, or every frame would "
+                "overwrite the last");
+        const auto refuse = [](const std::string& what) {
+            throw cli::UsageError("--frames renders a sequence, which has no " + what);
+        };
+        if (o.scene.time) refuse("single --time (frame n is at n / --fps)");
+        if (o.raytrace) refuse("ray-traced form (--raytrace renders one image)");
+        if (!o.dumpProbe.empty() || !o.dumpEnvironment.empty()) refuse("probe dumps");
+        if (!o.reference.empty()) refuse("--reference");
+        if (o.listVariants) refuse("--list-variants");
+    }
     if (!o.reference.empty() && !o.output.empty() &&
         std::filesystem::path(o.reference) == std::filesystem::path(o.output))
         throw cli::UsageError("--reference names the output itself");
     return o;
+}
+
+std::filesystem::path outputPath(const RenderOptions& options, const std::filesystem::path& scenePath, uint32_t frame) {
+    cli::OutputNames names;
+    names.frame = frame;
+    names.scene = scenePath.stem().string();
+    names.camera = options.scene.camera           ? "camera" + std::to_string(*options.scene.camera)
+                   : options.scene.explicitCamera ? "view"
+                                                  : "default";
+    const std::string pattern = !options.output.empty()  ? options.output
+                                : options.frames.empty() ? "{scene}.png"
+                                                         : "{scene}_{frame:04}.png";
+    return cli::expandOutputPattern(pattern, names);
 }
 
 const std::string& usageText() {
@@ -54,8 +101,13 @@ const std::string& usageText() {
 Renders a glTF 2.0 scene to an image, without a window. With no scene, renders
 the project's default scene.
 
-  -o, --output FILE      image to write (default: the scene's name + .png);
-                         the format follows the extension (.png, .jpg, .tif)
+  -o, --output FILE      image to write (default: {scene}.png, with --frames
+                         {scene}_{frame:04}.png); the format follows the
+                         extension (.png, .jpg, .tif). FILE may hold {scene}
+                         (the scene file's name), {camera} (camera0, ... for
+                         --camera N, view for --eye, else default), {frame}
+                         and {frame:04} (zero-padded), the last two with
+                         --frames
   --width N, --height N  output size in pixels (default 1280x720)
 )") + cli::sceneOptionsUsage(R"(  --aa MODE              anti-aliasing: none; fxaa (a post pass over the
                          single-sampled frame); msaa2, msaa4, msaa8
@@ -70,6 +122,21 @@ the project's default scene.
                          10-40% but softens texture detail)
 )") +
                                     R"(
+Sequences, in one process (scene, device and pipelines set up once; each
+frame posed, its probes captured afresh, so that a frame is the same
+whichever chunk renders it):
+  --frames LIST          render frames LIST: 1-240, 1-240:2 (every second),
+                         1-30,35,40-50; frame n is at n / FPS seconds
+  --fps FPS              frames a second of scene time (default 30)
+  --skip-existing        leave out frames whose file exists
+  --progress text|json   a line on stderr per frame (frame, time, file, count,
+                         ETA), as text (default) or one JSON object a line
+
+Exit status: 0 every image written; 1 bad input or options the scene cannot
+meet (retrying will not help); 2 a usage error; 3 --validate saw validation
+messages; 4 a failure of the machine (a lost device, memory exhausted, a full
+disk), which a retry may not meet; 130 and 143 interrupted (SIGINT, SIGTERM).
+
 The ray-traced reference (on the CPU, no device needed):
   --raytrace             trace what surfaces reflect and transmit (Embree)
                          instead of reading probes and the environment's mip

@@ -21,8 +21,7 @@ int renderRayTraced(const RenderOptions& options) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const fs::path scenePath = cli::scenePath(options.scene);
-    const fs::path output =
-        options.output.empty() ? fs::path(scenePath.stem().string() + ".png") : fs::path(options.output);
+    const fs::path output = outputPath(options, scenePath);
     cli::requireWritableImage(output);
     requireReadableReference(options);
 

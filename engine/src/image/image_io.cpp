@@ -168,6 +168,12 @@ glm::vec4 finiteRadiance(glm::vec4 texel) {
     return texel;
 }
 
+[[noreturn]] void throwWriteError(const fs::path& path, int error) {
+    const std::string message = path.string() + ": cannot write: " + std::strerror(error);
+    if (error == ENOSPC || error == EDQUOT || error == EIO) throw TransientError(message);
+    throw Error(message);
+}
+
 // Writes the encoded image into `temporary`, flushed to disk.
 void encodeInto(const fs::path& temporary, const fs::path& path, const Pixels& pixels, bool keepAlpha) {
     const Codec codec = codecForExtension(path);
@@ -196,11 +202,10 @@ void encodeInto(const fs::path& temporary, const fs::path& path, const Pixels& p
         throw Error(path.string() + ": cannot write: " + e.what());
     }
     // As a full disk fails: part of the file written, then ENOSPC.
-    if (faultInjected(Fault::WriteFull)) throw Error(path.string() + ": cannot write: " + std::strerror(ENOSPC));
+    if (faultInjected(Fault::WriteFull)) throwWriteError(path, ENOSPC);
     const bool flushed = std::fflush(file.get()) == 0 && ::fsync(fileno(file.get())) == 0;
     const int flushError = errno;
-    if (std::fclose(file.release()) != 0 || !flushed)
-        throw Error(path.string() + ": cannot write: " + std::strerror(flushed ? errno : flushError));
+    if (std::fclose(file.release()) != 0 || !flushed) throwWriteError(path, flushed ? errno : flushError);
 }
 
 }  // namespace

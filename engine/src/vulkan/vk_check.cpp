@@ -38,8 +38,13 @@ const char* vkResultName(VkResult result) {
 }
 
 void throwVulkanError(VkResult result, const char* expression, const char* file, int line) {
-    throw Error(std::string("Vulkan call failed with ") + vkResultName(result) + ": " + expression + " (" +
-                std::filesystem::path(file).filename().string() + ":" + std::to_string(line) + ")");
+    const std::string message = std::string("Vulkan call failed with ") + vkResultName(result) + ": " + expression +
+                                " (" + std::filesystem::path(file).filename().string() + ":" + std::to_string(line) +
+                                ")";
+    if (result == VK_ERROR_DEVICE_LOST || result == VK_ERROR_OUT_OF_DEVICE_MEMORY ||
+        result == VK_ERROR_OUT_OF_HOST_MEMORY)
+        throw TransientError(message);
+    throw Error(message);
 }
 
 }  // namespace engine

@@ -1,0 +1,24 @@
+#pragma once
+// Output paths with placeholders, for a sequence or several cameras:
+// {frame} (the frame number), {frame:04} (zero-padded to 4 digits, any
+// width up to 9), {scene} (the scene file's name without its extension) and
+// {camera} (camera0, camera1, ... for a scene camera; "view" for --eye or
+// the automatic framing).
+
+#include <cstdint>
+#include <string>
+
+namespace cli {
+
+struct OutputNames {
+    uint32_t frame = 0;
+    std::string scene;
+    std::string camera;
+};
+
+// Throws UsageError for an unknown or malformed placeholder.
+void checkOutputPattern(const std::string& pattern);
+bool namesTheFrame(const std::string& pattern);  // holds {frame} or {frame:0N}
+std::string expandOutputPattern(const std::string& pattern, const OutputNames& names);
+
+}  // namespace cli
