@@ -12,6 +12,8 @@ cd "$(dirname "$0")/.."
 build=build-sanitize
 cmake -S . -B "$build" -G Ninja -DREFLECT_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/dev/null
-cmake --build "$build"
+# The build runs each test program to list its tests: without the leak
+# check, which may not be possible here (sanitizer_environment finds out).
+ASAN_OPTIONS=detect_leaks=0 cmake --build "$build"
 sanitizer_environment "$build/tests/cpu_tests" --gtest_list_tests
 ctest --test-dir "$build" --output-on-failure -j2 -LE soak "$@"

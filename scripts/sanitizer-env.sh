@@ -17,7 +17,8 @@ sanitizer_environment() {
     echo "$(basename "$0"): LeakSanitizer cannot run here (it needs ptrace): leaks are not checked" >&2
     leaks=0
   fi
-  export ASAN_OPTIONS="detect_leaks=$leaks:exitcode=86:strict_string_checks=1"
-  export LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizers/leaks.supp:print_suppressions=0"
-  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:exitcode=86"
+  # Settings already in the environment come last, and so win.
+  export ASAN_OPTIONS="detect_leaks=$leaks:exitcode=86:strict_string_checks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+  export LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizers/leaks.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:exitcode=86${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 }

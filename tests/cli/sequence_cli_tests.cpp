@@ -14,6 +14,7 @@
 #include "common/cli_values.h"
 #include "common/frame_list.h"
 #include "common/output_pattern.h"
+#include "reflect/image/image_io.h"
 #include "run_tool.h"
 #include "test_support.h"
 
@@ -122,7 +123,7 @@ TEST(SequenceCli, OptionsThatCannotMakeASequenceAreUsageErrors) {
     for (const char* args :
          {"--frames 1-3 -o same.png", "-o f{frame}.png", "--fps 24", "--progress json", "--frames 1-3 --time 1",
           "--frames 3-1", "--frames 1-3 --raytrace", "--frames 1 --dump-probe p.png",
-          "--frames 1 -o {frame}{bogus}.png", "--fps 0 --frames 1", "--frames 1 --progress xml"}) {
+          "--frames 1 -o {frame}{bogus}.png", "--fps 0 --frames 1", "--frames 1 --progress xml", "--skip-existing"}) {
         const test::ToolResult result = render(args);
         EXPECT_EQ(result.exitCode, 2) << args << ": " << result.err;
         EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;
@@ -138,10 +139,26 @@ TEST(SequenceCli, ExitStatusSaysWhetherARetryCanHelp) {
                                  quoted(dir / "f{frame}.png") + kSmall);
     EXPECT_EQ(full.exitCode, 4) << full.err;
     EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
-    EXPECT_FALSE(fs::exists(dir / "f1.png")) << "nothing half-written";
+    EXPECT_TRUE(fs::is_empty(dir)) << "nothing half-written, no temporary file";
     const test::ToolResult missing =
         render("--frames 1-2 " + quoted(dir / "missing.gltf") + " -o " + quoted(dir / "g{frame}.png") + kSmall);
     EXPECT_EQ(missing.exitCode, 1) << missing.err;
     const test::ToolResult help = render("--help");
     EXPECT_NE(help.out.find("4 a failure of the machine"), std::string::npos) << help.out;
+}
+
+// Interrupted while it renders and writes frames: the frames written so far
+// stay, and no temporary file is left of the one being written.
+TEST(SequenceCli, AnInterruptedSequenceLeavesItsWrittenFramesAndNoTemporaryFile) {
+    const fs::path dir = test::outputDir("sequence_interrupted");
+    const std::string command = test::quoted(REFLECT_RENDER_TOOL) + " --frames 0-999 --width 1920 --height 1080 -o " +
+                                quoted(dir / "f{frame:04}.png") + " & pid=$!; sleep 4; kill -INT $pid; wait $pid";
+    const test::ToolResult result = test::runTool("sh", "-c " + test::quoted(command));
+    EXPECT_EQ(result.exitCode, 130) << result.err;
+    EXPECT_NE(result.err.find("reflect-render: interrupted (SIGINT)"), std::string::npos) << result.err;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        EXPECT_TRUE(std::regex_match(name, std::regex(R"(f\d{4}\.png)"))) << "left behind: " << name;
+        EXPECT_FALSE(engine::readImage(entry.path()).rgba.empty()) << name;
+    }
 }

@@ -4,8 +4,8 @@
 // most 2 MiB more at the end than a quarter of the way in (--report-memory),
 // when everything is made and warm.
 //
-// CI runs the short form. The long form (10,000 frames, 500 resizes, 100
-// drops; about ten minutes) runs by hand:
+// CI runs the short form. The long form (10,000 frames, 500 resizes, 101
+// drops; about twelve minutes) runs by hand:
 //   REFLECT_SOAK=long build/tests/viewer_tests --gtest_filter='ViewerSoak.*'
 // Each test prints its figures.
 
@@ -100,7 +100,7 @@ TEST(ViewerSoak, DropsAlternatingGoodAndBrokenFiles) {
     std::ofstream(dir / "not-json.gltf") << "{ this is not json";
     std::ofstream(dir / "missing-texture.gltf")
         << R"({"asset":{"version":"2.0"},"images":[{"uri":"nowhere.png"}],"textures":[{"source":0}]})";
-    std::ofstream(dir / "truncated.glb") << "glTF\x02\0\0\0";
+    std::ofstream(dir / "truncated.glb").write("glTF\x02\0\0\0", 8);
     std::ofstream(dir / "notes.txt") << "not a scene";
     const std::vector<fs::path> good = {test::sourceDir() / "scenes/default/default.gltf",
                                         test::sourceDir() / "scenes/walker/walker.gltf"};

@@ -53,21 +53,22 @@ TEST(ViewerFaults, ALostSurfaceEndsWithOneLineAndKeepsTheOldScreenshot) {
 }
 
 // The X server killed while the viewer draws: the viewer ends within
-// seconds (`timeout` would exit 124), with its own line.
+// seconds (`timeout` would exit 124), with its own line; which one depends
+// on who notices first, Xlib (the connection) or the driver (the surface).
 TEST(ViewerFaults, AKilledXServerEndsTheViewerWithOneLine) {
     REQUIRE_XVFB();
     const fs::path dir = test::outputDir("viewer_fault_x_server");
     std::ofstream(dir / "shot.png") << kOld;
-    const std::string script =
-        "Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3>" + quoted(dir / "display") + " 2>/dev/null & x=$!\n" +
-        "for i in $(seq 100); do [ -s " + quoted(dir / "display") + " ] && break; sleep 0.1; done\n" +
-        "DISPLAY=:$(cat " + quoted(dir / "display") + ") timeout 60 '" + test::viewerTool() +
-        "' --frames 1000000 --width 160 --height 120 --probe-size 16 --screenshot " + quoted(dir / "shot.png") +
-        " & v=$!\nsleep 3; kill $x; wait $v\n";
+    const std::string script = "Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3>" + quoted(dir / "display") +
+                               " 2>/dev/null & x=$!\n" + "for i in $(seq 100); do [ -s " + quoted(dir / "display") +
+                               " ] && break; sleep 0.1; done\n" + "DISPLAY=:$(cat " + quoted(dir / "display") +
+                               ") timeout 60 '" + test::viewerTool() +
+                               "' --frames 1000000 --width 160 --height 120 --probe-size 16 --screenshot " +
+                               quoted(dir / "shot.png") + " & v=$!\nsleep 5; kill $x; wait $v\n";
     std::ofstream(dir / "kill_x.sh") << script;
     const test::ToolResult result = test::runTool("sh", quoted(dir / "kill_x.sh"));
     expectOneLineFailure(result, "a killed X server");
-    EXPECT_NE(result.err.find("the window was lost: the connection to X display"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("reflect-viewer: the window was lost"), std::string::npos) << result.err;
     EXPECT_EQ(test::readFile(dir / "shot.png"), kOld);
     EXPECT_EQ(filesIn(dir), 3u) << "a temporary file was left in " << dir;  // shot.png, display, kill_x.sh
 }

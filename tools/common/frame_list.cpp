@@ -26,6 +26,7 @@ uint32_t number(const std::string& spec, std::string_view text) {
 std::vector<uint32_t> parseFrameList(const std::string& spec) {
     std::vector<uint32_t> frames;
     std::unordered_set<uint32_t> seen;
+    uint64_t counted = 0;
     std::string_view rest = spec;
     while (true) {
         const size_t comma = rest.find(',');
@@ -38,10 +39,11 @@ std::vector<uint32_t> parseFrameList(const std::string& spec) {
         const uint32_t first = number(spec, range.substr(0, dash));
         const uint32_t last = dash == std::string_view::npos ? first : number(spec, range.substr(dash + 1));
         if (last < first) refuse(spec, std::to_string(first) + "-" + std::to_string(last) + " runs backwards");
-        for (uint64_t frame = first; frame <= last; frame += step) {
-            if (frames.size() == kMaxFrames) refuse(spec, "more than " + std::to_string(kMaxFrames) + " frames");
+        // Repeats count too, so that a list of repeats cannot run without end.
+        counted += (last - first) / step + 1;
+        if (counted > kMaxFrames) refuse(spec, "more than " + std::to_string(kMaxFrames) + " frames");
+        for (uint64_t frame = first; frame <= last; frame += step)
             if (seen.insert(uint32_t(frame)).second) frames.push_back(uint32_t(frame));
-        }
         if (comma == std::string_view::npos) break;
         rest.remove_prefix(comma + 1);
     }

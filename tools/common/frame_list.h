@@ -10,7 +10,7 @@
 namespace cli {
 
 constexpr uint32_t kMaxFrameNumber = 10000000;
-constexpr size_t kMaxFrames = 1000000;
+constexpr size_t kMaxFrames = 1000000;  // in the list as written, repeats included
 
 // Throws UsageError naming --frames and what it could not read.
 std::vector<uint32_t> parseFrameList(const std::string& spec);

@@ -2,8 +2,8 @@
 // Output paths with placeholders, for a sequence or several cameras:
 // {frame} (the frame number), {frame:04} (zero-padded to 4 digits, any
 // width up to 9), {scene} (the scene file's name without its extension) and
-// {camera} (camera0, camera1, ... for a scene camera; "view" for --eye or
-// the automatic framing).
+// {camera} (the caller's name for the camera: reflect-render gives camera0,
+// camera1, ... for --camera N, view for --eye, default otherwise).
 
 #include <cstdint>
 #include <string>

@@ -2,11 +2,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <future>
 #include <memory>
+#include <new>
+#include <optional>
 #include <string>
 
 #include <malloc.h>
@@ -65,14 +66,19 @@ void writeCubeDumps(const RenderOptions& options, const engine::Renderer& render
 int run(const RenderOptions& options) {
     namespace fs = std::filesystem;
     const fs::path scenePath = cli::scenePath(options.scene);
-    const fs::path output = outputPath(options, scenePath, options.frames.empty() ? 0 : options.frames.front());
-    // Output problems are found before the work, not after it.
+    const fs::path output = outputPath(options, scenePath);
+    // Output problems are found before the work, not after it: each frame's.
     for (const fs::path& path : {output, fs::path(options.dumpProbe), fs::path(options.dumpEnvironment)})
-        if (!path.empty()) cli::requireWritableImage(path);
-    requireReadableReference(options);
-    if (options.skipExisting && options.frames.empty() && fs::exists(output)) {
-        std::printf("%s: exists, skipped (--skip-existing)\n", output.string().c_str());
-        return 0;
+        if (!path.empty() && options.frames.empty()) cli::requireWritableImage(path);
+    for (const uint32_t frame : options.frames) cli::requireWritableImage(outputPath(options, scenePath, frame));
+    requireReadableReference(options, output);
+    const std::vector<uint32_t> frames = framesToRender(options, scenePath);
+    if (!options.frames.empty()) {
+        reportSkippedFrames(options, scenePath);
+        if (frames.empty()) {
+            std::printf("0 frame(s) rendered, %zu skipped\n", options.frames.size());
+            return 0;
+        }
     }
 
     const auto start = Clock::now();
@@ -138,11 +144,10 @@ int run(const RenderOptions& options) {
     const double warmMs = millisecondsSince(t);
 
     if (!options.frames.empty()) {
-        const size_t rendered =
-            renderSequence(options, scenePath, animation, {context, *device.renderer, *device.target}, *liveScene);
+        renderSequence(options, scenePath, frames, animation, {context, *device.renderer, *device.target}, *liveScene);
         const double totalMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-        std::printf("%zu frame(s) rendered, %zu skipped, %ux%u on %s | set-up %.0f ms, total %.0f ms\n", rendered,
-                    options.frames.size() - rendered, options.scene.width, options.scene.height,
+        std::printf("%zu frame(s) rendered, %zu skipped, %ux%u on %s | set-up %.0f ms, total %.0f ms\n", frames.size(),
+                    options.frames.size() - frames.size(), options.scene.width, options.scene.height,
                     context.deviceName().c_str(), loadMs + waitMs + uploadMs + warmMs, totalMs);
         return cli::validationExitStatus(context, options.scene.validate, "reflect-render");
     }
@@ -235,8 +240,14 @@ int main(int argc, char** argv) {
     cli::exitCleanlyOnInterrupt("reflect-render");
     try {
         return options.raytrace && !options.listVariants ? renderRayTraced(options) : run(options);
+    } catch (const cli::UsageError& e) {
+        std::fprintf(stderr, "reflect-render: %s\n", e.what());
+        return 2;
     } catch (const engine::TransientError& e) {
         std::fprintf(stderr, "reflect-render: %s\n", e.what());
+        return 4;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "reflect-render: out of memory\n");
         return 4;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "reflect-render: %s\n", e.what());

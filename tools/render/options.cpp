@@ -14,19 +14,21 @@ RenderOptions parseOptions(int argc, char** argv) {
         if (arg == "-h" || arg == "--help") o.help = true;
         else if (arg == "--version") o.version = true;
         else if (arg == "-o" || arg == "--output") o.output = value();
-        else if (arg == "--frames")
-            o.frames = cli::parseFrameList(value());
+        else if (arg == "--frames") o.frames = cli::parseFrameList(value());
         else if (arg == "--fps") {
             o.fps = cli::parseFloat(arg, value());
             if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw cli::UsageError("--fps expects more than 0 and up to 1000");
             sequenceOption = arg;
-        } else if (arg == "--skip-existing")
+        }
+        else if (arg == "--skip-existing") {
             o.skipExisting = true;
+            sequenceOption = arg;
+        }
         else if (arg == "--progress") {
             o.jsonProgress = cli::parseChoice<bool>(arg, value(), {{"text", false}, {"json", true}});
             sequenceOption = arg;
-        } else if (arg == "--dump-probe")
-            o.dumpProbe = value();
+        }
+        else if (arg == "--dump-probe") o.dumpProbe = value();
         else if (arg == "--dump-environment") o.dumpEnvironment = value();
         else if (arg == "--list-variants") o.listVariants = true;
         else if (arg == "--raytrace") o.raytrace = true;
@@ -76,9 +78,6 @@ RenderOptions parseOptions(int argc, char** argv) {
         if (!o.reference.empty()) refuse("--reference");
         if (o.listVariants) refuse("--list-variants");
     }
-    if (!o.reference.empty() && !o.output.empty() &&
-        std::filesystem::path(o.reference) == std::filesystem::path(o.output))
-        throw cli::UsageError("--reference names the output itself");
     return o;
 }
 

@@ -23,7 +23,7 @@ int renderRayTraced(const RenderOptions& options) {
     const fs::path scenePath = cli::scenePath(options.scene);
     const fs::path output = outputPath(options, scenePath);
     cli::requireWritableImage(output);
-    requireReadableReference(options);
+    requireReadableReference(options, output);
 
     engine::Scene scene = cli::readScene(scenePath, options.scene.sceneIndex, options.scene.confineFiles);
     cli::applyVariant(scene, scenePath, options.scene.variant);

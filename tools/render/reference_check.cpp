@@ -6,7 +6,9 @@
 #include "reflect/base/error.h"
 #include "reflect/image/image_difference.h"
 
-void requireReadableReference(const RenderOptions& options) {
+void requireReadableReference(const RenderOptions& options, const std::filesystem::path& output) {
+    if (!options.reference.empty() && std::filesystem::path(options.reference) == output)
+        throw cli::UsageError("--reference names the output itself");
     std::error_code ec;
     if (!options.reference.empty() && !std::filesystem::is_regular_file(options.reference, ec))
         throw engine::Error("the reference image " + options.reference + " does not exist");

@@ -7,8 +7,9 @@
 #include "options.h"
 #include "reflect/image/image_io.h"
 
-// Throws engine::Error, before any work, when --reference names no file.
-void requireReadableReference(const RenderOptions& options);
+// Throws, before any work, cli::UsageError when --reference names the
+// output itself, engine::Error when it names no file.
+void requireReadableReference(const RenderOptions& options, const std::filesystem::path& output);
 
 // Without --reference, 0. With it, prints the difference on one line; above
 // --reference-threshold it writes the heat map beside the output

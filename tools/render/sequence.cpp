@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <future>
+#include <optional>
 #include <string>
 
 #include "common/scene_view.h"
@@ -51,8 +52,8 @@ void report(const Progress& p, bool json) {
                      p.frame, p.time, jsonString(p.output).c_str(), p.skipped ? "true" : "false", p.done, p.total,
                      p.elapsed, p.eta < 0.0 ? "null" : std::to_string(p.eta).c_str());
     } else {
-        std::fprintf(stderr, "frame %u (%.3f s) %s %s, %zu/%zu, %.1f s", p.frame, p.time, p.skipped ? "skipped:" : "->",
-                     p.output.c_str(), p.done, p.total, p.elapsed);
+        std::fprintf(stderr, "frame %u (%.3f s) %s %s, %zu/%zu, %.1f s", p.frame, p.time,
+                     p.skipped ? "skipped:" : "written:", p.output.c_str(), p.done, p.total, p.elapsed);
         if (p.eta >= 0.0) std::fprintf(stderr, ", ETA %.1f s", p.eta);
         std::fputc('\n', stderr);
     }
@@ -60,37 +61,59 @@ void report(const Progress& p, bool json) {
 
 }  // namespace
 
-size_t renderSequence(const RenderOptions& options, const std::filesystem::path& scenePath, int animation,
-                      const SequenceDevice& device, engine::LiveScene& scene) {
-    const auto start = Clock::now();
-    const float aspect = float(options.scene.width) / float(options.scene.height);
-    const size_t total = options.frames.size();
-    size_t done = 0, rendered = 0;
-    double renderingSeconds = 0.0;  // of the frames rendered, to estimate the rest
-    std::future<void> writing;      // the previous frame's image, written while this one renders
+std::vector<uint32_t> framesToRender(const RenderOptions& options, const std::filesystem::path& scenePath) {
+    if (!options.skipExisting) return options.frames;
+    std::vector<uint32_t> frames;
+    for (const uint32_t frame : options.frames)
+        if (!std::filesystem::exists(outputPath(options, scenePath, frame))) frames.push_back(frame);
+    return frames;
+}
+
+void reportSkippedFrames(const RenderOptions& options, const std::filesystem::path& scenePath) {
+    size_t done = 0;
     for (const uint32_t frame : options.frames) {
         const std::filesystem::path output = outputPath(options, scenePath, frame);
-        const double time = double(frame) / options.fps;
         ++done;
-        if (options.skipExisting && std::filesystem::exists(output)) {
-            report({frame, time, output.string(), true, done, total, secondsSince(start), -1.0}, options.jsonProgress);
-            continue;
-        }
-        const auto frameStart = Clock::now();
-        engine::animateScene(scene.scene(), float(time), animation);
+        if (std::filesystem::exists(output))
+            report({frame, double(frame) / options.fps, output.string(), true, done, options.frames.size(), 0.0, -1.0},
+                   options.jsonProgress);
+    }
+}
+
+void renderSequence(const RenderOptions& options, const std::filesystem::path& scenePath,
+                    const std::vector<uint32_t>& frames, int animation, const SequenceDevice& device,
+                    engine::LiveScene& scene) {
+    const auto start = Clock::now();
+    const float aspect = float(options.scene.width) / float(options.scene.height);
+    const size_t skipped = options.frames.size() - frames.size(), total = options.frames.size();
+    // The frame being written while the next one renders; its line is
+    // printed once it is on disk.
+    struct Written {
+        uint32_t frame;
+        std::filesystem::path output;
+        std::future<void> done;
+    };
+    std::optional<Written> writing;
+    size_t written = 0;
+    const auto finishWriting = [&] {
+        writing->done.get();  // its failure ends the run, with its own message
+        ++written;
+        const double elapsed = secondsSince(start);
+        report({writing->frame, double(writing->frame) / options.fps, writing->output.string(), false,
+                skipped + written, total, elapsed, elapsed / double(written) * double(frames.size() - written)},
+               options.jsonProgress);
+        writing.reset();
+    };
+    for (const uint32_t frame : frames) {
+        engine::animateScene(scene.scene(), float(double(frame) / options.fps), animation);
         const engine::View view = cli::chooseView(options.scene, scene.scene(), aspect);
         engine::Pixels pixels =
             engine::renderToPixels(device.context, device.renderer, scene, device.target, view, options.scene.settings);
-        if (writing.valid()) writing.get();  // its failure ends the run, with its own message
-        writing =
-            std::async(std::launch::async, [output, image = std::move(pixels)] { engine::writeImage(output, image); });
-        renderingSeconds += secondsSince(frameStart);
-        ++rendered;
-        const size_t left = total - done;
-        report({frame, time, output.string(), false, done, total, secondsSince(start),
-                renderingSeconds / double(rendered) * double(left)},
-               options.jsonProgress);
+        if (writing) finishWriting();
+        const std::filesystem::path output = outputPath(options, scenePath, frame);
+        writing = Written{frame, output, std::async(std::launch::async, [output, image = std::move(pixels)] {
+                              engine::writeImage(output, image);
+                          })};
     }
-    if (writing.valid()) writing.get();
-    return rendered;
+    if (writing) finishWriting();
 }

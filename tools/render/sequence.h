@@ -1,9 +1,11 @@
 #pragma once
 // --frames: each frame of a sequence posed, rendered and written, the write
-// of one on a second thread while the next renders, with a progress line
-// each on stderr.
+// of one on a second thread while the next renders, with a progress line on
+// stderr for each once its file is written (or found, with --skip-existing).
 
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "options.h"
 
@@ -20,8 +22,13 @@ struct SequenceDevice {
     const engine::RenderTarget& target;
 };
 
-// Frame n of options.frames is the scene posed at n / fps through
-// `animation`, seen through the view the tool chooses then. Returns the
-// number of frames rendered (not skipped).
-size_t renderSequence(const RenderOptions& options, const std::filesystem::path& scenePath, int animation,
-                      const SequenceDevice& device, engine::LiveScene& scene);
+// The frames of options.frames still to render: with --skip-existing, those
+// whose file does not exist; reportSkippedFrames says which were left out.
+std::vector<uint32_t> framesToRender(const RenderOptions& options, const std::filesystem::path& scenePath);
+void reportSkippedFrames(const RenderOptions& options, const std::filesystem::path& scenePath);
+
+// Frame n is the scene posed at n / fps through `animation`, seen through
+// the view the tool chooses then.
+void renderSequence(const RenderOptions& options, const std::filesystem::path& scenePath,
+                    const std::vector<uint32_t>& frames, int animation, const SequenceDevice& device,
+                    engine::LiveScene& scene);

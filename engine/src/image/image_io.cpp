@@ -168,10 +168,46 @@ glm::vec4 finiteRadiance(glm::vec4 texel) {
     return texel;
 }
 
-[[noreturn]] void throwWriteError(const fs::path& path, int error) {
-    const std::string message = path.string() + ": cannot write: " + std::strerror(error);
+// A machine's failure (a full disk, a quota, an I/O error) is transient: a
+// retry elsewhere or later may succeed.
+[[noreturn]] void throwWriteError(const fs::path& path, int error, const std::string& doing = "") {
+    const std::string message = path.string() + ": cannot write: " + doing + std::strerror(error);
     if (error == ENOSPC || error == EDQUOT || error == EIO) throw TransientError(message);
     throw Error(message);
+}
+
+// The file for `temporary`, open for writing. Where the file system can, it
+// is made without a name (O_TMPFILE) and named `temporary` only once
+// complete (nameTemporary), so that a write cut short by a signal or a crash
+// leaves nothing behind; elsewhere it is created under that name.
+struct TemporaryFile {
+    std::FILE* file = nullptr;
+    bool unnamed = false;
+};
+
+TemporaryFile createTemporary(const fs::path& temporary, const fs::path& path) {
+    const fs::path directory = temporary.parent_path().empty() ? fs::path(".") : temporary.parent_path();
+    TemporaryFile out;
+    // Naming it later goes through /proc/self/fd.
+    int fd =
+        access("/proc/self/fd", X_OK) == 0 ? ::open(directory.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666) : -1;
+    out.unnamed = fd >= 0;
+    if (fd < 0) fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) throwWriteError(path, errno, "cannot create a file in " + directory.string() + ": ");
+    out.file = fdopen(fd, "wb");
+    if (!out.file) {
+        const int error = errno;
+        ::close(fd);
+        throwWriteError(path, error);
+    }
+    return out;
+}
+
+void nameTemporary(const TemporaryFile& temporaryFile, const fs::path& temporary, const fs::path& path) {
+    if (!temporaryFile.unnamed) return;
+    const std::string self = "/proc/self/fd/" + std::to_string(fileno(temporaryFile.file));
+    if (linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temporary.c_str(), AT_SYMLINK_FOLLOW) != 0)
+        throwWriteError(path, errno);
 }
 
 // Writes the encoded image into `temporary`, flushed to disk.
@@ -188,24 +224,27 @@ void encodeInto(const fs::path& temporary, const fs::path& path, const Pixels& p
         }
         return;
     }
+    const TemporaryFile temporaryFile = createTemporary(temporary, path);
     const auto close = [](std::FILE* f) { std::fclose(f); };
-    std::unique_ptr<std::FILE, decltype(close)> file(std::fopen(temporary.c_str(), "wbe"), close);
-    if (!file)
-        throw Error(path.string() + ": cannot write: cannot create a file in " + temporary.parent_path().string() +
-                    " (" + std::strerror(errno) + ")");
+    std::unique_ptr<std::FILE, decltype(close)> file(temporaryFile.file, close);
     try {
         if (codec == Codec::Png)
             encodePng(file.get(), pixels, keepAlpha);
         else
             encodeJpeg(file.get(), pixels);
     } catch (const ImageCodecError& e) {
+        // The codecs' writers stop at the first short fwrite, errno still its.
+        const int error = errno;
+        if (std::ferror(file.get())) throwWriteError(path, error);
         throw Error(path.string() + ": cannot write: " + e.what());
     }
     // As a full disk fails: part of the file written, then ENOSPC.
     if (faultInjected(Fault::WriteFull)) throwWriteError(path, ENOSPC);
     const bool flushed = std::fflush(file.get()) == 0 && ::fsync(fileno(file.get())) == 0;
     const int flushError = errno;
-    if (std::fclose(file.release()) != 0 || !flushed) throwWriteError(path, flushed ? errno : flushError);
+    if (!flushed) throwWriteError(path, flushError);
+    nameTemporary(temporaryFile, temporary, path);
+    if (std::fclose(file.release()) != 0) throwWriteError(path, errno);
 }
 
 }  // namespace
@@ -222,34 +261,36 @@ std::string imageFormatProblem(const fs::path& path) {
 
 namespace {
 
-// writeImage's temporary file while it exists, for imageBeingWritten.
-char temporaryInProgress[4096] = "";
+// writeImage's temporary file while it exists, for imageBeingWritten: the
+// name is copied into the buffer, then published through the atomic pointer
+// (lock-free, so a signal handler on any thread may read it).
+char temporaryName[4096] = "";
+std::atomic<const char*> temporaryInProgress{""};
+static_assert(std::atomic<const char*>::is_always_lock_free);
 
-// Names `temporary` in temporaryInProgress while it lives.
+// Publishes `temporary` while it lives (writeImage calls are one at a time).
 class TemporaryInProgress {
 public:
     explicit TemporaryInProgress(const fs::path& temporary) {
         const std::string& name = temporary.native();
-        if (name.size() < sizeof temporaryInProgress) {
-            std::memcpy(temporaryInProgress, name.c_str(), name.size() + 1);
-            std::atomic_signal_fence(std::memory_order_seq_cst);
+        if (name.size() < sizeof temporaryName) {
+            std::memcpy(temporaryName, name.c_str(), name.size() + 1);
+            temporaryInProgress.store(temporaryName, std::memory_order_release);
         }
     }
-    ~TemporaryInProgress() {
-        temporaryInProgress[0] = '\0';
-        std::atomic_signal_fence(std::memory_order_seq_cst);
-    }
+    ~TemporaryInProgress() { temporaryInProgress.store("", std::memory_order_release); }
 };
 
 }  // namespace
 
-const char* imageBeingWritten() { return temporaryInProgress; }
+const char* imageBeingWritten() { return temporaryInProgress.load(std::memory_order_acquire); }
 
 std::string imageTargetProblem(const fs::path& path) {
     const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
     if (!fs::is_directory(directory)) return "directory " + directory.string() + " does not exist";
     if (std::string problem = imageFormatProblem(path); !problem.empty()) return problem;
-    // writeImage's rename would replace a FIFO, a device or a socket with a file.
+    // writeImage's rename would replace a FIFO, a device or a socket with a
+    // file, and fail on a folder.
     std::error_code statError;
     const fs::file_status existing = fs::status(path, statError);
     if (fs::exists(existing) && !fs::is_regular_file(existing)) return "it exists and is not a regular file";

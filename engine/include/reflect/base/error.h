@@ -14,7 +14,7 @@ public:
 
 // A failure of the machine rather than of the input, which the same work may
 // not meet again: a lost device, device or host memory exhausted, a full
-// disk. The tools exit with 4 for it, which a scheduler may retry.
+// disk. reflect-render exits with 4 for it, which a scheduler may retry.
 class TransientError : public Error {
 public:
     using Error::Error;

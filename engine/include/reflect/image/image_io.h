@@ -28,7 +28,9 @@ void writeImage(const std::filesystem::path& path, const Pixels& pixels, bool ke
 
 // The temporary file writeImage is writing at this moment, or "" when none:
 // what a signal handler removes before the process ends (reading it is
-// async-signal-safe).
+// async-signal-safe, from any thread). Built-in formats are written without
+// a name until complete where the file system allows (O_TMPFILE), so an
+// interrupted write mostly has nothing to remove. For one writer at a time.
 const char* imageBeingWritten();
 
 // Why writeImage cannot write the format of this path's extension (unknown,
@@ -36,8 +38,8 @@ const char* imageBeingWritten();
 std::string imageFormatProblem(const std::filesystem::path& path);
 // Why writeImage cannot write `path`: its directory is missing, its format
 // (imageFormatProblem), or it exists as something other than a regular file
-// (a FIFO, a device, a folder), which the rename would replace; empty where
-// it can.
+// (a FIFO or a device, which the rename would replace; a folder); empty
+// where it can.
 std::string imageTargetProblem(const std::filesystem::path& path);
 
 // Any of those images, as 8-bit RGBA; larger than maxDimension on a
