@@ -73,12 +73,9 @@ int run(const RenderOptions& options) {
     for (const uint32_t frame : options.frames) cli::requireWritableImage(outputPath(options, scenePath, frame));
     requireReadableReference(options, output);
     const std::vector<uint32_t> frames = framesToRender(options, scenePath);
-    if (!options.frames.empty()) {
-        reportSkippedFrames(options, scenePath);
-        if (frames.empty()) {
-            std::printf("0 frame(s) rendered, %zu skipped\n", options.frames.size());
-            return 0;
-        }
+    if (!options.frames.empty() && frames.empty()) {
+        std::printf("0 frame(s) rendered, %zu skipped\n", options.frames.size());
+        return 0;
     }
 
     const auto start = Clock::now();

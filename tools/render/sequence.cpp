@@ -64,20 +64,17 @@ void report(const Progress& p, bool json) {
 std::vector<uint32_t> framesToRender(const RenderOptions& options, const std::filesystem::path& scenePath) {
     if (!options.skipExisting) return options.frames;
     std::vector<uint32_t> frames;
-    for (const uint32_t frame : options.frames)
-        if (!std::filesystem::exists(outputPath(options, scenePath, frame))) frames.push_back(frame);
-    return frames;
-}
-
-void reportSkippedFrames(const RenderOptions& options, const std::filesystem::path& scenePath) {
     size_t done = 0;
     for (const uint32_t frame : options.frames) {
         const std::filesystem::path output = outputPath(options, scenePath, frame);
         ++done;
-        if (std::filesystem::exists(output))
+        if (!std::filesystem::exists(output))
+            frames.push_back(frame);
+        else
             report({frame, double(frame) / options.fps, output.string(), true, done, options.frames.size(), 0.0, -1.0},
                    options.jsonProgress);
     }
+    return frames;
 }
 
 void renderSequence(const RenderOptions& options, const std::filesystem::path& scenePath,

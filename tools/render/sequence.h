@@ -23,9 +23,8 @@ struct SequenceDevice {
 };
 
 // The frames of options.frames still to render: with --skip-existing, those
-// whose file does not exist; reportSkippedFrames says which were left out.
+// whose file does not exist, each left out given its progress line.
 std::vector<uint32_t> framesToRender(const RenderOptions& options, const std::filesystem::path& scenePath);
-void reportSkippedFrames(const RenderOptions& options, const std::filesystem::path& scenePath);
 
 // Frame n is the scene posed at n / fps through `animation`, seen through
 // the view the tool chooses then.
