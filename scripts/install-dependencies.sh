@@ -8,4 +8,5 @@ apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config file \
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers glslang-tools \
   libglm-dev libtinygltf-dev libdraco-dev libmeshoptimizer-dev libembree-dev libpng-dev libjpeg-dev libopenimageio-dev openimageio-tools libgtest-dev \
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev \
   libglfw3-dev libx11-dev libimgui-dev xvfb xauth

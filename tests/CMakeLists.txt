@@ -63,8 +63,9 @@ foreach(suite render cli)
 endforeach()
 add_dependencies(cli_tests draco_grid_encoder reflect-render reflect-compare make_default_scene make_walker_scene make_reflection_scenes reflect-normalmap reflect-benchmark reflect-frame-benchmark)
 # Only the CLI tests write float images (EXR and HDR panoramas). They test
-# the tools' sequence options directly too.
-target_link_libraries(cli_tests PRIVATE OpenImageIO::OpenImageIO tool_common)
+# the tools' sequence options directly too, and decode --video's files with
+# FFmpeg's libraries.
+target_link_libraries(cli_tests PRIVATE OpenImageIO::OpenImageIO tool_common PkgConfig::LIBAV)
 if(REFLECT_BUILD_VIEWER)
   add_dependencies(cli_tests reflect-viewer)
 endif()

@@ -25,7 +25,10 @@ reflect_compile_options(tool_scene_opening)
 # with another program on a user's PATH.
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 add_executable(reflect-render ${RENDER_SOURCES})
-target_link_libraries(reflect-render PRIVATE engine engine_raytrace tool_scene_opening)
+# --video encodes through FFmpeg's libraries (Debian's libav*-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libavutil libswscale)
+target_link_libraries(reflect-render PRIVATE engine engine_raytrace tool_scene_opening PkgConfig::LIBAV)
 target_compile_definitions(reflect-render PRIVATE REFLECT_VERSION="${PROJECT_VERSION}")
 reflect_compile_options(reflect-render)
 

@@ -60,10 +60,10 @@ TEST(OutputPattern, PlaceholdersAreFilledAndOthersRefused) {
     EXPECT_EQ(cli::expandOutputPattern("{frame}.png", names), "42.png");
     EXPECT_EQ(cli::expandOutputPattern("{frame:01}.png", names), "42.png");
     EXPECT_EQ(cli::expandOutputPattern("plain.png", names), "plain.png");
-    EXPECT_TRUE(cli::namesTheFrame("a{frame:06}.png"));
-    EXPECT_FALSE(cli::namesTheFrame("a{scene}.png"));
+    EXPECT_TRUE(cli::namesPlaceholder("a{frame:06}.png", "frame"));
+    EXPECT_FALSE(cli::namesPlaceholder("a{scene}.png", "frame"));
     for (const char* bad : {"{frames}.png", "{frame:4}.png", "{frame:004}.png", "{scene:02}.png", "{.png", "{}.png"})
-        EXPECT_THROW(cli::checkOutputPattern(bad), cli::UsageError) << bad;
+        EXPECT_THROW(cli::checkOutputPattern("--output", bad), cli::UsageError) << bad;
 }
 
 // The default scene animated over 12 frames at 24 fps: rendered whole, then

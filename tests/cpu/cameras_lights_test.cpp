@@ -1,6 +1,12 @@
 // Cameras and KHR_lights_punctual lights, their instances and their checks.
 
+#include <cmath>
+
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "loader_test_support.h"
+#include "reflect/scene/camera.h"
 
 using namespace loader_test;
 
@@ -148,4 +154,36 @@ TEST(Cameras, AYfovOfPiOrMoreIsNarrowedWithAWarning) {
     EXPECT_FLOAT_EQ(scene.cameras[0].yfov, 3.1f);
     ASSERT_EQ(scene.warnings.size(), 1u);
     EXPECT_NE(scene.warnings[0].find("camera 0 has yfov 3.2, not less than pi"), std::string::npos) << scene.warnings[0];
+}
+
+// A turntable's camera: at every angle the whole of a long box is in frame,
+// from the same distance, the eye turned about the vertical axis.
+TEST(Cameras, AnOrbitKeepsTheBoundsInFrameAtEveryAngle) {
+    engine::Bounds box;
+    box.extend(glm::vec3(-3.0f, 0.0f, -0.5f));
+    box.extend(glm::vec3(5.0f, 1.0f, 0.5f));
+    const glm::vec3 center = box.center();
+    const float aspect = 16.0f / 9.0f, fov = glm::radians(45.0f);
+    const engine::View front = engine::viewOrbitingBounds(box, fov, aspect, 0.0f);
+    for (int step = 0; step < 16; ++step) {
+        const float angle = float(step) * glm::two_pi<float>() / 16.0f;
+        const engine::View v = engine::viewOrbitingBounds(box, fov, aspect, angle);
+        EXPECT_NEAR(glm::length(v.eye - center), glm::length(front.eye - center), 1e-4f);
+        // Counter-clockwise seen from above: +Z turns toward +X.
+        const glm::vec3 turned =
+            center + glm::vec3(glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0, 1, 0)) * glm::vec4(front.eye - center, 0));
+        EXPECT_NEAR(glm::length(v.eye - turned), 0.0f, 1e-4f) << "angle " << angle;
+        // The view matrix agrees with the eye.
+        EXPECT_NEAR(glm::length(glm::vec3(glm::inverse(v.view)[3]) - v.eye), 0.0f, 1e-3f);
+        for (int i = 0; i < 8; ++i) {
+            const glm::vec3 corner((i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y,
+                                   (i & 4) ? box.max.z : box.min.z);
+            const glm::vec4 clip = v.projection * v.view * glm::vec4(corner, 1.0f);
+            ASSERT_GT(clip.w, 0.0f);
+            EXPECT_LE(std::abs(clip.x / clip.w), 1.0f) << "angle " << angle << " corner " << i;
+            EXPECT_LE(std::abs(clip.y / clip.w), 1.0f) << "angle " << angle << " corner " << i;
+        }
+    }
+    const glm::vec3 quarter = engine::viewOrbitingBounds(box, fov, aspect, glm::half_pi<float>()).eye - center;
+    EXPECT_GT(quarter.x, 0.0f) << "a quarter turn from the front should look from +X";
 }

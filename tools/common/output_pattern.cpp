@@ -9,7 +9,8 @@ namespace {
 
 // Calls `placeholder(name, width)` for each {...} in `pattern` and
 // `literal(text)` between them; width is 0 without ":0N".
-void walk(const std::string& pattern, const std::function<void(const std::string&)>& literal,
+void walk(const std::string& option, const std::string& pattern,
+          const std::function<void(const std::string&)>& literal,
           const std::function<void(const std::string&, int)>& placeholder) {
     size_t at = 0;
     while (at < pattern.size()) {
@@ -20,7 +21,7 @@ void walk(const std::string& pattern, const std::function<void(const std::string
         }
         literal(pattern.substr(at, open - at));
         const size_t close = pattern.find('}', open);
-        if (close == std::string::npos) throw UsageError("--output " + pattern + ": a '{' without its '}'");
+        if (close == std::string::npos) throw UsageError(option + " " + pattern + ": a '{' without its '}'");
         const std::string inside = pattern.substr(open + 1, close - open - 1);
         const size_t colon = inside.find(':');
         const std::string name = inside.substr(0, colon);
@@ -28,12 +29,12 @@ void walk(const std::string& pattern, const std::function<void(const std::string
         if (colon != std::string::npos) {
             const std::string format = inside.substr(colon + 1);
             if (name != "frame" || format.size() != 2 || format[0] != '0' || format[1] < '1' || format[1] > '9')
-                throw UsageError("--output " + pattern + ": {" + inside +
+                throw UsageError(option + " " + pattern + ": {" + inside +
                                  "} is not a placeholder ({frame:04} pads the frame to 4 digits)");
             width = format[1] - '0';
         }
         if (name != "frame" && name != "scene" && name != "camera")
-            throw UsageError("--output " + pattern + ": {" + inside +
+            throw UsageError(option + " " + pattern + ": {" + inside +
                              "} is not a placeholder ({frame}, {frame:04}, {scene}, {camera})");
         placeholder(name, width);
         at = close + 1;
@@ -42,22 +43,23 @@ void walk(const std::string& pattern, const std::function<void(const std::string
 
 }  // namespace
 
-void checkOutputPattern(const std::string& pattern) {
+void checkOutputPattern(const std::string& option, const std::string& pattern) {
     walk(
-        pattern, [](const std::string&) {}, [](const std::string&, int) {});
+        option, pattern, [](const std::string&) {}, [](const std::string&, int) {});
 }
 
-bool namesTheFrame(const std::string& pattern) {
-    bool frame = false;
+bool namesPlaceholder(const std::string& pattern, const std::string& name) {
+    bool found = false;
     walk(
-        pattern, [](const std::string&) {}, [&](const std::string& name, int) { frame = frame || name == "frame"; });
-    return frame;
+        "", pattern, [](const std::string&) {},
+        [&](const std::string& placeholder, int) { found = found || placeholder == name; });
+    return found;
 }
 
 std::string expandOutputPattern(const std::string& pattern, const OutputNames& names) {
     std::string out;
     walk(
-        pattern, [&](const std::string& text) { out += text; },
+        "", pattern, [&](const std::string& text) { out += text; },
         [&](const std::string& name, int width) {
             if (name == "scene")
                 out += names.scene;

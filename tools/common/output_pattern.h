@@ -16,9 +16,10 @@ struct OutputNames {
     std::string camera;
 };
 
-// Throws UsageError for an unknown or malformed placeholder.
-void checkOutputPattern(const std::string& pattern);
-bool namesTheFrame(const std::string& pattern);  // holds {frame} or {frame:0N}
+// Throws UsageError, naming `option`, for an unknown or malformed placeholder.
+void checkOutputPattern(const std::string& option, const std::string& pattern);
+// Whether the (checked) pattern holds {name}; {frame:0N} counts as "frame".
+bool namesPlaceholder(const std::string& pattern, const std::string& name);
 std::string expandOutputPattern(const std::string& pattern, const OutputNames& names);
 
 }  // namespace cli

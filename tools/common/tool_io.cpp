@@ -14,6 +14,11 @@ void requireWritableImage(const std::filesystem::path& path) {
         throw engine::Error(path.string() + ": cannot write: " + problem);
 }
 
+void requireWritableFile(const std::filesystem::path& path) {
+    if (const std::string problem = engine::fileTargetProblem(path); !problem.empty())
+        throw engine::Error(path.string() + ": cannot write: " + problem);
+}
+
 void printSceneWarnings(const engine::Scene& scene) {
     for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     if (scene.lightInstances.size() > engine::kMaxLights)

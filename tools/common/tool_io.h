@@ -12,6 +12,8 @@ namespace cli {
 // Throws engine::Error (one line, naming `path`) where writeImage could not
 // write it (engine::imageTargetProblem), before any work is done.
 void requireWritableImage(const std::filesystem::path& path);
+// Likewise for a file of any other kind (engine::fileTargetProblem).
+void requireWritableFile(const std::filesystem::path& path);
 
 // The loader's warnings, and the lights beyond those the renderer shades,
 // one "warning: ..." line each on stderr.

@@ -1,9 +1,11 @@
 #include "options.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "common/frame_list.h"
 #include "common/output_pattern.h"
+#include "video_writer.h"
 
 RenderOptions parseOptions(int argc, char** argv) {
     RenderOptions o;
@@ -15,6 +17,13 @@ RenderOptions parseOptions(int argc, char** argv) {
         else if (arg == "--version") o.version = true;
         else if (arg == "-o" || arg == "--output") o.output = value();
         else if (arg == "--frames") o.frames = cli::parseFrameList(value());
+        else if (arg == "--turntable") o.turntable = uint32_t(cli::parseInt(arg, value(), 1, cli::kMaxFrameNumber));
+        else if (arg == "--camera") {
+            const std::string which = value();
+            if (which == "all") o.allCameras = true;
+            else return shared.parse(arg, [&] { return which; });
+        }
+        else if (arg == "--video") o.video = value();
         else if (arg == "--fps") {
             o.fps = cli::parseFloat(arg, value());
             if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw cli::UsageError("--fps expects more than 0 and up to 1000");
@@ -49,6 +58,7 @@ RenderOptions parseOptions(int argc, char** argv) {
             o.seed = uint32_t(cli::parseInt(arg, value(), 0, INT32_MAX));
             traceOption = arg;
         }
+        else if (!arg.empty() && arg[0] != '-' && !o.scene.scene.empty()) o.moreScenes.push_back(arg);
         else return shared.parse(arg, value);
         return true;
     });
@@ -60,12 +70,51 @@ RenderOptions parseOptions(int argc, char** argv) {
     if (!o.dumpProbe.empty() && o.scene.probes.paraboloidCapture == engine::ParaboloidCapture::Warp)
         throw cli::UsageError("--dump-probe shows a probe's cube, which --paraboloid-capture warp does not draw");
     if (!o.raytrace && !traceOption.empty()) throw cli::UsageError(traceOption + " is an option of --raytrace");
-    cli::checkOutputPattern(o.output);
+    if (o.turntable > 0) {
+        if (o.scene.camera || o.allCameras)
+            throw cli::UsageError("--turntable orbits the framing camera (or --eye), not a scene camera");
+        if (o.frames.empty())
+            for (uint32_t n = 0; n < o.turntable; ++n) o.frames.push_back(n);
+    }
+    if (o.allCameras && o.scene.explicitCamera) throw cli::UsageError("--camera all and --eye exclude each other");
+    const bool batch = !o.moreScenes.empty() || o.allCameras;
+    if (o.raytrace && batch) throw cli::UsageError("--raytrace renders one scene through one camera");
+    if (batch && (!o.dumpProbe.empty() || !o.dumpEnvironment.empty() || !o.reference.empty() || o.listVariants))
+        throw cli::UsageError(
+            "several scenes or --camera all: probe dumps, --reference and --list-variants are for one image");
+    cli::checkOutputPattern("--output", o.output);
+    cli::checkOutputPattern("--video", o.video);
+    // Every placeholder a run needs, so that no two of its images share a file.
+    const auto requirePlaceholder = [](const std::string& option, const std::string& pattern,
+                                       const std::string& name, const std::string& why) {
+        if (!pattern.empty() && !cli::namesPlaceholder(pattern, name))
+            throw cli::UsageError(option + " must hold {" + name + "} " + why);
+    };
+    const std::string sameFile = ", or they would all be written to one file";
+    if (!o.moreScenes.empty()) {
+        requirePlaceholder("--output", o.output, "scene", "with several scenes" + sameFile);
+        requirePlaceholder("--video", o.video, "scene", "with several scenes" + sameFile);
+    }
+    if (o.allCameras) {
+        requirePlaceholder("--output", o.output, "camera", "with --camera all" + sameFile);
+        requirePlaceholder("--video", o.video, "camera", "with --camera all" + sameFile);
+    }
+    if (!o.video.empty()) {
+        if (o.frames.empty()) throw cli::UsageError("--video needs a sequence (--frames or --turntable)");
+        if (cli::namesPlaceholder(o.video, "frame")) throw cli::UsageError("--video holds every frame: no {frame}");
+        if (o.skipExisting) throw cli::UsageError("--video holds every frame, which --skip-existing would leave out");
+        if (!std::is_sorted(o.frames.begin(), o.frames.end()))
+            throw cli::UsageError("--video needs its frames in increasing order");
+        videoFormatOf(o.video);  // a usage error for an extension it cannot write
+        if (o.scene.width % 2 != 0 || o.scene.height % 2 != 0)
+            throw cli::UsageError("--video needs an even --width and --height (its colour is sampled in 2x2 blocks)");
+    }
     if (o.frames.empty()) {
         if (!sequenceOption.empty()) throw cli::UsageError(sequenceOption + " is an option of --frames");
-        if (cli::namesTheFrame(o.output)) throw cli::UsageError("--output's {frame} needs --frames");
+        if (cli::namesPlaceholder(o.output, "frame")) throw cli::UsageError("--output's {frame} needs --frames");
     } else {
-        if (!o.output.empty() && !cli::namesTheFrame(o.output))
+        // With --video alone, no images unless --output asks for them too.
+        if (!o.output.empty() && !cli::namesPlaceholder(o.output, "frame"))
             throw cli::UsageError(
                 "--output must hold {frame} or {frame:04} with --frames, or every frame would "
                 "overwrite the last");
@@ -81,32 +130,29 @@ RenderOptions parseOptions(int argc, char** argv) {
     return o;
 }
 
-std::filesystem::path outputPath(const RenderOptions& options, const std::filesystem::path& scenePath, uint32_t frame) {
-    cli::OutputNames names;
-    names.frame = frame;
-    names.scene = scenePath.stem().string();
-    names.camera = options.scene.camera           ? "camera" + std::to_string(*options.scene.camera)
-                   : options.scene.explicitCamera ? "view"
-                                                  : "default";
-    const std::string pattern = !options.output.empty()  ? options.output
-                                : options.frames.empty() ? "{scene}.png"
-                                                         : "{scene}_{frame:04}.png";
-    return cli::expandOutputPattern(pattern, names);
+bool writesImages(const RenderOptions& options) { return options.video.empty() || !options.output.empty(); }
+
+std::string outputPattern(const RenderOptions& options) {
+    if (!options.output.empty()) return options.output;
+    return std::string("{scene}") + (options.allCameras ? "_{camera}" : "") +
+           (options.frames.empty() ? "" : "_{frame:04}") + ".png";
 }
 
 const std::string& usageText() {
-    static const std::string text = std::string(R"(usage: reflect-render [SCENE.gltf|SCENE.glb] [-o OUT.png] [options]
+    static const std::string text = std::string(R"(usage: reflect-render [SCENE.gltf|SCENE.glb ...] [-o OUT.png] [options]
 
-Renders a glTF 2.0 scene to an image, without a window. With no scene, renders
-the project's default scene.
+Renders glTF 2.0 scenes to images, without a window. With no scene, renders
+the project's default scene; with several, each in turn, on one device.
 
-  -o, --output FILE      image to write (default: {scene}.png, with --frames
-                         {scene}_{frame:04}.png); the format follows the
-                         extension (.png, .jpg, .tif). FILE may hold {scene}
-                         (the scene file's name), {camera} (camera0, ... for
-                         --camera N, view for --eye, else default), {frame}
-                         and {frame:04} (zero-padded), the last two with
-                         --frames
+  -o, --output FILE      image to write (default: {scene}.png; with --camera
+                         all {scene}_{camera}.png; in a sequence, with
+                         _{frame:04} before the extension); the format follows
+                         the extension (.png, .jpg, .tif). FILE may hold
+                         {scene} (the scene file's name; needed with several
+                         scenes), {camera} (camera0, ... for --camera N, view
+                         for --eye, else default; needed with --camera all),
+                         {frame} and {frame:04} (zero-padded; needed in a
+                         sequence)
   --width N, --height N  output size in pixels (default 1280x720)
 )") + cli::sceneOptionsUsage(R"(  --aa MODE              anti-aliasing: none; fxaa (a post pass over the
                          single-sampled frame); msaa2, msaa4, msaa8
@@ -121,15 +167,28 @@ the project's default scene.
                          10-40% but softens texture detail)
 )") +
                                     R"(
-Sequences, in one process (scene, device and pipelines set up once; each
-frame posed, its probes captured afresh, so that a frame is the same
-whichever chunk renders it):
+Sequences and batches, in one process (device and pipelines set up once,
+each scene once; each frame posed, its probes captured afresh, so that a
+frame is the same whichever chunk renders it):
   --frames LIST          render frames LIST: 1-240, 1-240:2 (every second),
                          1-30,35,40-50; frame n is at n / FPS seconds
   --fps FPS              frames a second of scene time (default 30)
   --skip-existing        leave out frames whose file exists
   --progress text|json   a line on stderr per frame (frame, time, file, count,
                          ETA), as text (default) or one JSON object a line
+  --turntable N          a sequence of N frames (0 to N-1, or those --frames
+                         names) orbiting the framing camera, or --eye around
+                         --target, about the up axis: frame n turned 360 n / N
+                         degrees, counter-clockwise seen from above; framed to
+                         keep the scene at rest in view at every angle
+  --camera all           each of the scene's cameras in turn (its own framing
+                         when it has none), each image as --camera N gives it
+  --video FILE           the sequence also as one video (.mp4 or .mkv: H.264,
+                         .webm: VP9; 4:2:0, BT.709), each frame shown from its
+                         time n / FPS, the first at 0; written whole or not at
+                         all; without --output, no images. FILE may hold
+                         {scene} and {camera}. Needs even sizes and frames in
+                         increasing order
 
 Exit status: 0 every image written; 1 bad input or options the scene cannot
 meet (retrying will not help); 2 a usage error; 3 --validate saw validation

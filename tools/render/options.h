@@ -12,8 +12,13 @@
 
 struct RenderOptions {
     cli::SceneOptions scene;
-    std::string output;            // a pattern (common/output_pattern.h); empty: {scene}.png, or {scene}_{frame:04}.png
-    std::vector<uint32_t> frames;  // --frames: a sequence, frame n at n / fps; empty: one image
+    std::vector<std::string> moreScenes;  // inputs after the first, each rendered as the first is
+    // A pattern (common/output_pattern.h); empty: defaultOutputPattern.
+    std::string output;
+    std::vector<uint32_t> frames;  // --frames (or --turntable's): a sequence, frame n at n / fps; empty: one image
+    bool allCameras = false;       // --camera all: each of a scene's cameras in turn
+    uint32_t turntable = 0;        // frames in one orbit of the framing camera; 0: none
+    std::string video;             // a pattern ({scene}, {camera}): each sequence also as one video; empty: none
     double fps = 30.0;
     bool skipExisting = false;    // leave out frames whose file exists
     bool jsonProgress = false;    // a sequence's progress lines as JSON
@@ -33,9 +38,11 @@ struct RenderOptions {
 // Throws cli::UsageError for anything it cannot make sense of.
 RenderOptions parseOptions(int argc, char** argv);
 
-// The file frame `frame` is written to: --output's pattern, or its default,
-// with the scene file's name and the camera's ("camera0", ... for --camera
-// N, "view" for --eye, "default" for the tool's own choice).
-std::filesystem::path outputPath(const RenderOptions& options, const std::filesystem::path& scenePath,
-                                 uint32_t frame = 0);
+// Whether frames are written as images: always, but for a --video without
+// --output.
+bool writesImages(const RenderOptions& options);
+
+// --output's pattern, or its default: {scene}.png, with {camera} for
+// --camera all, with {frame:04} for a sequence.
+std::string outputPattern(const RenderOptions& options);
 const std::string& usageText();

@@ -15,13 +15,14 @@
 #include "reflect/image/image_io.h"
 #include "reflect/raytrace/ray_tracer.h"
 #include "reflect/scene/animate.h"
+#include "shots.h"
 
 int renderRayTraced(const RenderOptions& options) {
     namespace fs = std::filesystem;
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const fs::path scenePath = cli::scenePath(options.scene);
-    const fs::path output = outputPath(options, scenePath);
+    const fs::path output = shotPath(outputPattern(options), scenePath, requestedCamera(options));
     cli::requireWritableImage(output);
     requireReadableReference(options, output);
 

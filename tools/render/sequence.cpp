@@ -6,12 +6,13 @@
 #include <optional>
 #include <string>
 
-#include "common/scene_view.h"
+#include "common/tool_io.h"
 #include "reflect/image/image_io.h"
 #include "reflect/output/headless.h"
 #include "reflect/passes/live_scene.h"
 #include "reflect/passes/render_target.h"
 #include "reflect/scene/animate.h"
+#include "video_writer.h"
 
 namespace {
 
@@ -38,7 +39,7 @@ struct Progress {
     uint32_t frame;
     double time;
     std::string output;
-    bool skipped;
+    const char* what;  // written, encoded or skipped
     size_t done, total;
     double elapsed;
     double eta;  // negative: not known yet
@@ -49,11 +50,11 @@ void report(const Progress& p, bool json) {
         std::fprintf(stderr,
                      "{\"frame\":%u,\"time\":%.6f,\"output\":%s,\"skipped\":%s,\"done\":%zu,\"total\":%zu,"
                      "\"elapsed_s\":%.3f,\"eta_s\":%s}\n",
-                     p.frame, p.time, jsonString(p.output).c_str(), p.skipped ? "true" : "false", p.done, p.total,
+                     p.frame, p.time, jsonString(p.output).c_str(), std::string(p.what) == "skipped" ? "true" : "false", p.done, p.total,
                      p.elapsed, p.eta < 0.0 ? "null" : std::to_string(p.eta).c_str());
     } else {
-        std::fprintf(stderr, "frame %u (%.3f s) %s %s, %zu/%zu, %.1f s", p.frame, p.time,
-                     p.skipped ? "skipped:" : "written:", p.output.c_str(), p.done, p.total, p.elapsed);
+        std::fprintf(stderr, "frame %u (%.3f s) %s: %s, %zu/%zu, %.1f s", p.frame, p.time, p.what, p.output.c_str(),
+                     p.done, p.total, p.elapsed);
         if (p.eta >= 0.0) std::fprintf(stderr, ", ETA %.1f s", p.eta);
         std::fputc('\n', stderr);
     }
@@ -61,28 +62,40 @@ void report(const Progress& p, bool json) {
 
 }  // namespace
 
-std::vector<uint32_t> framesToRender(const RenderOptions& options, const std::filesystem::path& scenePath) {
+void requireSequenceOutputs(const RenderOptions& options, const std::filesystem::path& scenePath,
+                            const ShotCamera& camera) {
+    if (writesImages(options))
+        for (const uint32_t frame : options.frames)
+            cli::requireWritableImage(shotPath(outputPattern(options), scenePath, camera, frame));
+    if (!options.video.empty()) cli::requireWritableFile(shotPath(options.video, scenePath, camera));
+}
+
+std::vector<uint32_t> framesToRender(const RenderOptions& options, const std::filesystem::path& scenePath,
+                                     const ShotCamera& camera) {
     if (!options.skipExisting) return options.frames;
     std::vector<uint32_t> frames;
     size_t done = 0;
     for (const uint32_t frame : options.frames) {
-        const std::filesystem::path output = outputPath(options, scenePath, frame);
+        const std::filesystem::path output = shotPath(outputPattern(options), scenePath, camera, frame);
         ++done;
         if (!std::filesystem::exists(output))
             frames.push_back(frame);
         else
-            report({frame, double(frame) / options.fps, output.string(), true, done, options.frames.size(), 0.0, -1.0},
+            report({frame, double(frame) / options.fps, output.string(), "skipped", done, options.frames.size(), 0.0,
+                    -1.0},
                    options.jsonProgress);
     }
     return frames;
 }
 
-void renderSequence(const RenderOptions& options, const std::filesystem::path& scenePath,
-                    const std::vector<uint32_t>& frames, int animation, const SequenceDevice& device,
-                    engine::LiveScene& scene) {
+void renderSequence(const RenderOptions& options, const SequenceShot& shot, const std::vector<uint32_t>& frames,
+                    const SequenceDevice& device, engine::LiveScene& scene) {
     const auto start = Clock::now();
-    const float aspect = float(options.scene.width) / float(options.scene.height);
     const size_t skipped = options.frames.size() - frames.size(), total = options.frames.size();
+    const bool images = writesImages(options);
+    const std::filesystem::path videoPath = options.video.empty() ? "" : shotPath(options.video, shot.scenePath, shot.camera);
+    std::optional<VideoWriter> video;
+    if (!videoPath.empty()) video.emplace(videoPath, options.scene.width, options.scene.height, options.fps);
     // The frame being written while the next one renders; its line is
     // printed once it is on disk.
     struct Written {
@@ -96,21 +109,34 @@ void renderSequence(const RenderOptions& options, const std::filesystem::path& s
         writing->done.get();  // its failure ends the run, with its own message
         ++written;
         const double elapsed = secondsSince(start);
-        report({writing->frame, double(writing->frame) / options.fps, writing->output.string(), false,
-                skipped + written, total, elapsed, elapsed / double(written) * double(frames.size() - written)},
+        report({writing->frame, double(writing->frame) / options.fps, writing->output.string(),
+                images ? "written" : "encoded", skipped + written, total, elapsed,
+                elapsed / double(written) * double(frames.size() - written)},
                options.jsonProgress);
         writing.reset();
     };
-    for (const uint32_t frame : frames) {
-        engine::animateScene(scene.scene(), float(double(frame) / options.fps), animation);
-        const engine::View view = cli::chooseView(options.scene, scene.scene(), aspect);
+    for (size_t i = 0; i < frames.size(); ++i) {
+        const uint32_t frame = frames[i];
+        engine::animateScene(scene.scene(), float(double(frame) / options.fps), shot.animation);
+        const engine::View view = shotView(options, shot.camera, scene.scene(), shot.restBounds, frame);
         engine::Pixels pixels =
             engine::renderToPixels(device.context, device.renderer, scene, device.target, view, options.scene.settings);
         if (writing) finishWriting();
-        const std::filesystem::path output = outputPath(options, scenePath, frame);
-        writing = Written{frame, output, std::async(std::launch::async, [output, image = std::move(pixels)] {
-                              engine::writeImage(output, image);
+        const std::filesystem::path output =
+            images ? shotPath(outputPattern(options), shot.scenePath, shot.camera, frame) : videoPath;
+        // A video frame lasts until the next one; the last as long as the one before it.
+        const int64_t tick = int64_t(frame) - int64_t(frames.front());
+        const int64_t duration = i + 1 < frames.size() ? int64_t(frames[i + 1]) - int64_t(frame)
+                                 : i > 0               ? int64_t(frame) - int64_t(frames[i - 1])
+                                                       : 1;
+        VideoWriter* encoder = video ? &*video : nullptr;
+        writing = Written{frame, output,
+                          std::async(std::launch::async, [images, output, encoder, tick, duration,
+                                                          image = std::move(pixels)] {
+                              if (images) engine::writeImage(output, image);
+                              if (encoder) encoder->write(image, tick, duration);
                           })};
     }
     if (writing) finishWriting();
+    if (video) video->finish();
 }

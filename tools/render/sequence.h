@@ -1,13 +1,16 @@
 #pragma once
-// --frames: each frame of a sequence posed, rendered and written, the write
-// of one on a second thread while the next renders, with a progress line on
-// stderr for each once its file is written (or found, with --skip-existing).
+// A sequence (--frames, --turntable): each frame posed, rendered and
+// written, the write of one on a second thread while the next renders, with
+// a progress line on stderr for each once its file is written (or found,
+// with --skip-existing); with --video, each frame also encoded into one
+// video, which is named once complete.
 
 #include <cstdint>
 #include <filesystem>
 #include <vector>
 
 #include "options.h"
+#include "shots.h"
 
 namespace engine {
 class Context;
@@ -22,12 +25,25 @@ struct SequenceDevice {
     const engine::RenderTarget& target;
 };
 
+// One sequence: a scene, seen through one camera.
+struct SequenceShot {
+    const std::filesystem::path& scenePath;
+    const ShotCamera& camera;
+    const engine::Bounds& restBounds;  // what a turntable frames
+    int animation;
+};
+
+// Throws, before any work, where a frame's image or the video cannot be
+// written.
+void requireSequenceOutputs(const RenderOptions& options, const std::filesystem::path& scenePath,
+                            const ShotCamera& camera);
+
 // The frames of options.frames still to render: with --skip-existing, those
 // whose file does not exist, each left out given its progress line.
-std::vector<uint32_t> framesToRender(const RenderOptions& options, const std::filesystem::path& scenePath);
+std::vector<uint32_t> framesToRender(const RenderOptions& options, const std::filesystem::path& scenePath,
+                                     const ShotCamera& camera);
 
 // Frame n is the scene posed at n / fps through `animation`, seen through
-// the view the tool chooses then.
-void renderSequence(const RenderOptions& options, const std::filesystem::path& scenePath,
-                    const std::vector<uint32_t>& frames, int animation, const SequenceDevice& device,
-                    engine::LiveScene& scene);
+// the shot's view then.
+void renderSequence(const RenderOptions& options, const SequenceShot& shot, const std::vector<uint32_t>& frames,
+                    const SequenceDevice& device, engine::LiveScene& scene);

@@ -285,16 +285,20 @@ public:
 
 const char* imageBeingWritten() { return temporaryInProgress.load(std::memory_order_acquire); }
 
-std::string imageTargetProblem(const fs::path& path) {
+std::string fileTargetProblem(const fs::path& path) {
     const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
     if (!fs::is_directory(directory)) return "directory " + directory.string() + " does not exist";
-    if (std::string problem = imageFormatProblem(path); !problem.empty()) return problem;
-    // writeImage's rename would replace a FIFO, a device or a socket with a
-    // file, and fail on a folder.
+    // A rename would replace a FIFO, a device or a socket with a file, and
+    // fail on a folder.
     std::error_code statError;
     const fs::file_status existing = fs::status(path, statError);
     if (fs::exists(existing) && !fs::is_regular_file(existing)) return "it exists and is not a regular file";
     return {};
+}
+
+std::string imageTargetProblem(const fs::path& path) {
+    if (std::string problem = fileTargetProblem(path); !problem.empty()) return problem;
+    return imageFormatProblem(path);
 }
 
 void writeImage(const fs::path& path, const Pixels& pixels, bool keepAlpha) {

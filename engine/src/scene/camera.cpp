@@ -89,4 +89,28 @@ View viewFramingBounds(const Bounds& bounds, float yfov, float aspect) {
                       std::max(distance - nearest, 0.0f) * 0.5f + radius * 1e-3f, 0.0f);
 }
 
+View viewOrbitingBounds(const Bounds& bounds, float yfov, float aspect, float angle) {
+    // Turning, the bounds sweep a cylinder about the vertical axis, which
+    // fits in a square box whichever way it turns: framed once from the
+    // front, that box is in frame from every angle, at the same distance.
+    Bounds swept = bounds;
+    if (!bounds.empty()) {
+        const glm::vec3 center = bounds.center(), extent = bounds.extent();
+        const float radius = 0.5f * std::hypot(extent.x, extent.z);
+        swept.min = center - glm::vec3(radius, 0.5f * extent.y, radius);
+        swept.max = center + glm::vec3(radius, 0.5f * extent.y, radius);
+    }
+    const View front = viewFramingBounds(swept, yfov, aspect);
+    const glm::vec3 center = bounds.empty() ? glm::vec3(0.0f) : bounds.center(), axis(0.0f, 1.0f, 0.0f);
+    const glm::mat3 turn(glm::rotate(glm::mat4(1.0f), angle, axis));
+    View v = front;
+    v.eye = center + turn * (front.eye - center);
+    v.forward = turn * front.forward;
+    v.up = turn * front.up;
+    // The camera turned by `angle` sees the world turned by -angle.
+    v.view = front.view * glm::translate(glm::mat4(1.0f), center) * glm::rotate(glm::mat4(1.0f), -angle, axis) *
+             glm::translate(glm::mat4(1.0f), -center);
+    return v;
+}
+
 }  // namespace engine

@@ -36,10 +36,13 @@ const char* imageBeingWritten();
 // Why writeImage cannot write the format of this path's extension (unknown,
 // or needing the image module, which is missing), or empty where it can.
 std::string imageFormatProblem(const std::filesystem::path& path);
-// Why writeImage cannot write `path`: its directory is missing, its format
-// (imageFormatProblem), or it exists as something other than a regular file
-// (a FIFO or a device, which the rename would replace; a folder); empty
-// where it can.
+// Why a file cannot be written whole to `path` through a temporary file
+// renamed over it: its directory is missing, or it exists as something
+// other than a regular file (a FIFO or a device, which the rename would
+// replace; a folder); empty where it can.
+std::string fileTargetProblem(const std::filesystem::path& path);
+// Why writeImage cannot write `path`: fileTargetProblem, or its format
+// (imageFormatProblem); empty where it can.
 std::string imageTargetProblem(const std::filesystem::path& path);
 
 // Any of those images, as 8-bit RGBA; larger than maxDimension on a

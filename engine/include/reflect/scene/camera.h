@@ -33,4 +33,9 @@ View viewLookAt(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& 
 // front (+Z), a little from above and to the right.
 View viewFramingBounds(const Bounds& bounds, float yfov, float aspect);
 
+// viewFramingBounds turned `angle` radians about the vertical axis through
+// the bounds' centre (counter-clockwise seen from above), at a distance that
+// keeps the bounds in frame at every angle: a turntable's camera.
+View viewOrbitingBounds(const Bounds& bounds, float yfov, float aspect, float angle);
+
 }  // namespace engine
