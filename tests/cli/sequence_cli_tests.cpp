@@ -14,6 +14,7 @@
 #include "common/cli_values.h"
 #include "common/frame_list.h"
 #include "common/output_pattern.h"
+#include "gltf_files.h"
 #include "reflect/image/image_io.h"
 #include "run_tool.h"
 #include "test_support.h"
@@ -29,6 +30,20 @@ test::ToolResult render(const std::string& arguments) { return test::runTool(REF
 size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
 
 const std::string kSmall = " --width 96 --height 54 --aa none";
+
+struct ProbeFaces {
+    uint64_t captured = 0, shown = 0;
+};
+
+// From a sequence's summary line: "... | probe faces captured N of M".
+ProbeFaces probeFacesOf(const std::string& out) {
+    std::smatch match;
+    if (!std::regex_search(out, match, std::regex("probe faces captured ([0-9]+) of ([0-9]+)"))) {
+        ADD_FAILURE() << "no probe count in: " << out;
+        return {};
+    }
+    return {std::stoull(match[1]), std::stoull(match[2])};
+}
 
 }  // namespace
 
@@ -90,9 +105,28 @@ TEST(SequenceCli, EachFrameIsTheSameWholeInChunksAndAlone) {
         frames.push_back(bytes);
     }
     EXPECT_NE(frames[0], frames[11]) << "the animation should move over half a second";
+    // The whole run reused the probe faces that saw nothing move (the chunks
+    // captured theirs afresh at their first frame), and its files are the same.
+    const ProbeFaces faces = probeFacesOf(sequence.out);
+    EXPECT_EQ(faces.shown, 12u * 12u) << "two probes, six faces, twelve frames";
+    EXPECT_GE(faces.captured, 12u);
+    EXPECT_LT(faces.captured, faces.shown) << "some faces see nothing move";
     const test::ToolResult alone = render("--time 0.2916666666666667 -o " + quoted(chunks / "alone.png") + kSmall);
     ASSERT_EQ(alone.exitCode, 0) << alone.err;
     EXPECT_EQ(test::readFile(chunks / "alone.png"), frames[7]) << "--time 7/24 differs from frame 7";
+}
+
+// Three mirrors that never move: their probes are captured at the first
+// frame and never again, and every frame is the same.
+TEST(SequenceCli, ProbesOfAStillSceneAreCapturedOnce) {
+    const fs::path dir = test::outputDir("sequence_still_probes");
+    const fs::path scene = test::writeGltf(dir, "mirrors", test::mirrorTrianglesGltf(3));
+    const test::ToolResult sequence = render(quoted(scene) + " --frames 0-4 -o " + quoted(dir / "{frame}.png") + kSmall);
+    ASSERT_EQ(sequence.exitCode, 0) << sequence.err;
+    const ProbeFaces faces = probeFacesOf(sequence.out);
+    EXPECT_EQ(faces.shown, 5u * 3u * 6u);
+    EXPECT_EQ(faces.captured, 3u * 6u) << "each face once";
+    EXPECT_EQ(test::readFile(dir / "0.png"), test::readFile(dir / "4.png"));
 }
 
 TEST(SequenceCli, SkipExistingRendersOnlyWhatIsMissingAndJsonProgressSaysSo) {

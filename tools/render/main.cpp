@@ -132,6 +132,7 @@ int run(const RenderOptions& options) {
     std::future<Device> deviceReady = std::async(std::launch::async, [&] { return makeDevice(options); });
     std::optional<Device> device;
     size_t rendered = 0, skipped = 0;
+    ProbeFaceCount probeFaces;
     double setUpMs = 0.0;
     int status = 0;
     for (size_t i = 0; i < scenes.size(); ++i) {
@@ -180,15 +181,20 @@ int run(const RenderOptions& options) {
                 status = std::max(status, renderStill(options, shot, gpu, *liveScene, times));
                 continue;
             }
-            renderSequence(options, shot, frames[c], gpu, *liveScene);
+            const ProbeFaceCount faces = renderSequence(options, shot, frames[c], gpu, *liveScene);
+            probeFaces.captured += faces.captured;
+            probeFaces.shown += faces.shown;
             rendered += frames[c].size();
         }
     }
     if (sequence) {
         const double totalMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-        std::printf("%zu frame(s) rendered, %zu skipped, %ux%u on %s | set-up %.0f ms, total %.0f ms\n", rendered,
-                    skipped, options.scene.width, options.scene.height,
-                    device ? device->context->deviceName().c_str() : "no device", setUpMs, totalMs);
+        std::printf("%zu frame(s) rendered, %zu skipped, %ux%u on %s | set-up %.0f ms, total %.0f ms | "
+                    "probe faces captured %llu of %llu\n",
+                    rendered, skipped, options.scene.width, options.scene.height,
+                    device ? device->context->deviceName().c_str() : "no device", setUpMs, totalMs,
+                    static_cast<unsigned long long>(probeFaces.captured),
+                    static_cast<unsigned long long>(probeFaces.shown));
     }
     if (!device) return 0;  // every frame existed
     const int validation = cli::validationExitStatus(*device->context, options.scene.validate, "reflect-render");

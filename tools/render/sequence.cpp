@@ -88,9 +88,11 @@ std::vector<uint32_t> framesToRender(const RenderOptions& options, const std::fi
     return frames;
 }
 
-void renderSequence(const RenderOptions& options, const SequenceShot& shot, const std::vector<uint32_t>& frames,
-                    const SequenceDevice& device, engine::LiveScene& scene) {
+ProbeFaceCount renderSequence(const RenderOptions& options, const SequenceShot& shot,
+                              const std::vector<uint32_t>& frames, const SequenceDevice& device,
+                              engine::LiveScene& scene) {
     const auto start = Clock::now();
+    const uint64_t capturedBefore = scene.probeSchedule().capturedFaces();
     const size_t skipped = options.frames.size() - frames.size(), total = options.frames.size();
     const bool images = writesImages(options);
     const std::filesystem::path videoPath = options.video.empty() ? "" : shotPath(options.video, shot.scenePath, shot.camera);
@@ -115,12 +117,18 @@ void renderSequence(const RenderOptions& options, const SequenceShot& shot, cons
                options.jsonProgress);
         writing.reset();
     };
+    // A probe face whose content key (everything its capture depends on) is
+    // what it was at its last capture holds the image a fresh capture would
+    // draw, so reusing it keeps frame n the same alone or in any chunk, and a
+    // probe that sees nothing move costs nothing after the first frame.
+    engine::RenderSettings settings = options.scene.settings;
+    settings.probeUpdate = engine::ProbeUpdate::OnChange;
     for (size_t i = 0; i < frames.size(); ++i) {
         const uint32_t frame = frames[i];
         engine::animateScene(scene.scene(), float(double(frame) / options.fps), shot.animation);
         const engine::View view = shotView(options, shot.camera, scene.scene(), shot.restBounds, frame);
         engine::Pixels pixels =
-            engine::renderToPixels(device.context, device.renderer, scene, device.target, view, options.scene.settings);
+            engine::renderToPixels(device.context, device.renderer, scene, device.target, view, settings);
         if (writing) finishWriting();
         const std::filesystem::path output =
             images ? shotPath(outputPattern(options), shot.scenePath, shot.camera, frame) : videoPath;
@@ -139,4 +147,9 @@ void renderSequence(const RenderOptions& options, const SequenceShot& shot, cons
     }
     if (writing) finishWriting();
     if (video) video->finish();
+    const uint64_t faces = scene.probeEnvironmentMap() == engine::EnvironmentMap::Paraboloid &&
+                                   scene.probeParaboloidCapture() == engine::ParaboloidCapture::Warp
+                               ? 2
+                               : 6;
+    return {scene.probeSchedule().capturedFaces() - capturedBefore, uint64_t(scene.probeCount()) * faces * frames.size()};
 }

@@ -43,7 +43,14 @@ void requireSequenceOutputs(const RenderOptions& options, const std::filesystem:
 std::vector<uint32_t> framesToRender(const RenderOptions& options, const std::filesystem::path& scenePath,
                                      const ShotCamera& camera);
 
+struct ProbeFaceCount {
+    uint64_t captured = 0;
+    uint64_t shown = 0;  // faces (hemispheres of a warped paraboloid) the frames' probes held
+};
+
 // Frame n is the scene posed at n / fps through `animation`, seen through
-// the shot's view then.
-void renderSequence(const RenderOptions& options, const SequenceShot& shot, const std::vector<uint32_t>& frames,
-                    const SequenceDevice& device, engine::LiveScene& scene);
+// the shot's view then. Probe faces are captured again only where what they
+// see changed: how many were, of those shown.
+ProbeFaceCount renderSequence(const RenderOptions& options, const SequenceShot& shot,
+                              const std::vector<uint32_t>& frames, const SequenceDevice& device,
+                              engine::LiveScene& scene);
