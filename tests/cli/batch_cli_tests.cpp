@@ -38,7 +38,8 @@ std::string twoCameraTriangle() {
 TEST(BatchCli, CameraAllRendersEveryCameraAsEachAlone) {
     const fs::path dir = test::outputDir("cli_camera_all");
     const fs::path scene = test::writeGltf(dir, "cameras", twoCameraTriangle());
-    const test::ToolResult all = render(quoted(scene) + " --camera all -o " + quoted(dir / "{scene}_{camera}.png") + kSmall);
+    const test::ToolResult all =
+        render(quoted(scene) + " --camera all -o " + quoted(dir / "{scene}_{camera}.png") + kSmall);
     ASSERT_EQ(all.exitCode, 0) << all.err;
     for (const char* camera : {"0", "1"}) {
         const fs::path alone = dir / (std::string("alone") + camera + ".png");
@@ -109,10 +110,10 @@ TEST(BatchCli, TurntableFrameNIsTheEyeTurnedNTurnsOfN) {
     EXPECT_NE(test::readFile(dir / "t0.png"), test::readFile(dir / "t1.png"));
     // A whole turn is the first view again, exactly (a still scene).
     const fs::path triangle = test::writeGltf(dir, "triangle", test::triangleGltf());
-    ASSERT_EQ(render(quoted(triangle) + " --turntable 4 --frames 0,4" + eye + " -o " + quoted(dir / "w{frame}.png") +
-                     kSmall)
-                  .exitCode,
-              0);
+    ASSERT_EQ(
+        render(quoted(triangle) + " --turntable 4 --frames 0,4" + eye + " -o " + quoted(dir / "w{frame}.png") + kSmall)
+            .exitCode,
+        0);
     EXPECT_EQ(test::readFile(dir / "w0.png"), test::readFile(dir / "w4.png"));
 
     // The framing camera's turntable (no --eye): every frame written, each

@@ -100,8 +100,10 @@ TEST(RenderCli, NoNormalMapsChangesTheImage) {
 }
 
 TEST(RenderCli, UsageErrorsExitTwoWithOneLine) {
-    for (const char* args : {"--bogus", "--width", "--width abc", "--width 100000", "--height 0", "--samples 3",
-                             "--tonemap sepia", "--debug nonsense", "--exposure 1000", "--time -1", "--eye 0,0,1 --up 0,0,0", "''", "-o ''", "--eye 1,2", "--target 1,2,3", "--fov 200 --eye 0,0,1", "a.gltf b.gltf -o one.png"}) {
+    for (const char* args :
+         {"--bogus", "--width", "--width abc", "--width 100000", "--height 0", "--samples 3", "--tonemap sepia",
+          "--debug nonsense", "--exposure 1000", "--time -1", "--eye 0,0,1 --up 0,0,0", "''", "-o ''", "--eye 1,2",
+          "--target 1,2,3", "--fov 200 --eye 0,0,1", "a.gltf b.gltf -o one.png"}) {
         auto result = render(args);
         EXPECT_EQ(result.exitCode, 2) << args;
         EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;

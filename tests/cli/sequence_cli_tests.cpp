@@ -121,7 +121,8 @@ TEST(SequenceCli, EachFrameIsTheSameWholeInChunksAndAlone) {
 TEST(SequenceCli, ProbesOfAStillSceneAreCapturedOnce) {
     const fs::path dir = test::outputDir("sequence_still_probes");
     const fs::path scene = test::writeGltf(dir, "mirrors", test::mirrorTrianglesGltf(3));
-    const test::ToolResult sequence = render(quoted(scene) + " --frames 0-4 -o " + quoted(dir / "{frame}.png") + kSmall);
+    const test::ToolResult sequence =
+        render(quoted(scene) + " --frames 0-4 -o " + quoted(dir / "{frame}.png") + kSmall);
     ASSERT_EQ(sequence.exitCode, 0) << sequence.err;
     const ProbeFaces faces = probeFacesOf(sequence.out);
     EXPECT_EQ(faces.shown, 5u * 3u * 6u);

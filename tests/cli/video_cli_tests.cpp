@@ -66,9 +66,9 @@ DecodedVideo decode(const fs::path& path) {
             pixels.width = uint32_t(frame->width);
             pixels.height = uint32_t(frame->height);
             pixels.rgba.resize(size_t(pixels.width) * pixels.height * 4);
-            scale = sws_getCachedContext(scale, frame->width, frame->height, AVPixelFormat(frame->format),
-                                         frame->width, frame->height, AV_PIX_FMT_RGBA,
-                                         SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr, nullptr, nullptr);
+            scale = sws_getCachedContext(
+                scale, frame->width, frame->height, AVPixelFormat(frame->format), frame->width, frame->height,
+                AV_PIX_FMT_RGBA, SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr, nullptr, nullptr);
             const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
             sws_setColorspaceDetails(scale, bt709, 0, bt709, 1, 0, 1 << 16, 1 << 16);
             uint8_t* out[1] = {pixels.rgba.data()};
@@ -148,8 +148,8 @@ TEST(VideoCli, Mp4AndWebMHoldEveryFrameAtItsTime) {
                      quoted(dir / "steps.mkv") + kSmall)
                   .exitCode,
               0);
-    expectFramesMatch(decode(dir / "steps.mkv"), {dir / "s4.png", dir / "s6.png", dir / "s8.png", dir / "s10.png"},
-                      6.0, {0, 2, 4, 6});
+    expectFramesMatch(decode(dir / "steps.mkv"), {dir / "s4.png", dir / "s6.png", dir / "s8.png", dir / "s10.png"}, 6.0,
+                      {0, 2, 4, 6});
     // --video alone writes no images.
     ASSERT_EQ(render(" --frames 0-2 --video " + quoted(dir / "only.mp4") + kSmall + " --validate").exitCode, 0);
     EXPECT_EQ(decode(dir / "only.mp4").frames.size(), 3u);
@@ -159,13 +159,12 @@ TEST(VideoCli, Mp4AndWebMHoldEveryFrameAtItsTime) {
 TEST(VideoCli, WhatAVideoCannotHoldIsAUsageError) {
     const fs::path dir = test::outputDir("cli_video_refusals");
     const std::string video = " --video " + quoted(dir / "v.mp4");
-    for (const std::string& bad :
-         {video,                                             // one image is not a video
-          " --frames 0-2" + video + " --skip-existing",     // frames left out
-          " --frames 3,1,2" + video,                         // not in order
-          " --frames 0-2 --video " + quoted(dir / "v.avi"),  // not a format it writes
-          " --frames 0-2 --video " + quoted(dir / "v{frame}.mp4"),
-          " --frames 0-2 --width 95" + video}) {             // 4:2:0 needs even sizes
+    for (const std::string& bad : {video,                                             // one image is not a video
+                                   " --frames 0-2" + video + " --skip-existing",      // frames left out
+                                   " --frames 3,1,2" + video,                         // not in order
+                                   " --frames 0-2 --video " + quoted(dir / "v.avi"),  // not a format it writes
+                                   " --frames 0-2 --video " + quoted(dir / "v{frame}.mp4"),
+                                   " --frames 0-2 --width 95" + video}) {  // 4:2:0 needs even sizes
         const test::ToolResult refused = render(bad);
         EXPECT_EQ(refused.exitCode, 2) << bad << "\n" << refused.err;
         EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
@@ -178,8 +177,8 @@ TEST(VideoCli, WhatAVideoCannotHoldIsAUsageError) {
 TEST(VideoCli, AFullDiskLeavesNothingAndExitsFour) {
     const fs::path dir = test::outputDir("cli_video_full");
     const test::ToolResult full =
-        test::runTool("env", "REFLECT_INJECT_FAULT=write-full " + quoted(REFLECT_RENDER_TOOL) + " --frames 0-2 --video " +
-                                 quoted(dir / "v.mp4") + kSmall);
+        test::runTool("env", "REFLECT_INJECT_FAULT=write-full " + quoted(REFLECT_RENDER_TOOL) +
+                                 " --frames 0-2 --video " + quoted(dir / "v.mp4") + kSmall);
     EXPECT_EQ(full.exitCode, 4) << full.err;
     EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
     EXPECT_TRUE(fs::is_empty(dir));

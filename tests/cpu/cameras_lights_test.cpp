@@ -170,8 +170,8 @@ TEST(Cameras, AnOrbitKeepsTheBoundsInFrameAtEveryAngle) {
         const engine::View v = engine::viewOrbitingBounds(box, fov, aspect, angle);
         EXPECT_NEAR(glm::length(v.eye - center), glm::length(front.eye - center), 1e-4f);
         // Counter-clockwise seen from above: +Z turns toward +X.
-        const glm::vec3 turned =
-            center + glm::vec3(glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0, 1, 0)) * glm::vec4(front.eye - center, 0));
+        const glm::vec3 turned = center + glm::vec3(glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0, 1, 0)) *
+                                                    glm::vec4(front.eye - center, 0));
         EXPECT_NEAR(glm::length(v.eye - turned), 0.0f, 1e-4f) << "angle " << angle;
         // The view matrix agrees with the eye.
         EXPECT_NEAR(glm::length(glm::vec3(glm::inverse(v.view)[3]) - v.eye), 0.0f, 1e-3f);

@@ -9,8 +9,7 @@ namespace {
 
 // Calls `placeholder(name, width)` for each {...} in `pattern` and
 // `literal(text)` between them; width is 0 without ":0N".
-void walk(const std::string& option, const std::string& pattern,
-          const std::function<void(const std::string&)>& literal,
+void walk(const std::string& option, const std::string& pattern, const std::function<void(const std::string&)>& literal,
           const std::function<void(const std::string&, int)>& placeholder) {
     size_t at = 0;
     while (at < pattern.size()) {

@@ -61,7 +61,7 @@ Device makeDevice(const RenderOptions& options) {
     d.context = std::make_unique<engine::Context>(contextOptions);
     const cli::AntiAliasingSetup aa = cli::setupOf(options.scene.antiAliasing);
     const VkSampleCountFlagBits samples = engine::supportedSampleCount(*d.context, aa.samples);
-    const engine::PostFilter post = aa.fxaa                 ? engine::PostFilter::Fxaa
+    const engine::PostFilter post = aa.fxaa                ? engine::PostFilter::Fxaa
                                     : aa.supersampling > 1 ? engine::PostFilter::Supersample
                                                            : engine::PostFilter::None;
     d.target = std::make_unique<engine::RenderTarget>(*d.context, options.scene.width, options.scene.height, samples,
@@ -103,6 +103,71 @@ void requireDistinctNames(const std::vector<std::filesystem::path>& scenes) {
                                   ", so {scene} would give them the same files");
 }
 
+// What a call has done so far, over all its scenes.
+struct RunTotals {
+    size_t rendered = 0, skipped = 0;  // sequence frames
+    ProbeFaceCount probeFaces;
+    double setUpMs = 0.0;
+    int status = 0;  // the worst --reference result
+};
+
+// One scene of the call: loaded, each camera's frames (`pending`, with
+// --camera all those still to render are found once the cameras are known)
+// rendered, then released. The device is waited for only when there is
+// something to render.
+void renderScene(const RenderOptions& options, const std::filesystem::path& scenePath,
+                 const std::vector<uint32_t>& pending, std::future<Device>& deviceReady, std::optional<Device>& device,
+                 RunTotals& totals) {
+    const bool sequence = !options.frames.empty();
+    auto t = Clock::now();
+    SetUpTimes times{};
+    engine::Scene scene = cli::readScene(scenePath, options.scene.sceneIndex, options.scene.confineFiles);
+    times.loadMs = millisecondsSince(t);
+    if (options.listVariants) return printVariants(scene);
+    cli::applyVariant(scene, scenePath, options.scene.variant);
+    const int animation = cli::chooseAnimation(scene, scenePath, options.scene.animation);
+    const std::vector<ShotCamera> cameras = sceneCameras(options, scene);
+    std::vector<std::vector<uint32_t>> frames(cameras.size(), pending);
+    size_t framesHere = 0;
+    for (size_t c = 0; c < cameras.size() && options.allCameras; ++c) {
+        requireOutputs(options, scenePath, cameras[c]);
+        if (sequence) frames[c] = framesToRender(options, scenePath, cameras[c]);
+    }
+    for (const std::vector<uint32_t>& cameraFrames : frames) {
+        framesHere += cameraFrames.size();
+        totals.skipped += options.frames.size() - cameraFrames.size();
+    }
+    if (sequence && framesHere == 0) return;
+    // Framed at rest, so that a turntable's framing is the same in every
+    // frame and every chunk.
+    const engine::Bounds restBounds = scene.bounds;
+
+    if (!device) device = deviceReady.get();
+    times.deviceMs = device->ms;
+    times.waitMs = millisecondsSince(t);
+    const SequenceDevice gpu{*device->context, *device->renderer, *device->target};
+    const std::unique_ptr<engine::LiveScene> liveScene =
+        cli::uploadScene(gpu.context, std::move(scene), options.scene.upload, options.scene.probes);
+    times.uploadMs = millisecondsSince(t);
+    gpu.renderer.warmUp(
+        *liveScene, options.scene.settings,
+        {gpu.target.postFilter(), options.scene.width, options.scene.height, gpu.target.supersampling()});
+    times.warmMs = millisecondsSince(t);
+    totals.setUpMs += times.loadMs + times.waitMs + times.uploadMs + times.warmMs;
+
+    for (size_t c = 0; c < cameras.size(); ++c) {
+        const SequenceShot shot{scenePath, cameras[c], restBounds, animation};
+        if (!sequence) {
+            totals.status = std::max(totals.status, renderStill(options, shot, gpu, *liveScene, times));
+            continue;
+        }
+        const ProbeFaceCount faces = renderSequence(options, shot, frames[c], gpu, *liveScene);
+        totals.probeFaces.captured += faces.captured;
+        totals.probeFaces.shown += faces.shown;
+        totals.rendered += frames[c].size();
+    }
+}
+
 int run(const RenderOptions& options) {
     namespace fs = std::filesystem;
     const bool sequence = !options.frames.empty();
@@ -131,74 +196,28 @@ int run(const RenderOptions& options) {
     // on a second thread while this one loads and decodes the first.
     std::future<Device> deviceReady = std::async(std::launch::async, [&] { return makeDevice(options); });
     std::optional<Device> device;
-    size_t rendered = 0, skipped = 0;
-    ProbeFaceCount probeFaces;
-    double setUpMs = 0.0;
-    int status = 0;
+    RunTotals totals;
     for (size_t i = 0; i < scenes.size(); ++i) {
-        auto t = Clock::now();
-        SetUpTimes times{};
-        engine::Scene scene = cli::readScene(scenes[i], options.scene.sceneIndex, options.scene.confineFiles);
-        times.loadMs = millisecondsSince(t);
-        if (options.listVariants) {
-            printVariants(scene);
-            return 0;
+        if (sequence && !options.allCameras && pending[i].empty()) {
+            totals.skipped += options.frames.size();  // nothing to load
+            continue;
         }
-        cli::applyVariant(scene, scenes[i], options.scene.variant);
-        const int animation = cli::chooseAnimation(scene, scenes[i], options.scene.animation);
-        const std::vector<ShotCamera> cameras = sceneCameras(options, scene);
-        if (options.allCameras) {
-            for (const ShotCamera& camera : cameras) requireOutputs(options, scenes[i], camera);
-        }
-        std::vector<std::vector<uint32_t>> frames(cameras.size());
-        size_t framesHere = 0;
-        for (size_t c = 0; c < cameras.size() && sequence; ++c) {
-            frames[c] = options.allCameras ? framesToRender(options, scenes[i], cameras[c]) : pending[i];
-            framesHere += frames[c].size();
-            skipped += options.frames.size() - frames[c].size();
-        }
-        if (sequence && framesHere == 0) continue;
-        // Framed at rest, so that a turntable's framing is the same in every
-        // frame and every chunk.
-        const engine::Bounds restBounds = scene.bounds;
-
-        if (!device) device = deviceReady.get();
-        times.deviceMs = device->ms;
-        times.waitMs = millisecondsSince(t);
-        const SequenceDevice gpu{*device->context, *device->renderer, *device->target};
-        const std::unique_ptr<engine::LiveScene> liveScene =
-            cli::uploadScene(gpu.context, std::move(scene), options.scene.upload, options.scene.probes);
-        times.uploadMs = millisecondsSince(t);
-        gpu.renderer.warmUp(*liveScene, options.scene.settings,
-                            {gpu.target.postFilter(), options.scene.width, options.scene.height,
-                             gpu.target.supersampling()});
-        times.warmMs = millisecondsSince(t);
-        setUpMs += times.loadMs + times.waitMs + times.uploadMs + times.warmMs;
-
-        for (size_t c = 0; c < cameras.size(); ++c) {
-            const SequenceShot shot{scenes[i], cameras[c], restBounds, animation};
-            if (!sequence) {
-                status = std::max(status, renderStill(options, shot, gpu, *liveScene, times));
-                continue;
-            }
-            const ProbeFaceCount faces = renderSequence(options, shot, frames[c], gpu, *liveScene);
-            probeFaces.captured += faces.captured;
-            probeFaces.shown += faces.shown;
-            rendered += frames[c].size();
-        }
+        renderScene(options, scenes[i], pending[i], deviceReady, device, totals);
+        if (options.listVariants) return 0;
     }
     if (sequence) {
         const double totalMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-        std::printf("%zu frame(s) rendered, %zu skipped, %ux%u on %s | set-up %.0f ms, total %.0f ms | "
-                    "probe faces captured %llu of %llu\n",
-                    rendered, skipped, options.scene.width, options.scene.height,
-                    device ? device->context->deviceName().c_str() : "no device", setUpMs, totalMs,
-                    static_cast<unsigned long long>(probeFaces.captured),
-                    static_cast<unsigned long long>(probeFaces.shown));
+        std::printf(
+            "%zu frame(s) rendered, %zu skipped, %ux%u on %s | set-up %.0f ms, total %.0f ms | "
+            "probe faces captured %llu of %llu\n",
+            totals.rendered, totals.skipped, options.scene.width, options.scene.height,
+            device ? device->context->deviceName().c_str() : "no device", totals.setUpMs, totalMs,
+            static_cast<unsigned long long>(totals.probeFaces.captured),
+            static_cast<unsigned long long>(totals.probeFaces.shown));
     }
     if (!device) return 0;  // every frame existed
     const int validation = cli::validationExitStatus(*device->context, options.scene.validate, "reflect-render");
-    return validation != 0 ? validation : status;
+    return validation != 0 ? validation : totals.status;
 }
 
 }  // namespace

@@ -50,8 +50,8 @@ void report(const Progress& p, bool json) {
         std::fprintf(stderr,
                      "{\"frame\":%u,\"time\":%.6f,\"output\":%s,\"skipped\":%s,\"done\":%zu,\"total\":%zu,"
                      "\"elapsed_s\":%.3f,\"eta_s\":%s}\n",
-                     p.frame, p.time, jsonString(p.output).c_str(), std::string(p.what) == "skipped" ? "true" : "false", p.done, p.total,
-                     p.elapsed, p.eta < 0.0 ? "null" : std::to_string(p.eta).c_str());
+                     p.frame, p.time, jsonString(p.output).c_str(), std::string(p.what) == "skipped" ? "true" : "false",
+                     p.done, p.total, p.elapsed, p.eta < 0.0 ? "null" : std::to_string(p.eta).c_str());
     } else {
         std::fprintf(stderr, "frame %u (%.3f s) %s: %s, %zu/%zu, %.1f s", p.frame, p.time, p.what, p.output.c_str(),
                      p.done, p.total, p.elapsed);
@@ -95,7 +95,8 @@ ProbeFaceCount renderSequence(const RenderOptions& options, const SequenceShot& 
     const uint64_t capturedBefore = scene.probeSchedule().capturedFaces();
     const size_t skipped = options.frames.size() - frames.size(), total = options.frames.size();
     const bool images = writesImages(options);
-    const std::filesystem::path videoPath = options.video.empty() ? "" : shotPath(options.video, shot.scenePath, shot.camera);
+    const std::filesystem::path videoPath =
+        options.video.empty() ? "" : shotPath(options.video, shot.scenePath, shot.camera);
     std::optional<VideoWriter> video;
     if (!videoPath.empty()) video.emplace(videoPath, options.scene.width, options.scene.height, options.fps);
     // The frame being written while the next one renders; its line is
@@ -138,12 +139,12 @@ ProbeFaceCount renderSequence(const RenderOptions& options, const SequenceShot& 
                                  : i > 0               ? int64_t(frame) - int64_t(frames[i - 1])
                                                        : 1;
         VideoWriter* encoder = video ? &*video : nullptr;
-        writing = Written{frame, output,
-                          std::async(std::launch::async, [images, output, encoder, tick, duration,
-                                                          image = std::move(pixels)] {
-                              if (images) engine::writeImage(output, image);
-                              if (encoder) encoder->write(image, tick, duration);
-                          })};
+        writing = Written{
+            frame, output,
+            std::async(std::launch::async, [images, output, encoder, tick, duration, image = std::move(pixels)] {
+                if (images) engine::writeImage(output, image);
+                if (encoder) encoder->write(image, tick, duration);
+            })};
     }
     if (writing) finishWriting();
     if (video) video->finish();
@@ -151,5 +152,6 @@ ProbeFaceCount renderSequence(const RenderOptions& options, const SequenceShot& 
                                    scene.probeParaboloidCapture() == engine::ParaboloidCapture::Warp
                                ? 2
                                : 6;
-    return {scene.probeSchedule().capturedFaces() - capturedBefore, uint64_t(scene.probeCount()) * faces * frames.size()};
+    return {scene.probeSchedule().capturedFaces() - capturedBefore,
+            uint64_t(scene.probeCount()) * faces * frames.size()};
 }

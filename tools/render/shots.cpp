@@ -22,8 +22,7 @@ ShotCamera requestedCamera(const RenderOptions& options) {
 std::vector<ShotCamera> sceneCameras(const RenderOptions& options, const engine::Scene& scene) {
     if (!options.allCameras || scene.cameraInstances.empty()) return {requestedCamera(options)};
     std::vector<ShotCamera> cameras;
-    for (size_t i = 0; i < scene.cameraInstances.size(); ++i)
-        cameras.push_back({"camera" + std::to_string(i), int(i)});
+    for (size_t i = 0; i < scene.cameraInstances.size(); ++i) cameras.push_back({"camera" + std::to_string(i), int(i)});
     return cameras;
 }
 

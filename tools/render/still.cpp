@@ -36,8 +36,9 @@ void writeCubeDumps(const RenderOptions& options, const engine::Renderer& render
     const float environmentExposure = exposure * (settings.environment ? settings.sky.intensity : 0.0f);
     if (!options.dumpProbe.empty()) {
         const bool liveProbe = scene.probeCount() > 0 && settings.reflections;
-        engine::writeImage(options.dumpProbe, liveProbe ? engine::cubeCross(scene.readProbe(0), exposure)
-                                                        : engine::cubeCross(renderer.readEnvironment(), environmentExposure));
+        engine::writeImage(options.dumpProbe, liveProbe
+                                                  ? engine::cubeCross(scene.readProbe(0), exposure)
+                                                  : engine::cubeCross(renderer.readEnvironment(), environmentExposure));
     }
     if (!options.dumpEnvironment.empty())
         engine::writeImage(options.dumpEnvironment, engine::cubeCross(renderer.readEnvironment(), environmentExposure));
@@ -61,7 +62,8 @@ void printGpuTimes(const engine::FrameTimings& gpu, const SequenceDevice& device
     std::printf("main pass %.1f ms (%ux%u, %u sample(s)), ", gpu.mainMs, device.target.sceneWidth(),
                 device.target.sceneHeight(), unsigned(device.target.samples()));
     const engine::PostFilter post = device.target.postFilter();
-    if (post == engine::PostFilter::None) std::printf("no post pass\n");
+    if (post == engine::PostFilter::None)
+        std::printf("no post pass\n");
     else
         std::printf("post pass: %s %.1f ms\n", post == engine::PostFilter::Fxaa ? "fxaa" : "downsample", gpu.postMs);
 }
@@ -86,11 +88,12 @@ int renderStill(const RenderOptions& options, const SequenceShot& shot, const Se
     const double encodeMs = millisecondsSince(t);
 
     const double setUpMs = setUp.loadMs + setUp.waitMs + setUp.uploadMs + setUp.warmMs;
-    std::printf("%s: %ux%u on %s | load %.0f ms, device %.0f ms (alongside load, then waited %.0f ms), upload %.0f ms, "
-                "warm %.0f ms, render %.0f ms, encode %.0f ms, total %.0f ms\n",
-                output.string().c_str(), options.scene.width, options.scene.height,
-                device.context.deviceName().c_str(), setUp.loadMs, setUp.deviceMs, setUp.waitMs, setUp.uploadMs,
-                setUp.warmMs, renderMs, encodeMs, setUpMs + renderMs + encodeMs);
+    std::printf(
+        "%s: %ux%u on %s | load %.0f ms, device %.0f ms (alongside load, then waited %.0f ms), upload %.0f ms, "
+        "warm %.0f ms, render %.0f ms, encode %.0f ms, total %.0f ms\n",
+        output.string().c_str(), options.scene.width, options.scene.height, device.context.deviceName().c_str(),
+        setUp.loadMs, setUp.deviceMs, setUp.waitMs, setUp.uploadMs, setUp.warmMs, renderMs, encodeMs,
+        setUpMs + renderMs + encodeMs);
     if (const std::optional<engine::FrameTimings> gpu = device.renderer.timings(0)) printGpuTimes(*gpu, device, scene);
     return checkAgainstReference(options, pixels, output);
 }

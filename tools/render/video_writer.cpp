@@ -123,7 +123,7 @@ VideoFormat videoFormatOf(const fs::path& path) {
 
 struct VideoWriter::State {
     fs::path path;
-    fs::path temporary;  // its name in the target's folder until the rename
+    fs::path temporary;    // its name in the target's folder until the rename
     bool unnamed = false;  // made with O_TMPFILE, named `temporary` only once complete
     FileSink sink;
     AVFormatContext* format = nullptr;
@@ -184,8 +184,8 @@ VideoWriter::VideoWriter(const fs::path& path, uint32_t width, uint32_t height, 
                             (videoFormat == VideoFormat::WebM ? "VP9" : "H.264") + " encoder");
 
     const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-    s.temporary = directory / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) +
-                               path.extension().string());
+    s.temporary =
+        directory / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) + path.extension().string());
     // Naming it later goes through /proc/self/fd.
     if (::access("/proc/self/fd", X_OK) == 0)
         s.sink.fd = ::open(directory.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0666);
