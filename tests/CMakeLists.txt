@@ -89,6 +89,9 @@ if(REFLECT_BUILD_VIEWER)
                        PROPERTIES TIMEOUT 1800 LABELS soak)
 endif()
 
+# The render farm's scripts and templates (scripts/farm/), run for real.
+add_subdirectory(farm)
+
 if(REFLECT_FUZZ)
   add_subdirectory(fuzz)
 endif()
