@@ -191,7 +191,7 @@ fi
 # pattern that every frame of the chunk would overwrite, are refused here
 # rather than in every task.
 chdir_given=0
-for arg in "${sbatch_args[@]}"; do
+for arg in ${sbatch_args[@]+"${sbatch_args[@]}"}; do
   case $arg in
     -a | -a* | --array | --array=*) usage_error "--sbatch $arg: the array is this script's (see --chunk, --parallel)" ;;
     -D | -D* | --chdir | --chdir=*) chdir_given=1 ;;
@@ -201,6 +201,7 @@ previous=
 for arg in "$@"; do
   case $arg in
     --frames | --frames=*) usage_error "$arg after --: the frames are given with --frames before --" ;;
+    --video | --video=*) usage_error "$arg after --: a video holds every frame, which no chunk has" ;;
   esac
   if [ "$previous" = "-o" ] || [ "$previous" = "--output" ]; then
     case $arg in
@@ -243,7 +244,7 @@ self="$(cd "$(dirname "$0")" && pwd)/$(basename "$0")"
 
 # Defaults first, so that the user's --sbatch arguments override them.
 command=(sbatch --parsable --array="$array" --job-name=reflect-render --requeue --open-mode=append
-  "${sbatch_args[@]}"
+  ${sbatch_args[@]+"${sbatch_args[@]}"}
   "$self" --task "$first_frame" "$last_frame" "$step" "$chunk" "$max_requeue" "$render" -- "$@")
 
 if [ "$dry_run" -eq 1 ]; then

@@ -52,6 +52,17 @@ TEST(BatchCli, CameraAllRendersEveryCameraAsEachAlone) {
     const test::ToolResult oneFile = render(quoted(scene) + " --camera all -o " + quoted(dir / "one.png") + kSmall);
     EXPECT_EQ(oneFile.exitCode, 2);
     EXPECT_NE(oneFile.err.find("{camera}"), std::string::npos) << oneFile.err;
+    // What does not depend on the cameras is checked for every scene first:
+    // the second scene's missing folder ends the run before the first renders.
+    fs::create_directories(dir / "cameras");
+    const test::ToolResult missingFolder =
+        render(quoted(scene) + " " + quoted(test::writeGltf(dir, "second", twoCameraTriangle())) +
+               " --camera all -o " + quoted(dir / "{scene}" / "{camera}.png") + kSmall);
+    EXPECT_EQ(missingFolder.exitCode, 1);
+    EXPECT_NE(missingFolder.err.find("does not exist"), std::string::npos) << missingFolder.err;
+    EXPECT_TRUE(fs::is_empty(dir / "cameras")) << "the first scene rendered before the second's folder was checked";
+    EXPECT_EQ(render(quoted(scene) + " --camera all --camera 1 -o " + quoted(dir / "{camera}.png") + kSmall).exitCode,
+              2);
     // A scene without cameras gives the tool's own framing, named default.
     const fs::path triangle = test::writeGltf(dir, "triangle", test::triangleGltf());
     ASSERT_EQ(render(quoted(triangle) + " --camera all -o " + quoted(dir / "{scene}_{camera}.png") + kSmall).exitCode,

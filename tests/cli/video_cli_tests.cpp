@@ -34,6 +34,7 @@ struct DecodedVideo {
     std::string codec;
     AVColorSpace colorspace = AVCOL_SPC_UNSPECIFIED;
     AVColorRange range = AVCOL_RANGE_UNSPECIFIED;
+    double durationSeconds = 0.0;  // the container's: up to the end of the last frame
     std::vector<double> seconds;  // each frame's presentation time
     std::vector<engine::Pixels> frames;
 };
@@ -48,6 +49,7 @@ DecodedVideo decode(const fs::path& path) {
         return video;
     }
     avformat_find_stream_info(format, nullptr);
+    video.durationSeconds = double(format->duration) / AV_TIME_BASE;
     EXPECT_EQ(format->nb_streams, 1u);
     const AVStream* stream = format->streams[0];
     const AVCodec* decoder = avcodec_find_decoder(stream->codecpar->codec_id);
@@ -142,6 +144,7 @@ TEST(VideoCli, Mp4AndWebMHoldEveryFrameAtItsTime) {
             ticks.push_back(n);
         }
         expectFramesMatch(video, images, 6.0, ticks);
+        EXPECT_NEAR(video.durationSeconds, 2.0, 0.02) << file << ": twelve frames at 6 a second";
     }
     // Every second frame: each shown at its own time, from the first's.
     ASSERT_EQ(render(" --frames 4-10:2 --fps 6 -o " + quoted(dir / "s{frame}.png") + " --video " +

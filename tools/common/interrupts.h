@@ -9,4 +9,8 @@ namespace cli {
 // `program` names the tool in the line; it must outlive the process.
 void exitCleanlyOnInterrupt(const char* program);
 
+// Another file the handler removes (a video's temporary, say) while it is
+// set; "" for none. `path` must live until it is replaced.
+void removeOnInterrupt(const char* path);
+
 }  // namespace cli

@@ -16,6 +16,7 @@
 #include <cstdlib>
 
 #include "common/interrupts.h"
+#include "common/output_pattern.h"
 #include "common/scene_opening.h"
 #include "common/tool_io.h"
 #include "options.h"
@@ -92,6 +93,17 @@ void requireOutputs(const RenderOptions& options, const std::filesystem::path& s
     cli::requireWritableImage(shotPath(outputPattern(options), scenePath, camera));
     for (const std::string& dump : {options.dumpProbe, options.dumpEnvironment})
         if (!dump.empty()) cli::requireWritableImage(dump);
+}
+
+// With --camera all, a scene's cameras are known once it is loaded; what does
+// not depend on them (the folders, unless they hold {camera}, and the
+// formats) is checked for every scene before any work all the same.
+void requireOutputsOfAnyCamera(const RenderOptions& options, const std::filesystem::path& scenePath) {
+    const auto folderNamesTheCamera = [](const std::string& pattern) {
+        return cli::namesPlaceholder(std::filesystem::path(pattern).parent_path().string(), "camera");
+    };
+    if (folderNamesTheCamera(outputPattern(options)) || folderNamesTheCamera(options.video)) return;
+    requireOutputs(options, scenePath, ShotCamera{"camera0", 0});
 }
 
 // Several inputs of one name would write the same files.
@@ -179,6 +191,8 @@ int run(const RenderOptions& options) {
     const ShotCamera requested = requestedCamera(options);
     std::vector<std::vector<uint32_t>> pending(scenes.size());
     size_t pendingFrames = 0;
+    if (options.allCameras)
+        for (const fs::path& scene : scenes) requireOutputsOfAnyCamera(options, scene);
     if (!options.allCameras) {
         for (size_t i = 0; i < scenes.size(); ++i) {
             requireOutputs(options, scenes[i], requested);

@@ -17,7 +17,7 @@ RenderOptions parseOptions(int argc, char** argv) {
         else if (arg == "--version") o.version = true;
         else if (arg == "-o" || arg == "--output") o.output = value();
         else if (arg == "--frames") o.frames = cli::parseFrameList(value());
-        else if (arg == "--turntable") o.turntable = uint32_t(cli::parseInt(arg, value(), 1, cli::kMaxFrameNumber));
+        else if (arg == "--turntable") o.turntable = uint32_t(cli::parseInt(arg, value(), 1, cli::kMaxFrames));
         else if (arg == "--camera") {
             const std::string which = value();
             if (which == "all") o.allCameras = true;
@@ -77,6 +77,7 @@ RenderOptions parseOptions(int argc, char** argv) {
             for (uint32_t n = 0; n < o.turntable; ++n) o.frames.push_back(n);
     }
     if (o.allCameras && o.scene.explicitCamera) throw cli::UsageError("--camera all and --eye exclude each other");
+    if (o.allCameras && o.scene.camera) throw cli::UsageError("--camera all and --camera N exclude each other");
     const bool batch = !o.moreScenes.empty() || o.allCameras;
     if (o.raytrace && batch) throw cli::UsageError("--raytrace renders one scene through one camera");
     if (batch && (!o.dumpProbe.empty() || !o.dumpEnvironment.empty() || !o.reference.empty() || o.listVariants))

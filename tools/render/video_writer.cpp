@@ -4,7 +4,10 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <map>
+#include <random>
 #include <string>
 #include <system_error>
 
@@ -20,6 +23,7 @@ extern "C" {
 }
 
 #include "common/cli_values.h"
+#include "common/interrupts.h"
 #include "reflect/base/error.h"
 #include "reflect/base/fault_injection.h"
 
@@ -49,7 +53,14 @@ struct FileSink {
     int error = 0;  // the first failed write's errno
 };
 
-int writeToSink(void* opaque, uint8_t* data, int size) {
+// FFmpeg 7 (libavformat 61) made the written bytes const.
+#if LIBAVFORMAT_VERSION_INT >= AV_VERSION_INT(61, 0, 0)
+using WrittenBytes = const uint8_t*;
+#else
+using WrittenBytes = uint8_t*;
+#endif
+
+int writeToSink(void* opaque, WrittenBytes data, int size) {
     FileSink& sink = *static_cast<FileSink*>(opaque);
     // As a full disk fails: part of the file written, then ENOSPC.
     if (engine::faultInjected(engine::Fault::WriteFull)) sink.error = ENOSPC;
@@ -133,7 +144,8 @@ struct VideoWriter::State {
     AVFrame* frame = nullptr;
     AVPacket* packet = nullptr;
     SwsContext* scale = nullptr;
-    bool named = false;  // `temporary` exists on disk
+    bool named = false;  // `temporary` exists on disk (and is removed on an interrupt)
+    std::map<int64_t, int64_t> durations;  // by pts, of the frames in the encoder: it does not pass them on
 
     ~State() {
         sws_freeContext(scale);
@@ -144,8 +156,14 @@ struct VideoWriter::State {
         avio_context_free(&io);
         avformat_free_context(format);
         if (sink.fd >= 0) ::close(sink.fd);
+        cli::removeOnInterrupt("");
         std::error_code ignored;
         if (named) fs::remove(temporary, ignored);
+    }
+
+    void setNamed(bool isNamed) {
+        named = isNamed;
+        cli::removeOnInterrupt(named ? temporary.c_str() : "");
     }
 
     // A failed libav call: the file's own error where a write failed.
@@ -164,6 +182,10 @@ struct VideoWriter::State {
             const int received = avcodec_receive_packet(codec, packet);
             if (received == AVERROR(EAGAIN) || received == AVERROR_EOF) return;
             check(received, "encoding");
+            if (const auto found = durations.find(packet->pts); found != durations.end()) {
+                packet->duration = found->second;
+                durations.erase(found);
+            }
             av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
             packet->stream_index = stream->index;
             check(av_interleaved_write_frame(format, packet), "writing");
@@ -184,15 +206,20 @@ VideoWriter::VideoWriter(const fs::path& path, uint32_t width, uint32_t height, 
                             (videoFormat == VideoFormat::WebM ? "VP9" : "H.264") + " encoder");
 
     const fs::path directory = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-    s.temporary =
-        directory / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) + path.extension().string());
+    // Unique beyond the process: a killed run's leftover (a pod's process is
+    // often pid 1 every time) must not stand in the way of the next.
+    const uint32_t salt = std::random_device{}();
+    char suffix[16];
+    std::snprintf(suffix, sizeof suffix, "%08x", salt);
+    s.temporary = directory / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" + suffix +
+                               path.extension().string());
     // Naming it later goes through /proc/self/fd.
     if (::access("/proc/self/fd", X_OK) == 0)
         s.sink.fd = ::open(directory.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0666);
     s.unnamed = s.sink.fd >= 0;
     if (!s.unnamed) {
         s.sink.fd = ::open(s.temporary.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        s.named = s.sink.fd >= 0;
+        if (s.sink.fd >= 0) s.setNamed(true);
     }
     if (s.sink.fd < 0) throwFileError(path, errno);
 
@@ -259,7 +286,7 @@ void VideoWriter::write(const engine::Pixels& pixels, int64_t tick, int64_t dura
     const int stride[1] = {int(pixels.width * 4)};
     sws_scale(s.scale, source, stride, 0, int(pixels.height), s.frame->data, s.frame->linesize);
     s.frame->pts = tick;
-    s.frame->pkt_duration = durationTicks;
+    s.durations[tick] = durationTicks;
     s.check(avcodec_send_frame(s.codec, s.frame), "encoding");
     s.drain();
 }
@@ -277,10 +304,10 @@ void VideoWriter::finish() {
         const std::string self = "/proc/self/fd/" + std::to_string(s.sink.fd);
         if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, s.temporary.c_str(), AT_SYMLINK_FOLLOW) != 0)
             throwFileError(s.path, errno);
-        s.named = true;
+        s.setNamed(true);
     }
     std::error_code error;
     fs::rename(s.temporary, s.path, error);
     if (error) throw engine::Error(s.path.string() + ": cannot write: " + error.message());
-    s.named = false;
+    s.setNamed(false);
 }
