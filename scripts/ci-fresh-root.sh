@@ -9,7 +9,7 @@
 # COMMAND runs there as root, with CI=true and no stdin. ../shared, when it is
 # beside the project, is mounted read-only at /src/shared (where the tests
 # look for its assets); DIR, when given, read-write at /src/artifacts (to hand
-# files from one root to the next). /proc, /dev, /dev/shm and /tmp are
+# files from one root to the next). /proc, /sys, /dev, /dev/shm and /tmp are
 # mounted. The exit status is COMMAND's.
 #
 # The mounts and COMMAND live in mount and PID namespaces of their own: the
@@ -70,6 +70,8 @@ unshare --mount --propagation private --pid --fork --kill-child /bin/sh -eu -c '
   root=$1 shared=$2 artifacts=$3
   shift 3
   mount -t proc proc "$root/proc"
+  # As on any machine: slurmd (tests/farm) reads its cgroup hierarchy.
+  mount --rbind /sys "$root/sys"
   mount --bind /dev "$root/dev"
   mount -t tmpfs -o mode=1777 tmpfs "$root/dev/shm"
   mount -t tmpfs -o mode=1777 tmpfs "$root/tmp"
