@@ -30,20 +30,12 @@
 #include "reflect/passes/renderer.h"
 #include "reflect/upload/gpu_scene.h"
 #include "reflect/vulkan/context.h"
+#include "lap_timer.h"
 #include "sequence.h"
 #include "shots.h"
 #include "still.h"
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point& start) {
-    auto now = Clock::now();
-    double ms = std::chrono::duration<double, std::milli>(now - start).count();
-    start = now;
-    return ms;
-}
 
 // The device and its pipelines, made once for every scene of the call.
 struct Device {

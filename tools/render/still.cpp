@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "lap_timer.h"
 #include "reference_check.h"
 #include "reflect/environment/cube_cross.h"
 #include "reflect/image/image_io.h"
@@ -16,15 +17,6 @@
 #include "reflect/vulkan/context.h"
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point& start) {
-    auto now = Clock::now();
-    double ms = std::chrono::duration<double, std::milli>(now - start).count();
-    start = now;
-    return ms;
-}
 
 // --dump-probe and --dump-environment: what the probes and the static
 // environment hold after the frame, as labelled crosses, at the frame's
