@@ -43,8 +43,10 @@ consumer_against_the_package() {
 
 minimal_build_with_makefiles() {
   # Beyond what reflect-dev brings: what only the build needs (the Draco
-  # module links libdraco statically).
-  apt-get install -y -qq --no-install-recommends glslang-tools libopenimageio-dev openimageio-tools libdraco-dev
+  # module links libdraco statically; reflect-render encodes video with
+  # FFmpeg's libraries, found through pkg-config).
+  apt-get install -y -qq --no-install-recommends glslang-tools libopenimageio-dev openimageio-tools libdraco-dev \
+    pkg-config libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   cmake -S . -B /tmp/build-make -DREFLECT_BUILD_TESTS=OFF -DREFLECT_BUILD_VIEWER=OFF \
     -DCMAKE_COMPILE_WARNING_AS_ERROR=ON >/tmp/configure.log 2>&1 || { cat /tmp/configure.log; return 1; }
   cat /tmp/configure.log
