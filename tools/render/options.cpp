@@ -114,7 +114,6 @@ RenderOptions parseOptions(int argc, char** argv) {
         if (!sequenceOption.empty()) throw cli::UsageError(sequenceOption + " is an option of --frames");
         if (cli::namesPlaceholder(o.output, "frame")) throw cli::UsageError("--output's {frame} needs --frames");
     } else {
-        // With --video alone, no images unless --output asks for them too.
         if (!o.output.empty() && !cli::namesPlaceholder(o.output, "frame"))
             throw cli::UsageError(
                 "--output must hold {frame} or {frame:04} with --frames, or every frame would "
