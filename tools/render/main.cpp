@@ -149,7 +149,7 @@ void renderScene(const RenderOptions& options, const std::filesystem::path& scen
     if (!device) device = deviceReady.get();
     times.deviceMs = device->ms;
     times.waitMs = millisecondsSince(t);
-    const SequenceDevice gpu{*device->context, *device->renderer, *device->target};
+    const ShotDevice gpu{*device->context, *device->renderer, *device->target};
     const std::unique_ptr<engine::LiveScene> liveScene =
         cli::uploadScene(gpu.context, std::move(scene), options.scene.upload, options.scene.probes);
     times.uploadMs = millisecondsSince(t);
@@ -160,7 +160,7 @@ void renderScene(const RenderOptions& options, const std::filesystem::path& scen
     totals.setUpMs += times.loadMs + times.waitMs + times.uploadMs + times.warmMs;
 
     for (size_t c = 0; c < cameras.size(); ++c) {
-        const SequenceShot shot{scenePath, cameras[c], restBounds, animation};
+        const Shot shot{scenePath, cameras[c], restBounds, animation};
         if (!sequence) {
             totals.status = std::max(totals.status, renderStill(options, shot, gpu, *liveScene, times));
             continue;

@@ -88,9 +88,8 @@ std::vector<uint32_t> framesToRender(const RenderOptions& options, const std::fi
     return frames;
 }
 
-ProbeFaceCount renderSequence(const RenderOptions& options, const SequenceShot& shot,
-                              const std::vector<uint32_t>& frames, const SequenceDevice& device,
-                              engine::LiveScene& scene) {
+ProbeFaceCount renderSequence(const RenderOptions& options, const Shot& shot, const std::vector<uint32_t>& frames,
+                              const ShotDevice& device, engine::LiveScene& scene) {
     const auto start = Clock::now();
     const uint64_t capturedBefore = scene.probeSchedule().capturedFaces();
     const size_t skipped = options.frames.size() - frames.size(), total = options.frames.size();

@@ -12,27 +12,6 @@
 #include "options.h"
 #include "shots.h"
 
-namespace engine {
-class Context;
-class LiveScene;
-class Renderer;
-class RenderTarget;
-}  // namespace engine
-
-struct SequenceDevice {
-    const engine::Context& context;
-    engine::Renderer& renderer;
-    const engine::RenderTarget& target;
-};
-
-// One sequence: a scene, seen through one camera.
-struct SequenceShot {
-    const std::filesystem::path& scenePath;
-    const ShotCamera& camera;
-    const engine::Bounds& restBounds;  // what a turntable frames
-    int animation;
-};
-
 // Throws, before any work, where a frame's image or the video cannot be
 // written.
 void requireSequenceOutputs(const RenderOptions& options, const std::filesystem::path& scenePath,
@@ -51,6 +30,5 @@ struct ProbeFaceCount {
 // Frame n is the scene posed at n / fps through `animation`, seen through
 // the shot's view then. Probe faces are captured again only where what they
 // see changed: how many were, of those shown.
-ProbeFaceCount renderSequence(const RenderOptions& options, const SequenceShot& shot,
-                              const std::vector<uint32_t>& frames, const SequenceDevice& device,
-                              engine::LiveScene& scene);
+ProbeFaceCount renderSequence(const RenderOptions& options, const Shot& shot, const std::vector<uint32_t>& frames,
+                              const ShotDevice& device, engine::LiveScene& scene);

@@ -12,10 +12,32 @@
 #include "reflect/scene/camera.h"
 #include "reflect/scene/scene.h"
 
+namespace engine {
+class Context;
+class LiveScene;
+class Renderer;
+class RenderTarget;
+}  // namespace engine
+
+// What every image of the call is drawn with.
+struct ShotDevice {
+    const engine::Context& context;
+    engine::Renderer& renderer;
+    const engine::RenderTarget& target;
+};
+
 // One camera of a scene, as the output pattern's {camera} names it.
 struct ShotCamera {
     std::string name;                // camera0, ... for a scene camera; view for --eye; else default
     std::optional<int> sceneCamera;  // index among the scene's cameras; none: --eye or the tool's choice
+};
+
+// A scene seen through one camera: a still, or a sequence.
+struct Shot {
+    const std::filesystem::path& scenePath;
+    const ShotCamera& camera;
+    const engine::Bounds& restBounds;  // what a turntable frames
+    int animation;
 };
 
 // The scene files, in the order given (the default scene when none is).

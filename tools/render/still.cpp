@@ -37,7 +37,7 @@ void writeCubeDumps(const RenderOptions& options, const engine::Renderer& render
 }
 
 // The GPU's side of the frame, as "NAME N ms" pairs.
-void printGpuTimes(const engine::FrameTimings& gpu, const SequenceDevice& device, const engine::LiveScene& scene) {
+void printGpuTimes(const engine::FrameTimings& gpu, const ShotDevice& device, const engine::LiveScene& scene) {
     // A single frame captures every face of every probe.
     const uint32_t probes = gpu.probeFaces / 6;
     // A paraboloid drawn directly is two images (hemispheres), a cube six.
@@ -62,8 +62,8 @@ void printGpuTimes(const engine::FrameTimings& gpu, const SequenceDevice& device
 
 }  // namespace
 
-int renderStill(const RenderOptions& options, const SequenceShot& shot, const SequenceDevice& device,
-                engine::LiveScene& scene, const SetUpTimes& setUp) {
+int renderStill(const RenderOptions& options, const Shot& shot, const ShotDevice& device, engine::LiveScene& scene,
+                const SetUpTimes& setUp) {
     const auto start = Clock::now();
     auto t = start;
     // Posed after the upload, as each frame of a sequence is: the scene is

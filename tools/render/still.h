@@ -6,7 +6,6 @@
 #include <filesystem>
 
 #include "options.h"
-#include "sequence.h"
 #include "shots.h"
 
 // The set-up's costs, for the image's line.
@@ -15,5 +14,5 @@ struct SetUpTimes {
 };
 
 // The --reference check's status (0 without one).
-int renderStill(const RenderOptions& options, const SequenceShot& shot, const SequenceDevice& device,
-                engine::LiveScene& scene, const SetUpTimes& setUp);
+int renderStill(const RenderOptions& options, const Shot& shot, const ShotDevice& device, engine::LiveScene& scene,
+                const SetUpTimes& setUp);
