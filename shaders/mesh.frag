@@ -39,7 +39,7 @@ void main() {
     if (pipelineAlphaMode == kAlphaMask && s.baseColor.a < material.alphaCutoff) discard;
     float alpha = pipelineAlphaMode == kAlphaBlend ? clamp(s.baseColor.a, 0.0, 1.0) : 1.0;
 
-    if (material.unlit != 0 && pipelineDebugView == kDebugNone) {
+    if (pipelineUnlit != 0 && pipelineDebugView == kDebugNone) {
         // KHR_materials_unlit: the base colour, lit by nothing.
         outColor = vec4(displayTransform(s.baseColor.rgb, frame.exposure, pipelineTonemap), alpha);
         return;

@@ -24,8 +24,6 @@ layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexSpecular) uni
 layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexSpecularColor) uniform sampler2D specularColorTexture;
 layout(set = kMaterialSet, binding = kMaterialTextureBinding + kTexTransmission) uniform sampler2D transmissionTexture;
 
-bool hasTexture(int slot) { return (material.textureMask & (1 << slot)) != 0; }
-
 vec2 textureUv(int slot, int set, vec2 uv0, vec2 uv1) {
     vec3 uv = vec3(set == 1 ? uv1 : uv0, 1.0);
     return vec2(dot(material.uvTransform[2 * slot].xyz, uv), dot(material.uvTransform[2 * slot + 1].xyz, uv));

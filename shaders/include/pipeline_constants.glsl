@@ -1,7 +1,9 @@
 // The specialization constants of the scene pipelines (their ids in
-// shader_interface.h): the alpha mode, debug view, display transform, the
-// material layers the scene uses and how environments are stored are fixed
-// per pipeline, so the compiler removes what a pipeline never runs.
+// shader_interface.h): the alpha mode, debug view, display transform, how
+// environments are stored, and the material's layers, textures and
+// unlitness are fixed per pipeline, so the compiler removes what a pipeline
+// never runs. (lavapipe runs both sides of every branch, so a texture a
+// material lacks would otherwise still be sampled in each of its fragments.)
 #ifndef PIPELINE_CONSTANTS_GLSL
 #define PIPELINE_CONSTANTS_GLSL
 
@@ -12,7 +14,10 @@ layout(constant_id = kSpecDebugView) const int pipelineDebugView = kDebugNone;
 layout(constant_id = kSpecTonemap) const int pipelineTonemap = kTonemapNeutral;
 layout(constant_id = kSpecLayers) const int pipelineLayers = kLayerClearcoat | kLayerTransmission | kLayerSpecularTextures;
 layout(constant_id = kSpecEnvironmentMap) const int pipelineEnvironmentMap = kEnvironmentCube;
+layout(constant_id = kSpecTextures) const int pipelineTextures = (1 << kTextureSlots) - 1;
+layout(constant_id = kSpecUnlit) const int pipelineUnlit = 0;
 
 bool pipelineHas(int layer) { return (pipelineLayers & layer) != 0; }
+bool hasTexture(int slot) { return (pipelineTextures & (1 << slot)) != 0; }
 
 #endif

@@ -78,8 +78,10 @@ SHADER_CONSTANT(kAlphaBlend, 2);
 SHADER_CONSTANT(kSpecAlphaMode, 0);  // kAlpha*: opaque (no discard), mask or blend
 SHADER_CONSTANT(kSpecDebugView, 1);  // kDebug*
 SHADER_CONSTANT(kSpecTonemap, 2);    // kTonemap*
-SHADER_CONSTANT(kSpecLayers, 3);     // kLayer* bits: the material features some material of the scene uses
+SHADER_CONSTANT(kSpecLayers, 3);     // kLayer* bits: the costlier features the draw's material uses
 SHADER_CONSTANT(kSpecEnvironmentMap, 4);  // kEnvironment*: how environments are stored and read
+SHADER_CONSTANT(kSpecTextures, 5);        // bit kTex* set: the draw's material has that texture
+SHADER_CONSTANT(kSpecUnlit, 6);           // 1: the draw's material is KHR_materials_unlit
 
 // How an environment is stored (engine::EnvironmentMap): a cube map; a
 // sphere map (one layer, centred on the main camera's view axis); a dual
@@ -88,8 +90,8 @@ SHADER_CONSTANT(kEnvironmentCube, 0);
 SHADER_CONSTANT(kEnvironmentSphere, 1);
 SHADER_CONSTANT(kEnvironmentParaboloid, 2);
 
-// The costlier material features, compiled into a scene's pipelines only
-// where one of its materials has them (lavapipe runs both sides of a branch).
+// The costlier material features, compiled only into the pipelines of the
+// materials that have them (lavapipe runs both sides of a branch).
 SHADER_CONSTANT(kLayerClearcoat, 1);         // KHR_materials_clearcoat
 SHADER_CONSTANT(kLayerTransmission, 2);      // KHR_materials_transmission (and _volume)
 SHADER_CONSTANT(kLayerSpecularTextures, 4);  // KHR_materials_specular's textures

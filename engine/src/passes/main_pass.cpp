@@ -35,11 +35,12 @@ MainPass::MainPass(VkDevice device, VkPipelineLayout layout, VkFormat colorForma
     : device_(device), layout_(layout), colorFormat_(colorFormat), samples_(samples) {}
 
 const PassPipelines& MainPass::pipelines(const RenderSettings& settings, const LiveScene& scene) {
-    const ShadingVariant variant{int32_t(settings.debugView), int32_t(settings.tonemap), materialLayers(scene.scene()),
+    const ShadingVariant variant{int32_t(settings.debugView), int32_t(settings.tonemap),
                                  scene.gpu().deformsInVertexShader(), int32_t(settings.environmentMap)};
     auto found = pipelines_.find(variant);
     if (found == pipelines_.end())
         found = pipelines_.emplace(variant, createPassPipelines(device_, layout_, colorFormat_, samples_, variant)).first;
+    addMeshPipelines(found->second, device_, layout_, colorFormat_, samples_, variant, scene.gpu().materialVariants());
     return found->second;
 }
 

@@ -140,14 +140,16 @@ ProbeCapturePass::ProbeCapturePass(VkDevice device, VkPipelineLayout layout, con
     : device_(device), layout_(layout), filter_(device), resample_(resample) {}
 
 const PassPipelines& ProbeCapturePass::pipelines(const LiveScene& scene, EnvironmentMap environmentMap) const {
-    const ShadingVariant variant{gpu::kDebugNone, gpu::kTonemapCapture, materialLayers(scene.scene()),
-                                 scene.gpu().deformsInVertexShader(), int32_t(environmentMap)};
+    const ShadingVariant variant{gpu::kDebugNone, gpu::kTonemapCapture, scene.gpu().deformsInVertexShader(),
+                                 int32_t(environmentMap)};
     auto found = pipelines_.find(variant);
     if (found == pipelines_.end())
         found = pipelines_
                     .emplace(variant,
                              createPassPipelines(device_, layout_, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT, variant))
                     .first;
+    addMeshPipelines(found->second, device_, layout_, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT, variant,
+                     scene.gpu().materialVariants());
     return found->second;
 }
 

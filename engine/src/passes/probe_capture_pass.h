@@ -39,8 +39,8 @@ public:
                                            ProbeUpdate update, uint32_t faceBudget) const;
 
 private:
-    // Per set of material layers the scenes use (materialLayers) and way of
-    // storing environments, made at first use.
+    // Per way of storing environments, made at first use; a scene's
+    // material variants are added to them as it first draws.
     const PassPipelines& pipelines(const LiveScene& scene, EnvironmentMap environmentMap) const;
 
     VkDevice device_;

@@ -1,5 +1,11 @@
 #include "passes/scene_pass.h"
 
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "passes/deform_pass.h"
@@ -42,17 +48,20 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
 
     int boundMaterial = -2;
     VkPipeline boundPipeline = VK_NULL_HANDLE;
-    // Draws `items` with `rigid`, or `deformed` those that deform as they draw.
-    auto drawAll = [&](const std::vector<DrawItem>& items, const Pipeline& rigid, const Pipeline& deformed) {
+    const PassPipelines& pipelines = *pass.pipelines;
+    // Draws `items`, each with its material's pipeline, rigid or, for those
+    // that deform as they draw, deforming.
+    auto drawAll = [&](const std::vector<DrawItem>& items) {
         for (const DrawItem& item : items) {
             const int deformedIndex = deform ? gpuScene.deformedIndex(item.instance, item.primitive) : -1;
-            const VkPipeline pipeline = deformedIndex >= 0 ? deformed.get() : rigid.get();
+            const int materialIndex = item.primitive->material;
+            const Material& material = materialIndex >= 0 ? scene.materials[materialIndex] : scene.defaultMaterial;
+            const auto& byMaterial = deformedIndex >= 0 ? pipelines.deformedMesh : pipelines.mesh;
+            const VkPipeline pipeline = byMaterial.at(gpuScene.materialVariant(materialIndex)).get();
             if (pipeline != boundPipeline) {
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
                 boundPipeline = pipeline;
             }
-            const int materialIndex = item.primitive->material;
-            const Material& material = materialIndex >= 0 ? scene.materials[materialIndex] : scene.defaultMaterial;
             if (materialIndex != boundMaterial) {
                 VkDescriptorSet set = gpuScene.materialSet(materialIndex);
                 vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, frame.layout, gpu::kMaterialSet, 1, &set,
@@ -89,9 +98,8 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
                              deformedIndex >= 0 ? deform->drawInstance(frame.slot, deformedIndex) : 0);
         }
     };
-    const PassPipelines& pipelines = *pass.pipelines;
-    drawAll(draws.opaque, pipelines.mesh.opaque, pipelines.deformedMesh.opaque);
-    drawAll(draws.mask, pipelines.mesh.mask, pipelines.deformedMesh.mask);
+    drawAll(draws.opaque);
+    drawAll(draws.mask);
 
     // The background only shades the pixels no surface covered.
     if (boundEnvironment != frame.staticEnvironment) bindEnvironment(cmd, frame.layout, frame.staticEnvironment);
@@ -107,7 +115,7 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
     vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
     vkCmdDraw(cmd, 3, 1, 0, 0);
 
-    drawAll(draws.blend, pipelines.mesh.blend, pipelines.deformedMesh.blend);
+    drawAll(draws.blend);
 }
 
 }  // namespace
@@ -126,13 +134,49 @@ PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFo
     // At the far plane (depth 0, reversed), where the depth buffer is still clear.
     background.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
     background.depthWrite = false;
-    background.fragmentConstants = specializationConstants(variant, gpu::kAlphaOpaque);
+    background.fragmentConstants = specializationConstants(variant, MaterialVariant{});
     PassPipelines pipelines;
-    pipelines.mesh = createMeshPipelines(device, layout, colorFormat, kDepthFormat, samples, variant, false);
-    if (variant.deformingVertices)
-        pipelines.deformedMesh = createMeshPipelines(device, layout, colorFormat, kDepthFormat, samples, variant, true);
     pipelines.background = createGraphicsPipeline(device, background);
     return pipelines;
+}
+
+void addMeshPipelines(PassPipelines& pipelines, VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
+                      VkSampleCountFlagBits samples, const ShadingVariant& variant,
+                      const std::vector<MaterialVariant>& materials) {
+    struct Missing {
+        MaterialVariant material;
+        bool deforming;
+        Pipeline pipeline;
+    };
+    std::vector<Missing> missing;
+    for (const MaterialVariant& material : materials) {
+        if (pipelines.mesh.contains(material)) continue;
+        missing.push_back({material, false, {}});
+        if (variant.deformingVertices) missing.push_back({material, true, {}});
+    }
+    // lavapipe spends some 20 ms of CPU on each pipeline it creates: they are
+    // made on every core.
+    if (missing.empty()) return;
+    std::atomic<size_t> next = 0;
+    std::mutex failureLock;
+    std::exception_ptr failure;
+    auto create = [&] {
+        for (size_t i; (i = next++) < missing.size();) try {
+                missing[i].pipeline = createMeshPipeline(device, layout, colorFormat, kDepthFormat, samples, variant,
+                                                         missing[i].material, missing[i].deforming);
+            } catch (...) {
+                const std::lock_guard lock(failureLock);
+                if (!failure) failure = std::current_exception();
+            }
+    };
+    const size_t threads = std::min<size_t>(missing.size(), std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<std::thread> helpers;
+    for (size_t i = 1; i < threads; ++i) helpers.emplace_back(create);
+    create();
+    for (std::thread& helper : helpers) helper.join();
+    if (failure) std::rethrow_exception(failure);
+    for (Missing& m : missing)
+        (m.deforming ? pipelines.deformedMesh : pipelines.mesh).emplace(m.material, std::move(m.pipeline));
 }
 
 void beginDepthTestedRendering(VkCommandBuffer cmd, const VkRenderingAttachmentInfo& color, VkImageView depthView,

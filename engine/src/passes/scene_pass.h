@@ -5,6 +5,7 @@
 // blended surfaces; each surface reflects its probe or the static environment.
 
 #include <cstdint>
+#include <map>
 
 #include <vulkan/vulkan.h>
 
@@ -19,13 +20,19 @@ namespace engine {
 
 class LiveScene;
 
+// A pass's pipelines: the background's, and per material variant its mesh pipeline.
 struct PassPipelines {
-    MeshPipelines mesh;
-    MeshPipelines deformedMesh;  // where the variant deforms vertices: for deformed instances
+    std::map<MaterialVariant, Pipeline> mesh;
+    std::map<MaterialVariant, Pipeline> deformedMesh;  // where the variant deforms vertices: for deformed instances
     Pipeline background;
 };
+// With the background's pipeline and no material's.
 PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
                                   VkSampleCountFlagBits samples, const ShadingVariant& variant);
+// Adds the mesh pipelines of those of `materials` that `pipelines` lacks.
+void addMeshPipelines(PassPipelines& pipelines, VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
+                      VkSampleCountFlagBits samples, const ShadingVariant& variant,
+                      const std::vector<MaterialVariant>& materials);
 
 // What every pass of one frame shares.
 struct FrameInputs {

@@ -271,9 +271,16 @@ void GpuScene::createMaterials(const Context& context) {
     materialSets_ = std::make_unique<MaterialSets>(context, materials, imageOf, white);
 }
 
-VkDescriptorSet GpuScene::materialSet(int material) const {
-    return materialSets_->set(material >= 0 && material < int(scene_.materials.size()) ? size_t(material)
-                                                                                      : scene_.materials.size());
+size_t GpuScene::materialSlot(int material) const {
+    return material >= 0 && material < int(scene_.materials.size()) ? size_t(material) : scene_.materials.size();
 }
+
+VkDescriptorSet GpuScene::materialSet(int material) const { return materialSets_->set(materialSlot(material)); }
+
+const MaterialVariant& GpuScene::materialVariant(int material) const {
+    return materialSets_->variant(materialSlot(material));
+}
+
+const std::vector<MaterialVariant>& GpuScene::materialVariants() const { return materialSets_->variants(); }
 
 }  // namespace engine

@@ -1,5 +1,6 @@
 #include "upload/material_model.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "reflect/vulkan/context.h"
@@ -22,9 +23,7 @@ gpu::MaterialUniforms packMaterial(const Material& m) {
     u.normalScale = m.normalScale;
     u.occlusionStrength = m.occlusionStrength;
     const auto slots = slotTextures(m);
-    int mask = 0;
     for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
-        if (slots[slot].ref->present()) mask |= 1 << slot;
         const glm::mat3& t = slots[slot].ref->transform;  // column-major: t[column][row]
         u.uvTransform[2 * slot] = {t[0][0], t[1][0], t[2][0], 0.0f};
         u.uvTransform[2 * slot + 1] = {t[0][1], t[1][1], t[2][1], 0.0f};
@@ -50,7 +49,7 @@ gpu::MaterialUniforms packMaterial(const Material& m) {
     u.ior = m.ior;
     u.thicknessTexCoord = m.thicknessTexture.texCoord;
     u.attenuationPerUnit = glm::pow(m.attenuationColor, glm::vec3(1.0f / m.attenuationDistance));
-    u.textureMask = mask;
+    u.textureMask = materialVariant(m).textures;
     u.baseColorTexCoord = m.baseColorTexture.texCoord;
     u.metallicRoughnessTexCoord = m.metallicRoughnessTexture.texCoord;
     u.normalTexCoord = m.normalTexture.texCoord;
@@ -69,24 +68,32 @@ DescriptorSetLayout createMaterialSetLayout(VkDevice device) {
     return createDescriptorSetLayout(device, bindings);
 }
 
-int32_t materialLayers(const Scene& scene) {
-    int32_t layers = 0;
-    for (const Material& m : scene.materials) {
-        if (m.clearcoatFactor > 0.0f) layers |= gpu::kLayerClearcoat;
-        if (m.transmissionFactor > 0.0f) layers |= gpu::kLayerTransmission;
-        if (m.specularTexture.present() || m.specularColorTexture.present()) layers |= gpu::kLayerSpecularTextures;
-    }
-    return layers;
+MaterialVariant materialVariant(const Material& m) {
+    MaterialVariant v;
+    v.alphaMode = m.alphaMode == AlphaMode::Blend  ? gpu::kAlphaBlend
+                  : m.alphaMode == AlphaMode::Mask ? gpu::kAlphaMask
+                                                   : gpu::kAlphaOpaque;
+    const auto slots = slotTextures(m);
+    for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot)
+        if (slots[slot].ref->present()) v.textures |= 1 << slot;
+    if (m.clearcoatFactor > 0.0f) v.layers |= gpu::kLayerClearcoat;
+    if (m.transmissionFactor > 0.0f) v.layers |= gpu::kLayerTransmission;
+    if (m.specularTexture.present() || m.specularColorTexture.present()) v.layers |= gpu::kLayerSpecularTextures;
+    v.unlit = m.unlit;
+    return v;
 }
 
-std::vector<int32_t> specializationConstants(const ShadingVariant& variant, int32_t alphaMode) {
+std::vector<int32_t> specializationConstants(const ShadingVariant& variant, const MaterialVariant& material) {
     static_assert(gpu::kSpecAlphaMode == 0 && gpu::kSpecDebugView == 1 && gpu::kSpecTonemap == 2 &&
-                  gpu::kSpecLayers == 3 && gpu::kSpecEnvironmentMap == 4);
-    return {alphaMode, variant.debugView, variant.tonemap, variant.layers, variant.environmentMap};
+                  gpu::kSpecLayers == 3 && gpu::kSpecEnvironmentMap == 4 && gpu::kSpecTextures == 5 &&
+                  gpu::kSpecUnlit == 6);
+    return {material.alphaMode,     variant.debugView, variant.tonemap,       material.layers,
+            variant.environmentMap, material.textures, material.unlit ? 1 : 0};
 }
 
-MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
-                                  VkSampleCountFlagBits samples, const ShadingVariant& variant, bool deforming) {
+Pipeline createMeshPipeline(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
+                            VkSampleCountFlagBits samples, const ShadingVariant& variant,
+                            const MaterialVariant& material, bool deforming) {
     ShaderModule vertexShader =
         createShaderModule(device, deforming ? shaderCode(spirv_mesh_deformed_vert) : shaderCode(spirv_mesh_vert));
     ShaderModule fragmentShader = createShaderModule(device, shaderCode(spirv_mesh_frag));
@@ -106,16 +113,12 @@ MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFo
     mesh.colorFormat = colorFormat;
     mesh.depthFormat = depthFormat;
     mesh.samples = samples;
-    mesh.fragmentConstants = specializationConstants(variant, gpu::kAlphaOpaque);
-
-    GraphicsPipelineDesc mask = mesh;
-    mask.fragmentConstants = specializationConstants(variant, gpu::kAlphaMask);
-    GraphicsPipelineDesc blend = mesh;
-    blend.depthWrite = false;
-    blend.alphaBlend = true;
-    blend.fragmentConstants = specializationConstants(variant, gpu::kAlphaBlend);
-    return {createGraphicsPipeline(device, mesh), createGraphicsPipeline(device, mask),
-            createGraphicsPipeline(device, blend)};
+    mesh.fragmentConstants = specializationConstants(variant, material);
+    if (material.alphaMode == gpu::kAlphaBlend) {
+        mesh.depthWrite = false;
+        mesh.alphaBlend = true;
+    }
+    return createGraphicsPipeline(device, mesh);
 }
 
 std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& m) {
@@ -143,7 +146,11 @@ MaterialSets::MaterialSets(const Context& context, std::span<const Material* con
     for (size_t i = 0; i < materials.size(); ++i) {
         gpu::MaterialUniforms u = packMaterial(*materials[i]);
         std::memcpy(static_cast<uint8_t*>(uniforms_.mapped()) + i * stride, &u, sizeof(u));
+        variantOf_.push_back(materialVariant(*materials[i]));
     }
+    variants_ = variantOf_;
+    std::sort(variants_.begin(), variants_.end());
+    variants_.erase(std::unique(variants_.begin(), variants_.end()), variants_.end());
 
     const uint32_t count = uint32_t(materials.size());
     const std::array<VkDescriptorPoolSize, 2> sizes = {

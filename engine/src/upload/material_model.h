@@ -22,36 +22,39 @@ class Context;
 // sets of any scene bind to the pipelines of any renderer.
 DescriptorSetLayout createMaterialSetLayout(VkDevice device);
 
+// What of a material its pipeline is specialised for: its alpha mode, and
+// its textures and features compiled in, nothing else.
+struct MaterialVariant {
+    int32_t alphaMode = gpu::kAlphaOpaque;  // gpu::kAlpha*
+    int32_t textures = 0;                   // bit gpu::kTex* set: that texture is present
+    int32_t layers = 0;                     // gpu::kLayer* bits
+    bool unlit = false;
+    auto operator<=>(const MaterialVariant&) const = default;
+};
+MaterialVariant materialVariant(const Material& material);
+
 // What a pass's pipelines are specialised for (shaders/include/pipeline_constants.glsl).
 struct ShadingVariant {
     int32_t debugView = gpu::kDebugNone;
     int32_t tonemap = gpu::kTonemapNeutral;
-    int32_t layers = 0;  // gpu::kLayer* bits (materialLayers)
     bool deformingVertices = false;  // whether the scene deforms in the vertex shader
     int32_t environmentMap = gpu::kEnvironmentCube;  // kEnvironment*
     auto operator<=>(const ShadingVariant&) const = default;
 };
 
-// A pipeline per glTF alpha mode: opaque surfaces never discard, so the
-// rasteriser can test depth before shading; masked ones discard below their
-// cutoff; blended ones blend "over" without writing depth.
-struct MeshPipelines {
-    Pipeline opaque;
-    Pipeline mask;
-    Pipeline blend;
-};
+// A material's mesh pipeline. By alpha mode: opaque surfaces never discard,
+// so the rasteriser can test depth before shading; masked ones discard below
+// their cutoff; blended ones blend "over" without writing depth.
 // `deforming`: with the vertex shader that deforms (mesh_deformed.vert).
-MeshPipelines createMeshPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
-                                  VkSampleCountFlagBits samples, const ShadingVariant& variant, bool deforming);
+Pipeline createMeshPipeline(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,
+                            VkSampleCountFlagBits samples, const ShadingVariant& variant,
+                            const MaterialVariant& material, bool deforming);
 
 // What the mesh shaders read of a material (the ray tracer reads it too).
 gpu::MaterialUniforms packMaterial(const Material& material);
 
-// The gpu::kLayer* features the scene's materials use.
-int32_t materialLayers(const Scene& scene);
-
-// The fragment specialization constants of `variant` for `alphaMode` (gpu::kAlpha*).
-std::vector<int32_t> specializationConstants(const ShadingVariant& variant, int32_t alphaMode);
+// The fragment specialization constants of `variant` and `material`.
+std::vector<int32_t> specializationConstants(const ShadingVariant& variant, const MaterialVariant& material);
 
 // A material's textures in slot order (gpu::kTex*), each with whether it
 // holds colour (sampled as sRGB) or data (linear).
@@ -76,12 +79,16 @@ public:
                  const std::function<SlotImage(bool srgb)>& fallback);
 
     VkDescriptorSet set(size_t material) const { return sets_[material]; }
+    const MaterialVariant& variant(size_t material) const { return variantOf_[material]; }
+    const std::vector<MaterialVariant>& variants() const { return variants_; }  // sorted, each once
 
 private:
     DescriptorSetLayout layout_;
     Buffer uniforms_;
     DescriptorPool pool_;
     std::vector<VkDescriptorSet> sets_;
+    std::vector<MaterialVariant> variantOf_;
+    std::vector<MaterialVariant> variants_;
 };
 
 }  // namespace engine

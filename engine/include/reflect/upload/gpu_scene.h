@@ -23,6 +23,7 @@ namespace engine {
 
 class Context;
 class MaterialSets;
+struct MaterialVariant;
 
 // Where skinned and morphed vertices are posed. On lavapipe, with probes, a
 // compute pass that poses each vertex once per frame costs less than
@@ -68,6 +69,9 @@ public:
     int32_t vertexOffset(uint32_t instance, const Primitive* primitive) const;
     // material -1 is the glTF default material.
     VkDescriptorSet materialSet(int material) const;
+    // What the pipelines drawing `material` are specialised for, and the scene's variants, each once.
+    const MaterialVariant& materialVariant(int material) const;
+    const std::vector<MaterialVariant>& materialVariants() const;
 
     const Scene& scene() const { return scene_; }
     // For posing (animateScene) between frames: transforms may change, the
@@ -88,6 +92,7 @@ private:
     void createSamplers(const Context& context, const GpuSceneOptions& options);
     void createMaterials(const Context& context);
     int gpuImageFor(int image, bool srgb) const;
+    size_t materialSlot(int material) const;  // in materialSets_
 
     Scene scene_;
     Buffer vertices_;  // the scene's vertices, then the posed ones
