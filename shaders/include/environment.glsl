@@ -39,7 +39,7 @@ vec3 environmentRadiance(vec3 direction, float roughness) {
 // shows where the ray meets it; anything else is read along the ray, as if
 // what it meets were far away.
 vec3 lookupDirection(vec3 position, vec3 direction) {
-    if (draw.probe < 0) return direction;
+    if (pipelineReflectsProbe == 0 || draw.probe < 0) return direction;
     ProbeBox box = frame.probeBoxes[draw.probe];
     if (box.bounded == 0 || any(lessThan(position, box.boxMin)) || any(greaterThan(position, box.boxMax)))
         return direction;

@@ -82,6 +82,7 @@ SHADER_CONSTANT(kSpecLayers, 3);     // kLayer* bits: the costlier features the 
 SHADER_CONSTANT(kSpecEnvironmentMap, 4);  // kEnvironment*: how environments are stored and read
 SHADER_CONSTANT(kSpecTextures, 5);        // bit kTex* set: the draw's material has that texture
 SHADER_CONSTANT(kSpecUnlit, 6);           // 1: the draw's material is KHR_materials_unlit
+SHADER_CONSTANT(kSpecReflectsProbe, 7);   // 1: the draw reflects a live probe (its owner, in the main pass)
 
 // How an environment is stored (engine::EnvironmentMap): a cube map; a
 // sphere map (one layer, centred on the main camera's view axis); a dual

@@ -84,4 +84,17 @@ TEST(DrawList, WarmUpKeepsOnePrimitivePerMaterialEvenOutOfView) {
     EXPECT_EQ(instances(list.blend), (std::vector<uint32_t>{2}));
 }
 
+// A probe's owner reflects its probe through a pipeline of its own: warm-up
+// draws its material once for it and once for the rest.
+TEST(DrawList, WarmUpKeepsTheInstancesKeptApartApart) {
+    const Row row = cubesAt({{{0, 0, 0}, 0}, {{1, 0, 0}, 0}, {{2, 0, 0}, 0}, {{3, 0, 0}, 1}});
+    engine::DrawPolicy warmUp;
+    warmUp.cull = false;
+    warmUp.onePerMaterial = true;
+    warmUp.keptApart = {2, 3};
+    const engine::DrawList list = draw(row, warmUp);
+    EXPECT_EQ(instances(list.opaque), (std::vector<uint32_t>{0, 2}));
+    EXPECT_EQ(instances(list.blend), (std::vector<uint32_t>{3}));
+}
+
 }  // namespace

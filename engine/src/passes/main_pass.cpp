@@ -1,5 +1,7 @@
 #include "passes/main_pass.h"
 
+#include <algorithm>
+
 #include "passes/pass_uniforms.h"
 #include "reflect/passes/live_scene.h"
 #include "reflect/passes/render_target.h"
@@ -29,6 +31,23 @@ void beginAttachments(VkCommandBuffer cmd, const RenderTarget& target, const Gpu
                        {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1}});
 }
 
+// The scene's material variants, and its probe owners' as they reflect their probes.
+std::vector<MaterialVariant> mainPassVariants(const LiveScene& live) {
+    std::vector<MaterialVariant> variants = live.gpu().materialVariants();
+    const Scene& scene = live.scene();
+    for (uint32_t probe = 0; probe < live.probeCount(); ++probe) {
+        const MeshInstance& owner = scene.meshInstances[live.probeOwner(probe)];
+        for (const Primitive& primitive : scene.meshes[owner.mesh].primitives) {
+            MaterialVariant v = live.gpu().materialVariant(primitive.material);
+            v.reflectsProbe = true;
+            variants.push_back(v);
+        }
+    }
+    std::sort(variants.begin(), variants.end());
+    variants.erase(std::unique(variants.begin(), variants.end()), variants.end());
+    return variants;
+}
+
 }  // namespace
 
 MainPass::MainPass(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkSampleCountFlagBits samples)
@@ -40,7 +59,7 @@ const PassPipelines& MainPass::pipelines(const RenderSettings& settings, const L
     auto found = pipelines_.find(variant);
     if (found == pipelines_.end())
         found = pipelines_.emplace(variant, createPassPipelines(device_, layout_, colorFormat_, samples_, variant)).first;
-    addMeshPipelines(found->second, device_, layout_, colorFormat_, samples_, variant, scene.gpu().materialVariants());
+    addMeshPipelines(found->second, device_, layout_, colorFormat_, samples_, variant, mainPassVariants(scene));
     return found->second;
 }
 

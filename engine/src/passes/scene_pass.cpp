@@ -56,8 +56,13 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
             const int deformedIndex = deform ? gpuScene.deformedIndex(item.instance, item.primitive) : -1;
             const int materialIndex = item.primitive->material;
             const Material& material = materialIndex >= 0 ? scene.materials[materialIndex] : scene.defaultMaterial;
+            // A probe's owner reflects the probe's capture, already at scene
+            // radiance; everything else the static environment.
+            const int probe = pass.probeReflections ? live.probeOf(item.instance) : -1;
+            MaterialVariant key = gpuScene.materialVariant(materialIndex);
+            key.reflectsProbe = probe >= 0;
             const auto& byMaterial = deformedIndex >= 0 ? pipelines.deformedMesh : pipelines.mesh;
-            const VkPipeline pipeline = byMaterial.at(gpuScene.materialVariant(materialIndex)).get();
+            const VkPipeline pipeline = byMaterial.at(key).get();
             if (pipeline != boundPipeline) {
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
                 boundPipeline = pipeline;
@@ -69,9 +74,6 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
                 vkCmdSetCullMode(cmd, material.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
                 boundMaterial = materialIndex;
             }
-            // A probe's owner reflects the probe's capture, already at scene
-            // radiance; everything else the static environment.
-            const int probe = pass.probeReflections ? live.probeOf(item.instance) : -1;
             const VkDescriptorSet environment = probe >= 0 ? live.probeEnvironment(item.instance) : frame.staticEnvironment;
             if (environment != boundEnvironment) {
                 bindEnvironment(cmd, frame.layout, environment);

@@ -28,14 +28,18 @@ bool outsideFrustum(const Bounds& bounds, const glm::mat4& clipFromObject) {
            allOutside([](const glm::vec4& c) { return c.z < 0.0f; });   // beyond the far plane
 }
 
-// Keeps the first primitive of each material, rigid and deformed apart
-// (their draws may go through pipelines of their own).
-void keepOnePerMaterial(const Scene& scene, std::vector<DrawItem>& items) {
+// Keeps the first primitive of each material, rigid and deformed apart, and
+// those of `apart` apart (their draws may go through pipelines of their own).
+void keepOnePerMaterial(const Scene& scene, const std::vector<int>& apart, std::vector<DrawItem>& items) {
     std::vector<DrawItem> kept;
     const auto deformed = [&](const DrawItem& item) { return scene.meshInstances[item.instance].deformed(); };
+    const auto keptApart = [&](const DrawItem& item) {
+        return std::find(apart.begin(), apart.end(), int(item.instance)) != apart.end();
+    };
     for (const DrawItem& item : items)
         if (std::none_of(kept.begin(), kept.end(), [&](const DrawItem& k) {
-                return k.primitive->material == item.primitive->material && deformed(k) == deformed(item);
+                return k.primitive->material == item.primitive->material && deformed(k) == deformed(item) &&
+                       keptApart(k) == keptApart(item);
             }))
             kept.push_back(item);
     items = std::move(kept);
@@ -67,9 +71,9 @@ DrawList buildDrawList(const Scene& scene, const glm::mat4& viewProjection, cons
         }
     }
     if (policy.onePerMaterial) {
-        keepOnePerMaterial(scene, list.opaque);
-        keepOnePerMaterial(scene, list.mask);
-        keepOnePerMaterial(scene, list.blend);
+        keepOnePerMaterial(scene, policy.keptApart, list.opaque);
+        keepOnePerMaterial(scene, policy.keptApart, list.mask);
+        keepOnePerMaterial(scene, policy.keptApart, list.blend);
     }
     const auto nearer = [](const DrawItem& a, const DrawItem& b) { return a.depth < b.depth; };
     std::stable_sort(list.opaque.begin(), list.opaque.end(), nearer);

@@ -29,6 +29,9 @@ struct DrawPolicy {
     bool cull = true;             // leave out primitives outside the frustum
     bool onePerMaterial = false;  // only the first rigid and deformed primitive of each material (pipeline warm-up)
     int excludedInstance = -1;    // a probe's owner, which its own capture must not show
+    // With onePerMaterial, these instances' primitives are kept apart from
+    // the rest: probe owners, which draw through pipelines of their own.
+    std::vector<int> keptApart;
 };
 
 DrawList buildDrawList(const Scene& scene, const glm::mat4& viewProjection, const glm::mat4& view,

@@ -86,9 +86,9 @@ MaterialVariant materialVariant(const Material& m) {
 std::vector<int32_t> specializationConstants(const ShadingVariant& variant, const MaterialVariant& material) {
     static_assert(gpu::kSpecAlphaMode == 0 && gpu::kSpecDebugView == 1 && gpu::kSpecTonemap == 2 &&
                   gpu::kSpecLayers == 3 && gpu::kSpecEnvironmentMap == 4 && gpu::kSpecTextures == 5 &&
-                  gpu::kSpecUnlit == 6);
-    return {material.alphaMode,     variant.debugView, variant.tonemap,       material.layers,
-            variant.environmentMap, material.textures, material.unlit ? 1 : 0};
+                  gpu::kSpecUnlit == 6 && gpu::kSpecReflectsProbe == 7);
+    return {material.alphaMode,     variant.debugView, variant.tonemap,        material.layers,
+            variant.environmentMap, material.textures, material.unlit ? 1 : 0, material.reflectsProbe ? 1 : 0};
 }
 
 Pipeline createMeshPipeline(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat, VkFormat depthFormat,

@@ -22,15 +22,19 @@ class Context;
 // sets of any scene bind to the pipelines of any renderer.
 DescriptorSetLayout createMaterialSetLayout(VkDevice device);
 
-// What of a material its pipeline is specialised for: its alpha mode, and
-// its textures and features compiled in, nothing else.
+// What of a draw's material its pipeline is specialised for: its alpha
+// mode, and its textures and features compiled in, nothing else; and
+// whether the draw reflects a live probe (a probe's owner in the main pass),
+// whose box it then reads.
 struct MaterialVariant {
     int32_t alphaMode = gpu::kAlphaOpaque;  // gpu::kAlpha*
     int32_t textures = 0;                   // bit gpu::kTex* set: that texture is present
     int32_t layers = 0;                     // gpu::kLayer* bits
     bool unlit = false;
+    bool reflectsProbe = false;
     auto operator<=>(const MaterialVariant&) const = default;
 };
+// With reflectsProbe false.
 MaterialVariant materialVariant(const Material& material);
 
 // What a pass's pipelines are specialised for (shaders/include/pipeline_constants.glsl).
