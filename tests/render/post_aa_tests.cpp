@@ -197,7 +197,8 @@ TEST(PostAa, SupersamplingAveragesEachPixelsSamplesInLinearLight) {
 // `drawn` corner (one sample a texel: the emission where the texel's centre
 // is on the half-plane, else black), filtered on the CPU as upscale.frag
 // describes it (Catmull-Rom as five bilinear taps clamped to the corner's
-// texel centres), in units of the emission.
+// texel centres), in units of the emission's stored (sRGB-encoded) value:
+// the filter weighs stored values, and black is stored as 0.
 float expectedUpscale(const Edge& edge, uint32_t drawn, uint32_t x, uint32_t y) {
     const float toOutput = float(kSize) / float(drawn);
     const auto texel = [&](int i, int j) {
@@ -224,7 +225,7 @@ float expectedUpscale(const Edge& edge, uint32_t drawn, uint32_t x, uint32_t y) 
                       bilinear({between.x, after.y}) * w12.x * w3.y + bilinear({before.x, between.y}) * w0.x * w12.y +
                       bilinear({after.x, between.y}) * w3.x * w12.y;
     const float weight = w12.x * w12.y + w12.x * w0.y + w12.x * w3.y + w0.x * w12.y + w3.x * w12.y;
-    return std::max(sum / weight, 0.0f);  // the overshoot of its negative lobes stays, as in the shader
+    return std::max(sum / weight, 0.0f);  // the overshoot of its negative lobes stays (under 1 stored), as in the shader
 }
 
 TEST(PostAa, AtReducedResolutionTheUpscaleIsTheCatmullRomOfTheSmallImage) {
@@ -236,7 +237,8 @@ TEST(PostAa, AtReducedResolutionTheUpscaleIsTheCatmullRomOfTheSmallImage) {
     for (float degrees : kAngles) {
         const Edge edge = edgeAt(degrees);
         test::FrameRenderer frames(halfPlaneScene(degrees), request(engine::PostFilter::Fxaa));
-        frames.frame(frontOrthographic());
+        const float storedEmission = test::pixelBytes(frames.frame(frontOrthographic()), kSize - 1, kSize / 2).g;
+        ASSERT_NEAR(test::srgbToLinear(storedEmission), kEmission, 0.005f);
         for (float scale : {0.5f, 0.5625f}) {
             const uint32_t drawn = uint32_t(std::lround(kSize * scale));
             frames.request().settings.resolutionScale = scale;
@@ -247,7 +249,7 @@ TEST(PostAa, AtReducedResolutionTheUpscaleIsTheCatmullRomOfTheSmallImage) {
             for (uint32_t y = 0; y < kSize; ++y)
                 for (uint32_t x = 0; x < kSize; ++x) {
                     const float expected = expectedUpscale(edge, drawn, x, y);
-                    EXPECT_NEAR(test::pixelLinear(p, x, y).g / kEmission, expected, 0.03f)
+                    EXPECT_NEAR(test::pixelBytes(p, x, y).g / storedEmission, expected, 0.03f)
                         << degrees << " degrees, scale " << scale << ", pixel " << x << "," << y;
                     edgePixels += expected > 0.0f && expected != 1.0f ? 1 : 0;
                 }
