@@ -48,9 +48,9 @@ MeasuredRun runMeasured(const std::vector<std::string>& arguments) {
 TEST(RenderMemory, DefaultScenePeakStaysUnderItsCeiling) {
     if (test::kSanitizedBuild) GTEST_SKIP() << "the ceilings are an unsanitized build's (ASan doubles memory)";
     // About 245 MiB (1280x720, the default size), of which some 60 MiB is
-    // LLVM and lavapipe and some 30 MiB the fourteen pipelines specialised
-    // for the scene's material variants (seven each for the probes and the
-    // main pass).
+    // LLVM and lavapipe and some 30 MiB the fifteen pipelines specialised
+    // for the scene's material variants (seven for the probe faces, eight
+    // for the main pass).
     constexpr long kCeilingMiB = 290;
     const fs::path out = test::outputDir("render_memory_default") / "default.png";
     const MeasuredRun run = runMeasured({"-o", out.string()});

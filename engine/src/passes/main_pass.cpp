@@ -31,11 +31,12 @@ void beginAttachments(VkCommandBuffer cmd, const RenderTarget& target, const Gpu
                        {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1}});
 }
 
-// The scene's material variants, and its probe owners' as they reflect their probes.
-std::vector<MaterialVariant> mainPassVariants(const LiveScene& live) {
+// The scene's material variants, and with reflections on its probe owners'
+// as they reflect their probes.
+std::vector<MaterialVariant> mainPassVariants(const LiveScene& live, bool reflections) {
     std::vector<MaterialVariant> variants = live.gpu().materialVariants();
     const Scene& scene = live.scene();
-    for (uint32_t probe = 0; probe < live.probeCount(); ++probe) {
+    for (uint32_t probe = 0; reflections && probe < live.probeCount(); ++probe) {
         const MeshInstance& owner = scene.meshInstances[live.probeOwner(probe)];
         for (const Primitive& primitive : scene.meshes[owner.mesh].primitives) {
             MaterialVariant v = live.gpu().materialVariant(primitive.material);
@@ -59,7 +60,8 @@ const PassPipelines& MainPass::pipelines(const RenderSettings& settings, const L
     auto found = pipelines_.find(variant);
     if (found == pipelines_.end())
         found = pipelines_.emplace(variant, createPassPipelines(device_, layout_, colorFormat_, samples_, variant)).first;
-    addMeshPipelines(found->second, device_, layout_, colorFormat_, samples_, variant, mainPassVariants(scene));
+    addMeshPipelines(found->second, device_, layout_, colorFormat_, samples_, variant,
+                     mainPassVariants(scene, settings.reflections));
     return found->second;
 }
 

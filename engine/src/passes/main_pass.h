@@ -1,9 +1,11 @@
 #pragma once
 // The main pass: the scene from the camera into a render target, multisampled
 // when the target is, resolved, and left ready to be read back or blitted
-// (or post-filtered). Its pipelines are specialised for the debug view and
-// display transform of the settings, made the first time a combination is
-// drawn.
+// (or post-filtered). Its pipelines are specialised for the debug view,
+// display transform and environment maps of the settings, made the first
+// time a combination is drawn, and for each material variant of the scenes
+// drawn (and, with reflections on, its probe owners' variants), added as a
+// scene first draws.
 
 #include <map>
 

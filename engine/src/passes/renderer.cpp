@@ -95,7 +95,9 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
     DrawPolicy policy;
     policy.cull = false;
     policy.onePerMaterial = true;
-    for (uint32_t p = 0; p < scene.probeCount(); ++p) policy.keptApart.push_back(scene.probeOwner(p));
+    // Probe owners reflect their probes through pipelines of their own.
+    if (settings.reflections)
+        for (uint32_t p = 0; p < scene.probeCount(); ++p) policy.keptApart.push_back(scene.probeOwner(p));
     // A tiny probe goes through the probe pipelines, the mip blits and the prefilter.
     std::unique_ptr<EnvironmentProbe> probe;
     if (settings.reflections && scene.probeCount() > 0)

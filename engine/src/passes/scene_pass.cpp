@@ -172,10 +172,11 @@ void addMeshPipelines(PassPipelines& pipelines, VkDevice device, VkPipelineLayou
             }
     };
     const size_t threads = std::min<size_t>(missing.size(), std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> helpers;
-    for (size_t i = 1; i < threads; ++i) helpers.emplace_back(create);
-    create();
-    for (std::thread& helper : helpers) helper.join();
+    {
+        std::vector<std::jthread> helpers;  // joined as they go, even if starting one throws
+        for (size_t i = 1; i < threads; ++i) helpers.emplace_back(create);
+        create();
+    }
     if (failure) std::rethrow_exception(failure);
     for (Missing& m : missing)
         (m.deforming ? pipelines.deformedMesh : pipelines.mesh).emplace(m.material, std::move(m.pipeline));
