@@ -63,11 +63,7 @@ void main() {
     vec3 v = normalize(toTangent * toEye);
     vec3 color = vec3(0.0);
     vec3 lambert = vec3(0.0);  // the diffuse term alone, for its debug view
-    // Only the lights that may reach the draw: the loop runs once per light
-    // in its mask, where skipping a light inside it would still cost its
-    // whole shading in every fragment.
-    for (int lights = draw.lightMask; lights != 0; lights &= lights - 1) {
-        const int i = findLSB(lights);
+    for (int i = 0; i < frame.lightCount; ++i) {
         vec3 l = normalize(toTangent * towardLight(frame.lights[i]));
         vec3 radiance = incidentRadiance(frame.lights[i], vWorldPosition);
         color += shadePunctual(sp, n, v, l, radiance);
@@ -117,11 +113,9 @@ void main() {
         float ncDotV = clamp(dot(nc, vWorld), 1e-4, 1.0);
         float coatAlpha = s.clearcoatRoughness * s.clearcoatRoughness;
         vec3 coat = vec3(0.0);
-        for (int lights = draw.lightMask; lights != 0; lights &= lights - 1) {
-            const int i = findLSB(lights);
+        for (int i = 0; i < frame.lightCount; ++i)
             coat += shadeClearcoat(nc, vWorld, normalize(towardLight(frame.lights[i])), coatAlpha,
                                    incidentRadiance(frame.lights[i], vWorldPosition));
-        }
         vec2 coatBrdf = environmentBrdf(ncDotV, s.clearcoatRoughness);
         coat += environmentRadiance(lookupDirection(vWorldPosition, reflect(-vWorld, nc)), s.clearcoatRoughness) *
                 (0.04 * coatBrdf.x + coatBrdf.y) * s.occlusion;

@@ -223,9 +223,6 @@ struct DrawConstants {
     float environmentScale;
     vec3 normalColumn2;
     int probe;  // the probe whose capture is bound, into FrameUniforms::probeBoxes; -1: the static environment
-    // Bit i set: FrameUniforms::lights[i] may reach the draw (engine/src/scene/light_reach.h).
-    int lightMask;
-    int padding0, padding1, padding2;
 };
 
 // The post pass (post_aa.frag, downsample.frag): the main pass's image,

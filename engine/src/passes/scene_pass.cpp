@@ -89,7 +89,6 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
             constants.determinantSign = determinant < 0.0f ? -1.0f : 1.0f;
             constants.environmentScale = probe >= 0 ? 1.0f : frame.environment.scale;
             constants.probe = probe;
-            constants.lightMask = int32_t(item.lights);
             // glTF: a mirroring transform turns the winding around; so does
             // a cube face's projection.
             const bool clockwise = (determinant < 0.0f) != pass.mirrored;
@@ -164,15 +163,13 @@ void addMeshPipelines(PassPipelines& pipelines, VkDevice device, VkPipelineLayou
     std::mutex failureLock;
     std::exception_ptr failure;
     auto create = [&] {
-        for (size_t i; (i = next++) < missing.size();) {
-            try {
+        for (size_t i; (i = next++) < missing.size();) try {
                 missing[i].pipeline = createMeshPipeline(device, layout, colorFormat, kDepthFormat, samples, variant,
                                                          missing[i].material, missing[i].deforming);
             } catch (...) {
                 const std::lock_guard lock(failureLock);
                 if (!failure) failure = std::current_exception();
             }
-        }
     };
     const size_t threads = std::min<size_t>(missing.size(), std::max(1u, std::thread::hardware_concurrency()));
     {

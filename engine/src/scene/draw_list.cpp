@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "scene/light_reach.h"
-
 namespace engine {
 namespace {
 
@@ -65,8 +63,7 @@ DrawList buildDrawList(const Scene& scene, const glm::mat4& viewProjection, cons
             const Material& material =
                 primitive.material >= 0 ? scene.materials[primitive.material] : scene.defaultMaterial;
             glm::vec3 center = glm::vec3(view * instance.world * glm::vec4(bounds.center(), 1.0f));
-            DrawItem item{&primitive, uint32_t(i), -center.z,
-                          lightsReaching(scene, worldBounds(bounds, instance.world))};
+            DrawItem item{&primitive, uint32_t(i), -center.z};
             (material.alphaMode == AlphaMode::Blend  ? list.blend
              : material.alphaMode == AlphaMode::Mask ? list.mask
                                                      : list.opaque)

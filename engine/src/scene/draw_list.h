@@ -17,7 +17,6 @@ struct DrawItem {
     const Primitive* primitive;
     uint32_t instance;  // into Scene::meshInstances
     float depth;        // view-space distance of the bounds' centre, for sorting
-    uint32_t lights;    // the frame's lights that may reach it (lightsReaching)
 };
 
 struct DrawList {

@@ -71,7 +71,7 @@ static_assert(offsetof(MaterialUniforms, emissive) == 16 && offsetof(MaterialUni
 static_assert(offsetof(DrawConstants, normalColumn0) == 64 && offsetof(DrawConstants, determinantSign) == 76 &&
               offsetof(DrawConstants, normalColumn1) == 80 && offsetof(DrawConstants, environmentScale) == 92 &&
               offsetof(DrawConstants, normalColumn2) == 96 && offsetof(DrawConstants, probe) == 108 &&
-              offsetof(DrawConstants, lightMask) == 112 && sizeof(DrawConstants) == 128);
+              sizeof(DrawConstants) == 112);
 
 static_assert(sizeof(PostConstants) == 12);
 static_assert(offsetof(PostConstants, drawnWidth) == 4 && offsetof(PostConstants, drawnHeight) == 8);
