@@ -163,13 +163,15 @@ void addMeshPipelines(PassPipelines& pipelines, VkDevice device, VkPipelineLayou
     std::mutex failureLock;
     std::exception_ptr failure;
     auto create = [&] {
-        for (size_t i; (i = next++) < missing.size();) try {
+        for (size_t i; (i = next++) < missing.size();) {
+            try {
                 missing[i].pipeline = createMeshPipeline(device, layout, colorFormat, kDepthFormat, samples, variant,
                                                          missing[i].material, missing[i].deforming);
             } catch (...) {
                 const std::lock_guard lock(failureLock);
                 if (!failure) failure = std::current_exception();
             }
+        }
     };
     const size_t threads = std::min<size_t>(missing.size(), std::max(1u, std::thread::hardware_concurrency()));
     {

@@ -22,10 +22,11 @@ class Context;
 // sets of any scene bind to the pipelines of any renderer.
 DescriptorSetLayout createMaterialSetLayout(VkDevice device);
 
-// What of a draw's material its pipeline is specialised for: its alpha
-// mode, and its textures and features compiled in, nothing else; and
-// whether the draw reflects a live probe (a probe's owner in the main pass),
-// whose box it then reads.
+// What a draw's pipeline is specialised for beyond its pass's
+// ShadingVariant: its material's alpha mode, textures, layers and
+// unlitness (nothing the material lacks is compiled in), and whether the
+// draw reflects a live probe (a probe owner's draw in the main pass), whose
+// box it then reads.
 struct MaterialVariant {
     int32_t alphaMode = gpu::kAlphaOpaque;  // gpu::kAlpha*
     int32_t textures = 0;                   // bit gpu::kTex* set: that texture is present
