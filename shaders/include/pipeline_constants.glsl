@@ -1,9 +1,10 @@
 // The specialization constants of the scene pipelines (their ids in
 // shader_interface.h): the alpha mode, debug view, display transform, how
 // environments are stored, the material's layers, textures and unlitness,
-// and whether the draw reflects a probe are fixed per pipeline, so the compiler removes what a pipeline
-// never runs. (lavapipe runs both sides of every branch, so a texture a
-// material lacks would otherwise still be sampled in each of its fragments.)
+// and whether the draw reflects a probe are fixed per pipeline, so the
+// compiler removes what a pipeline never runs. (lavapipe runs both sides of
+// every branch, so a texture a material lacks would otherwise still be
+// sampled in each of its fragments.)
 #ifndef PIPELINE_CONSTANTS_GLSL
 #define PIPELINE_CONSTANTS_GLSL
 
