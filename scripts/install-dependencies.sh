@@ -10,5 +10,5 @@ apt-get install -y --no-install-recommends \
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers glslang-tools \
   libglm-dev libtinygltf-dev libdraco-dev libmeshoptimizer-dev libembree-dev libpng-dev libjpeg-dev libopenimageio-dev openimageio-tools libgtest-dev \
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev \
-  libglfw3-dev libx11-dev libimgui-dev xvfb xauth \
+  libglfw3-dev libx11-dev libxext-dev libimgui-dev xvfb xauth \
   munge slurmctld slurmd slurm-client python3-yaml

@@ -43,7 +43,8 @@ TEST(ViewerFaults, ALostSurfaceEndsWithOneLineAndKeepsTheOldScreenshot) {
     std::ofstream(dir / "shot.png") << kOld;
     const test::ToolResult result = test::runViewerWithEnvironment(
         "REFLECT_INJECT_FAULT=surface-lost:12",
-        "--frames 40 --width 160 --height 120 --probe-size 16 --validate --screenshot " + quoted(dir / "shot.png"));
+        "--present-via swapchain --frames 40 --width 160 --height 120 --probe-size 16 --validate --screenshot " +
+            quoted(dir / "shot.png"));
     expectOneLineFailure(result, "a lost surface");
     EXPECT_NE(result.err.find("the window was lost (vkAcquireNextImageKHR gave VK_ERROR_SURFACE_LOST_KHR)"),
               std::string::npos)

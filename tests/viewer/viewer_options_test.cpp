@@ -20,6 +20,7 @@ TEST(ViewerOptions, DefaultsAreAWindowOfTheDefaultSceneInFifo) {
     EXPECT_EQ(o.scene.width, 1280u);
     EXPECT_EQ(o.scene.height, 720u);
     EXPECT_EQ(o.presentMode, viewer::PresentMode::Fifo);
+    EXPECT_EQ(o.presentPath, viewer::PresentPath::Auto);
     EXPECT_FALSE(o.frames);
     EXPECT_TRUE(o.overlay);
     EXPECT_FALSE(o.pause);
@@ -71,6 +72,8 @@ TEST(ViewerOptions, TestingOptions) {
     EXPECT_TRUE(o.pause);
     EXPECT_TRUE(o.reportMemory);
     EXPECT_EQ(o.presentMode, viewer::PresentMode::Immediate);
+    EXPECT_EQ(parse({"--present-via", "x11-shm"}).presentPath, viewer::PresentPath::X11Shm);
+    EXPECT_EQ(parse({"--present-via", "swapchain"}).presentPath, viewer::PresentPath::Swapchain);
     ASSERT_EQ(o.scriptResize.size(), 3u);
     EXPECT_EQ(o.scriptResize[0], glm::uvec2(200, 100));
     EXPECT_EQ(o.scriptResize[1], glm::uvec2(1, 1));
@@ -127,6 +130,7 @@ TEST(ViewerOptions, MistakesAreUsageErrorsThatSayWhatIsWrong) {
     EXPECT_NE(message({"--frames", "0"}).find("--frames"), std::string::npos);
     EXPECT_NE(message({"--frames"}).find("needs a value"), std::string::npos);
     EXPECT_NE(message({"--present-mode", "vsync"}).find("fifo"), std::string::npos);
+    EXPECT_NE(message({"--present-via", "wayland"}).find("x11-shm"), std::string::npos);
     EXPECT_NE(message({"--script-resize", "100"}).find("WxH"), std::string::npos);
     EXPECT_NE(message({"--script-resize", "0x10"}).find("between"), std::string::npos);
     EXPECT_NE(message({"--bogus"}).find("unknown option --bogus"), std::string::npos);
@@ -144,9 +148,10 @@ TEST(ViewerOptions, MistakesAreUsageErrorsThatSayWhatIsWrong) {
 
 TEST(ViewerOptions, HelpListsTheViewersOwnAndTheSharedOptions) {
     const std::string& text = viewer::viewerUsageText();
-    for (const char* option : {"--frames", "--screenshot", "--present-mode", "--no-overlay", "--pause", "--script-resize",
-                               "--report-memory", "--script-drop", "--script-key", "--probe-update", "--probe-faces-per-frame",
-                               "--target-fps", "--eye", "--camera", "--time", "--debug", "--probe-size", "--validate"})
+    for (const char* option :
+         {"--frames", "--screenshot", "--present-mode", "--present-via", "--no-overlay", "--pause", "--script-resize",
+          "--report-memory", "--script-drop", "--script-key", "--probe-update", "--probe-faces-per-frame",
+          "--target-fps", "--eye", "--camera", "--time", "--debug", "--probe-size", "--validate"})
         EXPECT_NE(text.find(option), std::string::npos) << option;
     EXPECT_NE(text.find("fxaa (default"), std::string::npos);
 }

@@ -25,30 +25,48 @@ using test::quoted;
 size_t lineCount(const std::string& text) { return size_t(std::count(text.begin(), text.end(), '\n')); }
 
 // The viewer's screenshot and render's image of the same scene, camera and
-// time. Both come from the same renderer; the viewer's passes through the
-// swapchain (a blit between sRGB formats) and back.
+// time, for each way frames reach the window. Both come from the same
+// renderer; the viewer's passes through the window's image (a blit between
+// sRGB formats) and back.
 TEST(ViewerRun, ScreenshotMatchesTheRenderTool) {
     REQUIRE_XVFB();
     const fs::path dir = test::outputDir("viewer_screenshot");
     const std::string common = " --width 320 --height 240 --time 0.75 --probe-size 64 --aa fxaa";
-    const test::ToolResult shown = test::runViewer("--frames 3 --pause --no-overlay --validate --screenshot " +
-                                                   quoted(dir / "viewer.png") + common);
-    ASSERT_EQ(shown.exitCode, 0) << shown.err;
-    EXPECT_EQ(shown.err.find("validation"), std::string::npos) << shown.err;
     const test::ToolResult rendered = test::runTool(REFLECT_RENDER_TOOL, "-o " + quoted(dir / "render.png") + common);
     ASSERT_EQ(rendered.exitCode, 0) << rendered.err;
-
-    const engine::Pixels viewer = engine::readImage(dir / "viewer.png");
     const engine::Pixels render = engine::readImage(dir / "render.png");
-    engine::Pixels diff;
-    // Tolerance: every channel within 1 step on all but 0.1% of the pixels.
-    // Blitting between sRGB formats decodes and re-encodes, which a
-    // conformant device does exactly; the slack is for devices that round.
-    const test::ImageComparison c = test::compareImages(viewer, render, 1, &diff);
-    if (c.sizeMatches) engine::writeImage(dir / "diff.png", diff);
-    ASSERT_TRUE(c.sizeMatches) << viewer.width << "x" << viewer.height;
-    EXPECT_LE(c.differingFraction, 0.001) << "see " << dir;
-    EXPECT_LE(c.meanDifference, 0.05) << "see " << dir;
+    for (const std::string path : {"swapchain", "x11-shm"}) {
+        SCOPED_TRACE(path);
+        const fs::path shot = dir / ("viewer-" + path + ".png");
+        const test::ToolResult shown =
+            test::runViewer("--present-via " + path + " --frames 3 --pause --no-overlay --validate --screenshot " +
+                            quoted(shot) + common);
+        ASSERT_EQ(shown.exitCode, 0) << shown.err;
+        EXPECT_EQ(shown.err.find("validation"), std::string::npos) << shown.err;
+
+        const engine::Pixels viewer = engine::readImage(shot);
+        engine::Pixels diff;
+        // Tolerance: every channel within 1 step on all but 0.1% of the
+        // pixels. Blitting between sRGB formats decodes and re-encodes,
+        // which a conformant device does exactly; the slack is for devices
+        // that round.
+        const test::ImageComparison c = test::compareImages(viewer, render, 1, &diff);
+        if (c.sizeMatches) engine::writeImage(dir / ("diff-" + path + ".png"), diff);
+        ASSERT_TRUE(c.sizeMatches) << viewer.width << "x" << viewer.height;
+        EXPECT_LE(c.differingFraction, 0.001) << "see " << dir;
+        EXPECT_LE(c.meanDifference, 0.05) << "see " << dir;
+    }
+}
+
+// Xvfb has MIT-SHM but no DRI3, so lavapipe's own presentation would send
+// each frame through the X socket: the viewer puts them through shared
+// memory instead, and says so.
+TEST(ViewerRun, OnXvfbACpuDeviceShowsFramesThroughSharedMemory) {
+    REQUIRE_XVFB();
+    const test::ToolResult result = test::runViewer("--frames 3 --width 160 --height 120 --probe-size 16");
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_NE(result.out.find("on llvmpipe"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("bits), x11-shm, median frame"), std::string::npos) << result.out;
 }
 
 // X turns FXAA on at run time (the frame targets are made anew): the last
@@ -104,20 +122,25 @@ TEST(ViewerRun, OverlayIsDrawnOverThePicture) {
 TEST(ViewerRun, ScriptedResizesKeepValidationSilent) {
     REQUIRE_XVFB();
     const fs::path dir = test::outputDir("viewer_resize");
-    const test::ToolResult result =
-        // An unreachable frame rate keeps the animated frames at reduced
-        // resolution, upscaled, through every size.
-        test::runViewer("--frames 64 --width 320 --height 240 --probe-size 16 --validate --target-fps 1000 "
-                        "--script-resize 200x150,1x1,3x2,960x720,17x480,320x240 --screenshot " +
-                        quoted(dir / "after.png"));
-    ASSERT_EQ(result.exitCode, 0) << result.err;
-    EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
-    std::smatch made;
-    ASSERT_TRUE(std::regex_search(result.out, made, std::regex(R"((\d+) swapchain\(s\) made)"))) << result.out;
-    EXPECT_GE(std::stoi(made[1]), 7) << "one at the start and one per size: " << result.out;
-    const engine::Pixels after = engine::readImage(dir / "after.png");
-    EXPECT_EQ(after.width, 320u);
-    EXPECT_EQ(after.height, 240u);
+    for (const std::string path : {"swapchain", "x11-shm"}) {
+        SCOPED_TRACE(path);
+        const fs::path shot = dir / ("after-" + path + ".png");
+        const test::ToolResult result =
+            // An unreachable frame rate keeps the animated frames at reduced
+            // resolution, upscaled, through every size.
+            test::runViewer("--present-via " + path +
+                            " --frames 64 --width 320 --height 240 --probe-size 16 --validate --target-fps 1000 "
+                            "--script-resize 200x150,1x1,3x2,960x720,17x480,320x240 --screenshot " +
+                            quoted(shot));
+        ASSERT_EQ(result.exitCode, 0) << result.err;
+        EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
+        std::smatch made;
+        ASSERT_TRUE(std::regex_search(result.out, made, std::regex(R"((\d+) swapchain\(s\) made)"))) << result.out;
+        EXPECT_GE(std::stoi(made[1]), 7) << "one at the start and one per size: " << result.out;
+        const engine::Pixels after = engine::readImage(shot);
+        EXPECT_EQ(after.width, 320u);
+        EXPECT_EQ(after.height, 240u);
+    }
 }
 
 // Resident memory between a quarter of the way in (everything made, caches

@@ -2,8 +2,10 @@
 # only a pkg-config file; its libimgui.a already holds the GLFW and Vulkan
 # backends, whose headers live in backends/.
 find_package(glfw3 3.3 REQUIRED)
-# Xlib, for what the viewer does when the X server goes away (lost_display.h).
-find_package(X11 REQUIRED)
+# Xlib, for what the viewer does when the X server goes away (lost_display.h),
+# and its MIT-SHM extension (libXext), through which frames of a CPU device
+# reach an X server without DRI3 (x11_shm_images.h).
+find_package(X11 REQUIRED COMPONENTS Xext)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_path(IMGUI_BACKENDS_DIR imgui_impl_vulkan.h PATHS ${IMGUI_INCLUDE_DIRS} PATH_SUFFIXES backends NO_DEFAULT_PATH REQUIRED)
@@ -21,9 +23,10 @@ reflect_compile_options(viewer_core)
 # The windowed viewer. libimgui.a holds the GLFW and Vulkan backends, so glfw
 # and Vulkan follow it on the link line.
 add_executable(reflect-viewer
-  main.cpp viewer_app.cpp loaded_scene.cpp window.cpp lost_display.cpp swapchain.cpp presenter.cpp overlay.cpp)
+  main.cpp viewer_app.cpp loaded_scene.cpp window.cpp lost_display.cpp swapchain.cpp x11_shm_images.cpp presenter.cpp
+  overlay.cpp)
 target_include_directories(reflect-viewer SYSTEM PRIVATE ${IMGUI_BACKENDS_DIR})
-target_link_libraries(reflect-viewer PRIVATE viewer_core tool_scene_opening engine PkgConfig::IMGUI glfw X11::X11 Vulkan::Vulkan)
+target_link_libraries(reflect-viewer PRIVATE viewer_core tool_scene_opening engine PkgConfig::IMGUI glfw X11::X11 X11::Xext Vulkan::Vulkan)
 target_compile_definitions(reflect-viewer PRIVATE REFLECT_VERSION="${PROJECT_VERSION}")
 reflect_compile_options(reflect-viewer)
 

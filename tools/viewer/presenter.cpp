@@ -7,15 +7,11 @@
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
 #include "reflect/vulkan/vk_check.h"
+#include "swapchain.h"
+#include "x11_shm_images.h"
 
 namespace viewer {
 namespace {
-
-// The stages that touch a swapchain image: the blit or copy into it, the
-// overlay's render pass, the readback. The acquire semaphore is waited on
-// before them and the present semaphore signalled after them.
-constexpr VkPipelineStageFlags2 kImageStages =
-    VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 
 bool hasFeature(const engine::Context& context, VkFormat format, VkFormatFeatureFlags feature) {
     VkFormatProperties properties;
@@ -23,16 +19,40 @@ bool hasFeature(const engine::Context& context, VkFormat format, VkFormatFeature
     return (properties.optimalTilingFeatures & feature) == feature;
 }
 
+// Auto: X shared memory for a CPU device on an X server without DRI3, where
+// Mesa's presentation would send every frame through the socket; else a
+// swapchain. Sets `path` to the one chosen.
+std::unique_ptr<WindowImages> makeWindowImages(const engine::Context& context, Window& window, PresentMode mode,
+                                               PresentPath& path) {
+    const std::optional<X11Window> x11 = window.x11();
+    if (path == PresentPath::Auto)
+        path = x11 && context.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
+                       X11ShmImages::serverLacksDri3(*x11) && !X11ShmImages::unsuitable(*x11)
+                   ? PresentPath::X11Shm
+                   : PresentPath::Swapchain;
+    if (path == PresentPath::Swapchain)
+        return std::make_unique<Swapchain>(context, window.createSurface(context.instance()), mode);
+    if (!x11) throw engine::Error("--present-via x11-shm: the window is not an X11 window");
+    if (std::optional<std::string> why = X11ShmImages::unsuitable(*x11))
+        throw engine::Error("--present-via x11-shm: " + *why);
+    return std::make_unique<X11ShmImages>(context, *x11);
+}
+
 }  // namespace
 
-Presenter::Presenter(const engine::Context& context, Window& window, PresentMode mode, VkSampleCountFlagBits samples,
-                     engine::PostFilter filter)
-    : context_(context), window_(window), samples_(samples), filter_(filter),
-      swapchain_(context, window.createSurface(context.instance()), mode), frames_(context, kFramesInFlight) {
-    if (swapchain_.format() != engine::kColorFormat &&
+Presenter::Presenter(const engine::Context& context, Window& window, PresentMode mode, PresentPath path,
+                     VkSampleCountFlagBits samples, engine::PostFilter filter)
+    : context_(context),
+      window_(window),
+      samples_(samples),
+      filter_(filter),
+      path_(path),
+      images_(makeWindowImages(context, window, mode, path_)),
+      frames_(context, kFramesInFlight) {
+    if (images_->format() != engine::kColorFormat &&
         !(hasFeature(context, engine::kColorFormat, VK_FORMAT_FEATURE_BLIT_SRC_BIT) &&
-          hasFeature(context, swapchain_.format(), VK_FORMAT_FEATURE_BLIT_DST_BIT)))
-        throw engine::Error("the device cannot blit the rendered image to the window's swapchain format");
+          hasFeature(context, images_->format(), VK_FORMAT_FEATURE_BLIT_DST_BIT)))
+        throw engine::Error("the device cannot blit the rendered image to the window's image format");
     createRenderPass();
     for (Slot& slot : slots_) slot.acquired = engine::createSemaphore(context.device());
 }
@@ -46,7 +66,7 @@ void Presenter::createRenderPass() {
     // The overlay draws over the blitted image: load it, keep it, no layout
     // change inside the pass (the barriers around it say where it is).
     VkAttachmentDescription attachment{};
-    attachment.format = swapchain_.format();
+    attachment.format = images_->format();
     attachment.samples = VK_SAMPLE_COUNT_1_BIT;
     attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
@@ -78,7 +98,7 @@ void Presenter::waitIdle() {
 void Presenter::collectReadback(Slot& slot) {
     if (!slot.readback) return;
     engine::Pixels pixels = slot.readback->pixels();
-    if (swapchain_.readable() && swapchain_.format() == VK_FORMAT_B8G8R8A8_SRGB)
+    if (images_->readable() && images_->format() == VK_FORMAT_B8G8R8A8_SRGB)
         for (size_t i = 0; i < pixels.rgba.size(); i += 4) std::swap(pixels.rgba[i], pixels.rgba[i + 2]);
     readbacks_.push_back(std::move(pixels));
     slot.readback.reset();
@@ -92,12 +112,12 @@ bool Presenter::recreate() {
     framebuffers_.clear();
     for (Slot& slot : slots_) slot.target.reset();  // before the new ones: not both sets at once
     sizeAtRecreation_ = window_.framebufferSize();
-    if (!swapchain_.recreate(sizeAtRecreation_)) return false;
+    if (!images_->recreate(sizeAtRecreation_)) return false;
 
-    const VkExtent2D extent = swapchain_.extent();
+    const VkExtent2D extent = images_->extent();
     VkDevice device = context_.device();
-    for (uint32_t i = 0; i < swapchain_.imageCount(); ++i) {
-        VkImageView view = swapchain_.view(i);
+    for (uint32_t i = 0; i < images_->imageCount(); ++i) {
+        VkImageView view = images_->view(i);
         VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
         info.renderPass = renderPass_.get();
         info.attachmentCount = 1;
@@ -110,7 +130,7 @@ bool Presenter::recreate() {
         framebuffers_.emplace_back(device, framebuffer);
     }
     // After waiting for the device, no present still waits on these.
-    while (rendered_.size() < swapchain_.imageCount()) rendered_.push_back(engine::createSemaphore(device));
+    while (rendered_.size() < images_->imageCount()) rendered_.push_back(engine::createSemaphore(device));
     makeTargets();
     stale_ = false;
     ++recreations_;
@@ -118,7 +138,7 @@ bool Presenter::recreate() {
 }
 
 void Presenter::makeTargets() {
-    const VkExtent2D extent = swapchain_.extent();
+    const VkExtent2D extent = images_->extent();
     for (Slot& slot : slots_)
         slot.target = std::make_unique<engine::RenderTarget>(context_, extent.width, extent.height, samples_, filter_);
 }
@@ -138,7 +158,7 @@ std::optional<Presenter::Frame> Presenter::begin() {
     Slot& slot = slots_[frames_.slot()];
     collectReadback(slot);
 
-    const SwapStatus status = swapchain_.acquire(slot.acquired.get(), imageIndex_);
+    const SwapStatus status = images_->acquire(slot.acquired.get(), imageIndex_);
     if (status == SwapStatus::OutOfDate) {
         // Nothing was acquired and the semaphore stays unsignalled.
         stale_ = true;
@@ -153,8 +173,8 @@ std::optional<Presenter::Frame> Presenter::begin() {
 void Presenter::end(const std::function<void(VkCommandBuffer)>& overlay, bool readBack) {
     Slot& slot = slots_[frames_.slot()];
     VkCommandBuffer cmd = frames_.commandBuffer();
-    const VkImage image = swapchain_.image(imageIndex_);
-    const VkExtent2D extent = swapchain_.extent();
+    const VkImage image = images_->image(imageIndex_);
+    const VkExtent2D extent = images_->extent();
     const engine::RenderTarget& target = *slot.target;
 
     // The acquire semaphore is waited on at the transfer stage, which this
@@ -164,7 +184,7 @@ void Presenter::end(const std::function<void(VkCommandBuffer)>& overlay, bool re
                                VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                                VK_ACCESS_2_TRANSFER_WRITE_BIT});
     const VkImageSubresourceLayers layers{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    if (swapchain_.format() == target.color().desc().format) {
+    if (images_->format() == target.color().desc().format) {
         VkImageCopy region{layers, {0, 0, 0}, layers, {0, 0, 0}, {extent.width, extent.height, 1}};
         vkCmdCopyImage(cmd, target.color().handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
@@ -198,7 +218,7 @@ void Presenter::end(const std::function<void(VkCommandBuffer)>& overlay, bool re
 
     if (readBack) {
         slot.readback = std::make_unique<engine::Readback>(context_, extent.width, extent.height);
-        if (swapchain_.readable()) {
+        if (images_->readable()) {
             engine::imageBarrier(cmd, {image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage, access,
                                        VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
             slot.readback->record(cmd, image);
@@ -210,15 +230,8 @@ void Presenter::end(const std::function<void(VkCommandBuffer)>& overlay, bool re
         }
     }
 
-    // Into the presentable layout before the semaphore signal, whose stages
-    // are this barrier's second scope.
-    engine::imageBarrier(cmd, {image, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, stage, access, kImageStages,
-                               VK_ACCESS_2_NONE});
-    const engine::SemaphoreAtStages acquired{slot.acquired.get(), VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT};
-    const engine::SemaphoreAtStages rendered{rendered_[imageIndex_].get(), kImageStages};
-    frames_.submit({&acquired, 1}, {&rendered, 1});
-
-    const SwapStatus status = swapchain_.present(rendered_[imageIndex_].get(), imageIndex_);
+    const SwapStatus status = images_->finish(frames_, imageIndex_, {layout, stage, access}, slot.acquired.get(),
+                                              rendered_[imageIndex_].get());
     // A new window size is noticed here too: not every platform reports it
     // as out of date. (Against the size the swapchain was made for, not its
     // extent, which the surface may fix at something else.)

@@ -1,14 +1,15 @@
 #pragma once
 // Frames in flight between the renderer and the window. Each frame slot has
 // its own command buffer and fence (engine::FramesInFlight), acquire
-// semaphore and offscreen target; the
-// renderer draws into the target, which is blitted to the acquired
-// swapchain image, the overlay is drawn over it in a render pass, and the
-// image is presented. What the window shows is therefore the renderer's
-// image byte for byte (plus the overlay): what the headless CLI writes.
+// semaphore and offscreen target; the renderer draws into the target, which
+// is blitted to the acquired window image (window_images.h), the overlay is
+// drawn over it in a render pass, and the image is shown. What the window
+// shows is therefore the renderer's image byte for byte (plus the overlay):
+// what the headless CLI writes.
 //
 // Out-of-date and suboptimal swapchains and size changes recreate the
-// swapchain and the targets; a minimised window has none until it returns.
+// window images and the targets; a minimised window has none until it
+// returns.
 
 #include <array>
 #include <cstdint>
@@ -26,8 +27,9 @@
 #include "reflect/passes/render_target.h"
 #include "reflect/passes/renderer.h"
 #include "reflect/vulkan/resources.h"
-#include "swapchain.h"
+#include "viewer_options.h"
 #include "window.h"
+#include "window_images.h"
 
 namespace viewer {
 
@@ -39,8 +41,8 @@ class Presenter {
 public:
     static constexpr uint32_t kFramesInFlight = engine::Renderer::kFramesInFlight;
 
-    Presenter(const engine::Context& context, Window& window, PresentMode mode, VkSampleCountFlagBits samples,
-              engine::PostFilter filter);
+    Presenter(const engine::Context& context, Window& window, PresentMode mode, PresentPath path,
+              VkSampleCountFlagBits samples, engine::PostFilter filter);
     ~Presenter();  // waits for the device
     Presenter(const Presenter&) = delete;
     Presenter& operator=(const Presenter&) = delete;
@@ -69,7 +71,8 @@ public:
     void setPostFilter(engine::PostFilter filter);
 
     VkRenderPass overlayRenderPass() const { return renderPass_.get(); }
-    VkExtent2D extent() const { return swapchain_.extent(); }
+    VkExtent2D extent() const { return images_->extent(); }
+    PresentPath path() const { return path_; }  // Swapchain or X11Shm
     uint64_t recreations() const { return recreations_; }
     void waitIdle();
 
@@ -88,10 +91,11 @@ private:
     Window& window_;
     VkSampleCountFlagBits samples_;
     engine::PostFilter filter_;
-    Swapchain swapchain_;
+    PresentPath path_;  // the one chosen: never Auto
+    std::unique_ptr<WindowImages> images_;
     RenderPass renderPass_;
-    std::vector<Framebuffer> framebuffers_;  // per swapchain image
-    std::vector<Semaphore> rendered_;        // per swapchain image: the present waits on it
+    std::vector<Framebuffer> framebuffers_;  // per window image
+    std::vector<Semaphore> rendered_;        // per window image: what showing it waits on
     engine::FramesInFlight frames_;
     std::array<Slot, kFramesInFlight> slots_;  // what else each of frames_'s slots has
     uint32_t imageIndex_ = 0;    // the image acquired for it

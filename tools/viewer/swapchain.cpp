@@ -5,6 +5,8 @@
 
 #include "reflect/base/error.h"
 #include "reflect/base/fault_injection.h"
+#include "reflect/passes/frames_in_flight.h"
+#include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
 #include "reflect/vulkan/vk_check.h"
@@ -157,18 +159,29 @@ bool Swapchain::recreate(glm::uvec2 fallback) {
     return true;
 }
 
-SwapStatus Swapchain::acquire(VkSemaphore signal, uint32_t& imageIndex) {
+SwapStatus Swapchain::acquire(VkSemaphore available, uint32_t& imageIndex) {
     const VkResult result =
         engine::faultInjected(engine::Fault::SurfaceLost)
             ? VK_ERROR_SURFACE_LOST_KHR
-            : vkAcquireNextImageKHR(context_.device(), swapchain_, UINT64_MAX, signal, VK_NULL_HANDLE, &imageIndex);
+            : vkAcquireNextImageKHR(context_.device(), swapchain_, UINT64_MAX, available, VK_NULL_HANDLE, &imageIndex);
     return statusOf(result, "vkAcquireNextImageKHR");
 }
 
-SwapStatus Swapchain::present(VkSemaphore wait, uint32_t imageIndex) {
+SwapStatus Swapchain::finish(engine::FramesInFlight& frames, uint32_t imageIndex, ImageUse use, VkSemaphore available,
+                             VkSemaphore rendered) {
+    // Into the presentable layout before the semaphore signal, whose stages
+    // are this barrier's second scope.
+    constexpr VkPipelineStageFlags2 kImageStages =
+        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    engine::imageBarrier(frames.commandBuffer(), {images_[imageIndex], use.layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                                                  use.stage, use.access, kImageStages, VK_ACCESS_2_NONE});
+    const engine::SemaphoreAtStages acquired{available, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT};
+    const engine::SemaphoreAtStages done{rendered, kImageStages};
+    frames.submit({&acquired, 1}, {&done, 1});
+
     VkPresentInfoKHR info{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
     info.waitSemaphoreCount = 1;
-    info.pWaitSemaphores = &wait;
+    info.pWaitSemaphores = &rendered;
     info.swapchainCount = 1;
     info.pSwapchains = &swapchain_;
     info.pImageIndices = &imageIndex;

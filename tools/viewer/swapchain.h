@@ -12,6 +12,7 @@
 
 #include "reflect/vulkan/resources.h"
 #include "viewer_options.h"
+#include "window_images.h"
 
 namespace engine {
 class Context;
@@ -19,31 +20,27 @@ class Context;
 
 namespace viewer {
 
-enum class SwapStatus { Ok, Suboptimal, OutOfDate };
-
-class Swapchain {
+class Swapchain final : public WindowImages {
 public:
     // Takes ownership of `surface`; throws engine::Error when the device's
     // queue cannot present to it, or `mode` is not offered.
     Swapchain(const engine::Context& context, VkSurfaceKHR surface, PresentMode mode);
-    ~Swapchain();
+    ~Swapchain() override;
     Swapchain(const Swapchain&) = delete;
     Swapchain& operator=(const Swapchain&) = delete;
 
-    // For the surface's current size (`fallback` where the surface leaves it
-    // to the application). The device must be idle. False when the surface
-    // has no area (a minimised window): there is then no swapchain.
-    bool recreate(glm::uvec2 fallback);
+    bool recreate(glm::uvec2 fallback) override;
+    SwapStatus acquire(VkSemaphore available, uint32_t& imageIndex) override;
+    // Into the presentable layout, submitted, and queued for presentation.
+    SwapStatus finish(engine::FramesInFlight& frames, uint32_t imageIndex, ImageUse use, VkSemaphore available,
+                      VkSemaphore rendered) override;
 
-    SwapStatus acquire(VkSemaphore signal, uint32_t& imageIndex);
-    SwapStatus present(VkSemaphore wait, uint32_t imageIndex);
-
-    VkFormat format() const { return format_; }
-    VkExtent2D extent() const { return extent_; }
-    uint32_t imageCount() const { return uint32_t(images_.size()); }
-    VkImage image(uint32_t i) const { return images_[i]; }
-    VkImageView view(uint32_t i) const { return views_[i].get(); }
-    bool readable() const { return readable_; }  // images can be transfer sources
+    VkFormat format() const override { return format_; }
+    VkExtent2D extent() const override { return extent_; }
+    uint32_t imageCount() const override { return uint32_t(images_.size()); }
+    VkImage image(uint32_t i) const override { return images_[i]; }
+    VkImageView view(uint32_t i) const override { return views_[i].get(); }
+    bool readable() const override { return readable_; }
 
 private:
     void destroyViews();

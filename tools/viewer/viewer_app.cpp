@@ -193,7 +193,8 @@ Viewer::Viewer(const ViewerOptions& options)
     samples_ = engine::supportedSampleCount(*context_, cli::setupOf(options.scene.antiAliasing).samples);
     renderer_ = std::make_unique<engine::Renderer>(*context_, samples_);
     if (!options.scene.environment.empty()) renderer_->setPanorama(engine::readRadianceImage(options.scene.environment));
-    presenter_ = std::make_unique<Presenter>(*context_, window_, options.presentMode, samples_, postFilter());
+    presenter_ = std::make_unique<Presenter>(*context_, window_, options.presentMode, options.presentPath, samples_,
+                                             postFilter());
     overlay_ = std::make_unique<Overlay>(*context_, window_, presenter_->overlayRenderPass(), Presenter::kFramesInFlight);
     scene_ = uploadScene(*context_, *renderer_, std::move(initialScene_), scenePath_, options.scene.upload,
                          options.scene.probes, settings_, window_.framebufferSize(), resolution_.enabled());
@@ -542,7 +543,8 @@ void Viewer::printSummary() const {
     const double median = frameStats_.median();
     std::printf("reflect-viewer: %llu frames presented, %ux%u on %s, %s, median frame %.2f ms (%.1f fps)",
                 (unsigned long long)presented_, presenter_->extent().width, presenter_->extent().height,
-                context_->deviceName().c_str(), nameOf(options_.presentMode), median,
+                context_->deviceName().c_str(),
+                presenter_->path() == PresentPath::X11Shm ? "x11-shm" : nameOf(options_.presentMode), median,
                 median > 0.0 ? 1000.0 / median : 0.0);
     if (probeStats_.count() && mainStats_.count())
         std::printf(", GPU median: deformation %.2f ms, probes %.2f ms (%.0f faces), main pass %.2f ms, post pass %.2f ms",

@@ -57,16 +57,24 @@ the window for the keys.
                          on and off. (ssaa2 and ssaa4 are reflect-render's,
                          for stills.)
 )") +
-                                   R"(
+                                    R"(
 The window, and runs without a person:
   --present-mode MODE    fifo (default), fifo-relaxed, mailbox or immediate
+  --present-via PATH     how frames reach the window: auto (default: x11-shm
+                         for a CPU device on an X server without DRI3, such
+                         as Xvfb or Xvnc, where the driver would send each
+                         frame through the X socket; else swapchain),
+                         swapchain (a Vulkan swapchain, in --present-mode) or
+                         x11-shm (X shared memory, each frame shown as soon
+                         as it is drawn)
   --probe-update POLICY  on-change (default: a probe face is captured again
                          when something it sees moves or changes), always
                          (every face, in turn under the limit below) or once
   --probe-faces-per-frame N
                          at most N (1 to 6, or 0: no limit) changed probe
                          faces captured a frame, those waiting longest first
-                         (default )" + std::to_string(kDefaultProbeFacesPerFrame) + R"(); a face's first capture is
+                         (default )" +
+                                    std::to_string(kDefaultProbeFacesPerFrame) + R"(); a face's first capture is
                          never held back
   --target-fps F         while the camera or the scene moves, draw the scene
                          at a lower resolution (down to half), upscaled, to
@@ -110,6 +118,10 @@ ViewerOptions parseViewerOptions(int argc, const char* const* argv) {
                                                            {"fifo-relaxed", PresentMode::FifoRelaxed},
                                                            {"mailbox", PresentMode::Mailbox},
                                                            {"immediate", PresentMode::Immediate}});
+        else if (arg == "--present-via")
+            o.presentPath = cli::parseChoice<PresentPath>(
+                arg, value(),
+                {{"auto", PresentPath::Auto}, {"swapchain", PresentPath::Swapchain}, {"x11-shm", PresentPath::X11Shm}});
         else if (arg == "--probe-update")
             o.probeUpdate = cli::parseChoice<engine::ProbeUpdate>(arg, value(),
                                                                    {{"on-change", engine::ProbeUpdate::OnChange},

@@ -18,6 +18,8 @@ namespace viewer {
 
 enum class PresentMode { Fifo, FifoRelaxed, Mailbox, Immediate };
 const char* nameOf(PresentMode mode);
+// How frames reach the window (window_images.h).
+enum class PresentPath { Auto, Swapchain, X11Shm };
 
 // One step of a scripted sequence (a resize, a dropped file) is taken every
 // this many frames.
@@ -34,6 +36,7 @@ struct ViewerOptions {
     std::optional<uint32_t> frames;   // run this many frames, then exit
     std::string screenshot;           // at exit, the last presented image goes here
     PresentMode presentMode = PresentMode::Fifo;
+    PresentPath presentPath = PresentPath::Auto;
     // Probe faces are captured again when what they see changes, at most
     // this many a frame (0: all that changed); see kDefaultProbeFacesPerFrame.
     engine::ProbeUpdate probeUpdate = engine::ProbeUpdate::OnChange;

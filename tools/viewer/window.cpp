@@ -6,6 +6,15 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+// GLFW's native access for X11, as glfw3native.h declares it (Display* and
+// Window are struct _XDisplay* and an XID); that header would also include
+// Xrandr.h (libxrandr-dev), which nothing else needs.
+struct _XDisplay;
+extern "C" {
+_XDisplay* glfwGetX11Display(void);
+unsigned long glfwGetX11Window(GLFWwindow* window);
+}
+
 #include "lost_display.h"
 #include "reflect/base/error.h"
 #include "reflect/vulkan/vk_check.h"
@@ -62,6 +71,12 @@ VkSurfaceKHR Window::createSurface(VkInstance instance) const {
     VkSurfaceKHR surface = VK_NULL_HANDLE;
     VK_CHECK(glfwCreateWindowSurface(instance, window_, nullptr, &surface));
     return surface;
+}
+
+std::optional<X11Window> Window::x11() const {
+    _XDisplay* display = glfwGetX11Display();
+    if (!display) return std::nullopt;
+    return X11Window{display, glfwGetX11Window(window_)};
 }
 
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }

@@ -3,6 +3,7 @@
 // Vulkan surface, and the input that arrived since the frame last took it.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,13 @@
 struct GLFWwindow;
 
 namespace viewer {
+
+// A window's X11 connection (an Xlib Display*) and window, where GLFW runs
+// on X11.
+struct X11Window {
+    void* display = nullptr;
+    unsigned long window = 0;
+};
 
 class Window {
 public:
@@ -27,6 +35,7 @@ public:
     GLFWwindow* handle() const { return window_; }
     static std::vector<std::string> requiredInstanceExtensions();
     VkSurfaceKHR createSurface(VkInstance instance) const;
+    std::optional<X11Window> x11() const;
 
     bool shouldClose() const;
     void requestClose();

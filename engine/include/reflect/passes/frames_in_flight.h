@@ -34,6 +34,8 @@ public:
     VkCommandBuffer commandBuffer() const { return slots_[current_].commandBuffer(); }
     // Submits the slot's commands and moves on to the next slot.
     void submit(std::span<const SemaphoreAtStages> waits = {}, std::span<const SemaphoreAtStages> signals = {});
+    // Until the frame submitted last has finished.
+    void waitForLast() { slots_[(current_ + count() - 1) % count()].wait(); }
 
 private:
     std::vector<FencedCommands> slots_;
