@@ -42,6 +42,22 @@ TEST(ProbeSchedule, OnlyTheFacesWhoseContentChangedAreCapturedAgain) {
     EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 0), (std::vector<ProbeFace>{{0, 1}}));
 }
 
+// What a budget has to keep up with: the faces out of date when the frame
+// was scheduled, those it took included, under any policy.
+TEST(ProbeSchedule, CountsTheFacesOutOfDateWhetherTakenOrNot) {
+    ProbeSchedule schedule(2);
+    std::vector<FaceKeys> keys = unchanging(2);
+    schedule.next(keys, ProbeUpdate::OnChange, 1);
+    EXPECT_EQ(schedule.outOfDateFaces(), 12u);  // never captured
+    schedule.next(keys, ProbeUpdate::Always, 1);
+    EXPECT_EQ(schedule.outOfDateFaces(), 0u);  // due under Always, but current
+    keys[0][1] = keys[0][2] = keys[1][5] = 99;
+    EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 1).size(), 1u);
+    EXPECT_EQ(schedule.outOfDateFaces(), 3u);
+    schedule.next(keys, ProbeUpdate::Once, 1);
+    EXPECT_EQ(schedule.outOfDateFaces(), 2u);
+}
+
 TEST(ProbeSchedule, AlwaysTakesEveryFaceAndOnceNoneAfterTheFirst) {
     ProbeSchedule always(1), once(1);
     std::vector<FaceKeys> keys = unchanging(1);

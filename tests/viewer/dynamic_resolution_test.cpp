@@ -37,7 +37,7 @@ TEST(DynamicResolution, OffIsAlwaysFullResolution) {
     run(d, 10, 500.0);
     EXPECT_EQ(d.scale(), 1.0f);
     EXPECT_FALSE(d.enabled());
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 100.0), 4u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 100.0, 0), 4u);
 }
 
 TEST(DynamicResolution, ASlowMovingFrameGoesDownInSixteenthsToTheFloor) {
@@ -96,20 +96,27 @@ TEST(DynamicResolution, ProbeFacesAreCutOnlyAtTheFloorAndToWhatFits) {
     d.update(true, 1.0, 42.0, 1.0f);
     ASSERT_GT(d.scale(), DynamicResolution::kFloor);
     // Above the floor, resolution is the lever: the cap.
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0), 4u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0, 0), 4u);
     run(d, 30, 1000.0, 0, 2.0);
     ASSERT_EQ(d.scale(), DynamicResolution::kFloor);
     // 10 ms a face; 20 ms of other work leaves room for 2.
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0), 2u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0, 0), 2u);
     // Never none: probes always catch up.
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 39.0), 1u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 39.0, 0), 1u);
+    // Never so few that a face would wait more than two frames: 7 out of
+    // date need 4 a frame, 5 need 3 (where 2 would fit); the cap still
+    // holds: 9 would need 5.
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0, 7), 4u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0, 5), 3u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 39.0, 3), 2u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 39.0, 9), 4u);
     // Other work alone over budget: fewer faces would not make the frame fit.
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 45.0), 4u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 45.0, 0), 4u);
     // Still: the cap.
     d.update(false, 10.0, 100.0, 0.5f);
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0), 4u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0, 0), 4u);
     // No cap: at most every face.
     DynamicResolution fast(25.0);
     run(fast, 30, 1000.0);
-    EXPECT_EQ(fast.probeFaces(0, 12, 12, 12.0, 0.0), 12u);
+    EXPECT_EQ(fast.probeFaces(0, 12, 12, 12.0, 0.0, 0), 12u);
 }

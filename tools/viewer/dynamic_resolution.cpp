@@ -31,7 +31,7 @@ void DynamicResolution::update(bool moving, double nowSeconds, double measuredMs
 }
 
 uint32_t DynamicResolution::probeFaces(uint32_t cap, uint32_t totalFaces, uint32_t measuredFaces,
-                                       double measuredProbeMs, double measuredOtherMs) {
+                                       double measuredProbeMs, double measuredOtherMs, uint32_t outOfDateFaces) {
     if (measuredFaces > 0) {
         const double perFace = measuredProbeMs / measuredFaces;
         msPerFace_ = msPerFace_ > 0.0 ? 0.5 * (msPerFace_ + perFace) : perFace;
@@ -43,7 +43,8 @@ uint32_t DynamicResolution::probeFaces(uint32_t cap, uint32_t totalFaces, uint32
     if (!(left > 0.0)) return cap;
     const uint32_t limit = cap == 0 ? std::max(totalFaces, 1u) : cap;
     const double fit = std::min(left / msPerFace_, double(limit));
-    return std::clamp<uint32_t>(uint32_t(fit), 1, limit);
+    const uint32_t fresh = (outOfDateFaces + kMostFramesStale - 1) / kMostFramesStale;
+    return std::clamp<uint32_t>(uint32_t(fit), std::min(std::max(fresh, 1u), limit), limit);
 }
 
 }  // namespace viewer

@@ -13,7 +13,12 @@ namespace viewer {
 
 class DynamicResolution {
 public:
-    static constexpr float kFloor = 0.5f;
+    // 5/16 of each side (400x225 in a 1280x720 window). On two lavapipe
+    // cores, the default scene's moving frame then takes 70-74 ms against
+    // 90-94 ms at a floor of 1/2 (its main pass 19 against 34 ms), and the
+    // smaller main pass leaves room to cut probe faces. A floor of 1/4
+    // saves another 3 ms and makes edges blocky.
+    static constexpr float kFloor = 5.0f / 16.0f;
     // Full resolution once nothing has moved for this long.
     static constexpr double kStillSeconds = 0.25;
     // Scales are whole sixteenths, so that the drawn size does not jitter.
@@ -36,11 +41,15 @@ public:
     // The probe faces this frame may capture, at most `cap` (0: all
     // `totalFaces`). At the floor scale, as many as fit in the budget beside
     // the measured frame's other GPU work, at the measured cost of a face,
-    // and at least one, so that probes always catch up; otherwise (above the
-    // floor, without a budget, while still, or where the other work alone
-    // is over budget, so that fewer faces would not make the frame fit) `cap`.
+    // but never fewer than half the faces last found out of date
+    // (`outOfDateFaces`, rounded up), so that no face shows content more
+    // than kMostFramesStale frames old, and at least one; otherwise (above
+    // the floor, without a budget, while still, or where the other work
+    // alone is over budget, so that fewer faces would not make the frame
+    // fit) `cap`.
     uint32_t probeFaces(uint32_t cap, uint32_t totalFaces, uint32_t measuredFaces, double measuredProbeMs,
-                        double measuredOtherMs);
+                        double measuredOtherMs, uint32_t outOfDateFaces);
+    static constexpr uint32_t kMostFramesStale = 2;
 
 private:
     bool still() const { return now_ - lastMotion_ >= kStillSeconds; }

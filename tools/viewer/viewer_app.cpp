@@ -223,9 +223,9 @@ void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes, ui
         resolution_.reset();
     settings_.resolutionScale = readBack ? 1.0f : resolution_.scale();
     scaleInSlot_[slot] = settings_.resolutionScale;
-    settings_.probeFacesPerFrame = resolution_.probeFaces(options_.probeFacesPerFrame, 6 * probes.count,
-                                                          measured.probeFaces, measured.probeMs,
-                                                          measured.mainMs + measured.postMs);
+    settings_.probeFacesPerFrame =
+        resolution_.probeFaces(options_.probeFacesPerFrame, 6 * probes.count, measured.probeFaces, measured.probeMs,
+                               measured.mainMs + measured.postMs, scene_.live->probeSchedule().outOfDateFaces());
 }
 
 void Viewer::pose() {

@@ -77,9 +77,9 @@ The window, and runs without a person:
                                     std::to_string(kDefaultProbeFacesPerFrame) + R"(); a face's first capture is
                          never held back
   --target-fps F         while the camera or the scene moves, draw the scene
-                         at a lower resolution (down to half), upscaled, to
-                         keep F frames a second, and fit the probe faces in
-                         the same budget; full resolution 0.25 s after
+                         at a lower resolution (down to 5/16 of each side),
+                         upscaled, to keep F frames a second, and fit the
+                         probe faces in the same budget; full resolution 0.25 s after
                          everything stops (default 30; 0: always full; with
                          FXAA off, always full)
   --pause                start with the animations paused (with --time: at

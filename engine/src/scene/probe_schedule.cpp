@@ -15,10 +15,12 @@ std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, Probe
                     std::to_string(faces_.size()) + " probes");
     ++frame_;
     std::vector<ProbeFace> chosen, waiting;
+    outOfDateFaces_ = 0;
     for (uint32_t probe = 0; probe < faces_.size(); ++probe)
         for (uint32_t face = 0; face < 6; ++face) {
             FaceState& state = faces_[probe][face];
             const bool outOfDate = !state.captured || state.key != keys[probe][face];
+            outOfDateFaces_ += outOfDate;
             if (outOfDate && state.outOfDateSince == 0) state.outOfDateSince = frame_;
             if (!outOfDate) state.outOfDateSince = 0;
             if (!state.captured)

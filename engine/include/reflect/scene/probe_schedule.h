@@ -48,6 +48,10 @@ public:
     // Frames the face has shown out-of-date content for, up to now (0: its
     // capture is current).
     uint64_t framesOutOfDate(ProbeFace face) const;
+    // Faces whose content was out of date (or never captured) when the last
+    // frame was scheduled, whether captured then or not: what a face budget
+    // has to keep up with.
+    uint32_t outOfDateFaces() const { return outOfDateFaces_; }
 
 private:
     struct FaceState {
@@ -60,6 +64,7 @@ private:
     std::vector<std::array<FaceState, 6>> faces_;
     uint64_t frame_ = 0;  // frames scheduled so far
     uint64_t capturedFaces_ = 0;
+    uint32_t outOfDateFaces_ = 0;
 };
 
 }  // namespace engine
