@@ -19,14 +19,15 @@ bool onPath(const std::string& program) {
     return false;
 }
 
-// xvfb-run's arguments for the viewer with `arguments`.
-std::string underXvfb(const std::string& arguments) {
+// xvfb-run's arguments for the viewer with `arguments`, on a server with
+// `serverOptions` besides the usual ones.
+std::string underXvfb(const std::string& arguments, const std::string& serverOptions = "") {
     // Tests run in parallel, each in its own process: starting the search
     // for a free display at a number of its own keeps two xvfb-run from
     // racing for the same one. A 24-bit screen larger than any test window.
     const int server = 100 + int(getpid() % 800);
-    return "-a -n " + std::to_string(server) + " -s '-screen 0 1600x1200x24 -nolisten tcp' '" + viewerTool() + "' " +
-           arguments;
+    return "-a -n " + std::to_string(server) + " -s '-screen 0 1600x1200x24 -nolisten tcp " + serverOptions + "' '" +
+           viewerTool() + "' " + arguments;
 }
 
 }  // namespace
@@ -43,6 +44,10 @@ ToolResult runViewerWithEnvironment(const std::string& variables, const std::str
 
 ToolResult runViewerIn(const std::filesystem::path& directory, const std::string& arguments) {
     return runTool("env", "-C '" + directory.string() + "' xvfb-run " + underXvfb(arguments));
+}
+
+ToolResult runViewerOnServer(const std::string& serverOptions, const std::string& arguments) {
+    return runTool("xvfb-run", underXvfb(arguments, serverOptions));
 }
 
 ToolResult runViewerWithoutDisplay(const std::string& arguments) {

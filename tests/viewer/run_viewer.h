@@ -17,6 +17,9 @@ ToolResult runViewer(const std::string& arguments);
 ToolResult runViewerWithEnvironment(const std::string& variables, const std::string& arguments);
 // The same, in `directory` (where key screenshots, viewer-N.png, go).
 ToolResult runViewerIn(const std::filesystem::path& directory, const std::string& arguments);
+// The same on an Xvfb started with `serverOptions` as well (such as
+// "-extension MIT-SHM", which turns that extension off).
+ToolResult runViewerOnServer(const std::string& serverOptions, const std::string& arguments);
 // Without a display: for what must fail before a window is opened.
 ToolResult runViewerWithoutDisplay(const std::string& arguments);
 std::string viewerTool();

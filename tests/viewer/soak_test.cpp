@@ -87,7 +87,7 @@ TEST(ViewerSoak, ScriptedResizes) {
         test::runViewer("--frames " + std::to_string(frames) + " --script-resize " + list + kCommon);
     checkedGrowthMiB(result, std::to_string(resizes) + " resizes");
     std::smatch made;
-    ASSERT_TRUE(std::regex_search(result.out, made, std::regex(R"((\d+) swapchain\(s\) made)"))) << result.out;
+    ASSERT_TRUE(std::regex_search(result.out, made, std::regex(R"((\d+) window image set\(s\) made)"))) << result.out;
     EXPECT_GE(std::stoul(made[1]), resizes / 2) << result.out;
 }
 

@@ -60,13 +60,23 @@ TEST(ViewerRun, ScreenshotMatchesTheRenderTool) {
 
 // Xvfb has MIT-SHM but no DRI3, so lavapipe's own presentation would send
 // each frame through the X socket: the viewer puts them through shared
-// memory instead, and says so.
+// memory instead, and says so. Without MIT-SHM it falls back to a swapchain,
+// and refuses x11-shm when asked for it by name.
 TEST(ViewerRun, OnXvfbACpuDeviceShowsFramesThroughSharedMemory) {
     REQUIRE_XVFB();
-    const test::ToolResult result = test::runViewer("--frames 3 --width 160 --height 120 --probe-size 16");
+    const std::string common = "--frames 3 --width 160 --height 120 --probe-size 16 --validate";
+    const test::ToolResult result = test::runViewer(common);
     ASSERT_EQ(result.exitCode, 0) << result.err;
-    EXPECT_NE(result.out.find("on llvmpipe"), std::string::npos) << result.out;
+    if (result.out.find("on llvmpipe") == std::string::npos)
+        GTEST_SKIP() << "not on lavapipe (VK_DRIVER_FILES names another driver): " << result.out;
     EXPECT_NE(result.out.find("bits), x11-shm, median frame"), std::string::npos) << result.out;
+
+    const test::ToolResult fallback = test::runViewerOnServer("-extension MIT-SHM", common);
+    ASSERT_EQ(fallback.exitCode, 0) << fallback.err;
+    EXPECT_NE(fallback.out.find("bits), fifo, median frame"), std::string::npos) << fallback.out;
+    const test::ToolResult refused = test::runViewerOnServer("-extension MIT-SHM", "--present-via x11-shm " + common);
+    EXPECT_EQ(refused.exitCode, 1) << refused.out;
+    EXPECT_EQ(refused.err, "reflect-viewer: --present-via x11-shm: the X server offers no MIT-SHM\n");
 }
 
 // X turns FXAA on at run time (the frame targets are made anew): the last
@@ -98,23 +108,29 @@ TEST(ViewerRun, XTurnsFxaaOnAtRunTime) {
 TEST(ViewerRun, OverlayIsDrawnOverThePicture) {
     REQUIRE_XVFB();
     const fs::path dir = test::outputDir("viewer_overlay");
-    // Large enough that the panel leaves the bottom right corner free.
-    const std::string common = " --frames 2 --pause --width 640 --height 480 --probe-size 16";
-    ASSERT_EQ(test::runViewer("--no-overlay --screenshot " + quoted(dir / "plain.png") + common).exitCode, 0);
-    ASSERT_EQ(test::runViewer("--screenshot " + quoted(dir / "overlay.png") + common).exitCode, 0);
-    const engine::Pixels plain = engine::readImage(dir / "plain.png");
-    const engine::Pixels overlay = engine::readImage(dir / "overlay.png");
-    ASSERT_EQ(plain.width, overlay.width);
-    ASSERT_EQ(plain.height, overlay.height);
-    auto differs = [&](uint32_t x, uint32_t y) { return std::memcmp(plain.at(x, y), overlay.at(x, y), 3) != 0; };
-    size_t panel = 0, corner = 0;
-    for (uint32_t y = 0; y < 40; ++y)
-        for (uint32_t x = 0; x < 120; ++x) {
-            panel += differs(20 + x, 20 + y);                         // the panel, top left
-            corner += differs(plain.width - 1 - x, plain.height - 1 - y);  // far from it
-        }
-    EXPECT_GT(panel, 40u * 120u / 2);
-    EXPECT_EQ(corner, 0u);
+    for (const std::string path : {"swapchain", "x11-shm"}) {
+        SCOPED_TRACE(path);
+        // Large enough that the panel leaves the bottom right corner free.
+        const std::string common =
+            " --present-via " + path + " --frames 2 --pause --width 640 --height 480 --probe-size 16";
+        const fs::path plainShot = dir / ("plain-" + path + ".png"), overlayShot = dir / ("overlay-" + path + ".png");
+        ASSERT_EQ(test::runViewer("--validate --no-overlay --screenshot " + quoted(plainShot) + common).exitCode, 0);
+        const test::ToolResult shown = test::runViewer("--validate --screenshot " + quoted(overlayShot) + common);
+        ASSERT_EQ(shown.exitCode, 0) << shown.err;
+        const engine::Pixels plain = engine::readImage(plainShot);
+        const engine::Pixels overlay = engine::readImage(overlayShot);
+        ASSERT_EQ(plain.width, overlay.width);
+        ASSERT_EQ(plain.height, overlay.height);
+        auto differs = [&](uint32_t x, uint32_t y) { return std::memcmp(plain.at(x, y), overlay.at(x, y), 3) != 0; };
+        size_t panel = 0, corner = 0;
+        for (uint32_t y = 0; y < 40; ++y)
+            for (uint32_t x = 0; x < 120; ++x) {
+                panel += differs(20 + x, 20 + y);                              // the panel, top left
+                corner += differs(plain.width - 1 - x, plain.height - 1 - y);  // far from it
+            }
+        EXPECT_GT(panel, 40u * 120u / 2);
+        EXPECT_EQ(corner, 0u);
+    }
 }
 
 // Sizes one after another, every 8 frames: smaller, a single pixel, a
@@ -135,7 +151,8 @@ TEST(ViewerRun, ScriptedResizesKeepValidationSilent) {
         ASSERT_EQ(result.exitCode, 0) << result.err;
         EXPECT_EQ(result.err.find("validation"), std::string::npos) << result.err;
         std::smatch made;
-        ASSERT_TRUE(std::regex_search(result.out, made, std::regex(R"((\d+) swapchain\(s\) made)"))) << result.out;
+        ASSERT_TRUE(std::regex_search(result.out, made, std::regex(R"((\d+) window image set\(s\) made)")))
+            << result.out;
         EXPECT_GE(std::stoi(made[1]), 7) << "one at the start and one per size: " << result.out;
         const engine::Pixels after = engine::readImage(shot);
         EXPECT_EQ(after.width, 320u);

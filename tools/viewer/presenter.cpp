@@ -25,16 +25,18 @@ bool hasFeature(const engine::Context& context, VkFormat format, VkFormatFeature
 std::unique_ptr<WindowImages> makeWindowImages(const engine::Context& context, Window& window, PresentMode mode,
                                                PresentPath& path) {
     const std::optional<X11Window> x11 = window.x11();
+    std::optional<std::string> unsuitable;  // why X shared memory cannot serve the window
+    if (path != PresentPath::Swapchain)
+        unsuitable =
+            x11 ? X11ShmImages::unsuitable(*x11) : std::optional<std::string>("the window is not an X11 window");
     if (path == PresentPath::Auto)
-        path = x11 && context.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
-                       X11ShmImages::serverLacksDri3(*x11) && !X11ShmImages::unsuitable(*x11)
+        path = !unsuitable && context.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
+                       X11ShmImages::serverLacksDri3(*x11)
                    ? PresentPath::X11Shm
                    : PresentPath::Swapchain;
     if (path == PresentPath::Swapchain)
         return std::make_unique<Swapchain>(context, window.createSurface(context.instance()), mode);
-    if (!x11) throw engine::Error("--present-via x11-shm: the window is not an X11 window");
-    if (std::optional<std::string> why = X11ShmImages::unsuitable(*x11))
-        throw engine::Error("--present-via x11-shm: " + *why);
+    if (unsuitable) throw engine::Error("--present-via x11-shm: " + *unsuitable);
     return std::make_unique<X11ShmImages>(context, *x11);
 }
 
@@ -146,7 +148,7 @@ void Presenter::makeTargets() {
 void Presenter::setPostFilter(engine::PostFilter filter) {
     if (filter == filter_) return;
     filter_ = filter;
-    if (stale_) return;  // the next swapchain's targets will have it
+    if (stale_) return;  // the next window images' targets will have it
     waitIdle();
     for (Slot& slot : slots_) slot.target.reset();  // before the new ones: not both sets at once
     makeTargets();
@@ -177,9 +179,10 @@ void Presenter::end(const std::function<void(VkCommandBuffer)>& overlay, bool re
     const VkExtent2D extent = images_->extent();
     const engine::RenderTarget& target = *slot.target;
 
-    // The acquire semaphore is waited on at the transfer stage, which this
-    // barrier's first scope names: the chain orders the layout change after
-    // the presentation engine's last read.
+    // A swapchain's acquire semaphore is waited on at the transfer stage,
+    // which this barrier's first scope names: the chain orders the layout
+    // change after the presentation engine's last read. (X shared memory's
+    // image was last read by a submission already waited for.)
     engine::imageBarrier(cmd, {image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                                VK_ACCESS_2_TRANSFER_WRITE_BIT});

@@ -50,7 +50,7 @@ public:
     struct Frame {
         VkCommandBuffer cmd;                // recording; the renderer's commands go first
         uint32_t slot;                      // < kFramesInFlight, for Renderer::record
-        const engine::RenderTarget& target; // the swapchain's size
+        const engine::RenderTarget& target;  // the window images' size
     };
     // Waits until the next slot is free and an image is acquired. Nothing
     // when there is nothing to draw into this time (a minimised window, or a
@@ -62,7 +62,7 @@ public:
     void end(const std::function<void(VkCommandBuffer)>& overlay, bool readBack);
 
     // Readbacks whose frames have finished, oldest first. They show the
-    // swapchain image as presented, or, where the surface forbids reading
+    // window's image as presented, or, where the surface forbids reading
     // its images, the renderer's image (without the overlay).
     std::deque<engine::Pixels>& finishedReadbacks();
 
@@ -99,7 +99,7 @@ private:
     engine::FramesInFlight frames_;
     std::array<Slot, kFramesInFlight> slots_;  // what else each of frames_'s slots has
     uint32_t imageIndex_ = 0;    // the image acquired for it
-    bool stale_ = true;          // the swapchain must be made (anew) before the next frame
+    bool stale_ = true;          // the window images must be made (anew) before the next frame
     uint64_t recreations_ = 0;
     glm::uvec2 sizeAtRecreation_{0};
     std::deque<engine::Pixels> readbacks_;

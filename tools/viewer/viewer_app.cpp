@@ -461,7 +461,7 @@ int Viewer::run() {
             // A new swapchain, or none for now: try again after a moment, not
             // at once. Counted like a minimised frame, for the same reason,
             // and a closing window only tries so often.
-            notDrawn = "no swapchain image could be acquired";
+            notDrawn = "no window image could be acquired";
             window_.waitEvents(kRetryWait);
             if (frames) ++counted_;
             if (closing) ++closingTries;
@@ -550,7 +550,7 @@ void Viewer::printSummary() const {
         std::printf(", GPU median: deformation %.2f ms, probes %.2f ms (%.0f faces), main pass %.2f ms, post pass %.2f ms",
                     deformStats_.median(), probeStats_.median(), probeFaceStats_.median(), mainStats_.median(),
                     postStats_.median());
-    std::printf(", %llu swapchain(s) made, first frame %.0f ms\n", (unsigned long long)presenter_->recreations(),
+    std::printf(", %llu window image set(s) made, first frame %.0f ms\n", (unsigned long long)presenter_->recreations(),
                 firstFrameMs_);
 }
 

@@ -59,7 +59,8 @@ the window for the keys.
 )") +
                                     R"(
 The window, and runs without a person:
-  --present-mode MODE    fifo (default), fifo-relaxed, mailbox or immediate
+  --present-mode MODE    a swapchain's: fifo (default), fifo-relaxed, mailbox
+                         or immediate
   --present-via PATH     how frames reach the window: auto (default: x11-shm
                          for a CPU device on an X server without DRI3, such
                          as Xvfb or Xvnc, where the driver would send each

@@ -3,6 +3,7 @@
 #include <sys/ipc.h>
 #include <sys/shm.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -27,6 +28,7 @@ Display* displayOf(const X11Window& window) { return static_cast<Display*>(windo
 class ErrorTrap {
 public:
     explicit ErrorTrap(Display* display) : display_(display) {
+        XSync(display_, False);  // errors of earlier requests are not ours
         error_ = 0;
         previous_ = XSetErrorHandler(&ErrorTrap::record);
     }
@@ -47,49 +49,58 @@ private:
     int (*previous_)(Display*, XErrorEvent*);
 };
 
-// A System V segment the X server has attached; removed once both sides
-// have let go of it.
-struct Segment {
-    XShmSegmentInfo info{};
-    XImage* image = nullptr;
-
-    Segment(Display* display, const XWindowAttributes& window, uint32_t width, uint32_t height) {
-        image = XShmCreateImage(display, window.visual, unsigned(window.depth), ZPixmap, nullptr, &info, width, height);
-        if (!image) throw engine::Error("cannot make a shared-memory image for the window (XShmCreateImage)");
-        const size_t bytes = size_t(image->bytes_per_line) * height;
-        info.shmid = shmget(IPC_PRIVATE, bytes, IPC_CREAT | 0600);
-        if (info.shmid < 0) {
-            XDestroyImage(image);
+// A System V segment the X server has attached, and the XImage over it
+// (which points at `info_`: neither may move). The segment is marked for
+// removal at once, so that it goes when both sides have let go of it, even
+// if the viewer is killed.
+class Segment {
+public:
+    Segment(Display* display, const XWindowAttributes& window, uint32_t width, uint32_t height) : display_(display) {
+        image_ =
+            XShmCreateImage(display, window.visual, unsigned(window.depth), ZPixmap, nullptr, &info_, width, height);
+        if (!image_) throw engine::Error("cannot make a shared-memory image for the window (XShmCreateImage)");
+        const size_t bytes = size_t(image_->bytes_per_line) * height;
+        info_.shmid = shmget(IPC_PRIVATE, bytes, IPC_CREAT | 0600);
+        if (info_.shmid < 0) {
+            const int error = errno;
+            XDestroyImage(image_);
             throw engine::Error("cannot share " + std::to_string(bytes >> 10) +
-                                " KiB with the X server (shmget: " + std::strerror(errno) + ")");
+                                " KiB with the X server (shmget: " + std::strerror(error) + ")");
         }
-        info.shmaddr = image->data = static_cast<char*>(shmat(info.shmid, nullptr, 0));
-        const bool mapped = info.shmaddr != reinterpret_cast<char*>(-1);
+        info_.shmaddr = image_->data = static_cast<char*>(shmat(info_.shmid, nullptr, 0));
+        const bool mapped = info_.shmaddr != reinterpret_cast<char*>(-1);
         const int mapError = mapped ? 0 : errno;
         bool attached = false;
         if (mapped) {
-            info.readOnly = True;
+            info_.readOnly = True;
             ErrorTrap trap(display);
-            XShmAttach(display, &info);
+            XShmAttach(display, &info_);
             attached = trap.wait() == 0;
-            if (!attached) shmdt(info.shmaddr);
+            if (!attached) shmdt(info_.shmaddr);
         }
-        shmctl(info.shmid, IPC_RMID, nullptr);  // freed when both sides have detached
+        shmctl(info_.shmid, IPC_RMID, nullptr);
         if (!attached) {
-            image->data = nullptr;
-            XDestroyImage(image);
+            XDestroyImage(image_);  // the image's struct only: libXext leaves its data alone
             throw engine::Error(mapped
                                     ? std::string("the X server cannot attach the viewer's shared memory (XShmAttach)")
                                     : std::string("cannot map shared memory (shmat: ") + std::strerror(mapError) + ")");
         }
     }
-    void release(Display* display) {
-        XShmDetach(display, &info);
-        XSync(display, False);
-        shmdt(info.shmaddr);
-        image->data = nullptr;
-        XDestroyImage(image);
+    ~Segment() {
+        XShmDetach(display_, &info_);
+        XSync(display_, False);
+        shmdt(info_.shmaddr);
+        XDestroyImage(image_);
     }
+    Segment(const Segment&) = delete;
+    Segment& operator=(const Segment&) = delete;
+
+    XImage* image() const { return image_; }
+
+private:
+    Display* display_;
+    XShmSegmentInfo info_{};
+    XImage* image_ = nullptr;
 };
 
 }  // namespace
@@ -111,8 +122,8 @@ std::optional<std::string> X11ShmImages::unsuitable(const X11Window& window) {
         return "the window's visual is not 24-bit BGRX";
     // One attach tells a server on this machine from one elsewhere.
     try {
-        Segment probe(display, attributes, 1, 1);
-        probe.release(display);
+        const Segment probe(display, attributes, 1, 1);
+        if (probe.image()->bits_per_pixel != 32) return "the window's pixels are not 32 bits";
     } catch (const engine::Error& e) {
         return e.what();
     }
@@ -130,47 +141,40 @@ X11ShmImages::X11ShmImages(const engine::Context& context, const X11Window& wind
 }
 
 X11ShmImages::~X11ShmImages() {
-    for (auto& image : images_)
-        if (image) image->segment.release(displayOf(window_));
+    image_.reset();
     XFreeGC(displayOf(window_), static_cast<GC>(gc_));
 }
 
 bool X11ShmImages::recreate(glm::uvec2 size) {
     Display* display = displayOf(window_);
-    for (auto& image : images_) {
-        if (image) image->segment.release(display);
-        image.reset();
-    }
-    extent_ = {size.x, size.y};
+    image_.reset();
+    extent_ = {0, 0};
     if (size.x == 0 || size.y == 0) return false;
     XWindowAttributes attributes;
     if (!XGetWindowAttributes(display, window_.window, &attributes))
         throw engine::Error("the window was lost (its X attributes cannot be read)");
-    for (auto& image : images_) {
-        engine::ImageDesc desc;
-        desc.format = format();
-        desc.width = size.x;
-        desc.height = size.y;
-        desc.usage =
-            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-        image.reset(new Image{engine::GpuImage(context_, desc), engine::Readback(context_, size.x, size.y),
-                              Segment(display, attributes, size.x, size.y)});
-    }
+    engine::ImageDesc desc;
+    desc.format = format();
+    desc.width = size.x;
+    desc.height = size.y;
+    desc.usage =
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    image_.reset(new Image{engine::GpuImage(context_, desc), engine::Readback(context_, size.x, size.y),
+                           Segment(display, attributes, size.x, size.y)});
+    extent_ = {size.x, size.y};
     return true;
 }
 
-VkImage X11ShmImages::image(uint32_t i) const { return images_[i]->target.handle(); }
-VkImageView X11ShmImages::view(uint32_t i) const { return images_[i]->target.view(); }
+VkImage X11ShmImages::image(uint32_t) const { return image_->target.handle(); }
+VkImageView X11ShmImages::view(uint32_t) const { return image_->target.view(); }
 
 SwapStatus X11ShmImages::acquire(VkSemaphore, uint32_t& imageIndex) {
-    imageIndex = next_;
-    next_ = (next_ + 1) % kImages;
+    imageIndex = 0;
     return SwapStatus::Ok;
 }
 
-SwapStatus X11ShmImages::finish(engine::FramesInFlight& frames, uint32_t imageIndex, ImageUse use, VkSemaphore,
-                                VkSemaphore) {
-    Image& image = *images_[imageIndex];
+SwapStatus X11ShmImages::finish(engine::FramesInFlight& frames, uint32_t, ImageUse use, VkSemaphore, VkSemaphore) {
+    Image& image = *image_;
     VkCommandBuffer cmd = frames.commandBuffer();
     engine::imageBarrier(cmd, {image.target.handle(), use.layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, use.stage,
                                use.access, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
@@ -178,9 +182,10 @@ SwapStatus X11ShmImages::finish(engine::FramesInFlight& frames, uint32_t imageIn
     frames.submit();
     frames.waitForLast();
 
-    XImage* x = image.segment.image;
+    XImage* x = image.segment.image();
+    const size_t rowBytes = std::min(size_t(extent_.width) * 4, size_t(x->bytes_per_line));
     for (uint32_t y = 0; y < extent_.height; ++y)
-        std::memcpy(x->data + size_t(y) * size_t(x->bytes_per_line), image.host.row(y), size_t(extent_.width) * 4);
+        std::memcpy(x->data + size_t(y) * size_t(x->bytes_per_line), image.host.row(y), rowBytes);
     Display* display = displayOf(window_);
     XShmPutImage(display, window_.window, static_cast<GC>(gc_), x, 0, 0, 0, 0, extent_.width, extent_.height, False);
     XSync(display, False);  // the server has read the segment: it may be written again

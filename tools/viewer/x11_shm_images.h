@@ -8,12 +8,14 @@
 // Here each frame is copied into a shared segment the server has attached,
 // then put with XShmPutImage: about 1 ms.
 //
-// A frame's image is an ordinary device image in the X visual's byte order
-// (B8G8R8A8_SRGB); finish() copies it into host memory, waits for the
-// device, moves the rows into the segment and puts it, waiting for the
-// server to have read it (XSync) so that the segment may be reused.
+// The window's one image is an ordinary device image in the X visual's
+// byte order (B8G8R8A8_SRGB); finish() copies it into host memory, waits
+// for the device, moves the rows into the segment and puts it, waiting for
+// the server to have read it (XSync). One image is enough: when finish()
+// returns, the image and the segment are free again. (Mesa's presentation
+// waits for the device too: on a CPU device, frames in flight overlap only
+// their recording.)
 
-#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,7 +34,7 @@ namespace viewer {
 class X11ShmImages final : public WindowImages {
 public:
     // Why `window` cannot be served so (no MIT-SHM, a remote server, a
-    // visual other than 24-bit BGRX), else nothing.
+    // visual other than 24-bit BGRX in 32-bit pixels), else nothing.
     static std::optional<std::string> unsuitable(const X11Window& window);
     // Whether Mesa presents to this X server without MIT-SHM (no DRI3).
     static bool serverLacksDri3(const X11Window& window);
@@ -43,28 +45,26 @@ public:
     X11ShmImages& operator=(const X11ShmImages&) = delete;
 
     bool recreate(glm::uvec2 size) override;
-    // Never waits and signals nothing: finish() leaves every image free.
+    // Never waits and signals nothing: finish() leaves the image free.
     SwapStatus acquire(VkSemaphore available, uint32_t& imageIndex) override;
     SwapStatus finish(engine::FramesInFlight& frames, uint32_t imageIndex, ImageUse use, VkSemaphore available,
                       VkSemaphore rendered) override;
 
     VkFormat format() const override { return VK_FORMAT_B8G8R8A8_SRGB; }
     VkExtent2D extent() const override { return extent_; }
-    uint32_t imageCount() const override { return kImages; }
+    uint32_t imageCount() const override { return 1; }
     VkImage image(uint32_t i) const override;
     VkImageView view(uint32_t i) const override;
     bool readable() const override { return true; }
 
 private:
-    static constexpr uint32_t kImages = 2;
     struct Image;  // the device image, its host copy and its shared segment
 
     const engine::Context& context_;
     X11Window window_;
     void* gc_ = nullptr;  // the X graphics context the puts use
     VkExtent2D extent_{0, 0};
-    std::array<std::unique_ptr<Image>, kImages> images_;
-    uint32_t next_ = 0;
+    std::unique_ptr<Image> image_;  // none while the window has no area
 };
 
 }  // namespace viewer
