@@ -56,10 +56,16 @@ double checkedGrowthMiB(const test::ToolResult& result, const std::string& what)
 
 }  // namespace
 
+// At full resolution throughout (--target-fps 0): with dynamic resolution,
+// the scale and the probe faces of each frame follow the machine's load,
+// and on a loaded machine the validation layer's own memory grows with
+// them (from frame 600 to 2400: +5.2 MiB with validation, +0.14 without).
+// ViewerRun.MemoryDoesNotGrowOverHundredsOfFrames holds the viewer's own
+// memory with dynamic resolution on.
 TEST(ViewerSoak, FramesWithLiveProbesAndAnimation) {
     REQUIRE_XVFB();
     const uint32_t frames = longForm() ? 10000 : 1200;
-    const test::ToolResult result = test::runViewer("--frames " + std::to_string(frames) + kCommon);
+    const test::ToolResult result = test::runViewer("--frames " + std::to_string(frames) + " --target-fps 0" + kCommon);
     checkedGrowthMiB(result, std::to_string(frames) + " frames");
     EXPECT_TRUE(result.err.empty()) << result.err;
 }
