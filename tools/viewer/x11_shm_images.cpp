@@ -8,9 +8,11 @@
 #include <cstring>
 
 #include "reflect/base/error.h"
+#include "reflect/output/readback.h"
 #include "reflect/passes/frames_in_flight.h"
 #include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
+#include "reflect/vulkan/resources.h"
 
 // Last: Xlib's macros (None, Always, ...) would clash with names above.
 #include <X11/Xlib.h>

@@ -20,8 +20,6 @@
 #include <optional>
 #include <string>
 
-#include "reflect/output/readback.h"
-#include "reflect/vulkan/resources.h"
 #include "window.h"
 #include "window_images.h"
 
