@@ -1,5 +1,6 @@
 #version 460
-// One mip level of a probe's GGX-prefiltered cube (all six faces), read from
+// One mip level of a probe's GGX-prefiltered cube (the faces' texels that read
+// what a capture changed: ProbeFilterConstants::edges), read from
 // the probe's box-filtered chain: engine/src/environment/cube_filter.cpp's
 // filter, on the GPU, so that live probes' rough reflections have the lobe's
 // shape and cross face edges as the static environment's do.
@@ -41,6 +42,10 @@ float radicalInverse(uint bits) { return float(bitfieldReverse(bits)) * 2.328306
 void main() {
     uvec3 id = gl_GlobalInvocationID;
     if (id.x >= uint(pass.size) || id.y >= uint(pass.size)) return;
+    int x = int(id.x), y = int(id.y), side = pass.size, e = int(id.z) * 4;
+    if (x >= pass.edges[e] && x < side - pass.edges[e + 1] && y >= pass.edges[e + 2] &&
+        y < side - pass.edges[e + 3])
+        return;
     vec3 n = normalize(cubeDirection(id.z, (vec2(id.xy) + 0.5) / float(pass.size)));
     vec3 result;
     if (pass.roughness <= 0.0) {

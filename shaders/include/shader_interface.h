@@ -130,7 +130,7 @@ struct ProbeBox {
     vec3 centre;
     int bounded;  // 0: no box, reflections are looked up along their own direction
     vec3 boxMin;
-    float padding0;
+    float sharpestLevel;  // the sharpest level of its cube reflections read: 1 while a face holds a coarse capture
     vec3 boxMax;
     float padding1;
 };
@@ -259,6 +259,11 @@ struct ProbeFilterConstants {
     float roughness;  // the level's (engine/include/reflect/environment/cube_filter.h); 0: copied from the box chain
     int samples;      // per texel (engine::prefilterSamples)
     int padding0, padding1, padding2;
+    // Face f's texels written: those within edges[4 f] of its x = 0 side,
+    // edges[4 f + 1] of its x = size - 1 side, and edges[4 f + 2], [4 f + 3]
+    // of its y sides (size: the whole face, 0: none); the others keep what
+    // they hold, since nothing they read changed.
+    int edges[24];
 };
 
 #undef SHADER_CONSTANT

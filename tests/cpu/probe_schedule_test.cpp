@@ -58,6 +58,23 @@ TEST(ProbeSchedule, CountsTheFacesOutOfDateWhetherTakenOrNot) {
     EXPECT_EQ(schedule.outOfDateFaces(), 2u);
 }
 
+TEST(ProbeSchedule, CoarseCapturesStandUntilAFrameAsksForFullSize) {
+    ProbeSchedule schedule(2);
+    std::vector<FaceKeys> keys = unchanging(2);
+    schedule.next(keys, ProbeUpdate::OnChange, 0);
+    // Probe 0 coarse: a full-size capture is good enough, and the changed face is taken coarse.
+    keys[0][2] = 99;
+    EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 0, 0, 0b01), (std::vector<ProbeFace>{{0, 2}}));
+    EXPECT_TRUE(schedule.coarse(0));
+    EXPECT_FALSE(schedule.coarse(1));
+    EXPECT_TRUE(schedule.next(keys, ProbeUpdate::OnChange, 0, 0, 0b01).empty());
+    // Full size again: the coarse face is out of date, content unchanged or not, under a budget like any other.
+    EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 1), (std::vector<ProbeFace>{{0, 2}}));
+    EXPECT_EQ(schedule.outOfDateFaces(), 1u);
+    EXPECT_FALSE(schedule.coarse(0));
+    EXPECT_TRUE(schedule.next(keys, ProbeUpdate::OnChange, 0).empty());
+}
+
 TEST(ProbeSchedule, AlwaysTakesEveryFaceAndOnceNoneAfterTheFirst) {
     ProbeSchedule always(1), once(1);
     std::vector<FaceKeys> keys = unchanging(1);

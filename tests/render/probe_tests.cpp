@@ -531,6 +531,86 @@ TEST(ProbeUpdates, AMovedObjectRecapturesExactlyTheFacesThatSawOrSeeIt) {
     EXPECT_VALIDATION_SILENT();
 }
 
+TEST(ProbeUpdates, GgxLevelsFilterAgainOnlyWhatTheFacesCapturedAgainReach) {
+    // A 256 mirror's probe prefilters level 1, whose texels read up to
+    // engine::prefilterReach texels across their face's edges. The +X ball
+    // moves to 6 degrees from the +Z face's frustum: +X alone is captured
+    // again, it and strips of the faces around it filtered again, and +Z's
+    // strip reads the ball's new place in +X's coarse levels. Every level is
+    // what capturing and filtering the whole probe gives.
+    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+    test::RenderRequest request = onChangeRequest();
+    request.probes->size = 256;
+    test::FrameRenderer frames(s.builder.build(), request);
+    frames.frame(kProbeView);
+    engine::Scene& scene = frames.scene().scene();
+    scene.meshInstances[s.ballInstances[0]].world = placed(glm::vec3(3.6f, 0.0f, 1.9f), 0.8f);
+    frames.frame(kProbeView);
+    EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{2, 1, 1, 1, 1, 1}));
+    const engine::EnvironmentProbe& probe = frames.scene().probe(0);
+    ASSERT_EQ(probe.filteredLevels(), 1u);
+    ASSERT_LT(engine::prefilterReach(1, 256), 128u) << "strips, not whole faces";
+
+    test::RenderRequest alwaysRequest = probeRequest(32);
+    alwaysRequest.probes->size = 256;
+    test::FrameRenderer always(scene, alwaysRequest);
+    always.frame(kProbeView);
+    for (uint32_t level = 0; level <= 1; ++level) {
+        const engine::CubeFaces partly = engine::readCubeFaces(frames.context(), probe.sampled(), level);
+        const engine::CubeFaces whole =
+            engine::readCubeFaces(always.context(), always.scene().probe(0).sampled(), level);
+        for (int face = 0; face < 6; ++face) {
+            size_t differing = 0;
+            for (size_t i = 0; i < whole.levels0[face].size(); ++i)
+                differing += partly.levels0[face][i] != whole.levels0[face][i];
+            EXPECT_EQ(differing, 0u) << "level " << level << " face " << face;
+        }
+    }
+    EXPECT_VALIDATION_SILENT();
+}
+
+TEST(ProbeUpdates, ACoarseCaptureIsAHalfSizeOneUntilFullSizeIsAskedAgain) {
+    // A 256 mirror's probe, prefiltered. The +X ball moves while probes
+    // capture coarse: +X alone is captured again, into level 1, as a 128
+    // probe captures it, and the mirror reads the box chain from level 1.
+    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+    test::RenderRequest request = onChangeRequest();
+    request.probes->size = 256;
+    test::FrameRenderer frames(s.builder.build(), request);
+    const engine::Pixels before = frames.frame(kProbeView);
+    engine::Scene& scene = frames.scene().scene();
+    scene.meshInstances[s.ballInstances[0]].world = placed(glm::vec3(3.6f, 0.0f, 1.9f), 0.8f);
+    frames.request().settings.coarseProbes = true;
+    const engine::Pixels coarse = frames.frame(kProbeView);
+    EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{2, 1, 1, 1, 1, 1}));
+    EXPECT_TRUE(frames.scene().probeSchedule().coarse(0));
+    const engine::EnvironmentProbe& probe = frames.scene().probe(0);
+    ASSERT_TRUE(probe.prefiltered() && probe.capturesCoarse());
+
+    test::RenderRequest halfRequest = probeRequest(32);
+    halfRequest.probes->size = 128;
+    test::FrameRenderer half(scene, halfRequest);
+    half.frame(kProbeView);
+    const engine::CubeFaces level1 = engine::readCubeFaces(frames.context(), probe.cube(), 1);
+    const engine::CubeFaces halfSize = engine::readCubeFaces(half.context(), half.scene().probe(0).cube());
+    EXPECT_EQ(level1.levels0[0], halfSize.levels0[0]) << "+X, captured coarse";
+    EXPECT_NE(level1.levels0[4], halfSize.levels0[4]) << "+Z, not captured: its 2x2 averages of 256";
+
+    // Full size again: +X alone is captured again, and everything is as
+    // capturing and filtering every face at full size makes it.
+    frames.request().settings.coarseProbes = false;
+    const engine::Pixels full = frames.frame(kProbeView);
+    EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{3, 1, 1, 1, 1, 1}));
+    EXPECT_FALSE(frames.scene().probeSchedule().coarse(0));
+    test::RenderRequest alwaysRequest = probeRequest(32);
+    alwaysRequest.probes->size = 256;
+    test::FrameRenderer always(scene, alwaysRequest);
+    EXPECT_EQ(full.rgba, always.frame(kProbeView).rgba);
+    EXPECT_NE(coarse.rgba, full.rgba);
+    EXPECT_NE(coarse.rgba, before.rgba);
+    EXPECT_VALIDATION_SILENT();
+}
+
 TEST(ProbeUpdates, ABudgetOfOneFaceCatchesUpFaceByFace) {
     ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
     test::FrameRenderer frames(s.builder.build(), onChangeRequest(1));

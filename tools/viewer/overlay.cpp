@@ -130,7 +130,9 @@ void Overlay::drawPanel(const OverlayModel& m) {
     else
         ImGui::Text("resolution 100%% (no frame budget)");
     ImGui::Text("probes: %u, %u texels a face%s", m.probes.count, m.probes.size,
-                m.settings->reflections ? "" : " (off)");
+                !m.settings->reflections   ? " (off)"
+                : m.settings->coarseProbes ? ", captured at half size"
+                                           : "");
     if (m.probes.timings)
         ImGui::Text("GPU: deformation %.2f ms (%u primitives), %u probe face(s) %.2f ms, main pass %.2f ms, post pass "
                     "%.2f ms",

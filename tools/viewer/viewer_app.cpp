@@ -223,9 +223,13 @@ void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes, ui
         resolution_.reset();
     settings_.resolutionScale = readBack ? 1.0f : resolution_.scale();
     scaleInSlot_[slot] = settings_.resolutionScale;
-    settings_.probeFacesPerFrame =
+    // Probes capture at half size while the main pass draws at half size or
+    // less. A screenshot takes every out-of-date face, at full size.
+    settings_.coarseProbes = settings_.resolutionScale <= 0.5f;
+    const uint32_t faces =
         resolution_.probeFaces(options_.probeFacesPerFrame, 6 * probes.count, measured.probeFaces, measured.probeMs,
                                measured.mainMs + measured.postMs, scene_.live->probeSchedule().outOfDateFaces());
+    settings_.probeFacesPerFrame = readBack ? 0 : faces;
 }
 
 void Viewer::pose() {

@@ -121,6 +121,34 @@ uint32_t prefilterSamples(float roughness) {
     return roughness <= 0.125f ? 4 : roughness <= 0.25f ? 16 : roughness <= 0.5f ? 32 : 64;
 }
 
+uint32_t prefilterReach(uint32_t level, uint32_t size) {
+    const uint32_t levelSize = std::max(1u, size >> level);
+    const float roughness = mipLevelRoughness(level, size);
+    // A mirror's level reads its own texel's centre alone.
+    if (roughness <= 0.0f) return 1;
+    // probe_filter.comp's samples, in double precision.
+    const uint32_t samples = prefilterSamples(roughness);
+    const double alpha = double(roughness) * roughness, a2 = alpha * alpha;
+    const double texelSolidAngle = 4.0 * kPi / (6.0 * double(size) * size);
+    const double lastLevel = std::log2(double(size));
+    double reach = 0.0;  // in radians
+    for (uint32_t i = 0; i < samples; ++i) {
+        const double u2 = radicalInverse(i);
+        const double cosSquared = (1.0 - u2) / (1.0 + (a2 - 1.0) * u2);
+        const double nDotL = 2.0 * cosSquared - 1.0;
+        if (nDotL <= 0.0) continue;
+        const double d = cosSquared * (a2 - 1.0) + 1.0;
+        const double pdf = a2 / (kPi * d * d) / 4.0;
+        const double lod = std::clamp(0.5 * std::log2(1.0 / (samples * pdf) / texelSolidAngle), 0.0, lastLevel);
+        const double coarsest = std::min(std::floor(lod) + 1.0, lastLevel);  // trilinear reads the level below too
+        // Half a texel of that level: 1 / its size in the face plane's [-1, 1] units, at most as many radians.
+        reach = std::max(reach, std::acos(std::min(nDotL, 1.0)) + std::exp2(coarsest) / size);
+    }
+    // Plane units (3 reach at most) to texels (levelSize / 2 a unit), and one for the rounding.
+    const double texels = std::ceil(1.5 * reach * levelSize) + 1.0;
+    return uint32_t(std::min(texels, double(levelSize)));
+}
+
 float mipLevelFor(float roughness, uint32_t size) { return roughness * 8.0f + std::log2(float(size)) - 8.0f; }
 
 glm::vec3 sampleCubeFaces(const std::array<std::vector<glm::vec4>, 6>& faces, uint32_t size, const glm::vec3& d) {

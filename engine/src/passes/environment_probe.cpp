@@ -44,6 +44,7 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFil
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     depth_ = GpuImage(context, depth);
 
+    const bool coarse = map == EnvironmentMap::Cube && color.mipLevels > kCoarseLevel;
     for (int face = 0; face < 6; ++face) {
         VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         info.image = cube_.handle();
@@ -51,6 +52,8 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFil
         info.format = kProbeColorFormat;
         info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, uint32_t(face), 1};
         faceViews_[face] = createImageView(context.device(), info);
+        info.subresourceRange.baseMipLevel = kCoarseLevel;
+        if (coarse) coarseFaceViews_[face] = createImageView(context.device(), info);
     }
     sampler_ = createEnvironmentSampler(context);
     // Shading never reads sharper than roughness 0.03 (surface.glsl's floor),
@@ -105,20 +108,28 @@ void EnvironmentProbe::createPrefilteredCube(const Context& context, uint32_t fi
 
 uint32_t EnvironmentProbe::filteredLevels() const { return filterTargets_ ? filterTargets_->count() : 0; }
 
-void EnvironmentProbe::beginCapture(VkCommandBuffer cmd, uint32_t faces) const {
+void EnvironmentProbe::beginCapture(VkCommandBuffer cmd, uint32_t faces, uint32_t level) const {
     const uint32_t levels = cube_.desc().mipLevels;
     for (uint32_t face = 0; face < 6; ++face) {
         if ((faces & (1u << face)) == 0) continue;
         // Its old content is redrawn whole: no need to keep it.
-        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                           kCubeReaders, VK_ACCESS_2_NONE,
-                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                           {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, face, 1}});
-        if (levels > 1)
-            imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               kCubeReaders, VK_ACCESS_2_NONE,
-                               VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                               {VK_IMAGE_ASPECT_COLOR_BIT, 1, levels - 1, face, 1}});
+        imageBarrier(cmd, {cube_.handle(),
+                           VK_IMAGE_LAYOUT_UNDEFINED,
+                           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                           kCubeReaders,
+                           VK_ACCESS_2_NONE,
+                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                           {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, face, 1}});
+        if (levels > level + 1)
+            imageBarrier(cmd, {cube_.handle(),
+                               VK_IMAGE_LAYOUT_UNDEFINED,
+                               VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               kCubeReaders,
+                               VK_ACCESS_2_NONE,
+                               VK_PIPELINE_STAGE_2_BLIT_BIT,
+                               VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                               {VK_IMAGE_ASPECT_COLOR_BIT, level + 1, levels - level - 1, face, 1}});
     }
 }
 
@@ -131,22 +142,31 @@ void EnvironmentProbe::beginFace(VkCommandBuffer cmd) const {
                        {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1}});
 }
 
-void EnvironmentProbe::finishCapture(VkCommandBuffer cmd, uint32_t faces) const {
+void EnvironmentProbe::finishCapture(VkCommandBuffer cmd, uint32_t faces, uint32_t level) const {
     const uint32_t levels = cube_.desc().mipLevels;
     for (uint32_t face = 0; face < 6; ++face) {
         if ((faces & (1u << face)) == 0) continue;
-        // Level 0 is read by the blit of level 1 and, with GGX levels, by its copy.
+        // The level drawn is read by the blit of the next and, with GGX
+        // levels, level 0 by its copy.
         constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_BLIT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
-        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                           kReaders, VK_ACCESS_2_TRANSFER_READ_BIT,
-                           {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, face, 1}});
-        blitMipChain(cmd, cube_.handle(), size(), levels, face);
-        if (prefiltered()) copyLevel0(cmd, face);
-        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                           kReaders, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+        imageBarrier(cmd, {cube_.handle(),
+                           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                           kReaders,
+                           VK_ACCESS_2_TRANSFER_READ_BIT,
+                           {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, face, 1}});
+        blitMipChain(cmd, cube_.handle(), size(), levels, face, level);
+        if (prefiltered() && level == 0) copyLevel0(cmd, face);
+        imageBarrier(cmd, {cube_.handle(),
+                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                           kReaders,
+                           VK_ACCESS_2_TRANSFER_WRITE_BIT,
                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, face, 1}});
+                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                           {VK_IMAGE_ASPECT_COLOR_BIT, level, levels - level, face, 1}});
     }
 }
 

@@ -36,6 +36,11 @@ LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions&
         const EnvironmentProbe& probe = *probes_.back();
         bindings_.push_back(std::make_unique<EnvironmentBinding>(context, probeLayout_.get()));
         bindings_.back()->bind(context.device(), probe.sampled(), probe.atlas(), probe.sampler());
+        boxChainBindings_.push_back(nullptr);
+        if (probe.prefiltered() && probe.capturesCoarse()) {
+            boxChainBindings_.back() = std::make_unique<EnvironmentBinding>(context, probeLayout_.get());
+            boxChainBindings_.back()->bind(context.device(), probe.cube(), probe.atlas(), probe.sampler());
+        }
         probeOfInstance_[sites_[i].instance] = int(i);
     }
     uniforms_ = std::make_unique<PassUniforms>(context, Renderer::kFramesInFlight, probeCount());
@@ -59,7 +64,9 @@ uint64_t LiveScene::probeMemoryBytes() const {
 
 VkDescriptorSet LiveScene::probeEnvironment(uint32_t instance) const {
     const int probe = probeOfInstance_[instance];
-    return probe >= 0 ? bindings_[probe]->set() : VK_NULL_HANDLE;
+    if (probe < 0) return VK_NULL_HANDLE;
+    if (boxChainBindings_[probe] && schedule_.coarse(uint32_t(probe))) return boxChainBindings_[probe]->set();
+    return bindings_[probe]->set();
 }
 
 CubeFaces LiveScene::readProbe(uint32_t probe) const {

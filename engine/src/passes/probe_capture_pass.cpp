@@ -109,10 +109,15 @@ void recordHemispheres(const PassPipelines& pipelines, VkCommandBuffer cmd, cons
     atlas.finishDrawing(cmd);
 }
 
+// The faces in `faces`, drawn into `level` of the probe's cube (0, or a
+// coarse capture's), then their chains, prefilter and map. A probe with
+// coarse captures is read from its box chain (LiveScene::probeEnvironment):
+// its prefilter waits for the full-size captures that follow.
 void recordFaces(const PassPipelines& pipelines, const ProbeFilter& filter, const ResamplePass& resample,
                  VkCommandBuffer cmd, const FrameInputs& frame, LiveScene& scene, uint32_t probe,
-                 const EnvironmentProbe& images, const std::array<FacePass, 6>& passes, uint32_t faces) {
-    images.beginCapture(cmd, faces);
+                 const EnvironmentProbe& images, const std::array<FacePass, 6>& passes, uint32_t faces,
+                 uint32_t level = 0) {
+    images.beginCapture(cmd, faces, level);
     for (uint32_t face = 0; face < 6; ++face) {
         if ((faces & (1u << face)) == 0) continue;
         const uint32_t uniforms = PassUniforms::probeFacePass(probe, face);
@@ -120,17 +125,17 @@ void recordFaces(const PassPipelines& pipelines, const ProbeFilter& filter, cons
         images.beginFace(cmd);
         ScenePass pass{};
         pass.pipelines = &pipelines;
-        pass.color = images.faceView(int(face));
+        pass.color = images.faceView(int(face), level);
         pass.resolve = VK_NULL_HANDLE;
         pass.depth = images.depth().view();
-        pass.width = pass.height = images.size();
+        pass.width = pass.height = std::max(1u, images.size() >> level);
         pass.uniforms = uniforms;
         pass.mirrored = true;
         pass.probeReflections = false;  // inside a capture, everything reflects the static environment
         recordScenePass(cmd, frame, pass, passes[face].draws, scene);
     }
-    images.finishCapture(cmd, faces);
-    if (images.prefiltered()) filter.record(cmd, images);
+    images.finishCapture(cmd, faces, level);
+    if (images.prefiltered() && level == 0) filter.record(cmd, images, faces);
     recordResample(resample, cmd, frame, images);
 }
 
@@ -185,10 +190,14 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
             keys[probe][face] = contentKey(passes[probe][face], scene, frame);
         }
     }
-    uint32_t warped = 0;
-    for (uint32_t probe = 0; probe < probes; ++probe)
+    uint32_t warped = 0, coarse = 0;
+    // Captures under Once are never taken again: full size.
+    const bool coarseWanted = frame.settings->coarseProbes && update != ProbeUpdate::Once;
+    for (uint32_t probe = 0; probe < probes; ++probe) {
         if (scene.probe(probe).warped()) warped |= 1u << probe;
-    const std::vector<ProbeFace> chosen = scene.probeSchedule().next(keys, update, faceBudget, warped);
+        if (coarseWanted && scene.probe(probe).capturesCoarse()) coarse |= 1u << probe;
+    }
+    const std::vector<ProbeFace> chosen = scene.probeSchedule().next(keys, update, faceBudget, warped, coarse);
     for (uint32_t probe = 0; probe < probes; ++probe) {
         uint32_t faces = 0;
         for (const ProbeFace& face : chosen)
@@ -208,8 +217,9 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
             recordHemispheres(scenePipelines, cmd, frame, scene, probe, scene.probe(probe), scene.probeCentre(probe),
                               policy);
         } else {
-            recordFaces(scenePipelines, filter_, resample_, cmd, frame, scene, probe, scene.probe(probe),
-                        passes[probe], faces);
+            const uint32_t level = (coarse & (1u << probe)) != 0 ? EnvironmentProbe::kCoarseLevel : 0;
+            recordFaces(scenePipelines, filter_, resample_, cmd, frame, scene, probe, scene.probe(probe), passes[probe],
+                        faces, level);
         }
     }
     return chosen;

@@ -9,17 +9,19 @@ namespace engine {
 ProbeSchedule::ProbeSchedule(uint32_t probes) : faces_(probes) {}
 
 std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, ProbeUpdate policy, uint32_t faceBudget,
-                                           uint32_t wholeProbes) {
+                                           uint32_t wholeProbes, uint32_t coarseProbes) {
     if (keys.size() != faces_.size())
         throw Error("probe schedule: " + std::to_string(keys.size()) + " probes' keys for " +
                     std::to_string(faces_.size()) + " probes");
     ++frame_;
     std::vector<ProbeFace> chosen, waiting;
     outOfDateFaces_ = 0;
+    const auto isCoarse = [&](uint32_t probe) { return probe < 32 && (coarseProbes & (1u << probe)) != 0; };
     for (uint32_t probe = 0; probe < faces_.size(); ++probe)
         for (uint32_t face = 0; face < 6; ++face) {
             FaceState& state = faces_[probe][face];
-            const bool outOfDate = !state.captured || state.key != keys[probe][face];
+            const bool outOfDate =
+                !state.captured || state.key != keys[probe][face] || (state.coarse && !isCoarse(probe));
             outOfDateFaces_ += outOfDate;
             if (outOfDate && state.outOfDateSince == 0) state.outOfDateSince = frame_;
             if (!outOfDate) state.outOfDateSince = 0;
@@ -54,6 +56,7 @@ std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, Probe
     for (const ProbeFace& face : chosen) {
         FaceState& state = faces_[face.probe][face.face];
         state.captured = true;
+        state.coarse = isCoarse(face.probe);
         state.key = keys[face.probe][face.face];
         state.outOfDateSince = 0;
         state.capturedAt = frame_;
@@ -61,6 +64,11 @@ std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, Probe
     }
     capturedFaces_ += chosen.size();
     return chosen;
+}
+
+bool ProbeSchedule::coarse(uint32_t probe) const {
+    const std::array<FaceState, 6>& faces = faces_.at(probe);
+    return std::any_of(faces.begin(), faces.end(), [](const FaceState& f) { return f.coarse; });
 }
 
 uint64_t ProbeSchedule::framesOutOfDate(ProbeFace face) const {

@@ -53,8 +53,9 @@ static_assert(int(EnvironmentMap::Cube) == kEnvironmentCube && int(EnvironmentMa
               int(EnvironmentMap::Paraboloid) == kEnvironmentParaboloid);
 static_assert(offsetof(ResampleConstants, kind) == 64 && offsetof(ResampleConstants, sourceLod) == 72 &&
               sizeof(ResampleConstants) == 80);
-static_assert(offsetof(ProbeBox, bounded) == 12 && offsetof(ProbeBox, boxMin) == 16 && offsetof(ProbeBox, boxMax) == 32 &&
-              sizeof(ProbeBox) == 48 && size_t(kMaxProbes) == engine::kMaxProbes);
+static_assert(offsetof(ProbeBox, bounded) == 12 && offsetof(ProbeBox, boxMin) == 16 &&
+              offsetof(ProbeBox, sharpestLevel) == 28 && offsetof(ProbeBox, boxMax) == 32 && sizeof(ProbeBox) == 48 &&
+              size_t(kMaxProbes) == engine::kMaxProbes);
 static_assert(kSplitSumSide == int32_t(engine::kSplitSumSize) && kSplitSumEntries == kSplitSumSide * kSplitSumSide);
 
 static_assert(offsetof(MaterialUniforms, emissive) == 16 && offsetof(MaterialUniforms, alphaCutoff) == 28 &&
@@ -74,6 +75,7 @@ static_assert(offsetof(DrawConstants, normalColumn0) == 64 && offsetof(DrawConst
               sizeof(DrawConstants) == 112);
 
 static_assert(sizeof(PostConstants) == 12);
+static_assert(offsetof(ProbeFilterConstants, edges) == 32 && sizeof(ProbeFilterConstants) == 128);
 static_assert(offsetof(PostConstants, drawnWidth) == 4 && offsetof(PostConstants, drawnHeight) == 8);
 
 }  // namespace engine::gpu

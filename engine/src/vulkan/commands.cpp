@@ -45,9 +45,9 @@ void clearToBlack(VkCommandBuffer cmd, VkImage image, VkPipelineStageFlags2 read
                        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
 }
 
-void blitMipChain(VkCommandBuffer cmd, VkImage image, uint32_t size, uint32_t levels, uint32_t layer) {
-    int32_t side = int32_t(size);
-    for (uint32_t level = 1; level < levels; ++level) {
+void blitMipChain(VkCommandBuffer cmd, VkImage image, uint32_t size, uint32_t levels, uint32_t layer, uint32_t first) {
+    int32_t side = std::max(1, int32_t(size >> first));
+    for (uint32_t level = first + 1; level < levels; ++level) {
         const int32_t half = std::max(1, side / 2);
         VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
         region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, layer, 1};

@@ -39,6 +39,15 @@ uint32_t prefilterSamples(float roughness);
 // mipLevelRoughness's inverse: the (fractional) level a surface of `roughness` reads, before
 // it is clamped to the chain; trilinear filtering reads the two around it.
 float mipLevelFor(float roughness, uint32_t size);
+// How far into a face, in texels of GGX level `level` of a cube of `size`,
+// the level's texels can read the face across an edge: the widest angle a
+// sample strays from its texel, plus half a texel of the coarsest level it
+// reads (bilinear filtering crosses an edge within half a texel of it),
+// scaled by the most a face's plane stretches an angle (3, at its corners).
+// Beyond it a texel depends on its own face's box chain alone, so that after
+// a capture of some faces only they and strips this wide of the faces around
+// them need filtering again. At least 1; `size >> level` where it spans the face.
+uint32_t prefilterReach(uint32_t level, uint32_t size);
 
 // Bilinear within the face a direction selects (Vulkan's face selection),
 // clamped at its edges; `faces` are `size` texels on a side.

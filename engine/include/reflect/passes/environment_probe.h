@@ -9,6 +9,9 @@
 // With a paraboloid map drawn directly (ParaboloidCapture::Warp) the map is
 // what the passes draw into and surfaces sample; the cube shrinks to one
 // texel, bound only because the environment set has a cube binding.
+// A cube map probe can also capture coarse: faces drawn at half size into
+// level 1, their chain from there; its level 0 is then not read until
+// those faces are captured at full size again.
 
 #include <array>
 #include <cstdint>
@@ -56,7 +59,13 @@ public:
     const EnvironmentAtlas* atlas() const { return atlas_.get(); }
     // Of all its images, mip chains included.
     uint64_t memoryBytes() const;
-    VkImageView faceView(int face) const { return faceViews_[face].get(); }
+    // Where a face is drawn: level 0, or kCoarseLevel for a coarse capture.
+    VkImageView faceView(int face, uint32_t level = 0) const {
+        return level == 0 ? faceViews_[face].get() : coarseFaceViews_[face].get();
+    }
+    static constexpr uint32_t kCoarseLevel = 1;
+    // A cube map probe with more than one level; the others always capture at full size.
+    bool capturesCoarse() const { return coarseFaceViews_[0].get() != VK_NULL_HANDLE; }
     const GpuImage& depth() const { return depth_; }
     VkSampler sampler() const { return sampler_.get(); }
 
@@ -64,16 +73,18 @@ public:
     // keep their images, mip chain included.
     static constexpr uint32_t kAllFaces = 0x3f;
 
-    // Level 0 of each face in `faces` becomes a colour attachment, after
-    // every earlier read of it (the last frame's sampling, its mip blits).
-    void beginCapture(VkCommandBuffer cmd, uint32_t faces) const;
+    // Level `level` (0, or kCoarseLevel) of each face in `faces` becomes a
+    // colour attachment, after every earlier read of it (the last frame's
+    // sampling, its mip blits).
+    void beginCapture(VkCommandBuffer cmd, uint32_t faces, uint32_t level = 0) const;
     // The depth buffer, cleared by the pass that follows, after the previous
     // face's depth tests.
     void beginFace(VkCommandBuffer cmd) const;
-    // After those faces' passes: each of their levels is blitted from the one
-    // above (a box filter, face by face), level 0 copied to the prefiltered
-    // cube, then they are made ready for fragment and compute shaders again.
-    void finishCapture(VkCommandBuffer cmd, uint32_t faces) const;
+    // After those faces' passes: each of their levels below `level` is
+    // blitted from the one above (a box filter, face by face), level 0 (of a
+    // full-size capture) copied to the prefiltered cube, then they are made
+    // ready for fragment and compute shaders again.
+    void finishCapture(VkCommandBuffer cmd, uint32_t faces, uint32_t level = 0) const;
 
 private:
     void createPrefilteredCube(const Context& context, uint32_t levels);
@@ -84,6 +95,7 @@ private:
     GpuImage cube_;
     GpuImage depth_;
     std::array<ImageView, 6> faceViews_;
+    std::array<ImageView, 6> coarseFaceViews_;  // none where it cannot capture coarse
     GpuSampler sampler_;
     // With GGX levels:
     GpuImage filtered_;

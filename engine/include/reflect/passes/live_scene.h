@@ -61,7 +61,10 @@ public:
     // loaded: bounds that move with an animation must not change every face's
     // projection, and with it its content key, every frame.
     float probeNearPlane() const { return probeNearPlane_; }
-    // The probe a mesh instance reflects, -1 for none, and its set.
+    // The probe a mesh instance reflects, -1 for none, and its set: what
+    // surfaces read (EnvironmentProbe::sampled), or while the probe holds a
+    // coarse capture (ProbeSchedule::coarse) its box chain, since its
+    // prefiltered cube is made again only from full-size captures.
     int probeOf(uint32_t instance) const { return probeOfInstance_[instance]; }
     VkDescriptorSet probeEnvironment(uint32_t instance) const;
     // Which of the probes' faces each frame captures, and how many so far.
@@ -88,6 +91,7 @@ private:
     DescriptorSetLayout probeLayout_;  // of the probes' sets, kept while they are
     std::vector<std::unique_ptr<EnvironmentProbe>> probes_;
     std::vector<std::unique_ptr<EnvironmentBinding>> bindings_;
+    std::vector<std::unique_ptr<EnvironmentBinding>> boxChainBindings_;  // of prefiltered probes that capture coarse
     std::vector<int> probeOfInstance_;  // per mesh instance: its probe, or -1
     std::unique_ptr<PassUniforms> uniforms_;
     std::unique_ptr<DeformPass> deform_;

@@ -46,11 +46,13 @@ void imageBarrier(VkCommandBuffer cmd, const ImageBarrier& barrier);
 // garbage, before anything is drawn into it.
 void clearToBlack(VkCommandBuffer cmd, VkImage image, VkPipelineStageFlags2 readers);
 
-// Levels 1 to levels - 1 of `layer` of a square image of side `size`, each
-// blitted from the one above (a box filter): level 0 must be in
-// TRANSFER_SRC_OPTIMAL and the others in TRANSFER_DST_OPTIMAL; all of them
-// are left in TRANSFER_SRC_OPTIMAL, the last blit's writes visible to blits.
-void blitMipChain(VkCommandBuffer cmd, VkImage image, uint32_t size, uint32_t levels, uint32_t layer);
+// Levels first + 1 to levels - 1 of `layer` of a square image of side
+// `size` (at level 0), each blitted from the one above (a box filter): level
+// `first` must be in TRANSFER_SRC_OPTIMAL and the ones below it in
+// TRANSFER_DST_OPTIMAL; all of them are left in TRANSFER_SRC_OPTIMAL, the
+// last blit's writes visible to blits.
+void blitMipChain(VkCommandBuffer cmd, VkImage image, uint32_t size, uint32_t levels, uint32_t layer,
+                  uint32_t first = 0);
 
 // Copies into `buffer` become visible to the host once the submission completes.
 void copiedToHostBarrier(VkCommandBuffer cmd, VkBuffer buffer);
