@@ -531,16 +531,14 @@ TEST(ProbeUpdates, AMovedObjectRecapturesExactlyTheFacesThatSawOrSeeIt) {
     EXPECT_VALIDATION_SILENT();
 }
 
-TEST(ProbeUpdates, GgxLevelsFilterAgainOnlyWhatTheFacesCapturedAgainReach) {
-    // A 256 mirror's probe prefilters level 1, whose texels read up to
-    // engine::prefilterReach texels across their face's edges. The +X ball
-    // moves to 6 degrees from the +Z face's frustum: +X alone is captured
-    // again, it and strips of the faces around it filtered again, and +Z's
-    // strip reads the ball's new place in +X's coarse levels. Every level is
-    // what capturing and filtering the whole probe gives.
-    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+// The +X ball moves to 6 degrees from the +Z face's frustum, under a probe
+// of `size` whose owner is `owner`: +X alone is captured again, and every
+// one of the probe's `levels` GGX levels is what capturing and filtering
+// the whole probe gives, to the bit.
+void expectPartialFilterExact(const engine::Material& owner, uint32_t size, uint32_t levels) {
+    ProbeScene s = makeProbeScene(axisBalls(), owner);
     test::RenderRequest request = onChangeRequest();
-    request.probes->size = 256;
+    request.probes->size = size;
     test::FrameRenderer frames(s.builder.build(), request);
     frames.frame(kProbeView);
     engine::Scene& scene = frames.scene().scene();
@@ -548,14 +546,13 @@ TEST(ProbeUpdates, GgxLevelsFilterAgainOnlyWhatTheFacesCapturedAgainReach) {
     frames.frame(kProbeView);
     EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{2, 1, 1, 1, 1, 1}));
     const engine::EnvironmentProbe& probe = frames.scene().probe(0);
-    ASSERT_EQ(probe.filteredLevels(), 1u);
-    ASSERT_LT(engine::prefilterReach(1, 256), 128u) << "strips, not whole faces";
+    ASSERT_EQ(probe.filteredLevels(), levels);
 
     test::RenderRequest alwaysRequest = probeRequest(32);
-    alwaysRequest.probes->size = 256;
+    alwaysRequest.probes->size = size;
     test::FrameRenderer always(scene, alwaysRequest);
     always.frame(kProbeView);
-    for (uint32_t level = 0; level <= 1; ++level) {
+    for (uint32_t level = 0; level <= levels; ++level) {
         const engine::CubeFaces partly = engine::readCubeFaces(frames.context(), probe.sampled(), level);
         const engine::CubeFaces whole =
             engine::readCubeFaces(always.context(), always.scene().probe(0).sampled(), level);
@@ -566,6 +563,26 @@ TEST(ProbeUpdates, GgxLevelsFilterAgainOnlyWhatTheFacesCapturedAgainReach) {
             EXPECT_EQ(differing, 0u) << "level " << level << " face " << face;
         }
     }
+}
+
+TEST(ProbeUpdates, GgxLevelsFilterAgainOnlyWhatTheFacesCapturedAgainReach) {
+    // A 256 mirror's probe prefilters level 1, whose texels read up to
+    // engine::prefilterReach texels across their face's edges: +X is
+    // filtered again, and strips of the faces around it, +Z's among them,
+    // which reads the ball's new place in +X's coarse levels.
+    ASSERT_LT(engine::prefilterReach(1, 256), 128u) << "strips, not whole faces";
+    expectPartialFilterExact(mirrorMaterial(), 256, 1);
+    EXPECT_VALIDATION_SILENT();
+}
+
+TEST(ProbeUpdates, GgxLevelsReachingAcrossAFaceFilterEveryFaceAgain) {
+    // A 64 probe of a rough metal (0.6) filters levels 1 to 3, whose samples
+    // reach past the faces around +X into the opposite one, -X.
+    engine::Material rough = mirrorMaterial();
+    rough.roughnessFactor = 0.6f;
+    rough.reflective = true;
+    ASSERT_EQ(engine::prefilterReach(1, 64), 32u) << "the whole face";
+    expectPartialFilterExact(rough, 64, 3);
     EXPECT_VALIDATION_SILENT();
 }
 

@@ -129,10 +129,12 @@ void Overlay::drawPanel(const OverlayModel& m) {
         ImGui::Text("resolution %.0f%%, frame budget %.1f ms", 100.0 * m.resolutionScale, m.budgetMs);
     else
         ImGui::Text("resolution 100%% (no frame budget)");
-    ImGui::Text("probes: %u, %u texels a face%s", m.probes.count, m.probes.size,
-                !m.settings->reflections   ? " (off)"
-                : m.settings->coarseProbes ? ", captured at half size"
-                                           : "");
+    if (m.settings->reflections && m.coarseProbes > 0)
+        ImGui::Text("probes: %u, %u texels a face (%u showing half-size captures)", m.probes.count, m.probes.size,
+                    m.coarseProbes);
+    else
+        ImGui::Text("probes: %u, %u texels a face%s", m.probes.count, m.probes.size,
+                    m.settings->reflections ? "" : " (off)");
     if (m.probes.timings)
         ImGui::Text("GPU: deformation %.2f ms (%u primitives), %u probe face(s) %.2f ms, main pass %.2f ms, post pass "
                     "%.2f ms",

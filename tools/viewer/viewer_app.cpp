@@ -357,6 +357,8 @@ OverlayModel Viewer::overlayModel(const ProbeStatus& probes, VkExtent2D size) {
     model.medianMs = frameStats_.median();
     model.graph = &frameStats_.graph();
     model.probes = probes;
+    for (uint32_t p = 0; p < scene_.live->probeCount(); ++p)
+        model.coarseProbes += scene_.live->probeSchedule().coarse(p);
     model.resolutionScale = settings_.resolutionScale;
     model.budgetMs = resolution_.budgetMs();
     describeLight(scene_.live->scene(), model);

@@ -142,7 +142,8 @@ uint32_t prefilterReach(uint32_t level, uint32_t size) {
         const double lod = std::clamp(0.5 * std::log2(1.0 / (samples * pdf) / texelSolidAngle), 0.0, lastLevel);
         const double coarsest = std::min(std::floor(lod) + 1.0, lastLevel);  // trilinear reads the level below too
         // Half a texel of that level: 1 / its size in the face plane's [-1, 1] units, at most as many radians.
-        reach = std::max(reach, std::acos(std::min(nDotL, 1.0)) + std::exp2(coarsest) / size);
+        const double halfTexel = 1.0 / std::max(1u, size >> uint32_t(coarsest));
+        reach = std::max(reach, std::acos(std::min(nDotL, 1.0)) + halfTexel);
     }
     // Plane units (3 reach at most) to texels (levelSize / 2 a unit), and one for the rounding.
     const double texels = std::ceil(1.5 * reach * levelSize) + 1.0;

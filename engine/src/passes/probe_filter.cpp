@@ -35,12 +35,15 @@ std::array<uint32_t, 4> facesAcross(uint32_t face) {
 
 // ProbeFilterConstants::edges for a level `reach` texels deep whose
 // `changed` faces (a bit a face) were captured again: those whole, and
-// strips along the sides the others share with them.
+// strips along the sides the others share with them. A reach across a whole
+// face goes on into the faces beyond, the opposite one included: then every
+// face is filtered whole.
 void setEdges(gpu::ProbeFilterConstants& constants, uint32_t changed, uint32_t reach) {
+    const bool everywhere = changed != 0 && reach >= uint32_t(constants.size);
     for (uint32_t face = 0; face < 6; ++face) {
         const std::array<uint32_t, 4> across = facesAcross(face);
         for (uint32_t side = 0; side < 4; ++side) {
-            const bool whole = (changed & (1u << face)) != 0;
+            const bool whole = everywhere || (changed & (1u << face)) != 0;
             const bool strip = (changed & (1u << across[side])) != 0;
             constants.edges[face * 4 + side] = whole ? constants.size : strip ? int32_t(reach) : 0;
         }

@@ -46,7 +46,8 @@ float mipLevelFor(float roughness, uint32_t size);
 // scaled by the most a face's plane stretches an angle (3, at its corners).
 // Beyond it a texel depends on its own face's box chain alone, so that after
 // a capture of some faces only they and strips this wide of the faces around
-// them need filtering again. At least 1; `size >> level` where it spans the face.
+// them need filtering again. At least 1; `size >> level` where it spans the
+// face, and then reaches further, as far as the opposite face.
 uint32_t prefilterReach(uint32_t level, uint32_t size);
 
 // Bilinear within the face a direction selects (Vulkan's face selection),
