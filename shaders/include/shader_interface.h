@@ -130,7 +130,7 @@ struct ProbeBox {
     vec3 centre;
     int bounded;  // 0: no box, reflections are looked up along their own direction
     vec3 boxMin;
-    float sharpestLevel;  // the sharpest level of its cube reflections read: 1 while a face holds a coarse capture
+    float sharpestLevel;  // the sharpest level reflections read: above 0 while a face holds a coarse capture
     vec3 boxMax;
     float padding1;
 };

@@ -58,21 +58,26 @@ TEST(ProbeSchedule, CountsTheFacesOutOfDateWhetherTakenOrNot) {
     EXPECT_EQ(schedule.outOfDateFaces(), 2u);
 }
 
-TEST(ProbeSchedule, CoarseCapturesStandUntilAFrameAsksForFullSize) {
+TEST(ProbeSchedule, CoarseCapturesStandUntilAFrameAsksForAFinerLevel) {
     ProbeSchedule schedule(2);
     std::vector<FaceKeys> keys = unchanging(2);
     schedule.next(keys, ProbeUpdate::OnChange, 0);
-    // Probe 0 coarse: a full-size capture is good enough, and the changed face is taken coarse.
+    // At level 2 a full-size capture is good enough, and the changed face is taken at level 2.
     keys[0][2] = 99;
-    EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 0, 0, 0b01), (std::vector<ProbeFace>{{0, 2}}));
-    EXPECT_TRUE(schedule.coarse(0));
-    EXPECT_FALSE(schedule.coarse(1));
-    EXPECT_TRUE(schedule.next(keys, ProbeUpdate::OnChange, 0, 0, 0b01).empty());
-    // Full size again: the coarse face is out of date, content unchanged or not, under a budget like any other.
+    EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 0, 0, 2), (std::vector<ProbeFace>{{0, 2}}));
+    EXPECT_EQ(schedule.coarsestLevel(0), 2u);
+    EXPECT_EQ(schedule.coarsestLevel(1), 0u);
+    EXPECT_TRUE(schedule.next(keys, ProbeUpdate::OnChange, 0, 0, 2).empty());
+    // Level 1: the level-2 face is out of date, content unchanged or not; a coarser level takes nothing.
+    EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 0, 0, 1), (std::vector<ProbeFace>{{0, 2}}));
+    EXPECT_EQ(schedule.coarsestLevel(0), 1u);
+    EXPECT_TRUE(schedule.next(keys, ProbeUpdate::OnChange, 0, 0, 3).empty());
+    // Full size: out of date again, and under a budget like any other.
+    keys[1][0] = 98;
     EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 1), (std::vector<ProbeFace>{{0, 2}}));
-    EXPECT_EQ(schedule.outOfDateFaces(), 1u);
-    EXPECT_FALSE(schedule.coarse(0));
-    EXPECT_TRUE(schedule.next(keys, ProbeUpdate::OnChange, 0).empty());
+    EXPECT_EQ(schedule.outOfDateFaces(), 2u);
+    EXPECT_EQ(schedule.coarsestLevel(0), 0u);
+    EXPECT_EQ(schedule.next(keys, ProbeUpdate::OnChange, 0), (std::vector<ProbeFace>{{1, 0}}));
 }
 
 TEST(ProbeSchedule, AlwaysTakesEveryFaceAndOnceNoneAfterTheFirst) {

@@ -586,45 +586,49 @@ TEST(ProbeUpdates, GgxLevelsReachingAcrossAFaceFilterEveryFaceAgain) {
     EXPECT_VALIDATION_SILENT();
 }
 
-TEST(ProbeUpdates, ACoarseCaptureIsAHalfSizeOneUntilFullSizeIsAskedAgain) {
+TEST(ProbeUpdates, ACoarseCaptureIsASmallerOneUntilFullSizeIsAskedAgain) {
     // A 256 mirror's probe, prefiltered. The +X ball moves while probes
-    // capture coarse: +X alone is captured again, into level 1, as a 128
-    // probe captures it, and the mirror reads the box chain from level 1.
-    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
-    test::RenderRequest request = onChangeRequest();
-    request.probes->size = 256;
-    test::FrameRenderer frames(s.builder.build(), request);
-    const engine::Pixels before = frames.frame(kProbeView);
-    engine::Scene& scene = frames.scene().scene();
-    scene.meshInstances[s.ballInstances[0]].world = placed(glm::vec3(3.6f, 0.0f, 1.9f), 0.8f);
-    frames.request().settings.coarseProbes = true;
-    const engine::Pixels coarse = frames.frame(kProbeView);
-    EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{2, 1, 1, 1, 1, 1}));
-    EXPECT_TRUE(frames.scene().probeSchedule().coarse(0));
-    const engine::EnvironmentProbe& probe = frames.scene().probe(0);
-    ASSERT_TRUE(probe.prefiltered() && probe.capturesCoarse());
+    // capture at level L: +X alone is captured again, into level L, as a
+    // probe of 256 >> L captures it, and the mirror reads the box chain from
+    // level L. Full size again, +X alone is captured again, and everything is
+    // as capturing and filtering every face at full size makes it.
+    for (uint32_t level : {1u, 2u}) {
+        SCOPED_TRACE("level " + std::to_string(level));
+        ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+        test::RenderRequest request = onChangeRequest();
+        request.probes->size = 256;
+        test::FrameRenderer frames(s.builder.build(), request);
+        const engine::Pixels before = frames.frame(kProbeView);
+        engine::Scene& scene = frames.scene().scene();
+        scene.meshInstances[s.ballInstances[0]].world = placed(glm::vec3(3.6f, 0.0f, 1.9f), 0.8f);
+        frames.request().settings.probeCaptureLevel = level;
+        const engine::Pixels coarse = frames.frame(kProbeView);
+        EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{2, 1, 1, 1, 1, 1}));
+        EXPECT_EQ(frames.scene().probeSchedule().coarsestLevel(0), level);
+        const engine::EnvironmentProbe& probe = frames.scene().probe(0);
+        ASSERT_TRUE(probe.prefiltered());
+        ASSERT_EQ(probe.coarsestCaptureLevel(), 3u) << "down to 32 texels";
 
-    test::RenderRequest halfRequest = probeRequest(32);
-    halfRequest.probes->size = 128;
-    test::FrameRenderer half(scene, halfRequest);
-    half.frame(kProbeView);
-    const engine::CubeFaces level1 = engine::readCubeFaces(frames.context(), probe.cube(), 1);
-    const engine::CubeFaces halfSize = engine::readCubeFaces(half.context(), half.scene().probe(0).cube());
-    EXPECT_EQ(level1.levels0[0], halfSize.levels0[0]) << "+X, captured coarse";
-    EXPECT_NE(level1.levels0[4], halfSize.levels0[4]) << "+Z, not captured: its 2x2 averages of 256";
+        test::RenderRequest smallRequest = probeRequest(32);
+        smallRequest.probes->size = 256 >> level;
+        test::FrameRenderer small(scene, smallRequest);
+        small.frame(kProbeView);
+        const engine::CubeFaces captured = engine::readCubeFaces(frames.context(), probe.cube(), level);
+        const engine::CubeFaces smaller = engine::readCubeFaces(small.context(), small.scene().probe(0).cube());
+        EXPECT_EQ(captured.levels0[0], smaller.levels0[0]) << "+X, captured coarse";
+        EXPECT_NE(captured.levels0[4], smaller.levels0[4]) << "+Z, not captured: its box chain of 256";
 
-    // Full size again: +X alone is captured again, and everything is as
-    // capturing and filtering every face at full size makes it.
-    frames.request().settings.coarseProbes = false;
-    const engine::Pixels full = frames.frame(kProbeView);
-    EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{3, 1, 1, 1, 1, 1}));
-    EXPECT_FALSE(frames.scene().probeSchedule().coarse(0));
-    test::RenderRequest alwaysRequest = probeRequest(32);
-    alwaysRequest.probes->size = 256;
-    test::FrameRenderer always(scene, alwaysRequest);
-    EXPECT_EQ(full.rgba, always.frame(kProbeView).rgba);
-    EXPECT_NE(coarse.rgba, full.rgba);
-    EXPECT_NE(coarse.rgba, before.rgba);
+        frames.request().settings.probeCaptureLevel = 0;
+        const engine::Pixels full = frames.frame(kProbeView);
+        EXPECT_EQ(capturesPerFace(frames.scene()), (std::vector<uint64_t>{3, 1, 1, 1, 1, 1}));
+        EXPECT_EQ(frames.scene().probeSchedule().coarsestLevel(0), 0u);
+        test::RenderRequest alwaysRequest = probeRequest(32);
+        alwaysRequest.probes->size = 256;
+        test::FrameRenderer always(scene, alwaysRequest);
+        EXPECT_EQ(full.rgba, always.frame(kProbeView).rgba);
+        EXPECT_NE(coarse.rgba, full.rgba);
+        EXPECT_NE(coarse.rgba, before.rgba);
+    }
     EXPECT_VALIDATION_SILENT();
 }
 

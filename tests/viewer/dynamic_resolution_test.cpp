@@ -120,3 +120,12 @@ TEST(DynamicResolution, ProbeFacesAreCutOnlyAtTheFloorAndToWhatFits) {
     run(fast, 30, 1000.0);
     EXPECT_EQ(fast.probeFaces(0, 12, 12, 12.0, 0.0, 0), 12u);
 }
+
+TEST(DynamicResolution, ProbesCaptureAsMuchSmallerAsTheMainPassDraws) {
+    EXPECT_EQ(DynamicResolution::probeCaptureLevel(1.0f), 0u);
+    EXPECT_EQ(DynamicResolution::probeCaptureLevel(12.0f / 16.0f), 0u);  // log2(4/3) = 0.42
+    EXPECT_EQ(DynamicResolution::probeCaptureLevel(11.0f / 16.0f), 1u);  // 0.54
+    EXPECT_EQ(DynamicResolution::probeCaptureLevel(0.5f), 1u);
+    EXPECT_EQ(DynamicResolution::probeCaptureLevel(6.0f / 16.0f), 1u);               // 1.42
+    EXPECT_EQ(DynamicResolution::probeCaptureLevel(DynamicResolution::kFloor), 2u);  // 1.68
+}

@@ -47,4 +47,9 @@ uint32_t DynamicResolution::probeFaces(uint32_t cap, uint32_t totalFaces, uint32
     return std::clamp<uint32_t>(uint32_t(fit), std::min(std::max(fresh, 1u), limit), limit);
 }
 
+uint32_t DynamicResolution::probeCaptureLevel(float scale) {
+    if (!(scale > 0.0f) || scale >= 1.0f) return 0;
+    return uint32_t(std::lround(std::log2(1.0f / scale)));
+}
+
 }  // namespace viewer

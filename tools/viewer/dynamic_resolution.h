@@ -51,6 +51,12 @@ public:
                         double measuredOtherMs, uint32_t outOfDateFaces);
     static constexpr uint32_t kMostFramesStale = 2;
 
+    // The level probes capture at (engine::RenderSettings::probeCaptureLevel)
+    // beside a main pass at `scale`: as much smaller as the main pass, to
+    // the nearest power of two (level 2, a quarter of each side, at the
+    // floor).
+    static uint32_t probeCaptureLevel(float scale);
+
 private:
     bool still() const { return now_ - lastMotion_ >= kStillSeconds; }
 

@@ -130,8 +130,8 @@ void Overlay::drawPanel(const OverlayModel& m) {
     else
         ImGui::Text("resolution 100%% (no frame budget)");
     if (m.settings->reflections && m.coarseProbes > 0)
-        ImGui::Text("probes: %u, %u texels a face (%u showing half-size captures)", m.probes.count, m.probes.size,
-                    m.coarseProbes);
+        ImGui::Text("probes: %u, %u texels a face (%u showing captures down to %u)", m.probes.count, m.probes.size,
+                    m.coarseProbes, std::max(1u, m.probes.size >> m.coarsestProbeLevel));
     else
         ImGui::Text("probes: %u, %u texels a face%s", m.probes.count, m.probes.size,
                     m.settings->reflections ? "" : " (off)");

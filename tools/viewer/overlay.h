@@ -40,7 +40,8 @@ struct OverlayModel {
     double frameMs = 0.0, medianMs = 0.0;
     const std::vector<float>* graph = nullptr;  // recent frame times, ms
     ProbeStatus probes;
-    uint32_t coarseProbes = 0;     // probes showing half-size captures
+    uint32_t coarseProbes = 0;        // probes showing coarse captures
+    uint32_t coarsestProbeLevel = 0;  // the coarsest of them: size >> level
     float resolutionScale = 1.0f;  // of the main pass, this frame
     double budgetMs = 0.0;         // of a frame, from --target-fps; 0: none
     std::string light;        // which light the direction belongs to

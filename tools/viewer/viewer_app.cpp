@@ -1,5 +1,6 @@
 #include "viewer_app.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -223,9 +224,9 @@ void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes, ui
         resolution_.reset();
     settings_.resolutionScale = readBack ? 1.0f : resolution_.scale();
     scaleInSlot_[slot] = settings_.resolutionScale;
-    // Probes capture at half size while the main pass draws at half size or
-    // less. A screenshot takes every out-of-date face, at full size.
-    settings_.coarseProbes = settings_.resolutionScale <= 0.5f;
+    // Probes capture as much smaller as the main pass draws. A screenshot
+    // takes every out-of-date face, at full size.
+    settings_.probeCaptureLevel = DynamicResolution::probeCaptureLevel(settings_.resolutionScale);
     const uint32_t faces =
         resolution_.probeFaces(options_.probeFacesPerFrame, 6 * probes.count, measured.probeFaces, measured.probeMs,
                                measured.mainMs + measured.postMs, scene_.live->probeSchedule().outOfDateFaces());
@@ -357,8 +358,11 @@ OverlayModel Viewer::overlayModel(const ProbeStatus& probes, VkExtent2D size) {
     model.medianMs = frameStats_.median();
     model.graph = &frameStats_.graph();
     model.probes = probes;
-    for (uint32_t p = 0; p < scene_.live->probeCount(); ++p)
-        model.coarseProbes += scene_.live->probeSchedule().coarse(p);
+    for (uint32_t p = 0; p < scene_.live->probeCount(); ++p) {
+        const uint32_t level = scene_.live->probeSchedule().coarsestLevel(p);
+        model.coarseProbes += level > 0;
+        model.coarsestProbeLevel = std::max(model.coarsestProbeLevel, level);
+    }
     model.resolutionScale = settings_.resolutionScale;
     model.budgetMs = resolution_.budgetMs();
     describeLight(scene_.live->scene(), model);

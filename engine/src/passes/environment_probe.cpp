@@ -44,17 +44,19 @@ EnvironmentProbe::EnvironmentProbe(const Context& context, uint32_t size, MipFil
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     depth_ = GpuImage(context, depth);
 
-    const bool coarse = map == EnvironmentMap::Cube && color.mipLevels > kCoarseLevel;
-    for (int face = 0; face < 6; ++face) {
-        VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-        info.image = cube_.handle();
-        info.viewType = VK_IMAGE_VIEW_TYPE_2D;
-        info.format = kProbeColorFormat;
-        info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, uint32_t(face), 1};
-        faceViews_[face] = createImageView(context.device(), info);
-        info.subresourceRange.baseMipLevel = kCoarseLevel;
-        if (coarse) coarseFaceViews_[face] = createImageView(context.device(), info);
-    }
+    uint32_t capturedLevels = 1;
+    if (map == EnvironmentMap::Cube)
+        while (std::max(1u, cubeSize >> capturedLevels) >= kSmallestCoarseFace) ++capturedLevels;
+    faceViews_.resize(capturedLevels);
+    for (uint32_t level = 0; level < capturedLevels; ++level)
+        for (uint32_t face = 0; face < 6; ++face) {
+            VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+            info.image = cube_.handle();
+            info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+            info.format = kProbeColorFormat;
+            info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, face, 1};
+            faceViews_[level][face] = createImageView(context.device(), info);
+        }
     sampler_ = createEnvironmentSampler(context);
     // Shading never reads sharper than roughness 0.03 (surface.glsl's floor),
     // and trilinear filtering reads up to the level above the fractional one.

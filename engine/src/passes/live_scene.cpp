@@ -37,7 +37,7 @@ LiveScene::LiveScene(const Context& context, GpuScene scene, const ProbeOptions&
         bindings_.push_back(std::make_unique<EnvironmentBinding>(context, probeLayout_.get()));
         bindings_.back()->bind(context.device(), probe.sampled(), probe.atlas(), probe.sampler());
         boxChainBindings_.push_back(nullptr);
-        if (probe.prefiltered() && probe.capturesCoarse()) {
+        if (probe.prefiltered() && probe.coarsestCaptureLevel() > 0) {
             boxChainBindings_.back() = std::make_unique<EnvironmentBinding>(context, probeLayout_.get());
             boxChainBindings_.back()->bind(context.device(), probe.cube(), probe.atlas(), probe.sampler());
         }
@@ -65,7 +65,8 @@ uint64_t LiveScene::probeMemoryBytes() const {
 VkDescriptorSet LiveScene::probeEnvironment(uint32_t instance) const {
     const int probe = probeOfInstance_[instance];
     if (probe < 0) return VK_NULL_HANDLE;
-    if (boxChainBindings_[probe] && schedule_.coarse(uint32_t(probe))) return boxChainBindings_[probe]->set();
+    if (boxChainBindings_[probe] && schedule_.coarsestLevel(uint32_t(probe)) > 0)
+        return boxChainBindings_[probe]->set();
     return bindings_[probe]->set();
 }
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "passes/pass_uniforms.h"
-#include "reflect/passes/environment_probe.h"
 #include "reflect/passes/live_scene.h"
 #include "reflect/passes/render_target.h"
 #include "reflect/vulkan/commands.h"
@@ -73,7 +72,7 @@ void MainPass::record(VkCommandBuffer cmd, const FrameInputs& frame, const Rende
     for (uint32_t probe = 0; probe < scene.probeCount(); ++probe) {
         gpu::ProbeBox& box = uniforms.probeBoxes[probe];
         box.centre = scene.probeCentre(probe);
-        box.sharpestLevel = scene.probeSchedule().coarse(probe) ? float(EnvironmentProbe::kCoarseLevel) : 0.0f;
+        box.sharpestLevel = float(scene.probeSchedule().coarsestLevel(probe));
         if (const std::optional<Bounds>& room = scene.probeBox(probe)) {
             box.bounded = 1;
             box.boxMin = room->min;

@@ -190,14 +190,15 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
             keys[probe][face] = contentKey(passes[probe][face], scene, frame);
         }
     }
-    uint32_t warped = 0, coarse = 0;
-    // Captures under Once are never taken again: full size.
-    const bool coarseWanted = frame.settings->coarseProbes && update != ProbeUpdate::Once;
+    uint32_t warped = 0;
+    // Captures under Once are never taken again: full size. A scene's probes
+    // are all alike, and so are the levels they can capture at.
+    uint32_t level = update == ProbeUpdate::Once ? 0 : frame.settings->probeCaptureLevel;
     for (uint32_t probe = 0; probe < probes; ++probe) {
         if (scene.probe(probe).warped()) warped |= 1u << probe;
-        if (coarseWanted && scene.probe(probe).capturesCoarse()) coarse |= 1u << probe;
+        level = std::min(level, scene.probe(probe).coarsestCaptureLevel());
     }
-    const std::vector<ProbeFace> chosen = scene.probeSchedule().next(keys, update, faceBudget, warped, coarse);
+    const std::vector<ProbeFace> chosen = scene.probeSchedule().next(keys, update, faceBudget, warped, level);
     for (uint32_t probe = 0; probe < probes; ++probe) {
         uint32_t faces = 0;
         for (const ProbeFace& face : chosen)
@@ -217,7 +218,6 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
             recordHemispheres(scenePipelines, cmd, frame, scene, probe, scene.probe(probe), scene.probeCentre(probe),
                               policy);
         } else {
-            const uint32_t level = (coarse & (1u << probe)) != 0 ? EnvironmentProbe::kCoarseLevel : 0;
             recordFaces(scenePipelines, filter_, resample_, cmd, frame, scene, probe, scene.probe(probe), passes[probe],
                         faces, level);
         }

@@ -9,19 +9,17 @@ namespace engine {
 ProbeSchedule::ProbeSchedule(uint32_t probes) : faces_(probes) {}
 
 std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, ProbeUpdate policy, uint32_t faceBudget,
-                                           uint32_t wholeProbes, uint32_t coarseProbes) {
+                                           uint32_t wholeProbes, uint32_t captureLevel) {
     if (keys.size() != faces_.size())
         throw Error("probe schedule: " + std::to_string(keys.size()) + " probes' keys for " +
                     std::to_string(faces_.size()) + " probes");
     ++frame_;
     std::vector<ProbeFace> chosen, waiting;
     outOfDateFaces_ = 0;
-    const auto isCoarse = [&](uint32_t probe) { return probe < 32 && (coarseProbes & (1u << probe)) != 0; };
     for (uint32_t probe = 0; probe < faces_.size(); ++probe)
         for (uint32_t face = 0; face < 6; ++face) {
             FaceState& state = faces_[probe][face];
-            const bool outOfDate =
-                !state.captured || state.key != keys[probe][face] || (state.coarse && !isCoarse(probe));
+            const bool outOfDate = !state.captured || state.key != keys[probe][face] || state.level > captureLevel;
             outOfDateFaces_ += outOfDate;
             if (outOfDate && state.outOfDateSince == 0) state.outOfDateSince = frame_;
             if (!outOfDate) state.outOfDateSince = 0;
@@ -56,7 +54,7 @@ std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, Probe
     for (const ProbeFace& face : chosen) {
         FaceState& state = faces_[face.probe][face.face];
         state.captured = true;
-        state.coarse = isCoarse(face.probe);
+        state.level = captureLevel;
         state.key = keys[face.probe][face.face];
         state.outOfDateSince = 0;
         state.capturedAt = frame_;
@@ -66,9 +64,10 @@ std::vector<ProbeFace> ProbeSchedule::next(std::span<const FaceKeys> keys, Probe
     return chosen;
 }
 
-bool ProbeSchedule::coarse(uint32_t probe) const {
-    const std::array<FaceState, 6>& faces = faces_.at(probe);
-    return std::any_of(faces.begin(), faces.end(), [](const FaceState& f) { return f.coarse; });
+uint32_t ProbeSchedule::coarsestLevel(uint32_t probe) const {
+    uint32_t coarsest = 0;
+    for (const FaceState& face : faces_.at(probe)) coarsest = std::max(coarsest, face.level);
+    return coarsest;
 }
 
 uint64_t ProbeSchedule::framesOutOfDate(ProbeFace face) const {

@@ -9,13 +9,14 @@
 // With a paraboloid map drawn directly (ParaboloidCapture::Warp) the map is
 // what the passes draw into and surfaces sample; the cube shrinks to one
 // texel, bound only because the environment set has a cube binding.
-// A cube map probe can also capture coarse: faces drawn at half size into
-// level 1, their chain from there; its level 0 is then not read until
-// those faces are captured at full size again.
+// A cube map probe can also capture coarse: faces drawn at size >> L into
+// level L, their chain from there; its sharper levels are then not read
+// until those faces are captured at full size again.
 
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -59,13 +60,11 @@ public:
     const EnvironmentAtlas* atlas() const { return atlas_.get(); }
     // Of all its images, mip chains included.
     uint64_t memoryBytes() const;
-    // Where a face is drawn: level 0, or kCoarseLevel for a coarse capture.
-    VkImageView faceView(int face, uint32_t level = 0) const {
-        return level == 0 ? faceViews_[face].get() : coarseFaceViews_[face].get();
-    }
-    static constexpr uint32_t kCoarseLevel = 1;
-    // A cube map probe with more than one level; the others always capture at full size.
-    bool capturesCoarse() const { return coarseFaceViews_[0].get() != VK_NULL_HANDLE; }
+    // Where a face is drawn: level 0, or up to coarsestCaptureLevel() for a coarse capture.
+    VkImageView faceView(int face, uint32_t level = 0) const { return faceViews_[level][face].get(); }
+    // Coarse captures are no smaller than this, and only cube map probes take them.
+    static constexpr uint32_t kSmallestCoarseFace = 32;
+    uint32_t coarsestCaptureLevel() const { return uint32_t(faceViews_.size() - 1); }
     const GpuImage& depth() const { return depth_; }
     VkSampler sampler() const { return sampler_.get(); }
 
@@ -73,7 +72,7 @@ public:
     // keep their images, mip chain included.
     static constexpr uint32_t kAllFaces = 0x3f;
 
-    // Level `level` (0, or kCoarseLevel) of each face in `faces` becomes a
+    // Level `level` (0, or a coarse capture's) of each face in `faces` becomes a
     // colour attachment, after every earlier read of it (the last frame's
     // sampling, its mip blits).
     void beginCapture(VkCommandBuffer cmd, uint32_t faces, uint32_t level = 0) const;
@@ -94,8 +93,7 @@ private:
     uint32_t size_;
     GpuImage cube_;
     GpuImage depth_;
-    std::array<ImageView, 6> faceViews_;
-    std::array<ImageView, 6> coarseFaceViews_;  // none where it cannot capture coarse
+    std::vector<std::array<ImageView, 6>> faceViews_;  // [level][face], to coarsestCaptureLevel()
     GpuSampler sampler_;
     // With GGX levels:
     GpuImage filtered_;

@@ -63,7 +63,7 @@ public:
     float probeNearPlane() const { return probeNearPlane_; }
     // The probe a mesh instance reflects, -1 for none, and its set: what
     // surfaces read (EnvironmentProbe::sampled), or while the probe holds a
-    // coarse capture (ProbeSchedule::coarse) its box chain, since its
+    // coarse capture (ProbeSchedule::coarsestLevel) its box chain, since its
     // prefiltered cube is made again only from full-size captures.
     int probeOf(uint32_t instance) const { return probeOfInstance_[instance]; }
     VkDescriptorSet probeEnvironment(uint32_t instance) const;

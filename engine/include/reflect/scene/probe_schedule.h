@@ -3,9 +3,9 @@
 // it sees, summed up by the caller in a content key (the face's uniforms, the
 // draws in its frustum with their transforms, the static environment): a
 // face whose key is what it was at its last capture is up to date. The
-// schedule keeps, per face, that key, since when it has waited, and whether
-// it was captured coarse (at half size): a coarse capture is out of date as
-// soon as a frame asks for full size.
+// schedule keeps, per face, that key, since when it has waited, and the level
+// it was captured at (0: full size; L: coarse, at size >> L): a capture is
+// out of date as soon as a frame asks for a finer level.
 
 #include <array>
 #include <cstdint>
@@ -39,11 +39,10 @@ public:
     // have waited longest first, so that with D faces out of date no face
     // waits more than ceil(D / faceBudget) frames. Probe p with bit p of
     // `wholeProbes` is drawn whole (a paraboloid map drawn directly): a face
-    // of it chosen brings its five others, beyond the budget. Probe p with
-    // bit p of `coarseProbes` is captured coarse this frame; the others at
-    // full size.
+    // of it chosen brings its five others, beyond the budget. The faces
+    // chosen are captured at `captureLevel`.
     std::vector<ProbeFace> next(std::span<const FaceKeys> keys, ProbeUpdate policy, uint32_t faceBudget,
-                                uint32_t wholeProbes = 0, uint32_t coarseProbes = 0);
+                                uint32_t wholeProbes = 0, uint32_t captureLevel = 0);
 
     // Faces captured since the schedule was made, in all and of one face:
     // what tests count.
@@ -56,13 +55,13 @@ public:
     // frame was scheduled, whether captured then or not: what a face budget
     // has to keep up with.
     uint32_t outOfDateFaces() const { return outOfDateFaces_; }
-    // Whether any face of `probe` holds a coarse capture.
-    bool coarse(uint32_t probe) const;
+    // The coarsest level a face of `probe` holds its capture at (0: every face full size).
+    uint32_t coarsestLevel(uint32_t probe) const;
 
 private:
     struct FaceState {
         bool captured = false;
-        bool coarse = false;
+        uint32_t level = 0;
         uint64_t key = 0;
         uint64_t outOfDateSince = 0;  // the frame its key first differed from its capture's
         uint64_t capturedAt = 0;  // the frame of its last capture

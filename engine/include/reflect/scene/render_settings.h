@@ -106,11 +106,13 @@ struct RenderSettings {
     // what it sees changed, at most probeFacesPerFrame of them (0: all).
     ProbeUpdate probeUpdate = ProbeUpdate::Always;
     uint32_t probeFacesPerFrame = 0;
-    // Cube map probes capture what they capture this frame at half size
-    // (coarse), and surfaces read them no sharper than that until every face
-    // is captured at full size again (ProbeSchedule::coarse): the viewer's,
-    // while its main pass draws at half size or less. Not under `Once`.
-    bool coarseProbes = false;
+    // Cube map probes capture the faces they take this frame at size >> L
+    // into level L of their cubes (coarse; L is this, at most the probes'
+    // EnvironmentProbe::coarsestCaptureLevel), and surfaces read them no
+    // sharper than their coarsest face's level until every face is captured
+    // at full size again (ProbeSchedule::coarsestLevel): the viewer's, while
+    // its main pass draws at a reduced scale. Not under `Once`.
+    uint32_t probeCaptureLevel = 0;
     // The main pass's resolution, as a fraction of the target's (0.25 to 1;
     // kept within those). Below 1 only where the target has an FXAA post
     // pass: the main pass then draws a corner of the scene image, and the
