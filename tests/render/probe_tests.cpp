@@ -632,6 +632,25 @@ TEST(ProbeUpdates, ACoarseCaptureIsASmallerOneUntilFullSizeIsAskedAgain) {
     EXPECT_VALIDATION_SILENT();
 }
 
+TEST(ProbeUpdates, ACoarseCaptureIsNoSmallerThanThirtyTwoTexels) {
+    // A 64 probe asked for level 3 captures at level 1, first captures
+    // included: each face as a 32 probe captures it.
+    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+    test::RenderRequest request = onChangeRequest();
+    request.probes->size = 64;
+    request.settings.probeCaptureLevel = 3;
+    test::FrameRenderer frames(s.builder.build(), request);
+    frames.frame(kProbeView);
+    const engine::EnvironmentProbe& probe = frames.scene().probe(0);
+    EXPECT_EQ(probe.coarsestCaptureLevel(), 1u);
+    EXPECT_EQ(frames.scene().probeSchedule().coarsestLevel(0), 1u);
+    test::FrameRenderer small(frames.scene().scene(), probeRequest(32));
+    small.frame(kProbeView);
+    const engine::CubeFaces captured = engine::readCubeFaces(frames.context(), probe.cube(), 1);
+    EXPECT_EQ(captured.levels0, engine::readCubeFaces(small.context(), small.scene().probe(0).cube()).levels0);
+    EXPECT_VALIDATION_SILENT();
+}
+
 TEST(ProbeUpdates, ABudgetOfOneFaceCatchesUpFaceByFace) {
     ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
     test::FrameRenderer frames(s.builder.build(), onChangeRequest(1));

@@ -36,8 +36,8 @@ std::array<uint32_t, 4> facesAcross(uint32_t face) {
 // ProbeFilterConstants::edges for a level `reach` texels deep whose
 // `changed` faces (a bit a face) were captured again: those whole, and
 // strips along the sides the others share with them. A reach across a whole
-// face goes on into the faces beyond, the opposite one included: then every
-// face is filtered whole.
+// face may go on into the faces beyond, the opposite one included: then
+// every face is filtered whole.
 void setEdges(gpu::ProbeFilterConstants& constants, uint32_t changed, uint32_t reach) {
     const bool everywhere = changed != 0 && reach >= uint32_t(constants.size);
     for (uint32_t face = 0; face < 6; ++face) {

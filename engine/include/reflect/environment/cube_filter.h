@@ -47,7 +47,7 @@ float mipLevelFor(float roughness, uint32_t size);
 // Beyond it a texel depends on its own face's box chain alone, so that after
 // a capture of some faces only they and strips this wide of the faces around
 // them need filtering again. At least 1; `size >> level` where it spans the
-// face, and then reaches further, as far as the opposite face.
+// face, and then may reach further, into the opposite face too.
 uint32_t prefilterReach(uint32_t level, uint32_t size);
 
 // Bilinear within the face a direction selects (Vulkan's face selection),

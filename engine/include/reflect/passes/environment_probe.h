@@ -1,6 +1,6 @@
 #pragma once
 // A live environment probe's images: an RGBA16F cube map with a full mip
-// chain (six 2D views of level 0 to render into, one cube view to sample),
+// chain (six 2D views of each level it renders into, one cube view to sample),
 // and the depth buffer its face passes share. The renderer records the
 // passes (Renderer::record); this class records the barriers around them and
 // the mip chains after them, for any subset of the faces. With GGX levels, a
@@ -10,8 +10,8 @@
 // what the passes draw into and surfaces sample; the cube shrinks to one
 // texel, bound only because the environment set has a cube binding.
 // A cube map probe can also capture coarse: faces drawn at size >> L into
-// level L, their chain from there; its sharper levels are then not read
-// until those faces are captured at full size again.
+// level L, their chain from there; surfaces then read no level sharper than
+// its coarsest face's (ProbeSchedule::coarsestLevel).
 
 #include <array>
 #include <cstdint>

@@ -63,7 +63,7 @@ private:
         bool captured = false;
         uint32_t level = 0;
         uint64_t key = 0;
-        uint64_t outOfDateSince = 0;  // the frame its key first differed from its capture's
+        uint64_t outOfDateSince = 0;  // the frame it first went out of date (its key, or a finer level asked)
         uint64_t capturedAt = 0;  // the frame of its last capture
         uint64_t captures = 0;
     };
