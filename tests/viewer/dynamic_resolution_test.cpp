@@ -121,11 +121,27 @@ TEST(DynamicResolution, ProbeFacesAreCutOnlyAtTheFloorAndToWhatFits) {
     EXPECT_EQ(fast.probeFaces(0, 12, 12, 12.0, 0.0, 0), 12u);
 }
 
-TEST(DynamicResolution, ProbesCaptureAsMuchSmallerAsTheMainPassDraws) {
-    EXPECT_EQ(DynamicResolution::probeCaptureLevel(1.0f), 0u);
-    EXPECT_EQ(DynamicResolution::probeCaptureLevel(12.0f / 16.0f), 0u);  // log2(4/3) = 0.42
-    EXPECT_EQ(DynamicResolution::probeCaptureLevel(11.0f / 16.0f), 1u);  // 0.54
-    EXPECT_EQ(DynamicResolution::probeCaptureLevel(0.5f), 1u);
-    EXPECT_EQ(DynamicResolution::probeCaptureLevel(6.0f / 16.0f), 1u);               // 1.42
-    EXPECT_EQ(DynamicResolution::probeCaptureLevel(DynamicResolution::kFloor), 2u);  // 1.68
+TEST(DynamicResolution, ProbesCaptureAsMuchSmallerAsTheMainPassAndGetFinerOnlyWellPastRounding) {
+    DynamicResolution d(30.0);
+    EXPECT_EQ(d.probeCaptureLevel(), 0u);
+    run(d, 30, 500.0);
+    ASSERT_EQ(d.scale(), DynamicResolution::kFloor);
+    EXPECT_EQ(d.probeCaptureLevel(), 2u);  // 16/5 is 2^1.68
+    // A GPU that fits the budget at about 3/4 (33.3 ms = 59 ms * 0.75^2):
+    // 12/16 rounds to full size (2^0.42), but coming from below the level
+    // stays at a half until 14/16.
+    run(d, 40, 59.0, 0, 2.0);
+    ASSERT_EQ(d.scale(), 12.0f / 16.0f);
+    EXPECT_EQ(d.probeCaptureLevel(), 1u);
+    run(d, 40, 40.0, 0, 4.0);
+    ASSERT_GE(d.scale(), 14.0f / 16.0f);
+    EXPECT_EQ(d.probeCaptureLevel(), 0u);
+    // Going down, coarser at once: 11/16 is 2^0.54.
+    run(d, 40, 80.0, 0, 6.0);
+    ASSERT_LE(d.scale(), 11.0f / 16.0f);
+    ASSERT_GE(d.scale(), 6.0f / 16.0f);
+    EXPECT_EQ(d.probeCaptureLevel(), 1u);
+    // Still: full size.
+    d.update(false, 100.0, 70.0, d.scale());
+    EXPECT_EQ(d.probeCaptureLevel(), 0u);
 }

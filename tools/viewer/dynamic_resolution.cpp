@@ -10,6 +10,7 @@ DynamicResolution::DynamicResolution(double targetFps)
 
 void DynamicResolution::reset() {
     scale_ = 1.0f;
+    probeLevel_ = 0;
     lastMotion_ = -1e9;
 }
 
@@ -18,6 +19,7 @@ void DynamicResolution::update(bool moving, double nowSeconds, double measuredMs
     if (moving) lastMotion_ = nowSeconds;
     if (!enabled() || still()) {
         scale_ = 1.0f;
+        probeLevel_ = 0;
         return;
     }
     if (!(measuredMs > 0.0) || !(measuredScale > 0.0f)) return;
@@ -28,6 +30,13 @@ void DynamicResolution::update(bool moving, double nowSeconds, double measuredMs
     const double damped = scale_ + 0.5 * (estimate - scale_);
     const double stepped = std::round(damped / kStep) * kStep;
     scale_ = float(std::clamp(stepped, double(kFloor), 1.0));
+    fitProbeLevel();
+}
+
+void DynamicResolution::fitProbeLevel() {
+    const float levels = std::log2(1.0f / scale_);  // how much smaller, in powers of two
+    const auto nearest = uint32_t(std::lround(levels));
+    if (nearest > probeLevel_ || levels < float(probeLevel_) - 0.75f) probeLevel_ = nearest;
 }
 
 uint32_t DynamicResolution::probeFaces(uint32_t cap, uint32_t totalFaces, uint32_t measuredFaces,
@@ -45,11 +54,6 @@ uint32_t DynamicResolution::probeFaces(uint32_t cap, uint32_t totalFaces, uint32
     const double fit = std::min(left / msPerFace_, double(limit));
     const uint32_t fresh = (outOfDateFaces + kMostFramesStale - 1) / kMostFramesStale;
     return std::clamp<uint32_t>(uint32_t(fit), std::min(std::max(fresh, 1u), limit), limit);
-}
-
-uint32_t DynamicResolution::probeCaptureLevel(float scale) {
-    if (!(scale > 0.0f) || scale >= 1.0f) return 0;
-    return uint32_t(std::lround(std::log2(1.0f / scale)));
 }
 
 }  // namespace viewer

@@ -52,16 +52,21 @@ public:
     static constexpr uint32_t kMostFramesStale = 2;
 
     // The level probes capture at (engine::RenderSettings::probeCaptureLevel)
-    // beside a main pass at `scale`: as much smaller as the main pass, to
+    // beside this frame's main pass: as much smaller as the main pass, to
     // the nearest power of two (level 2, a quarter of each side, at the
-    // floor).
-    static uint32_t probeCaptureLevel(float scale);
+    // floor). Back to a finer level only a quarter of a level past the
+    // rounding point (from 14/16 for full size, from 7/16 for half), so that
+    // a scale settling near it does not flip the level each frame, and with
+    // it every face captured at the other.
+    uint32_t probeCaptureLevel() const { return probeLevel_; }
 
 private:
     bool still() const { return now_ - lastMotion_ >= kStillSeconds; }
+    void fitProbeLevel();
 
     double targetFps_;
     float scale_ = 1.0f;
+    uint32_t probeLevel_ = 0;
     double lastMotion_ = -1e9;
     double now_ = 0.0;
     double msPerFace_ = 0.0;  // smoothed

@@ -226,7 +226,7 @@ void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes, ui
     scaleInSlot_[slot] = settings_.resolutionScale;
     // Probes capture as much smaller as the main pass draws. A screenshot
     // takes every out-of-date face, at full size.
-    settings_.probeCaptureLevel = DynamicResolution::probeCaptureLevel(settings_.resolutionScale);
+    settings_.probeCaptureLevel = readBack ? 0 : resolution_.probeCaptureLevel();
     const uint32_t faces =
         resolution_.probeFaces(options_.probeFacesPerFrame, 6 * probes.count, measured.probeFaces, measured.probeMs,
                                measured.mainMs + measured.postMs, scene_.live->probeSchedule().outOfDateFaces());
