@@ -25,7 +25,8 @@ vec3 environmentRadiance(vec3 direction, float roughness) {
         float lastLevel = float(textureQueryLevels(environmentMap) - 1);
         float lod = roughness * 8.0 + log2(float(textureSize(environmentMap, 0).x)) - 8.0;
         // Levels sharper than a probe's coarse captures hold older ones.
-        float sharpest = pipelineReflectsProbe != 0 && draw.probe >= 0 ? frame.probeBoxes[draw.probe].sharpestLevel : 0.0;
+        float sharpest =
+            pipelineReflectsProbe != 0 && draw.probe >= 0 ? frame.probeBoxes[draw.probe].sharpestLevel : 0.0;
         return textureLod(environmentMap, direction, clamp(lod, sharpest, lastLevel)).rgb * draw.environmentScale;
     }
     float lastLevel = float(textureQueryLevels(environmentAtlas) - 1);

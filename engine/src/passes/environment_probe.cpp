@@ -115,22 +115,14 @@ void EnvironmentProbe::beginCapture(VkCommandBuffer cmd, uint32_t faces, uint32_
     for (uint32_t face = 0; face < 6; ++face) {
         if ((faces & (1u << face)) == 0) continue;
         // Its old content is redrawn whole: no need to keep it.
-        imageBarrier(cmd, {cube_.handle(),
-                           VK_IMAGE_LAYOUT_UNDEFINED,
-                           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                           kCubeReaders,
-                           VK_ACCESS_2_NONE,
-                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                           kCubeReaders, VK_ACCESS_2_NONE,
+                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                            {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, face, 1}});
         if (levels > level + 1)
-            imageBarrier(cmd, {cube_.handle(),
-                               VK_IMAGE_LAYOUT_UNDEFINED,
-                               VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               kCubeReaders,
-                               VK_ACCESS_2_NONE,
-                               VK_PIPELINE_STAGE_2_BLIT_BIT,
-                               VK_ACCESS_2_TRANSFER_WRITE_BIT,
+            imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               kCubeReaders, VK_ACCESS_2_NONE,
+                               VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                                {VK_IMAGE_ASPECT_COLOR_BIT, level + 1, levels - level - 1, face, 1}});
     }
 }
@@ -151,21 +143,14 @@ void EnvironmentProbe::finishCapture(VkCommandBuffer cmd, uint32_t faces, uint32
         // The level drawn is read by the blit of the next and, with GGX
         // levels, level 0 by its copy.
         constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_BLIT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
-        imageBarrier(cmd, {cube_.handle(),
-                           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                           kReaders,
-                           VK_ACCESS_2_TRANSFER_READ_BIT,
+        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                           kReaders, VK_ACCESS_2_TRANSFER_READ_BIT,
                            {VK_IMAGE_ASPECT_COLOR_BIT, level, 1, face, 1}});
         blitMipChain(cmd, cube_.handle(), size(), levels, face, level);
         if (prefiltered() && level == 0) copyLevel0(cmd, face);
-        imageBarrier(cmd, {cube_.handle(),
-                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                           kReaders,
-                           VK_ACCESS_2_TRANSFER_WRITE_BIT,
+        imageBarrier(cmd, {cube_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                           kReaders, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                            VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
                            {VK_IMAGE_ASPECT_COLOR_BIT, level, levels - level, face, 1}});

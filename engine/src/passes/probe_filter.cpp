@@ -68,9 +68,9 @@ void ProbeFilter::record(VkCommandBuffer cmd, const EnvironmentProbe& probe, uin
     // paraboloid map. What no changed face reaches keeps its texels.
     constexpr VkPipelineStageFlags2 kReaders =
         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-    imageBarrier(
-        cmd, {filtered.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL, kReaders,
-              VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, written});
+    imageBarrier(cmd, {filtered.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL, kReaders,
+                       VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                       written});
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
     for (uint32_t level = 1; level <= levels; ++level) {
         const VkDescriptorSet set = probe.filterTargets().set(level);
