@@ -153,30 +153,12 @@ uint32_t prefilterReach(uint32_t level, uint32_t size) {
 float mipLevelFor(float roughness, uint32_t size) { return roughness * 8.0f + std::log2(float(size)) - 8.0f; }
 
 glm::vec3 sampleCubeFaces(const std::array<std::vector<glm::vec4>, 6>& faces, uint32_t size, const glm::vec3& d) {
-    // Vulkan's face selection (the inverse of cubeDirection).
     const glm::vec3 a = glm::abs(d);
-    int face;
-    float sc, tc, ma;
-    if (a.x >= a.y && a.x >= a.z) {
-        face = d.x >= 0.0f ? 0 : 1;
-        sc = d.x >= 0.0f ? -d.z : d.z;
-        tc = -d.y;
-        ma = a.x;
-    } else if (a.y >= a.z) {
-        face = d.y >= 0.0f ? 2 : 3;
-        sc = d.x;
-        tc = d.y >= 0.0f ? d.z : -d.z;
-        ma = a.y;
-    } else {
-        face = d.z >= 0.0f ? 4 : 5;
-        sc = d.z >= 0.0f ? d.x : -d.x;
-        tc = -d.y;
-        ma = a.z;
-    }
-    if (size == 0 || !(ma > 0.0f)) return glm::vec3(0.0f);
+    if (size == 0 || !(std::max(a.x, std::max(a.y, a.z)) > 0.0f)) return glm::vec3(0.0f);
+    const CubeFacePoint point = cubeFacePoint(d);
     const int n = int(size);
-    const std::vector<glm::vec4>& texels = faces[size_t(face)];
-    const glm::vec2 p = (glm::vec2(sc, tc) / ma * 0.5f + 0.5f) * float(n) - 0.5f;
+    const std::vector<glm::vec4>& texels = faces[size_t(point.face)];
+    const glm::vec2 p = glm::vec2(point.s, point.t) * float(n) - 0.5f;
     const glm::vec2 base = glm::floor(p);
     const glm::vec2 f = p - base;
     const auto at = [&](int x, int y) {

@@ -43,6 +43,29 @@ glm::vec3 cubeDirection(int face, float s, float t) {
     }
 }
 
+CubeFacePoint cubeFacePoint(const glm::vec3& d) {
+    const glm::vec3 a = glm::abs(d);
+    int face;
+    float sc, tc, ma;
+    if (a.x >= a.y && a.x >= a.z) {
+        face = d.x >= 0.0f ? 0 : 1;
+        sc = d.x >= 0.0f ? -d.z : d.z;
+        tc = -d.y;
+        ma = a.x;
+    } else if (a.y >= a.z) {
+        face = d.y >= 0.0f ? 2 : 3;
+        sc = d.x;
+        tc = d.y >= 0.0f ? d.z : -d.z;
+        ma = a.y;
+    } else {
+        face = d.z >= 0.0f ? 4 : 5;
+        sc = d.z >= 0.0f ? d.x : -d.x;
+        tc = -d.y;
+        ma = a.z;
+    }
+    return {face, sc / ma * 0.5f + 0.5f, tc / ma * 0.5f + 0.5f};
+}
+
 CubeFaceBasis cubeFaceBasis(int face) {
     // The direction of each face's centre, and the way its t grows there
     // (the derivative of cubeDirection in t); s then grows along

@@ -18,19 +18,11 @@
 namespace engine {
 namespace {
 
-// The face a direction selects (Vulkan's rule, ties aside).
-uint32_t faceOf(const glm::vec3& d) {
-    const glm::vec3 a = glm::abs(d);
-    if (a.x >= a.y && a.x >= a.z) return d.x >= 0.0f ? 0 : 1;
-    if (a.y >= a.z) return d.y >= 0.0f ? 2 : 3;
-    return d.z >= 0.0f ? 4 : 5;
-}
-
 // The face across each side of `face`: x = 0, x = size, y = 0, y = size.
 std::array<uint32_t, 4> facesAcross(uint32_t face) {
     const int f = int(face);
-    return {faceOf(cubeDirection(f, -0.25f, 0.5f)), faceOf(cubeDirection(f, 1.25f, 0.5f)),
-            faceOf(cubeDirection(f, 0.5f, -0.25f)), faceOf(cubeDirection(f, 0.5f, 1.25f))};
+    const auto beyond = [f](float s, float t) { return uint32_t(cubeFacePoint(cubeDirection(f, s, t)).face); };
+    return {beyond(-0.25f, 0.5f), beyond(1.25f, 0.5f), beyond(0.5f, -0.25f), beyond(0.5f, 1.25f)};
 }
 
 // ProbeFilterConstants::edges for a level `reach` texels deep whose

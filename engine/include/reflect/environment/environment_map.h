@@ -20,6 +20,13 @@ namespace engine {
 // right and t runs down the stored image. direction(face, s, t) is the
 // (unnormalised) direction whose lookup lands there.
 glm::vec3 cubeDirection(int face, float s, float t);
+// Its inverse, Vulkan's face selection: the face a lookup along `direction`
+// reads and where on it (s and t not finite for a zero direction).
+struct CubeFacePoint {
+    int face;
+    float s, t;
+};
+CubeFacePoint cubeFacePoint(const glm::vec3& direction);
 
 // How a probe's camera looks at each face: along `direction`, with `up`
 // toward growing t. With cubeFaceProjection, pixel (x, y) of a face rendered
