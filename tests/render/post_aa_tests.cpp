@@ -4,6 +4,7 @@
 // light.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -195,37 +196,29 @@ TEST(PostAa, SupersamplingAveragesEachPixelsSamplesInLinearLight) {
 
 // What the upscale must give: the image the main pass draws in a `drawn` x
 // `drawn` corner (one sample a texel: the emission where the texel's centre
-// is on the half-plane, else black), filtered on the CPU as upscale.frag
-// describes it (Catmull-Rom as five bilinear taps clamped to the corner's
-// texel centres), in units of the emission's stored (sRGB-encoded) value:
-// the filter weighs stored values, and black is stored as 0.
+// is on the half-plane, else black), filtered on the CPU by Catmull-Rom over
+// the 4 x 4 texels around the pixel, clamped to the corner, in units of the
+// emission's stored (sRGB-encoded) value: the filter weighs stored values,
+// and black is stored as 0.
 float expectedUpscale(const Edge& edge, uint32_t drawn, uint32_t x, uint32_t y) {
     const float toOutput = float(kSize) / float(drawn);
     const auto texel = [&](int i, int j) {
+        i = std::clamp(i, 0, int(drawn) - 1);
+        j = std::clamp(j, 0, int(drawn) - 1);
         return glm::dot(worldAt((i + 0.5f) * toOutput, (j + 0.5f) * toOutput), edge.normal) > 0.0f ? 1.0f : 0.0f;
     };
-    const auto bilinear = [&](glm::vec2 q) {
-        q = glm::clamp(q, glm::vec2(0.5f), glm::vec2(drawn - 0.5f)) - 0.5f;
-        const glm::ivec2 i = glm::ivec2(glm::floor(q));
-        const glm::vec2 t = q - glm::vec2(i);
-        const auto at = [&](int dx, int dy) {
-            return texel(std::min(i.x + dx, int(drawn) - 1), std::min(i.y + dy, int(drawn) - 1));
-        };
-        return glm::mix(glm::mix(at(0, 0), at(1, 0), t.x), glm::mix(at(0, 1), at(1, 1), t.x), t.y);
+    const auto weights = [](float f) {
+        return std::array<float, 4>{f * (-0.5f + f * (1.0f - 0.5f * f)), 1.0f + f * f * (-2.5f + 1.5f * f),
+                                    f * (0.5f + f * (2.0f - 1.5f * f)), f * f * (-0.5f + 0.5f * f)};
     };
     const glm::vec2 position = glm::vec2(x + 0.5f, y + 0.5f) / toOutput;
-    const glm::vec2 centre1 = glm::floor(position - 0.5f) + 0.5f;
-    const glm::vec2 f = position - centre1;
-    const glm::vec2 w0 = f * (-0.5f + f * (1.0f - 0.5f * f));
-    const glm::vec2 w1 = 1.0f + f * f * (-2.5f + 1.5f * f);
-    const glm::vec2 w2 = f * (0.5f + f * (2.0f - 1.5f * f));
-    const glm::vec2 w3 = f * f * (-0.5f + 0.5f * f);
-    const glm::vec2 w12 = w1 + w2, between = centre1 + w2 / w12, before = centre1 - 1.0f, after = centre1 + 2.0f;
-    const float sum = bilinear(between) * w12.x * w12.y + bilinear({between.x, before.y}) * w12.x * w0.y +
-                      bilinear({between.x, after.y}) * w12.x * w3.y + bilinear({before.x, between.y}) * w0.x * w12.y +
-                      bilinear({after.x, between.y}) * w3.x * w12.y;
-    const float weight = w12.x * w12.y + w12.x * w0.y + w12.x * w3.y + w0.x * w12.y + w3.x * w12.y;
-    return std::max(sum / weight, 0.0f);  // the overshoot of its negative lobes stays (under 1 stored), as in the shader
+    const glm::vec2 before = glm::floor(position - 0.5f);
+    const glm::vec2 f = position - 0.5f - before;
+    const std::array<float, 4> wx = weights(f.x), wy = weights(f.y);
+    float sum = 0.0f;
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) sum += texel(int(before.x) - 1 + i, int(before.y) - 1 + j) * wx[i] * wy[j];
+    return std::max(sum, 0.0f);  // the overshoot of its negative lobes stays (under 1 stored), as in the shader
 }
 
 TEST(PostAa, AtReducedResolutionTheUpscaleIsTheCatmullRomOfTheSmallImage) {
@@ -249,7 +242,7 @@ TEST(PostAa, AtReducedResolutionTheUpscaleIsTheCatmullRomOfTheSmallImage) {
             for (uint32_t y = 0; y < kSize; ++y)
                 for (uint32_t x = 0; x < kSize; ++x) {
                     const float expected = expectedUpscale(edge, drawn, x, y);
-                    EXPECT_NEAR(test::pixelBytes(p, x, y).g / storedEmission, expected, 0.03f)
+                    EXPECT_NEAR(test::pixelBytes(p, x, y).g / storedEmission, expected, 0.01f)
                         << degrees << " degrees, scale " << scale << ", pixel " << x << "," << y;
                     edgePixels += expected > 0.0f && expected != 1.0f ? 1 : 0;
                 }
