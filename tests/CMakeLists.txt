@@ -34,9 +34,9 @@ reflect_compile_options(test_support)
 
 file(GLOB cpu_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpu/*.cpp)
 # The deformed and compressed documents are plain glTF (gltf_writer), which the
-# loader tests share.
+# loader tests share; the levels-of-detail tests simplify a UV sphere.
 add_executable(cpu_tests ${cpu_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/deformed_documents.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/support/compressed_documents.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/compressed_documents.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/uv_sphere.cpp)
 # The image codec tests write their fixtures with libpng and libjpeg.
 target_link_libraries(cpu_tests PRIVATE engine_scene gltf_writer GTest::gtest_main PNG::PNG JPEG::JPEG)
 # The compressed-data tests write their files with the libraries' own

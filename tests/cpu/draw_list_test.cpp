@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "reflect/scene/camera.h"
@@ -95,6 +97,67 @@ TEST(DrawList, WarmUpKeepsTheInstancesKeptApartApart) {
     const engine::DrawList list = draw(row, warmUp);
     EXPECT_EQ(instances(list.opaque), (std::vector<uint32_t>{0, 2}));
     EXPECT_EQ(instances(list.blend), (std::vector<uint32_t>{3}));
+}
+
+// A primitive's levels of detail (fake index ranges: the list only chooses)
+// straying 0.01, 0.02 and 0.04 units.
+void giveLevels(engine::Scene& scene) {
+    for (engine::Mesh& mesh : scene.meshes)
+        mesh.primitives[0].levelsOfDetail = {{100, 30, 0.01f}, {200, 18, 0.02f}, {300, 9, 0.04f}};
+}
+
+std::vector<uint32_t> firstIndices(const std::vector<engine::DrawItem>& items) {
+    std::vector<uint32_t> firsts;
+    for (const engine::DrawItem& item : items) firsts.push_back(item.firstIndex);
+    return firsts;
+}
+
+// A level strays error * pixelsPerUnit / distance pixels seen from the
+// point of the bounds nearest the eye: with a limit of one pixel of a view
+// 100 pixels high, each level is first drawn at distance = error *
+// pixelsPerUnit.
+TEST(DrawList, DrawsTheCoarsestLevelOfDetailThatStraysAtMostTheLimit) {
+    const float radius = 0.5f * std::sqrt(3.0f);  // of a unit cube's bounds
+    const float pixelsPerUnit = 50.0f / std::tan(0.4f);
+    const std::vector<float> nearest = {0.99f * 0.01f * pixelsPerUnit, 1.01f * 0.01f * pixelsPerUnit,
+                                        1.01f * 0.02f * pixelsPerUnit, 1.01f * 0.04f * pixelsPerUnit,
+                                        0.99f * 0.04f * pixelsPerUnit};
+    std::vector<std::pair<glm::vec3, int>> cubes;
+    for (float d : nearest) cubes.push_back({{0.0f, 0.0f, 5.0f - radius - d}, 0});
+    Row row = cubesAt(cubes);
+    giveLevels(row.scene);
+    engine::DrawPolicy policy;
+    policy.detail = engine::detailLimit(1.0f, row.view.projection, 100);
+    EXPECT_NEAR(policy.detail.pixelsPerUnit, pixelsPerUnit, 1e-3f);
+    const engine::DrawList list = draw(row, policy);
+    ASSERT_EQ(instances(list.opaque), (std::vector<uint32_t>{0, 1, 2, 4, 3}));
+    EXPECT_EQ(firstIndices(list.opaque), (std::vector<uint32_t>{0, 100, 200, 200, 300}));
+    EXPECT_EQ(list.opaque[0].indexCount, 36u);
+    EXPECT_EQ(list.opaque[4].indexCount, 9u);
+
+    // No limit, or an instance twice the size (it strays twice as far),
+    // draws finer; a deforming instance always draws its full list.
+    EXPECT_EQ(firstIndices(draw(row).opaque), (std::vector<uint32_t>{0, 0, 0, 0, 0}));
+    row.scene.meshInstances[3].world = glm::scale(row.scene.meshInstances[3].world, glm::vec3(2.0f));
+    row.scene.meshInstances[4].posedBounds = {row.scene.meshes[4].primitives[0].bounds};
+    EXPECT_EQ(firstIndices(draw(row, policy).opaque), (std::vector<uint32_t>{0, 100, 200, 0, 100}));
+}
+
+TEST(DrawList, WithinItsBoundsOrOrthographicTheLevelDoesNotDependOnDistance) {
+    Row row = cubesAt({{{0, 0, 4.8f}, 0}});  // the eye is inside
+    giveLevels(row.scene);
+    engine::DrawPolicy policy;
+    policy.detail = engine::detailLimit(100.0f, row.view.projection, 100);
+    EXPECT_EQ(firstIndices(draw(row, policy).opaque), (std::vector<uint32_t>{0}));
+
+    // Orthographic, 4 units high in 100 pixels: 25 pixels a unit anywhere.
+    Row far = cubesAt({{{0, 0, -20}, 0}, {{1, 0, 0}, 0}});
+    giveLevels(far.scene);
+    far.view.projection = engine::orthographicReverseZ(2.0f, 2.0f, 0.1f, 100.0f);
+    policy.detail = engine::detailLimit(0.5f, far.view.projection, 100);
+    EXPECT_NEAR(policy.detail.pixelsPerUnit, 25.0f, 1e-4f);
+    EXPECT_FALSE(policy.detail.perspective);
+    EXPECT_EQ(firstIndices(draw(far, policy).opaque), (std::vector<uint32_t>{200, 200}));  // 0.02 * 25 = 0.5
 }
 
 }  // namespace

@@ -632,6 +632,52 @@ TEST(ProbeUpdates, ACoarseCaptureIsASmallerOneUntilFullSizeIsAskedAgain) {
     EXPECT_VALIDATION_SILENT();
 }
 
+// Gives every primitive one level of detail, made by hand and unmistakable:
+// its triangles above its centre, said to stray nothing (drawn under any
+// limit above 0).
+void giveUpperHalfLevels(engine::Scene& scene) {
+    for (engine::Mesh& mesh : scene.meshes)
+        for (engine::Primitive& primitive : mesh.primitives) {
+            engine::LevelOfDetail upper{uint32_t(scene.indices.size()), 0, 0.0f};
+            for (uint32_t i = primitive.firstIndex; i < primitive.firstIndex + primitive.indexCount; i += 3) {
+                float y = 0.0f;
+                for (uint32_t k = 0; k < 3; ++k) y += scene.vertices[scene.indices[i + k]].position.y;
+                if (y <= 3.0f * primitive.bounds.center().y) continue;
+                for (uint32_t k = 0; k < 3; ++k) scene.indices.push_back(scene.indices[i + k]);
+                upper.indexCount += 3;
+            }
+            primitive.levelsOfDetail = {upper};
+        }
+}
+
+TEST(ProbeUpdates, OnlyCoarseCapturesDrawLevelsOfDetail) {
+    // A full-size capture is exact whatever the limit (every coarse one is
+    // taken again at full size before a still frame, so the content keys
+    // need not say which levels a face drew).
+    ProbeScene s = makeProbeScene(axisBalls(), mirrorMaterial());
+    engine::Scene scene = s.builder.build();
+    giveUpperHalfLevels(scene);
+    const auto capture = [&](uint32_t level, float detailPixels) {
+        test::RenderRequest request = onChangeRequest();
+        request.probes->size = 64;
+        request.settings.probeCaptureLevel = level;
+        request.settings.levelOfDetailPixels = detailPixels;
+        test::FrameRenderer frames(scene, request);
+        frames.frame(kProbeView);
+        return engine::readCubeFaces(frames.context(), frames.scene().probe(0).cube(), level);
+    };
+    EXPECT_EQ(capture(0, 1.0f).levels0, capture(0, 0.0f).levels0);
+    const engine::CubeFaces coarse = capture(1, 1.0f), exact = capture(1, 0.0f);
+    // +X's ball fills the face's middle: its lower half is gone (rows run
+    // down the face, along -Y), its upper half stays.
+    ASSERT_EQ(coarse.size, 32u);
+    const uint32_t middle = coarse.size / 2;
+    EXPECT_EQ(texel(coarse, 0, middle, middle - 2), texel(exact, 0, middle, middle - 2));
+    EXPECT_NE(texel(exact, 0, middle, middle + 2), glm::vec3(0.0f));
+    EXPECT_EQ(texel(coarse, 0, middle, middle + 2), glm::vec3(0.0f));
+    EXPECT_VALIDATION_SILENT();
+}
+
 TEST(ProbeUpdates, ACoarseCaptureIsNoSmallerThanThirtyTwoTexels) {
     // A 64 probe asked for level 3 captures at level 1, first captures
     // included: each face as a 32 probe captures it.

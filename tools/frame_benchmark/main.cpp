@@ -67,8 +67,8 @@ int run(const BenchmarkOptions& options) {
                 "no post pass), on %s\n",
                 info.width, info.height, info.frames, info.antiAliasing.c_str(), info.samples, info.device.c_str());
 
-    RunSettings settings{options.width, options.height, options.frames, antiAliasing, options.deformation,
-                         options.images};
+    RunSettings settings{options.width,       options.height,       options.frames, antiAliasing,
+                         options.deformation, options.detailPixels, options.images};
     std::vector<SceneFigures> measured;
     SkippedScenes skipped;
     for (const std::string& name : options.scenes) {

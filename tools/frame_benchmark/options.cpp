@@ -64,6 +64,11 @@ BenchmarkOptions parseOptions(int argc, char** argv) {
                 arg, value(),
                 std::map<std::string, engine::DeformationStage>{{"compute", engine::DeformationStage::ComputePass},
                                                                 {"vertex", engine::DeformationStage::VertexShader}});
+        else if (arg == "--detail-pixels") {
+            o.detailPixels = cli::parseFloat(arg, value());
+            if (!(o.detailPixels >= 0.0f && o.detailPixels <= 100.0f))
+                throw cli::UsageError("--detail-pixels: must be 0 to 100");
+        }
         else if (arg == "--json") o.json = value();
         else if (arg == "--images") o.images = value();
         else if (arg == "--assets") o.assets = value();
@@ -96,6 +101,11 @@ same draw lists (a constant colour; a naive shader with naive probe captures).
   --aa MODE              the renderer's anti-aliasing, as --aa of reflect-render
                          (default fxaa, the viewer's; the reference draws one
                          sample and no post pass)
+  --detail-pixels PX     give the scenes' meshes levels of detail, and draw the
+                         coarsest that strays at most PX pixels, as the
+                         viewer's main pass does while it draws at a reduced
+                         scale (default 0: the full meshes; the reference
+                         always draws the full meshes)
   --json FILE            also write every figure to FILE as JSON
   --images DIR           write each scene's last frame and its naive reference
                          frame to DIR as PNG

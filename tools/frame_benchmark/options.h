@@ -17,6 +17,7 @@ struct BenchmarkOptions {
     cli::AntiAliasing antiAliasing = cli::AntiAliasing::Fxaa;  // the viewer's default
     std::vector<std::string> scenes;  // in the order of sceneNames(), each once
     engine::DeformationStage deformation = engine::DeformationStage::ComputePass;
+    float detailPixels = 0.0f;        // levels of detail: engine::RenderSettings::levelOfDetailPixels
     std::filesystem::path json;       // empty: no JSON
     std::filesystem::path images;     // empty: no images
     std::filesystem::path assets;     // the shared assets folder (the helmet and its panorama)

@@ -16,6 +16,7 @@
 #include "reflect/passes/render_target.h"
 #include "reflect/passes/renderer.h"
 #include "reflect/scene/animate.h"
+#include "reflect/scene/levels_of_detail.h"
 #include "reflect/vulkan/fenced_commands.h"
 
 namespace {
@@ -69,6 +70,7 @@ SceneFigures benchmarkScene(const engine::Context& context, const BenchmarkScene
     engine::Scene scene = source.load();
     figures.loadMs = lap(mark);
     figures.triangles = triangleCount(scene);
+    if (run.detailPixels > 0.0f) engine::addLevelsOfDetail(scene);
 
     const VkSampleCountFlagBits samples = engine::supportedSampleCount(context, run.antiAliasing.samples);
     engine::Renderer renderer(context, samples);
@@ -86,7 +88,8 @@ SceneFigures benchmarkScene(const engine::Context& context, const BenchmarkScene
     figures.probes = live->probeCount();
     figures.probeSize = live->probeSize();
     figures.uploadMs = lap(mark);
-    const engine::RenderSettings settings;
+    engine::RenderSettings settings;
+    settings.levelOfDetailPixels = run.detailPixels;
     renderer.warmUp(*live, settings, {filter, run.width, run.height, run.antiAliasing.supersampling});
     figures.warmMs = lap(mark);
     engine::renderToPixels(context, renderer, *live, target, view, settings);

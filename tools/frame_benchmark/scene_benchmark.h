@@ -31,6 +31,7 @@ struct RunSettings {
     uint32_t frames = 0;
     cli::AntiAliasingSetup antiAliasing;
     engine::DeformationStage deformation = engine::DeformationStage::ComputePass;
+    float detailPixels = 0.0f;
     std::filesystem::path images;  // empty: none written
 };
 

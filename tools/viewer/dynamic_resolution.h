@@ -1,10 +1,10 @@
 #pragma once
 // How much of the window the main pass draws, frame by frame: while the
-// camera or the scene moves, the largest fraction that keeps the GPU's frame
+// camera or the scene moves, the largest fraction that keeps the frame
 // within the target rate (down to a floor); once everything has been still
 // for a moment, all of it. Resolution is the first lever; probe faces are
 // cut only at the floor. CPU only: the viewer feeds it each measured frame's
-// GPU time and the scale that frame was drawn at (with frames in flight,
+// time and the scale that frame was drawn at (with frames in flight,
 // measurements arrive a frame or two late).
 
 #include <cstdint>
@@ -19,6 +19,9 @@ public:
     // smaller main pass leaves room to cut probe faces. A floor of 1/4
     // saves another 3 ms and makes edges blocky.
     static constexpr float kFloor = 5.0f / 16.0f;
+    // Below full resolution, meshes' levels of detail that stray at most
+    // this many drawn pixels (engine::RenderSettings::levelOfDetailPixels).
+    static constexpr float kDetailPixels = 1.0f;
     // Full resolution once nothing has moved for this long.
     static constexpr double kStillSeconds = 0.25;
     // Scales are whole sixteenths, so that the drawn size does not jitter.
@@ -28,7 +31,7 @@ public:
     explicit DynamicResolution(double targetFps = 0.0);
 
     // Before a frame: whether anything moves, the clock, and the last
-    // measured frame's GPU time with the scale it was drawn at (0 ms: none).
+    // measured frame's time with the scale it was drawn at (0 ms: none).
     void update(bool moving, double nowSeconds, double measuredMs, float measuredScale);
     // Back to full resolution, as after a stop (when the frames cannot be
     // scaled, with FXAA off).
@@ -40,7 +43,7 @@ public:
 
     // The probe faces this frame may capture, at most `cap` (0: all
     // `totalFaces`). At the floor scale, as many as fit in the budget beside
-    // the measured frame's other GPU work, at the measured cost of a face,
+    // the measured frame's other work, at the measured cost of a face,
     // but never fewer than half the faces last found out of date
     // (`outOfDateFaces`, rounded up), so that no face shows content more
     // than kMostFramesStale frames old, and at least one; otherwise (above

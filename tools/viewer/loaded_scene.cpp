@@ -5,6 +5,7 @@
 
 #include "common/scene_opening.h"
 #include "reflect/passes/renderer.h"
+#include "reflect/scene/levels_of_detail.h"
 
 namespace viewer {
 
@@ -32,6 +33,8 @@ LoadedScene uploadScene(const engine::Context& context, engine::Renderer& render
             loaded.triangles += primitive.indexCount / 3;
     loaded.animated = !scene.animations.empty();
     if (loaded.animated) loaded.restNodes = scene.nodes;
+    // Drawn while the main pass draws at a reduced scale.
+    engine::addLevelsOfDetail(scene);
     loaded.live = cli::uploadScene(context, std::move(scene), upload, probes);
     renderer.warmUp(*loaded.live, settings,
                     {engine::PostFilter::Fxaa, std::max(size.x, 1u), std::max(size.y, 1u), 1, upscale});

@@ -206,19 +206,23 @@ Viewer::Viewer(const ViewerOptions& options)
     if (paused_ && !options.scene.time) posedAt_ = sceneTime_;
 }
 
-// Dynamic resolution: this frame's scale and probe faces, from the GPU time
-// of the frame this slot drew last (at the scale it was drawn at) and from
-// whether anything moves now (the camera, or animations playing). Only an
-// FXAA target can draw below full size; a frame that is read back (a
-// screenshot) is drawn whole.
+// Dynamic resolution: this frame's scale and probe faces, from the time of
+// the frame this slot drew last (at the scale it was drawn at) and from
+// whether anything moves now (the camera, or animations playing). That time
+// is its GPU time or, where more, the last frame's whole time, which also
+// holds what no GPU phase measures (the presenter's blit and overlay,
+// presentation, recording): the budget is the frame's. Only an FXAA target
+// can draw below full size; a frame that is read back (a screenshot) is
+// drawn whole.
 void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes, uint32_t slot, bool readBack) {
     const bool cameraMoved = lastView_ && (lastView_->view != view.view || lastView_->projection != view.projection);
     lastView_ = view;
     const bool moving = cameraMoved || (scene_.animated && !paused_);
     const engine::FrameTimings measured = probes.timings.value_or(engine::FrameTimings{});
+    const double gpuMs = measured.deformMs + measured.probeMs + measured.mainMs + measured.postMs;
+    const double frameMs = probes.timings ? std::max(gpuMs, frameStats_.last()) : 0.0;
     if (fxaa_)
-        resolution_.update(moving, std::chrono::duration<double>(Clock::now() - kProgramStart).count(),
-                           measured.deformMs + measured.probeMs + measured.mainMs + measured.postMs,
+        resolution_.update(moving, std::chrono::duration<double>(Clock::now() - kProgramStart).count(), frameMs,
                            scaleInSlot_[slot]);
     else
         resolution_.reset();
@@ -227,9 +231,11 @@ void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes, ui
     // Probes capture as much smaller as the main pass draws. A screenshot
     // takes every out-of-date face, at full size.
     settings_.probeCaptureLevel = readBack ? 0 : resolution_.probeCaptureLevel();
+    // So do their meshes: what strays less than a drawn pixel looks the same.
+    settings_.levelOfDetailPixels = settings_.resolutionScale < 1.0f ? DynamicResolution::kDetailPixels : 0.0f;
     const uint32_t faces =
         resolution_.probeFaces(options_.probeFacesPerFrame, 6 * probes.count, measured.probeFaces, measured.probeMs,
-                               measured.mainMs + measured.postMs, scene_.live->probeSchedule().outOfDateFaces());
+                               frameMs - measured.probeMs, scene_.live->probeSchedule().outOfDateFaces());
     settings_.probeFacesPerFrame = readBack ? 0 : faces;
 }
 

@@ -79,10 +79,11 @@ The window, and runs without a person:
                          never held back
   --target-fps F         while the camera or the scene moves, draw the scene
                          at a lower resolution (down to 5/16 of each side),
-                         upscaled, to keep F frames a second, and fit the
-                         probe faces in the same budget; full resolution 0.25 s after
-                         everything stops (default 30; 0: always full; with
-                         FXAA off, always full)
+                         upscaled, with simplified meshes where they stray
+                         at most a pixel of it, to keep F frames a second,
+                         and fit the probe faces in the same budget; full
+                         resolution 0.25 s after everything stops (default
+                         30; 0: always full; with FXAA off, always full)
   --pause                start with the animations paused (with --time: at
                          that pose; without: the rest pose)
   --no-overlay           hide the overlay panel (Tab shows it)

@@ -80,7 +80,10 @@ void MainPass::record(VkCommandBuffer cmd, const FrameInputs& frame, const Rende
         }
     }
     scene.uniforms().write(frame.slot, PassUniforms::kMainPass, uniforms);
-    const DrawList draws = buildDrawList(scene.scene(), view.projection * view.view, view.view, policy);
+    const VkExtent2D drawn = target.drawnExtent(frame.settings->resolutionScale);
+    DrawPolicy detailed = policy;
+    detailed.detail = detailLimit(frame.settings->levelOfDetailPixels, view.projection, drawn.height);
+    const DrawList draws = buildDrawList(scene.scene(), view.projection * view.view, view.view, detailed);
 
     // With a post filter, the main pass draws the scene image for it.
     const bool filtered = target.postFilter() != PostFilter::None;
@@ -92,7 +95,6 @@ void MainPass::record(VkCommandBuffer cmd, const FrameInputs& frame, const Rende
     pass.color = msaa ? target.multisampled().view() : result.view();
     pass.resolve = msaa ? result.view() : VK_NULL_HANDLE;
     pass.depth = target.depth().view();
-    const VkExtent2D drawn = target.drawnExtent(frame.settings->resolutionScale);
     pass.width = drawn.width;
     pass.height = drawn.height;
     pass.uniforms = PassUniforms::kMainPass;

@@ -179,17 +179,6 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
                                                          LiveScene& scene, ProbeUpdate update,
                                                          uint32_t faceBudget) const {
     const uint32_t probes = scene.probeCount();
-    std::vector<std::array<FacePass, 6>> passes(probes);
-    std::vector<FaceKeys> keys(probes);
-    for (uint32_t probe = 0; probe < probes; ++probe) {
-        DrawPolicy policy;
-        policy.excludedInstance = scene.probeOwner(probe);
-        const glm::vec3 centre = scene.probeCentre(probe);
-        for (uint32_t face = 0; face < 6; ++face) {
-            passes[probe][face] = facePass(frame, scene, face, centre, policy);
-            keys[probe][face] = contentKey(passes[probe][face], scene, frame);
-        }
-    }
     uint32_t warped = 0;
     // Captures under Once are never taken again: full size. A scene's probes
     // are all alike, and so are the levels they can capture at.
@@ -197,6 +186,23 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
     for (uint32_t probe = 0; probe < probes; ++probe) {
         if (scene.probe(probe).warped()) warped |= 1u << probe;
         level = std::min(level, scene.probe(probe).coarsestCaptureLevel());
+    }
+    std::vector<std::array<FacePass, 6>> passes(probes);
+    std::vector<FaceKeys> keys(probes);
+    for (uint32_t probe = 0; probe < probes; ++probe) {
+        DrawPolicy policy;
+        policy.excludedInstance = scene.probeOwner(probe);
+        // Only coarse captures draw levels of detail: every one of them is
+        // taken again at full size (and exact) before a still frame. So the
+        // content keys need not say which levels a face drew.
+        if (level > 0)
+            policy.detail = detailLimit(frame.settings->levelOfDetailPixels, cubeFaceProjection(scene.probeNearPlane()),
+                                        scene.probe(probe).size() >> level);
+        const glm::vec3 centre = scene.probeCentre(probe);
+        for (uint32_t face = 0; face < 6; ++face) {
+            passes[probe][face] = facePass(frame, scene, face, centre, policy);
+            keys[probe][face] = contentKey(passes[probe][face], scene, frame);
+        }
     }
     const std::vector<ProbeFace> chosen = scene.probeSchedule().next(keys, update, faceBudget, warped, level);
     for (uint32_t probe = 0; probe < probes; ++probe) {

@@ -154,7 +154,7 @@ void recordDraws(VkCommandBuffer cmd, const LiveScene& live, const DrawList& dra
             vkCmdPushConstants(cmd, settings.layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(constants), &constants);
             // Deformed instances draw the posed vertices the renderer's last frame left
             // (their rest pose where the renderer deforms in its vertex shader).
-            vkCmdDrawIndexed(cmd, item.primitive->indexCount, 1, item.primitive->firstIndex,
+            vkCmdDrawIndexed(cmd, item.indexCount, 1, item.firstIndex,
                              live.gpu().vertexOffset(item.instance, item.primitive), 0);
         }
     };

@@ -95,7 +95,7 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
             vkCmdSetFrontFace(cmd, clockwise ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
             vkCmdPushConstants(cmd, frame.layout, kPushStages, 0, sizeof(constants), &constants);
             // A deforming draw's first instance selects its primitive's DeformConstants.
-            vkCmdDrawIndexed(cmd, item.primitive->indexCount, 1, item.primitive->firstIndex,
+            vkCmdDrawIndexed(cmd, item.indexCount, 1, item.firstIndex,
                              gpuScene.vertexOffset(item.instance, item.primitive),
                              deformedIndex >= 0 ? deform->drawInstance(frame.slot, deformedIndex) : 0);
         }

@@ -1,6 +1,7 @@
 #include "scene/draw_list.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace engine {
 namespace {
@@ -45,7 +46,36 @@ void keepOnePerMaterial(const Scene& scene, const std::vector<int>& apart, std::
     items = std::move(kept);
 }
 
+// The coarsest of the primitive's levels of detail that strays at most
+// limit.pixels, projected from the point of its bounds nearest the eye
+// (the instance's largest scale, conservatively); else its full list.
+void chooseDetail(const Primitive& primitive, const Bounds& bounds, const glm::mat4& viewFromObject,
+                  const DetailLimit& limit, DrawItem& item) {
+    if (!(limit.pixels > 0.0f) || primitive.levelsOfDetail.empty()) return;
+    const glm::mat3 linear(viewFromObject);
+    const float scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+    float pixelsPerUnit = limit.pixelsPerUnit * scale;
+    if (limit.perspective) {
+        const float centre = glm::length(glm::vec3(viewFromObject * glm::vec4(bounds.center(), 1.0f)));
+        const float radius = 0.5f * glm::length(bounds.max - bounds.min) * scale;
+        const float nearest = centre - radius;
+        if (!(nearest > 0.0f)) return;  // the eye is within the bounds
+        pixelsPerUnit /= nearest;
+    }
+    for (const LevelOfDetail& level : primitive.levelsOfDetail) {
+        if (!(level.error * pixelsPerUnit <= limit.pixels)) break;
+        item.firstIndex = level.firstIndex;
+        item.indexCount = level.indexCount;
+    }
+}
+
 }  // namespace
+
+DetailLimit detailLimit(float pixels, const glm::mat4& projection, uint32_t height) {
+    // A perspective projection's w is the depth (its third column's w is
+    // -1); an orthographic one's is 1.
+    return {pixels, std::abs(projection[1][1]) * 0.5f * float(height), projection[2][3] != 0.0f};
+}
 
 DrawList buildDrawList(const Scene& scene, const glm::mat4& viewProjection, const glm::mat4& view,
                        const DrawPolicy& policy) {
@@ -63,7 +93,8 @@ DrawList buildDrawList(const Scene& scene, const glm::mat4& viewProjection, cons
             const Material& material =
                 primitive.material >= 0 ? scene.materials[primitive.material] : scene.defaultMaterial;
             glm::vec3 center = glm::vec3(view * instance.world * glm::vec4(bounds.center(), 1.0f));
-            DrawItem item{&primitive, uint32_t(i), -center.z};
+            DrawItem item{&primitive, uint32_t(i), -center.z, primitive.firstIndex, primitive.indexCount};
+            if (!instance.deformed()) chooseDetail(primitive, bounds, view * instance.world, policy.detail, item);
             (material.alphaMode == AlphaMode::Blend  ? list.blend
              : material.alphaMode == AlphaMode::Mask ? list.mask
                                                      : list.opaque)

@@ -118,6 +118,13 @@ struct RenderSettings {
     // pass: the main pass then draws a corner of the scene image, and the
     // post pass upscales it (Catmull-Rom) instead of FXAA.
     float resolutionScale = 1.0f;
+    // Where primitives have levels of detail (addLevelsOfDetail), a pass
+    // draws the coarsest whose error, projected into it, is at most this
+    // many of its pixels; 0: always the full triangle lists. Probe faces
+    // apply it only when captured coarse (probeCaptureLevel above 0), so
+    // that a full-size capture is always exact: the viewer's, while its main
+    // pass draws at a reduced scale.
+    float levelOfDetailPixels = 0.0f;
 };
 
 }  // namespace engine

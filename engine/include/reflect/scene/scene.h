@@ -151,6 +151,16 @@ struct MorphDelta {
 };
 static_assert(sizeof(MorphDelta) == 48, "MorphDelta is shared with the deformation shader");
 
+// A simplified version of a primitive's triangle list, over the same
+// vertices: Scene::indices[firstIndex, firstIndex + indexCount), and how far
+// its surface strays from the full list's, in object space
+// (addLevelsOfDetail).
+struct LevelOfDetail {
+    uint32_t firstIndex = 0;
+    uint32_t indexCount = 0;
+    float error = 0.0f;
+};
+
 // A triangle list: indices (already offset into Scene::vertices) in
 // Scene::indices[firstIndex, firstIndex + indexCount), using the vertices
 // Scene::vertices[firstVertex, firstVertex + vertexCount).
@@ -165,6 +175,9 @@ struct Primitive {
     // variant's (variant index, material) where it names another.
     int ownMaterial = -1;
     std::vector<std::pair<int, int>> variantMaterials;
+    // Simplified lists for drawing small, ever coarser; none unless
+    // addLevelsOfDetail made them.
+    std::vector<LevelOfDetail> levelsOfDetail;
 
     // Skinning (JOINTS_n and WEIGHTS_n): vertexCount entries from
     // Scene::skinInfluences[firstInfluence]; -1: the primitive has none.
