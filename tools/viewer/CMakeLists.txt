@@ -11,10 +11,12 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_path(IMGUI_BACKENDS_DIR imgui_impl_vulkan.h PATHS ${IMGUI_INCLUDE_DIRS} PATH_SUFFIXES backends NO_DEFAULT_PATH REQUIRED)
 
 # viewer_core: the viewer's parts that need neither a window nor a device
-# (its command line, keys, cameras, frame statistics), which viewer_tests
-# test directly. The key table names GLFW's key codes, from its header alone.
+# (its command line, keys, cameras, frame statistics, pixel orders), which
+# viewer_tests test directly. The key table names GLFW's key codes, from its
+# header alone.
 add_library(viewer_core STATIC
-  viewer_options.cpp controls.cpp orbit_camera.cpp camera_rig.cpp frame_stats.cpp dynamic_resolution.cpp)
+  viewer_options.cpp controls.cpp orbit_camera.cpp camera_rig.cpp frame_stats.cpp dynamic_resolution.cpp
+  x11_pixels.cpp)
 target_include_directories(viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(viewer_core SYSTEM PRIVATE $<TARGET_PROPERTY:glfw,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(viewer_core PUBLIC tool_common engine_scene)

@@ -13,6 +13,7 @@
 #include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/resources.h"
+#include "x11_pixels.h"
 
 // Last: Xlib's macros (None, Always, ...) would clash with names above.
 #include <X11/Xlib.h>
@@ -23,6 +24,7 @@ namespace viewer {
 namespace {
 
 Display* displayOf(const X11Window& window) { return static_cast<Display*>(window.display); }
+
 
 // X errors of the requests between the constructor and wait(), recorded
 // instead of ending the process (Xlib's default): an attach to a server on
@@ -185,9 +187,9 @@ SwapStatus X11ShmImages::finish(engine::FramesInFlight& frames, uint32_t, ImageU
     frames.waitForLast();
 
     XImage* x = image.segment.image();
-    const size_t rowBytes = std::min(size_t(extent_.width) * 4, size_t(x->bytes_per_line));
+    const uint32_t pixels = std::min(extent_.width, uint32_t(x->bytes_per_line) / 4);
     for (uint32_t y = 0; y < extent_.height; ++y)
-        std::memcpy(x->data + size_t(y) * size_t(x->bytes_per_line), image.host.row(y), rowBytes);
+        rgbaToBgra(image.host.row(y), x->data + size_t(y) * size_t(x->bytes_per_line), pixels);
     Display* display = displayOf(window_);
     XShmPutImage(display, window_.window, static_cast<GC>(gc_), x, 0, 0, 0, 0, extent_.width, extent_.height, False);
     XSync(display, False);  // the server has read the segment: it may be written again

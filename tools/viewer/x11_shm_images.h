@@ -8,10 +8,13 @@
 // Here each frame is copied into a shared segment the server has attached,
 // then put with XShmPutImage: about 1 ms.
 //
-// The window's one image is an ordinary device image in the X visual's
-// byte order (B8G8R8A8_SRGB); finish() copies it into host memory, waits
-// for the device, moves the rows into the segment and puts it, waiting for
-// the server to have read it (XSync). One image is enough: when finish()
+// The window's one image is an ordinary device image in the renderer's
+// byte order (R8G8B8A8_SRGB), so that the presenter copies the rendered
+// image into it rather than blitting (a blit on lavapipe is a draw, some
+// 3 ms at 1280x720; a copy is a memcpy). finish() copies it into host
+// memory, waits for the device, moves the rows into the segment in the X
+// visual's byte order (BGRX), and puts it, waiting for the server to have
+// read it (XSync). One image is enough: when finish()
 // returns, the image and the segment are free again. (Mesa's presentation
 // waits for the device too: on a CPU device, frames in flight overlap only
 // their recording.)
@@ -48,7 +51,7 @@ public:
     SwapStatus finish(engine::FramesInFlight& frames, uint32_t imageIndex, ImageUse use, VkSemaphore available,
                       VkSemaphore rendered) override;
 
-    VkFormat format() const override { return VK_FORMAT_B8G8R8A8_SRGB; }
+    VkFormat format() const override { return VK_FORMAT_R8G8B8A8_SRGB; }
     VkExtent2D extent() const override { return extent_; }
     uint32_t imageCount() const override { return 1; }
     VkImage image(uint32_t i) const override;
