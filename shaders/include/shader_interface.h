@@ -233,9 +233,15 @@ SHADER_CONSTANT(kPostLinearBinding, 1);   // decoded to linear light by the samp
 
 struct PostConstants {
     int supersampling;  // downsample.frag: scene texels along each side of an output pixel
-    int drawnWidth;     // upscale.frag: the corner of the scene image the main pass drew
+    int drawnWidth;     // upscale.comp: the corner of the scene image the main pass drew
     int drawnHeight;
 };
+
+// The post pass's upscale (upscale.comp), a compute pass: the scene image's
+// stored values in, the colour image's out (both UNORM views).
+SHADER_CONSTANT(kUpscaleSet, 0);
+SHADER_CONSTANT(kUpscaleSceneBinding, 0);
+SHADER_CONSTANT(kUpscaleOutputBinding, 1);
 
 // The compute passes that write an image level by level from a cube map
 // (probe_filter.comp, environment_resample.comp): one dispatch per level.

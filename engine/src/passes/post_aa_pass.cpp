@@ -13,7 +13,7 @@
 #include "spirv/downsample_frag.h"
 #include "spirv/post_aa_frag.h"
 #include "spirv/post_aa_vert.h"
-#include "spirv/upscale_frag.h"
+#include "spirv/upscale_comp.h"
 
 namespace engine {
 namespace {
@@ -22,6 +22,14 @@ DescriptorSetLayout createPostSetLayout(VkDevice device) {
     const std::array<VkDescriptorSetLayoutBinding, 2> bindings = {{
         {gpu::kPostEncodedBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {gpu::kPostLinearBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+    }};
+    return createDescriptorSetLayout(device, bindings);
+}
+
+DescriptorSetLayout createUpscaleSetLayout(VkDevice device) {
+    const std::array<VkDescriptorSetLayoutBinding, 2> bindings = {{
+        {gpu::kUpscaleSceneBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {gpu::kUpscaleOutputBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
     }};
     return createDescriptorSetLayout(device, bindings);
 }
@@ -65,11 +73,61 @@ PostAaPass::PostAaPass(const Context& context, uint32_t framesInFlight)
     ShaderModule vertex = createShaderModule(device_, shaderCode(spirv_post_aa_vert));
     fxaa_ = createPostPipeline(device_, layout_.get(), vertex.get(), shaderCode(spirv_post_aa_frag));
     downsample_ = createPostPipeline(device_, layout_.get(), vertex.get(), shaderCode(spirv_downsample_frag));
-    upscale_ = createPostPipeline(device_, layout_.get(), vertex.get(), shaderCode(spirv_upscale_frag));
+
+    upscaleSetLayout_ = createUpscaleSetLayout(device_);
+    const VkDescriptorSetLayout upscaleSetLayout = upscaleSetLayout_.get();
+    const VkPushConstantRange upscalePush{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::PostConstants)};
+    upscaleLayout_ = createPipelineLayout(device_, {&upscaleSetLayout, 1}, {&upscalePush, 1});
+    const std::array<VkDescriptorPoolSize, 2> upscaleSizes = {{
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, framesInFlight},
+        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, framesInFlight},
+    }};
+    upscalePool_ = createDescriptorPool(device_, framesInFlight, upscaleSizes);
+    upscaleSets_ = allocateDescriptorSets(device_, upscalePool_.get(),
+                                          std::vector<VkDescriptorSetLayout>(framesInFlight, upscaleSetLayout));
+    ShaderModule upscale = createShaderModule(device_, shaderCode(spirv_upscale_comp));
+    upscale_ = createComputePipeline(device_, upscaleLayout_.get(), upscale.get());
+}
+
+void PostAaPass::recordUpscale(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target,
+                               VkExtent2D drawn) const {
+    const VkDescriptorSet set = upscaleSets_.at(frameSlot);
+    const VkDescriptorImageInfo scene{sampler_.get(), target.sceneBytesView(),
+                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const VkDescriptorImageInfo output{VK_NULL_HANDLE, target.colorBytesView(), VK_IMAGE_LAYOUT_GENERAL};
+    std::array<VkWriteDescriptorSet, 2> writes{};
+    for (uint32_t i = 0; i < 2; ++i) {
+        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[i].dstSet = set;
+        writes[i].dstBinding = i == 0 ? gpu::kUpscaleSceneBinding : gpu::kUpscaleOutputBinding;
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType =
+            i == 0 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER : VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+        writes[i].pImageInfo = i == 0 ? &scene : &output;
+    }
+    vkUpdateDescriptorSets(device_, uint32_t(writes.size()), writes.data(), 0, nullptr);
+
+    // Earlier reads of the result (readback, blit) finish before it is written again.
+    const GpuImage& color = target.color();
+    imageBarrier(cmd, {color.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                       VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, upscale_.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, upscaleLayout_.get(), gpu::kUpscaleSet, 1, &set, 0,
+                            nullptr);
+    const gpu::PostConstants constants{1, int32_t(drawn.width), int32_t(drawn.height)};
+    vkCmdPushConstants(cmd, upscaleLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
+    // One invocation per drawn texel, and one before the first.
+    vkCmdDispatch(cmd, (drawn.width + 8) / 8, (drawn.height + 8) / 8, 1);
+    imageBarrier(cmd, {color.handle(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
 }
 
 void PostAaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, VkExtent2D drawn) const {
     if (target.postFilter() == PostFilter::None) throw Error("the post pass needs a target with a post filter");
+    if (drawn.width != target.sceneWidth() || drawn.height != target.sceneHeight())
+        return recordUpscale(cmd, frameSlot, target, drawn);
     const VkDescriptorSet set = sets_.at(frameSlot);
     const std::array<VkDescriptorImageInfo, 2> images = {{
         {sampler_.get(), target.sceneBytesView(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
@@ -109,10 +167,8 @@ void PostAaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTar
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
     vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    const bool upscale = drawn.width != target.sceneWidth() || drawn.height != target.sceneHeight();
     const bool fxaa = target.postFilter() == PostFilter::Fxaa;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                      upscale ? upscale_.get() : fxaa ? fxaa_.get() : downsample_.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, fxaa ? fxaa_.get() : downsample_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), gpu::kPostSet, 1, &set, 0, nullptr);
     const gpu::PostConstants constants{int32_t(target.supersampling()), int32_t(drawn.width), int32_t(drawn.height)};
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(constants), &constants);

@@ -1,9 +1,9 @@
 #pragma once
 // The post pass: the main pass's scene image into the target's colour image,
 // by FXAA (post_aa.frag) or by supersampling's box filter (downsample.frag),
-// as the target's PostFilter says, or, where the main pass drew only a corner
-// of an FXAA target's scene image (dynamic resolution), by an upscale
-// (upscale.frag). One full-screen triangle.
+// as the target's PostFilter says, each one full-screen triangle; or, where
+// the main pass drew only a corner of an FXAA target's scene image (dynamic
+// resolution), by an upscale (upscale.comp, a compute pass).
 
 #include <cstdint>
 #include <vector>
@@ -29,6 +29,8 @@ public:
     void record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, VkExtent2D drawn) const;
 
 private:
+    void recordUpscale(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, VkExtent2D drawn) const;
+
     VkDevice device_;
     DescriptorSetLayout setLayout_;
     PipelineLayout layout_;
@@ -37,6 +39,11 @@ private:
     std::vector<VkDescriptorSet> sets_;  // one per frame slot
     Pipeline fxaa_;
     Pipeline downsample_;
+    // The upscale's own.
+    DescriptorSetLayout upscaleSetLayout_;
+    PipelineLayout upscaleLayout_;
+    DescriptorPool upscalePool_;
+    std::vector<VkDescriptorSet> upscaleSets_;  // one per frame slot
     Pipeline upscale_;
 };
 

@@ -46,7 +46,8 @@ RenderTarget::RenderTarget(const Context& context, uint32_t width, uint32_t heig
                     supported);
 
     // The post pass reads the scene image's bytes and writes encoded values
-    // into the colour image's: both take a second, unconverting view.
+    // into the colour image's: both take a second, unconverting view. An
+    // FXAA target's upscale (a compute pass) stores into that view.
     const bool post = filter != PostFilter::None;
     ImageDesc color;
     color.format = kColorFormat;
@@ -54,9 +55,14 @@ RenderTarget::RenderTarget(const Context& context, uint32_t width, uint32_t heig
     color.height = height;
     color.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     color.mutableFormat = post;
+    if (filter == PostFilter::Fxaa) {
+        color.usage |= VK_IMAGE_USAGE_STORAGE_BIT;
+        color.extendedUsage = true;
+    }
     color_ = GpuImage(context, color);
 
     ImageDesc scene = color;
+    scene.extendedUsage = false;
     scene.width = sceneWidth();
     scene.height = sceneHeight();
     scene.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;

@@ -64,7 +64,8 @@ GpuImage::GpuImage(const Context& context, const ImageDesc& desc)
     const uint32_t layers = desc.cube ? 6u : std::max(1u, desc.layers);
     info.arrayLayers = layers;
     info.flags = (desc.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0) |
-                 (desc.mutableFormat ? VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT : 0);
+                 (desc.mutableFormat ? VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT : 0) |
+                 (desc.extendedUsage ? VK_IMAGE_CREATE_EXTENDED_USAGE_BIT : 0);
     info.samples = desc.samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
@@ -85,6 +86,9 @@ GpuImage::GpuImage(const Context& context, const ImageDesc& desc)
                                                : VK_IMAGE_VIEW_TYPE_2D_ARRAY;
         viewInfo.format = desc.format;
         viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, layers};
+        VkImageViewUsageCreateInfo viewUsage{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
+        viewUsage.usage = desc.usage & ~VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT);
+        if (desc.extendedUsage) viewInfo.pNext = &viewUsage;
         view_ = createImageView(device_, viewInfo);
     } catch (...) {
         release();

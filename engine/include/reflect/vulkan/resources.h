@@ -89,6 +89,10 @@ struct ImageDesc {
     VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
     bool mutableFormat = false;  // views of other formats of its class (an sRGB image read as UNORM) may be made
+    // With mutableFormat: `usage` may hold what only views of other formats
+    // support (storage of an sRGB image written through a UNORM view); the
+    // image's own view leaves out storage.
+    bool extendedUsage = false;
 };
 
 class GpuImage {
