@@ -27,15 +27,15 @@ vec2 drawn, outputSize;
 // Where an output pixel's centre falls in the drawn corner, in texels.
 vec2 positionOf(vec2 pixel) { return (pixel + 0.5) * drawn / outputSize; }
 
-// The first output pixel (along one axis) whose centre lies at or past
-// texel `t`'s centre: the estimate from the inverse mapping, corrected by
-// the forward one, which decides.
-int firstPixelFrom(int t, int axis) {
-    const float scale = drawn[axis] / outputSize[axis];
-    int x = int(ceil((float(t) + 0.5) / scale - 0.5));
-    if (floor((float(x - 1) + 0.5) * scale - 0.5) >= float(t)) x -= 1;
-    else if (floor((float(x) + 0.5) * scale - 0.5) < float(t)) x += 1;
-    return clamp(x, 0, int(outputSize[axis]));
+// The first output pixel x (along one axis, of `size`) whose centre lies at
+// or past texel t's centre: (x + 0.5) * drawn / size >= t + 0.5, that is
+// x >= ((2t + 1) size - drawn) / (2 drawn), in integers, so that the
+// invocations of t and t + 1 agree exactly on where one's pixels end.
+int firstPixelFrom(int t, int drawnSide, int size) {
+    const int numerator = (2 * t + 1) * size - drawnSide, denominator = 2 * drawnSide;
+    // Integer division truncates toward zero: rounded up for either sign.
+    const int x = numerator > 0 ? (numerator + denominator - 1) / denominator : -(-numerator / denominator);
+    return clamp(x, 0, size);
 }
 
 vec4 weights(float f) {
@@ -49,8 +49,11 @@ void main() {
     const ivec2 texel = ivec2(gl_GlobalInvocationID.xy) - 1;
     const ivec2 last = ivec2(post.drawnWidth, post.drawnHeight) - 1;
     if (any(greaterThan(texel, last))) return;
-    const ivec2 from = ivec2(firstPixelFrom(texel.x, 0), firstPixelFrom(texel.y, 1));
-    const ivec2 to = ivec2(firstPixelFrom(texel.x + 1, 0), firstPixelFrom(texel.y + 1, 1));
+    const ivec2 size = imageSize(outputEncoded);
+    const ivec2 from = ivec2(firstPixelFrom(texel.x, post.drawnWidth, size.x),
+                             firstPixelFrom(texel.y, post.drawnHeight, size.y));
+    const ivec2 to = ivec2(firstPixelFrom(texel.x + 1, post.drawnWidth, size.x),
+                           firstPixelFrom(texel.y + 1, post.drawnHeight, size.y));
     if (any(greaterThanEqual(from, to))) return;
 
     vec4 around[4][4];  // [row][column], from texel - 1 to texel + 2

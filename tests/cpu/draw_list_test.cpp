@@ -99,9 +99,10 @@ TEST(DrawList, WarmUpKeepsTheInstancesKeptApartApart) {
     EXPECT_EQ(instances(list.blend), (std::vector<uint32_t>{3}));
 }
 
-// A primitive's levels of detail (fake index ranges: the list only chooses)
-// straying 0.01, 0.02 and 0.04 units.
+// A primitive's levels of detail (index ranges of nothing in particular: the
+// list only chooses) straying 0.01, 0.02 and 0.04 units.
 void giveLevels(engine::Scene& scene) {
+    scene.indices.resize(309);
     for (engine::Mesh& mesh : scene.meshes)
         mesh.primitives[0].levelsOfDetail = {{100, 30, 0.01f}, {200, 18, 0.02f}, {300, 9, 0.04f}};
 }
@@ -141,6 +142,30 @@ TEST(DrawList, DrawsTheCoarsestLevelOfDetailThatStraysAtMostTheLimit) {
     row.scene.meshInstances[3].world = glm::scale(row.scene.meshInstances[3].world, glm::vec3(2.0f));
     row.scene.meshInstances[4].posedBounds = {row.scene.meshes[4].primitives[0].bounds};
     EXPECT_EQ(firstIndices(draw(row, policy).opaque), (std::vector<uint32_t>{0, 100, 200, 0, 100}));
+    // A level reaching past the scene's indices is never drawn.
+    row.scene.indices.resize(308);
+    EXPECT_EQ(firstIndices(draw(row, policy).opaque), (std::vector<uint32_t>{0, 100, 200, 0, 100}));
+}
+
+TEST(DrawList, OffTheViewsAxisALevelOfDetailStraysFurtherOnScreen) {
+    // Seen 25 degrees off the axis, a length across the view covers 1 /
+    // cos^2 = 1.22 times the pixels it covers on the axis at the same
+    // distance: the cube whose level 2 strays 0.99 pixels on the axis draws
+    // level 1 there.
+    const float radius = 0.5f * std::sqrt(3.0f);
+    const float pixelsPerUnit = 50.0f / std::tan(0.4f);
+    const float distance = radius + 0.04f * pixelsPerUnit / 0.99f;
+    const float angle = glm::radians(25.0f);
+    const glm::vec3 eye(0, 0, 5);
+    Row row = cubesAt({{eye + distance * glm::vec3(0, 0, -1), 0},
+                       {eye + distance * glm::vec3(std::sin(angle), 0, -std::cos(angle)), 0}});
+    giveLevels(row.scene);
+    engine::DrawPolicy policy;
+    policy.detail = engine::detailLimit(1.0f, row.view.projection, 100);
+    const engine::DrawList list = draw(row, policy);
+    ASSERT_EQ(instances(list.opaque).size(), 2u);
+    for (const engine::DrawItem& item : list.opaque)
+        EXPECT_EQ(item.firstIndex, item.instance == 0 ? 300u : 200u) << "instance " << item.instance;
 }
 
 TEST(DrawList, WithinItsBoundsOrOrthographicTheLevelDoesNotDependOnDistance) {

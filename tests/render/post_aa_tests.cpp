@@ -225,15 +225,24 @@ TEST(PostAa, AtReducedResolutionTheUpscaleIsTheCatmullRomOfTheSmallImage) {
     // The main pass draws a corner of the scene image, the upscale stretches
     // it over the 64 x 64 output: every pixel is what the filter makes of the
     // analytic small image. Full resolution first, in the same target, so
-    // that nothing of the corner's surroundings may leak in; then a half
-    // (32) and an uneven 9/16 (36).
+    // that nothing of the corner's surroundings may leak in; then the
+    // smallest scale (16), the viewer's floor (20), a half (32), an uneven
+    // 9/16 (36) and 13/16 (52). Before each, a full frame all of the emission
+    // (looking into the half-plane): a pixel the upscale left unwritten
+    // would keep it.
     for (float degrees : kAngles) {
         const Edge edge = edgeAt(degrees);
         test::FrameRenderer frames(halfPlaneScene(degrees), request(engine::PostFilter::Fxaa));
         const float storedEmission = test::pixelBytes(frames.frame(frontOrthographic()), kSize - 1, kSize / 2).g;
         ASSERT_NEAR(test::srgbToLinear(storedEmission), kEmission, 0.005f);
-        for (float scale : {0.5f, 0.5625f}) {
+        engine::View inside = frontOrthographic();
+        inside.view = glm::translate(inside.view, -2.5f * glm::vec3(edge.normal, 0.0f));
+        for (float scale : {0.25f, 0.3125f, 0.5f, 0.5625f, 0.8125f}) {
             const uint32_t drawn = uint32_t(std::lround(kSize * scale));
+            frames.request().settings.resolutionScale = 1.0f;
+            const engine::Pixels bright = frames.frame(inside);
+            ASSERT_EQ(test::pixelBytes(bright, 0, 0).g, storedEmission);
+            ASSERT_EQ(test::pixelBytes(bright, kSize - 1, kSize - 1).g, storedEmission);
             frames.request().settings.resolutionScale = scale;
             const engine::Pixels p = frames.frame(frontOrthographic());
             ASSERT_EQ(p.width, kSize);

@@ -52,9 +52,9 @@ TEST(DynamicResolution, ASlowMovingFrameGoesDownInSixteenthsToTheFloor) {
 }
 
 TEST(DynamicResolution, LateMeasurementsSettleWithoutSwinging) {
-    // 45 ms at full resolution against a 33.3 ms budget: 14/16 fits (34.5 ms
-    // is within a step). Measured two frames late, the scale settles there
-    // and stays.
+    // 45 ms at full resolution against a 33.3 ms budget, aiming at 30 ms:
+    // 13/16 fits (29.7 ms), 14/16 is within a step (34.5 ms). Measured two
+    // frames late, the scale settles there and stays.
     for (int lag : {0, 1, 2}) {
         DynamicResolution d(30.0);
         const std::vector<float> scales = run(d, 60, 45.0, lag);
@@ -92,26 +92,27 @@ TEST(DynamicResolution, FullResolutionAQuarterSecondAfterEverythingStops) {
 }
 
 TEST(DynamicResolution, ProbeFacesAreCutOnlyAtTheFloorAndToWhatFits) {
-    DynamicResolution d(25.0);  // a 40 ms budget
+    DynamicResolution d(25.0);  // a 40 ms budget: aiming at 36 ms
     d.update(true, 1.0, 42.0, 1.0f);
     ASSERT_GT(d.scale(), DynamicResolution::kFloor);
     // Above the floor, resolution is the lever: the cap.
     EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0, 0), 4u);
     run(d, 30, 1000.0, 0, 2.0);
     ASSERT_EQ(d.scale(), DynamicResolution::kFloor);
-    // 10 ms a face; 20 ms of other work leaves room for 2.
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0, 0), 2u);
+    // 10 ms a face; 16 ms of other work leaves room for 2, 17 ms for 1.
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 16.0, 0), 2u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 17.0, 0), 1u);
     // Never none: probes always catch up.
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 39.0, 0), 1u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 35.0, 0), 1u);
     // Never so few that a face would wait more than two frames: 7 out of
     // date need 4 a frame, 5 need 3 (where 2 would fit); the cap still
     // holds: 9 would need 5.
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0, 7), 4u);
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0, 5), 3u);
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 39.0, 3), 2u);
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 39.0, 9), 4u);
-    // Other work alone over budget: fewer faces would not make the frame fit.
-    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 45.0, 0), 4u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 16.0, 7), 4u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 16.0, 5), 3u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 35.0, 3), 2u);
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 35.0, 9), 4u);
+    // Other work alone over the aim: fewer faces would not make the frame fit.
+    EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 37.0, 0), 4u);
     // Still: the cap.
     d.update(false, 10.0, 100.0, 0.5f);
     EXPECT_EQ(d.probeFaces(4, 12, 4, 40.0, 20.0, 0), 4u);
@@ -127,13 +128,13 @@ TEST(DynamicResolution, ProbesCaptureAsMuchSmallerAsTheMainPassAndGetFinerOnlyWe
     run(d, 30, 500.0);
     ASSERT_EQ(d.scale(), DynamicResolution::kFloor);
     EXPECT_EQ(d.probeCaptureLevel(), 2u);  // 16/5 is 2^1.68
-    // A GPU that fits the budget at about 3/4 (33.3 ms = 59 ms * 0.75^2):
+    // A GPU that fits the aim at about 3/4 (30 ms = 53 ms * 0.75^2):
     // 12/16 rounds to full size (2^0.42), but coming from below the level
     // stays at a half until 14/16.
-    run(d, 40, 59.0, 0, 2.0);
+    run(d, 40, 53.0, 0, 2.0);
     ASSERT_EQ(d.scale(), 12.0f / 16.0f);
     EXPECT_EQ(d.probeCaptureLevel(), 1u);
-    run(d, 40, 40.0, 0, 4.0);
+    run(d, 40, 36.0, 0, 4.0);
     ASSERT_GE(d.scale(), 14.0f / 16.0f);
     EXPECT_EQ(d.probeCaptureLevel(), 0u);
     // Going down, coarser at once: 11/16 is 2^0.54.

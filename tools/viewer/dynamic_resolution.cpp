@@ -26,7 +26,7 @@ void DynamicResolution::update(bool moving, double nowSeconds, double measuredMs
     // The frame's cost goes about with the pixels drawn, the square of the
     // scale it was drawn at (not the scale now: the measurement is late);
     // half the step toward the estimate damps the loop.
-    const double estimate = double(measuredScale) * std::sqrt(budgetMs() / measuredMs);
+    const double estimate = double(measuredScale) * std::sqrt(aimMs() / measuredMs);
     const double damped = scale_ + 0.5 * (estimate - scale_);
     const double stepped = std::round(damped / kStep) * kStep;
     scale_ = float(std::clamp(stepped, double(kFloor), 1.0));
@@ -46,9 +46,9 @@ uint32_t DynamicResolution::probeFaces(uint32_t cap, uint32_t totalFaces, uint32
         msPerFace_ = msPerFace_ > 0.0 ? 0.5 * (msPerFace_ + perFace) : perFace;
     }
     if (!enabled() || still() || scale_ > kFloor || !(msPerFace_ > 0.0)) return cap;
-    // Where the rest of the frame alone is over budget, fewer faces cannot
+    // Where the rest of the frame alone is over the aim, fewer faces cannot
     // make the frame fit: they would only leave reflections staler.
-    const double left = budgetMs() - measuredOtherMs;
+    const double left = aimMs() - measuredOtherMs;
     if (!(left > 0.0)) return cap;
     const uint32_t limit = cap == 0 ? std::max(totalFaces, 1u) : cap;
     const double fit = std::min(left / msPerFace_, double(limit));

@@ -26,6 +26,10 @@ public:
     static constexpr double kStillSeconds = 0.25;
     // Scales are whole sixteenths, so that the drawn size does not jitter.
     static constexpr float kStep = 1.0f / 16.0f;
+    // Frames aim this far within the budget: a frame's time varies by some
+    // tenth from one to the next on a shared CPU, and a controller aiming
+    // at the budget itself would miss it half the time.
+    static constexpr double kAim = 0.9;
 
     // targetFps 0: off, always full resolution.
     explicit DynamicResolution(double targetFps = 0.0);
@@ -39,16 +43,17 @@ public:
     // For this frame.
     float scale() const { return scale_; }
     double budgetMs() const { return targetFps_ > 0.0 ? 1000.0 / targetFps_ : 0.0; }
+    double aimMs() const { return kAim * budgetMs(); }
     bool enabled() const { return targetFps_ > 0.0; }
 
     // The probe faces this frame may capture, at most `cap` (0: all
-    // `totalFaces`). At the floor scale, as many as fit in the budget beside
+    // `totalFaces`). At the floor scale, as many as fit in the aim beside
     // the measured frame's other work, at the measured cost of a face,
     // but never fewer than half the faces last found out of date
     // (`outOfDateFaces`, rounded up), so that no face shows content more
     // than kMostFramesStale frames old, and at least one; otherwise (above
     // the floor, without a budget, while still, or where the other work
-    // alone is over budget, so that fewer faces would not make the frame
+    // alone is over the aim, so that fewer faces would not make the frame
     // fit) `cap`.
     uint32_t probeFaces(uint32_t cap, uint32_t totalFaces, uint32_t measuredFaces, double measuredProbeMs,
                         double measuredOtherMs, uint32_t outOfDateFaces);

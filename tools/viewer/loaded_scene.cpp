@@ -34,7 +34,7 @@ LoadedScene uploadScene(const engine::Context& context, engine::Renderer& render
     loaded.animated = !scene.animations.empty();
     if (loaded.animated) loaded.restNodes = scene.nodes;
     // Drawn while the main pass draws at a reduced scale.
-    engine::addLevelsOfDetail(scene);
+    if (upscale) engine::addLevelsOfDetail(scene);
     loaded.live = cli::uploadScene(context, std::move(scene), upload, probes);
     renderer.warmUp(*loaded.live, settings,
                     {engine::PostFilter::Fxaa, std::max(size.x, 1u), std::max(size.y, 1u), 1, upscale});

@@ -42,7 +42,8 @@ engine::ProbeOptions probesForDroppedScene(const engine::ProbeOptions& commandLi
 // The GPU half of opening (the CPU half is cli::readScene). The device must
 // be idle: warming up waits for it.
 // Warms FXAA for targets of `size` too, whether it is on or not: X turns it
-// on at any time; and, where `upscale`, dynamic resolution's upscale.
+// on at any time; and, where `upscale`, dynamic resolution's upscale, and
+// gives the scene levels of detail (engine::addLevelsOfDetail) for it.
 LoadedScene uploadScene(const engine::Context& context, engine::Renderer& renderer, engine::Scene scene,
                         const std::filesystem::path& path, const engine::GpuSceneOptions& upload,
                         const engine::ProbeOptions& probes, const engine::RenderSettings& settings, glm::uvec2 size,

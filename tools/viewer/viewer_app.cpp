@@ -164,6 +164,7 @@ private:
     size_t scriptStepsDone_ = 0;     // a frame that is not drawn comes round again
 
     FrameStats frameStats_, deformStats_, probeStats_, probeFaceStats_, mainStats_, postStats_;
+    double frameWorkMs_ = 0.0;  // the last frame's, from its slot and window image to handing it over
     uint64_t counted_ = 0;     // frames toward --frames (drawn, or not drawn: see run())
     uint64_t presented_ = 0;
     double firstFrameMs_ = 0.0;  // from the program's start to the first frame's GPU work done
@@ -209,18 +210,21 @@ Viewer::Viewer(const ViewerOptions& options)
 // Dynamic resolution: this frame's scale and probe faces, from the time of
 // the frame this slot drew last (at the scale it was drawn at) and from
 // whether anything moves now (the camera, or animations playing). That time
-// is its GPU time or, where more, the last frame's whole time, which also
-// holds what no GPU phase measures (the presenter's blit and overlay,
-// presentation, recording): the budget is the frame's. Only an FXAA target
-// can draw below full size; a frame that is read back (a screenshot) is
-// drawn whole.
+// is its GPU time or, where more, the time the last frame took from getting
+// its slot and window image to being handed over, which also holds what no
+// GPU phase measures (recording, the presenter's copy and overlay, and where
+// presentation waits for the frame, as X shared memory does, all of it):
+// the budget is the frame's. Waiting for a slot or an image (a swapchain's
+// pacing), a minimised window, a scene loading or a screenshot being written
+// are not the frame's work and are left out. Only an FXAA target can draw
+// below full size; a frame that is read back (a screenshot) is drawn whole.
 void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes, uint32_t slot, bool readBack) {
     const bool cameraMoved = lastView_ && (lastView_->view != view.view || lastView_->projection != view.projection);
     lastView_ = view;
     const bool moving = cameraMoved || (scene_.animated && !paused_);
     const engine::FrameTimings measured = probes.timings.value_or(engine::FrameTimings{});
     const double gpuMs = measured.deformMs + measured.probeMs + measured.mainMs + measured.postMs;
-    const double frameMs = probes.timings ? std::max(gpuMs, frameStats_.last()) : 0.0;
+    const double frameMs = probes.timings ? std::max(gpuMs, frameWorkMs_) : 0.0;
     if (fxaa_)
         resolution_.update(moving, std::chrono::duration<double>(Clock::now() - kProgramStart).count(), frameMs,
                            scaleInSlot_[slot]);
@@ -523,6 +527,7 @@ int Viewer::run() {
         presenter_->end(showPanel_ || showHelp_ ? [&](VkCommandBuffer cmd) { overlay_->record(cmd); }
                                                 : std::function<void(VkCommandBuffer)>(),
                         readBack);
+        frameWorkMs_ = std::chrono::duration<double, std::milli>(Clock::now() - frameStart).count();
         if (presented_ == 0) {
             // Once: the first frame is only there when the GPU has drawn it.
             presenter_->waitIdle();

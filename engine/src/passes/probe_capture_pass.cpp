@@ -197,7 +197,7 @@ std::vector<ProbeFace> ProbeCapturePass::recordScheduled(VkCommandBuffer cmd, co
         // content keys need not say which levels a face drew.
         if (level > 0)
             policy.detail = detailLimit(frame.settings->levelOfDetailPixels, cubeFaceProjection(scene.probeNearPlane()),
-                                        scene.probe(probe).size() >> level);
+                                        std::max(1u, scene.probe(probe).size() >> level));
         const glm::vec3 centre = scene.probeCentre(probe);
         for (uint32_t face = 0; face < 6; ++face) {
             passes[probe][face] = facePass(frame, scene, face, centre, policy);

@@ -47,23 +47,29 @@ void keepOnePerMaterial(const Scene& scene, const std::vector<int>& apart, std::
 }
 
 // The coarsest of the primitive's levels of detail that strays at most
-// limit.pixels, projected from the point of its bounds nearest the eye
-// (the instance's largest scale, conservatively); else its full list.
-void chooseDetail(const Primitive& primitive, const Bounds& bounds, const glm::mat4& viewFromObject,
+// limit.pixels (the instance's largest scale, conservatively), else its full
+// list. Through a perspective projection a length across the view covers
+// pixelsPerUnit / (depth * cos(angle off the axis)) pixels, no more than
+// pixelsPerUnit / (distance * cos^2(angle)): from the bounds' nearest point,
+// at the angle of their centre (at least 60 degrees' worth: a cube face's
+// corners are 55 degrees off its axis).
+void chooseDetail(const Scene& scene, const Primitive& primitive, const Bounds& bounds, const glm::mat4& viewFromObject,
                   const DetailLimit& limit, DrawItem& item) {
     if (!(limit.pixels > 0.0f) || primitive.levelsOfDetail.empty()) return;
     const glm::mat3 linear(viewFromObject);
     const float scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
     float pixelsPerUnit = limit.pixelsPerUnit * scale;
     if (limit.perspective) {
-        const float centre = glm::length(glm::vec3(viewFromObject * glm::vec4(bounds.center(), 1.0f)));
-        const float radius = 0.5f * glm::length(bounds.max - bounds.min) * scale;
-        const float nearest = centre - radius;
+        const glm::vec3 centre = glm::vec3(viewFromObject * glm::vec4(bounds.center(), 1.0f));
+        const float distance = glm::length(centre);
+        const float nearest = distance - 0.5f * glm::length(bounds.max - bounds.min) * scale;
         if (!(nearest > 0.0f)) return;  // the eye is within the bounds
-        pixelsPerUnit /= nearest;
+        const float cosine = std::max(-centre.z / distance, 0.5f);
+        pixelsPerUnit /= nearest * cosine * cosine;
     }
     for (const LevelOfDetail& level : primitive.levelsOfDetail) {
         if (!(level.error * pixelsPerUnit <= limit.pixels)) break;
+        if (size_t(level.firstIndex) + level.indexCount > scene.indices.size()) break;
         item.firstIndex = level.firstIndex;
         item.indexCount = level.indexCount;
     }
@@ -94,7 +100,8 @@ DrawList buildDrawList(const Scene& scene, const glm::mat4& viewProjection, cons
                 primitive.material >= 0 ? scene.materials[primitive.material] : scene.defaultMaterial;
             glm::vec3 center = glm::vec3(view * instance.world * glm::vec4(bounds.center(), 1.0f));
             DrawItem item{&primitive, uint32_t(i), -center.z, primitive.firstIndex, primitive.indexCount};
-            if (!instance.deformed()) chooseDetail(primitive, bounds, view * instance.world, policy.detail, item);
+            if (!instance.deformed())
+                chooseDetail(scene, primitive, bounds, view * instance.world, policy.detail, item);
             (material.alphaMode == AlphaMode::Blend  ? list.blend
              : material.alphaMode == AlphaMode::Mask ? list.mask
                                                      : list.opaque)

@@ -21,7 +21,12 @@ void simplify(Scene& scene, Primitive& primitive) {
         local[i] = scene.indices[primitive.firstIndex + i] - primitive.firstVertex;
         if (local[i] >= primitive.vertexCount) return;  // not a list over its own vertices
     }
-    const float* positions = &scene.vertices[primitive.firstVertex].position.x;
+    // The simplifier weighs positions alone: where vertex colours vary, a
+    // level that keeps the surface would still smear them.
+    const Vertex* vertices = &scene.vertices[primitive.firstVertex];
+    for (uint32_t v = 1; v < primitive.vertexCount; ++v)
+        if (vertices[v].color != vertices[0].color) return;
+    const float* positions = &vertices[0].position.x;
     const float extent = meshopt_simplifyScale(positions, primitive.vertexCount, sizeof(Vertex));
     std::vector<uint32_t> simplified(local.size());
     size_t previous = local.size();
@@ -46,8 +51,8 @@ void addLevelsOfDetail(Scene& scene) {
         for (Primitive& primitive : mesh.primitives) {
             const bool valid = size_t(primitive.firstIndex) + primitive.indexCount <= scene.indices.size() &&
                                size_t(primitive.firstVertex) + primitive.vertexCount <= scene.vertices.size();
-            if (!valid || !primitive.levelsOfDetail.empty() || primitive.indexCount / 3 < kFewestTriangles ||
-                primitive.skinnable() || primitive.morphTargets > 0)
+            if (!valid || primitive.indexCount % 3 != 0 || !primitive.levelsOfDetail.empty() ||
+                primitive.indexCount / 3 < kFewestTriangles || primitive.skinnable() || primitive.morphTargets > 0)
                 continue;
             simplify(scene, primitive);
         }

@@ -9,7 +9,7 @@
 namespace engine {
 
 // Gives every primitive of at least kFewestTriangles that neither skins nor
-// morphs its levels of detail (Primitive::levelsOfDetail): meshoptimizer's
+// morphs, nor has vertex colours that vary, its levels of detail (Primitive::levelsOfDetail): meshoptimizer's
 // simplifier asked for a half, a quarter, ... of its triangles, each level
 // kept while it has at most three quarters of the last one's, and at most
 // kMostRelativeError of the primitive's extent away from it (the
