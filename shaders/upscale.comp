@@ -33,8 +33,11 @@ vec2 positionOf(vec2 pixel) { return (pixel + 0.5) * drawn / outputSize; }
 // invocations of t and t + 1 agree exactly on where one's pixels end.
 int firstPixelFrom(int t, int drawnSide, int size) {
     const int numerator = (2 * t + 1) * size - drawnSide, denominator = 2 * drawnSide;
-    // Integer division truncates toward zero: rounded up for either sign.
-    const int x = numerator > 0 ? (numerator + denominator - 1) / denominator : -(-numerator / denominator);
+    // The smallest x with x * denominator >= numerator: a float quotient,
+    // set right by products (lavapipe divides integers lane by lane).
+    int x = int(ceil(float(numerator) / float(denominator)));
+    if ((x - 1) * denominator >= numerator) x -= 1;
+    else if (x * denominator < numerator) x += 1;
     return clamp(x, 0, size);
 }
 
