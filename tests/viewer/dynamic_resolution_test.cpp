@@ -64,6 +64,22 @@ TEST(DynamicResolution, LateMeasurementsSettleWithoutSwinging) {
     }
 }
 
+TEST(DynamicResolution, AMovingStartDrawsAtTheFloorUntilAFrameIsMeasured) {
+    DynamicResolution d(30.0);
+    d.update(true, 0.0, 0.0, 1.0f);
+    EXPECT_EQ(d.scale(), DynamicResolution::kFloor);
+    EXPECT_EQ(d.probeCaptureLevel(), 2u);
+    // Measured, it climbs as far as the aim allows: 10 ms at the floor
+    // would be 100 ms at full size, and 30 ms fits at about 9/16.
+    run(d, 40, 100.0, 0, 1.0);
+    EXPECT_GE(d.scale(), 8.0f / 16.0f);
+    EXPECT_LE(d.scale(), 9.0f / 16.0f);
+    // Once measured, a frame without a measurement keeps the scale it has.
+    const float scale = d.scale();
+    d.update(true, 5.0, 0.0, 1.0f);
+    EXPECT_EQ(d.scale(), scale);
+}
+
 TEST(DynamicResolution, AFrameWithinBudgetClimbsBackToFull) {
     DynamicResolution d(30.0);
     run(d, 30, 500.0);

@@ -22,7 +22,16 @@ void DynamicResolution::update(bool moving, double nowSeconds, double measuredMs
         probeLevel_ = 0;
         return;
     }
-    if (!(measuredMs > 0.0) || !(measuredScale > 0.0f)) return;
+    if (!(measuredMs > 0.0) || !(measuredScale > 0.0f)) {
+        // Nothing measured yet: a moving start draws its first frames as
+        // one over budget would be, and climbs from there.
+        if (!measured_) {
+            scale_ = kFloor;
+            fitProbeLevel();
+        }
+        return;
+    }
+    measured_ = true;
     // The frame's cost goes about with the pixels drawn, the square of the
     // scale it was drawn at (not the scale now: the measurement is late);
     // half the step toward the estimate damps the loop.

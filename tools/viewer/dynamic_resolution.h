@@ -36,6 +36,9 @@ public:
 
     // Before a frame: whether anything moves, the clock, and the last
     // measured frame's time with the scale it was drawn at (0 ms: none).
+    // Moving before any frame has been measured: the floor (the first
+    // frames cost what a moving frame does, not a full-resolution one's
+    // several times that).
     void update(bool moving, double nowSeconds, double measuredMs, float measuredScale);
     // Back to full resolution, as after a stop (when the frames cannot be
     // scaled, with FXAA off).
@@ -78,6 +81,7 @@ private:
     double lastMotion_ = -1e9;
     double now_ = 0.0;
     double msPerFace_ = 0.0;  // smoothed
+    bool measured_ = false;   // a frame's time has come in
 };
 
 }  // namespace viewer

@@ -224,7 +224,7 @@ void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes, ui
     const bool moving = cameraMoved || (scene_.animated && !paused_);
     const engine::FrameTimings measured = probes.timings.value_or(engine::FrameTimings{});
     const double gpuMs = measured.deformMs + measured.probeMs + measured.mainMs + measured.postMs;
-    const double frameMs = probes.timings ? std::max(gpuMs, frameWorkMs_) : 0.0;
+    const double frameMs = std::max(gpuMs, frameWorkMs_);
     if (fxaa_)
         resolution_.update(moving, std::chrono::duration<double>(Clock::now() - kProgramStart).count(), frameMs,
                            scaleInSlot_[slot]);
