@@ -34,6 +34,21 @@ DescriptorSetLayout createUpscaleSetLayout(VkDevice device) {
     return createDescriptorSetLayout(device, bindings);
 }
 
+// Points `set`'s two bindings at `images`, one each, of `types`.
+void writeTwoImages(VkDevice device, VkDescriptorSet set, const std::array<uint32_t, 2>& bindings,
+                    const std::array<VkDescriptorType, 2>& types, const std::array<VkDescriptorImageInfo, 2>& images) {
+    std::array<VkWriteDescriptorSet, 2> writes{};
+    for (uint32_t i = 0; i < 2; ++i) {
+        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[i].dstSet = set;
+        writes[i].dstBinding = bindings[i];
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType = types[i];
+        writes[i].pImageInfo = &images[i];
+    }
+    vkUpdateDescriptorSets(device, uint32_t(writes.size()), writes.data(), 0, nullptr);
+}
+
 // Bilinear between texel centres (FXAA reads between texels on purpose),
 // clamped at the borders, one level.
 GpuSampler createPostSampler(VkDevice device) {
@@ -92,20 +107,10 @@ PostAaPass::PostAaPass(const Context& context, uint32_t framesInFlight)
 void PostAaPass::recordUpscale(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target,
                                VkExtent2D drawn) const {
     const VkDescriptorSet set = upscaleSets_.at(frameSlot);
-    const VkDescriptorImageInfo scene{sampler_.get(), target.sceneBytesView(),
-                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    const VkDescriptorImageInfo output{VK_NULL_HANDLE, target.colorBytesView(), VK_IMAGE_LAYOUT_GENERAL};
-    std::array<VkWriteDescriptorSet, 2> writes{};
-    for (uint32_t i = 0; i < 2; ++i) {
-        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        writes[i].dstSet = set;
-        writes[i].dstBinding = i == 0 ? gpu::kUpscaleSceneBinding : gpu::kUpscaleOutputBinding;
-        writes[i].descriptorCount = 1;
-        writes[i].descriptorType =
-            i == 0 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER : VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-        writes[i].pImageInfo = i == 0 ? &scene : &output;
-    }
-    vkUpdateDescriptorSets(device_, uint32_t(writes.size()), writes.data(), 0, nullptr);
+    writeTwoImages(device_, set, {gpu::kUpscaleSceneBinding, gpu::kUpscaleOutputBinding},
+                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                   {{{sampler_.get(), target.sceneBytesView(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+                     {VK_NULL_HANDLE, target.colorBytesView(), VK_IMAGE_LAYOUT_GENERAL}}});
 
     // Earlier reads of the result (readback, blit) finish before it is written again.
     const GpuImage& color = target.color();
@@ -129,20 +134,10 @@ void PostAaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTar
     if (drawn.width != target.sceneWidth() || drawn.height != target.sceneHeight())
         return recordUpscale(cmd, frameSlot, target, drawn);
     const VkDescriptorSet set = sets_.at(frameSlot);
-    const std::array<VkDescriptorImageInfo, 2> images = {{
-        {sampler_.get(), target.sceneBytesView(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-        {sampler_.get(), target.scene().view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-    }};
-    std::array<VkWriteDescriptorSet, 2> writes{};
-    for (uint32_t i = 0; i < 2; ++i) {
-        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        writes[i].dstSet = set;
-        writes[i].dstBinding = i == 0 ? gpu::kPostEncodedBinding : gpu::kPostLinearBinding;
-        writes[i].descriptorCount = 1;
-        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        writes[i].pImageInfo = &images[i];
-    }
-    vkUpdateDescriptorSets(device_, uint32_t(writes.size()), writes.data(), 0, nullptr);
+    writeTwoImages(device_, set, {gpu::kPostEncodedBinding, gpu::kPostLinearBinding},
+                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
+                   {{{sampler_.get(), target.sceneBytesView(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+                     {sampler_.get(), target.scene().view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}}});
 
     // Earlier reads of the result (readback, blit) finish before it is written again.
     const GpuImage& color = target.color();
