@@ -113,12 +113,17 @@ std::vector<uint32_t> firstIndices(const std::vector<engine::DrawItem>& items) {
     return firsts;
 }
 
-// A level strays error * pixelsPerUnit / distance pixels seen from the
-// point of the bounds nearest the eye: with a limit of one pixel of a view
-// 100 pixels high, each level is first drawn at distance = error *
-// pixelsPerUnit.
+// Gives every cube bounds of half-size `half` (the list only reads bounds).
+void resizeBounds(Row& row, float half) {
+    for (engine::Mesh& mesh : row.scene.meshes) mesh.primitives[0].bounds = {glm::vec3(-half), glm::vec3(half)};
+}
+
+// Tiny cubes straight ahead: a level strays error * pixelsPerUnit / distance
+// pixels (the bounds are too small for their angular size to count). With a
+// limit of one pixel of a view 100 pixels high, each level is first drawn at
+// distance = error * pixelsPerUnit.
 TEST(DrawList, DrawsTheCoarsestLevelOfDetailThatStraysAtMostTheLimit) {
-    const float radius = 0.5f * std::sqrt(3.0f);  // of a unit cube's bounds
+    const float half = 0.005f, radius = half * std::sqrt(3.0f);
     const float pixelsPerUnit = 50.0f / std::tan(0.4f);
     const std::vector<float> nearest = {0.99f * 0.01f * pixelsPerUnit, 1.01f * 0.01f * pixelsPerUnit,
                                         1.01f * 0.02f * pixelsPerUnit, 1.01f * 0.04f * pixelsPerUnit,
@@ -126,6 +131,7 @@ TEST(DrawList, DrawsTheCoarsestLevelOfDetailThatStraysAtMostTheLimit) {
     std::vector<std::pair<glm::vec3, int>> cubes;
     for (float d : nearest) cubes.push_back({{0.0f, 0.0f, 5.0f - radius - d}, 0});
     Row row = cubesAt(cubes);
+    resizeBounds(row, half);
     giveLevels(row.scene);
     engine::DrawPolicy policy;
     policy.detail = engine::detailLimit(1.0f, row.view.projection, 100);
@@ -135,37 +141,55 @@ TEST(DrawList, DrawsTheCoarsestLevelOfDetailThatStraysAtMostTheLimit) {
     EXPECT_EQ(firstIndices(list.opaque), (std::vector<uint32_t>{0, 100, 200, 200, 300}));
     EXPECT_EQ(list.opaque[0].indexCount, 36u);
     EXPECT_EQ(list.opaque[4].indexCount, 9u);
-
-    // No limit, or an instance twice the size (it strays twice as far),
-    // draws finer; a deforming instance always draws its full list.
+    // No limit draws the full lists; nor is a level reaching past the
+    // scene's indices ever drawn.
     EXPECT_EQ(firstIndices(draw(row).opaque), (std::vector<uint32_t>{0, 0, 0, 0, 0}));
+    row.scene.indices.resize(308);
+    EXPECT_EQ(firstIndices(draw(row, policy).opaque), (std::vector<uint32_t>{0, 100, 200, 200, 200}));
+    row.scene.indices.resize(309);
+
+    // An instance twice the size strays twice as far: the last one draws
+    // level 2; a deforming instance always draws its full list.
     row.scene.meshInstances[3].world = glm::scale(row.scene.meshInstances[3].world, glm::vec3(2.0f));
     row.scene.meshInstances[4].posedBounds = {row.scene.meshes[4].primitives[0].bounds};
-    EXPECT_EQ(firstIndices(draw(row, policy).opaque), (std::vector<uint32_t>{0, 100, 200, 0, 100}));
-    // A level reaching past the scene's indices is never drawn.
-    row.scene.indices.resize(308);
-    EXPECT_EQ(firstIndices(draw(row, policy).opaque), (std::vector<uint32_t>{0, 100, 200, 0, 100}));
+    EXPECT_EQ(firstIndices(draw(row, policy).opaque), (std::vector<uint32_t>{0, 100, 200, 0, 200}));
 }
 
 TEST(DrawList, OffTheViewsAxisALevelOfDetailStraysFurtherOnScreen) {
-    // Seen 25 degrees off the axis, a length across the view covers 1 /
-    // cos^2 = 1.22 times the pixels it covers on the axis at the same
-    // distance: the cube whose level 2 strays 0.99 pixels on the axis draws
-    // level 1 there.
-    const float radius = 0.5f * std::sqrt(3.0f);
+    // Seen 20 degrees off the axis, a length across the view covers up to
+    // 1 / cos^2 = 1.13 times the pixels it covers on the axis at the same
+    // distance: the tiny cube whose level 3 strays 0.92 pixels straight
+    // ahead draws level 2 there (with 1 / cos it would still draw level 3).
+    const float half = 0.005f;
     const float pixelsPerUnit = 50.0f / std::tan(0.4f);
-    const float distance = radius + 0.04f * pixelsPerUnit / 0.99f;
-    const float angle = glm::radians(25.0f);
+    const float distance = 0.04f * pixelsPerUnit / 0.92f;
+    const float angle = glm::radians(20.0f);
     const glm::vec3 eye(0, 0, 5);
     Row row = cubesAt({{eye + distance * glm::vec3(0, 0, -1), 0},
                        {eye + distance * glm::vec3(std::sin(angle), 0, -std::cos(angle)), 0}});
+    resizeBounds(row, half);
     giveLevels(row.scene);
     engine::DrawPolicy policy;
     policy.detail = engine::detailLimit(1.0f, row.view.projection, 100);
     const engine::DrawList list = draw(row, policy);
-    ASSERT_EQ(instances(list.opaque).size(), 2u);
+    ASSERT_EQ(list.opaque.size(), 2u);
     for (const engine::DrawItem& item : list.opaque)
         EXPECT_EQ(item.firstIndex, item.instance == 0 ? 300u : 200u) << "instance " << item.instance;
+
+    // A large cube whose centre is 20 degrees off the axis and whose bounds
+    // reach 20 degrees round it counts no wider than the view's corners
+    // (30.9 degrees for this square view of 45.8: 1 / cos^2 = 1.36, where
+    // 40 degrees would be 1.70). Its level 3 strays 0.65 pixels seen
+    // straight ahead from its nearest point: 0.88 with the corners' angle,
+    // so it is drawn (1.1 with 40 degrees would not be).
+    const float reach = glm::radians(20.0f);
+    const float nearest = 0.04f * pixelsPerUnit / 0.65f;
+    const float centre = nearest / (1.0f - std::sin(reach));  // nearest = centre - radius, radius = centre sin(reach)
+    Row large = cubesAt({{eye + centre * glm::vec3(std::sin(angle), 0, -std::cos(angle)), 0}});
+    resizeBounds(large, centre * std::sin(reach) / std::sqrt(3.0f));
+    giveLevels(large.scene);
+    EXPECT_NEAR(policy.detail.cornerCosine, std::cos(std::atan(std::sqrt(2.0f) * std::tan(0.4f))), 1e-5f);
+    EXPECT_EQ(firstIndices(draw(large, policy).opaque), (std::vector<uint32_t>{300}));
 }
 
 TEST(DrawList, WithinItsBoundsOrOrthographicTheLevelDoesNotDependOnDistance) {

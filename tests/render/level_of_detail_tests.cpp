@@ -78,7 +78,8 @@ TEST(LevelsOfDetail, ASimplifiedSphereKeepsItsSilhouetteWithinTheLimit) {
 TEST(LevelsOfDetail, TheMainPassDrawsTheCoarsestLevelItsLimitAllows) {
     // A level made by hand, unmistakable: the upper half of the sphere's
     // triangles, said to stray 0.01 units. Seen from the bounds' nearest
-    // point (kDistance - sqrt(3)), that is 0.29 pixels.
+    // point (kDistance - sqrt(3)), at their angular radius (asin(sqrt(3) /
+    // kDistance): 1 / cos^2 = 1 / (1 - 3 / 64)), that is 0.30 pixels.
     engine::Scene scene = sphereScene();
     engine::Primitive& sphere = scene.meshes[0].primitives[0];
     engine::LevelOfDetail upper{uint32_t(scene.indices.size()), 0, 0.01f};
@@ -91,11 +92,11 @@ TEST(LevelsOfDetail, TheMainPassDrawsTheCoarsestLevelItsLimitAllows) {
     }
     sphere.levelsOfDetail = {upper};
     const float pixelsPerUnit = 0.5f * kSize / std::tan(0.5f * kFov) / (kDistance - std::sqrt(3.0f));
-    ASSERT_NEAR(0.01f * pixelsPerUnit, 0.29f, 0.01f);
+    ASSERT_NEAR(0.01f * pixelsPerUnit / (1.0f - 3.0f / (kDistance * kDistance)), 0.303f, 0.001f);
 
     const float radius = silhouetteRadius();
-    for (float limit : {0.0f, 0.28f, 0.3f, 5.0f}) {
-        const bool upperOnly = limit >= 0.3f;
+    for (float limit : {0.0f, 0.3f, 0.31f, 5.0f}) {
+        const bool upperOnly = limit >= 0.31f;
         const engine::Pixels p = test::render(scene, frontView(), request(limit));
         for (uint32_t y = 0; y < kSize; ++y)
             for (uint32_t x = 0; x < kSize; ++x) {

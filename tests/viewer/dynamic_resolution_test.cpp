@@ -53,14 +53,13 @@ TEST(DynamicResolution, ASlowMovingFrameGoesDownInSixteenthsToTheFloor) {
 
 TEST(DynamicResolution, LateMeasurementsSettleWithoutSwinging) {
     // 45 ms at full resolution against a 33.3 ms budget, aiming at 30 ms:
-    // 13/16 fits (29.7 ms), 14/16 is within a step (34.5 ms). Measured two
-    // frames late, the scale settles there and stays.
+    // 13/16 fits (29.7 ms), 14/16 would not (34.5 ms, over the budget
+    // itself). Measured two frames late, the scale settles there and stays.
     for (int lag : {0, 1, 2}) {
         DynamicResolution d(30.0);
         const std::vector<float> scales = run(d, 60, 45.0, lag);
         for (size_t i = 40; i < scales.size(); ++i) EXPECT_EQ(scales[i], scales.back()) << "lag " << lag << ", frame " << i;
-        EXPECT_GE(scales.back(), 13.0f / 16.0f) << "lag " << lag;
-        EXPECT_LE(scales.back(), 14.0f / 16.0f) << "lag " << lag;
+        EXPECT_EQ(scales.back(), 13.0f / 16.0f) << "lag " << lag;
     }
 }
 

@@ -34,10 +34,14 @@ void DynamicResolution::update(bool moving, double nowSeconds, double measuredMs
     measured_ = true;
     // The frame's cost goes about with the pixels drawn, the square of the
     // scale it was drawn at (not the scale now: the measurement is late);
-    // half the step toward the estimate damps the loop.
+    // half the step toward the estimate damps the loop. Going down, the
+    // sixteenth below: rounding to the nearest would let half a step toward
+    // an estimate less than half a sixteenth lower stay where it is, over
+    // the aim, for good.
     const double estimate = double(measuredScale) * std::sqrt(aimMs() / measuredMs);
     const double damped = scale_ + 0.5 * (estimate - scale_);
-    const double stepped = std::round(damped / kStep) * kStep;
+    const double sixteenths = damped / kStep;
+    const double stepped = (estimate < scale_ ? std::floor(sixteenths) : std::round(sixteenths)) * kStep;
     scale_ = float(std::clamp(stepped, double(kFloor), 1.0));
     fitProbeLevel();
 }

@@ -37,7 +37,7 @@ public:
     // Before a frame: whether anything moves, the clock, and the last
     // measured frame's time with the scale it was drawn at (0 ms: none).
     // Moving before any frame has been measured: the floor (the first
-    // frames cost what a moving frame does, not a full-resolution one's
+    // frame costs what a moving frame does, not a full-resolution one's
     // several times that).
     void update(bool moving, double nowSeconds, double measuredMs, float measuredScale);
     // Back to full resolution, as after a stop (when the frames cannot be

@@ -165,6 +165,7 @@ private:
 
     FrameStats frameStats_, deformStats_, probeStats_, probeFaceStats_, mainStats_, postStats_;
     double frameWorkMs_ = 0.0;  // the last frame's, from its slot and window image to handing it over
+    float lastFrameScale_ = 1.0f;  // what the last frame was drawn at
     uint64_t counted_ = 0;     // frames toward --frames (drawn, or not drawn: see run())
     uint64_t presented_ = 0;
     double firstFrameMs_ = 0.0;  // from the program's start to the first frame's GPU work done
@@ -207,31 +208,37 @@ Viewer::Viewer(const ViewerOptions& options)
     if (paused_ && !options.scene.time) posedAt_ = sceneTime_;
 }
 
-// Dynamic resolution: this frame's scale and probe faces, from the time of
-// the frame this slot drew last (at the scale it was drawn at) and from
-// whether anything moves now (the camera, or animations playing). That time
-// is its GPU time or, where more, the time the last frame took from getting
-// its slot and window image to being handed over, which also holds what no
-// GPU phase measures (recording, the presenter's copy and overlay, and where
-// presentation waits for the frame, as X shared memory does, all of it):
-// the budget is the frame's. Waiting for a slot or an image (a swapchain's
-// pacing), a minimised window, a scene loading or a screenshot being written
-// are not the frame's work and are left out. Only an FXAA target can draw
+// Dynamic resolution: this frame's scale and probe faces, from the time a
+// recent frame took (with the scale it was drawn at) and from whether
+// anything moves now (the camera, or animations playing). The times: the GPU
+// phases of the frame this slot drew last and, where presentation waits for
+// the frame (X shared memory) or there are no GPU times, the last frame's
+// work, from getting its slot and window image to handing it over, which
+// also holds recording, the presenter's copy and overlay and the wait. (A
+// swapchain's waits are its pacing, not the frame's work.) Whichever says
+// the frame costs more at full size decides. Only an FXAA target can draw
 // below full size; a frame that is read back (a screenshot) is drawn whole.
 void Viewer::fitToBudget(const engine::View& view, const ProbeStatus& probes, uint32_t slot, bool readBack) {
     const bool cameraMoved = lastView_ && (lastView_->view != view.view || lastView_->projection != view.projection);
     lastView_ = view;
     const bool moving = cameraMoved || (scene_.animated && !paused_);
     const engine::FrameTimings measured = probes.timings.value_or(engine::FrameTimings{});
-    const double gpuMs = measured.deformMs + measured.probeMs + measured.mainMs + measured.postMs;
-    const double frameMs = std::max(gpuMs, frameWorkMs_);
+    double frameMs = measured.deformMs + measured.probeMs + measured.mainMs + measured.postMs;
+    float frameScale = scaleInSlot_[slot];
+    const bool workCounts = presenter_->path() == PresentPath::X11Shm || !probes.timings;
+    const auto atFullSize = [](double ms, float scale) { return ms / (double(scale) * double(scale)); };
+    if (workCounts && frameWorkMs_ > 0.0 &&
+        !(atFullSize(frameMs, frameScale) >= atFullSize(frameWorkMs_, lastFrameScale_))) {
+        frameMs = frameWorkMs_;
+        frameScale = lastFrameScale_;
+    }
     if (fxaa_)
         resolution_.update(moving, std::chrono::duration<double>(Clock::now() - kProgramStart).count(), frameMs,
-                           scaleInSlot_[slot]);
+                           frameScale);
     else
         resolution_.reset();
     settings_.resolutionScale = readBack ? 1.0f : resolution_.scale();
-    scaleInSlot_[slot] = settings_.resolutionScale;
+    scaleInSlot_[slot] = lastFrameScale_ = settings_.resolutionScale;
     // Probes capture as much smaller as the main pass draws. A screenshot
     // takes every out-of-date face, at full size.
     settings_.probeCaptureLevel = readBack ? 0 : resolution_.probeCaptureLevel();

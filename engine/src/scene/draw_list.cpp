@@ -50,9 +50,9 @@ void keepOnePerMaterial(const Scene& scene, const std::vector<int>& apart, std::
 // limit.pixels (the instance's largest scale, conservatively), else its full
 // list. Through a perspective projection a length across the view covers
 // pixelsPerUnit / (depth * cos(angle off the axis)) pixels, no more than
-// pixelsPerUnit / (distance * cos^2(angle)): from the bounds' nearest point,
-// at the angle of their centre (at least 60 degrees' worth: a cube face's
-// corners are 55 degrees off its axis).
+// pixelsPerUnit / (distance * cos^2(angle)): taken from the bounds' nearest
+// point, at the widest angle any of them can be seen at (their centre's
+// plus their angular radius, at most the view's corners').
 void chooseDetail(const Scene& scene, const Primitive& primitive, const Bounds& bounds, const glm::mat4& viewFromObject,
                   const DetailLimit& limit, DrawItem& item) {
     if (!(limit.pixels > 0.0f) || primitive.levelsOfDetail.empty()) return;
@@ -62,9 +62,12 @@ void chooseDetail(const Scene& scene, const Primitive& primitive, const Bounds& 
     if (limit.perspective) {
         const glm::vec3 centre = glm::vec3(viewFromObject * glm::vec4(bounds.center(), 1.0f));
         const float distance = glm::length(centre);
-        const float nearest = distance - 0.5f * glm::length(bounds.max - bounds.min) * scale;
+        const float radius = 0.5f * glm::length(bounds.max - bounds.min) * scale;
+        const float nearest = distance - radius;
         if (!(nearest > 0.0f)) return;  // the eye is within the bounds
-        const float cosine = std::max(-centre.z / distance, 0.5f);
+        const float centreAngle = std::acos(std::clamp(-centre.z / distance, -1.0f, 1.0f));
+        const float radiusAngle = std::asin(std::min(radius / distance, 1.0f));
+        const float cosine = std::max(std::cos(centreAngle + radiusAngle), limit.cornerCosine);
         pixelsPerUnit /= nearest * cosine * cosine;
     }
     for (const LevelOfDetail& level : primitive.levelsOfDetail) {
@@ -79,8 +82,11 @@ void chooseDetail(const Scene& scene, const Primitive& primitive, const Bounds& 
 
 DetailLimit detailLimit(float pixels, const glm::mat4& projection, uint32_t height) {
     // A perspective projection's w is the depth (its third column's w is
-    // -1); an orthographic one's is 1.
-    return {pixels, std::abs(projection[1][1]) * 0.5f * float(height), projection[2][3] != 0.0f};
+    // -1); an orthographic one's is 1. Its corners lie 1 / [0][0] and
+    // 1 / [1][1] across per unit of depth.
+    const float tangentX = 1.0f / projection[0][0], tangentY = 1.0f / projection[1][1];
+    const float cornerCosine = 1.0f / std::sqrt(1.0f + tangentX * tangentX + tangentY * tangentY);
+    return {pixels, std::abs(projection[1][1]) * 0.5f * float(height), projection[2][3] != 0.0f, cornerCosine};
 }
 
 DrawList buildDrawList(const Scene& scene, const glm::mat4& viewProjection, const glm::mat4& view,

@@ -36,6 +36,9 @@ struct DetailLimit {
     // orthographic view, anywhere).
     float pixelsPerUnit = 0.0f;
     bool perspective = true;
+    // The cosine of the widest angle off the view's axis it shows (its
+    // corners'), where a length covers the most pixels.
+    float cornerCosine = 1.0f;
 };
 // `pixels` of a view through `projection` whose viewport is `height` pixels high.
 DetailLimit detailLimit(float pixels, const glm::mat4& projection, uint32_t height);
