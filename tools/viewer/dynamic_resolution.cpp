@@ -23,7 +23,7 @@ void DynamicResolution::update(bool moving, double nowSeconds, double measuredMs
         return;
     }
     if (!(measuredMs > 0.0) || !(measuredScale > 0.0f)) {
-        // Nothing measured yet: a moving start draws its first frames as
+        // Nothing measured yet: a moving start draws its first frame as
         // one over budget would be, and climbs from there.
         if (!measured_) {
             scale_ = kFloor;

@@ -112,7 +112,7 @@ void PostAaPass::recordUpscale(VkCommandBuffer cmd, uint32_t frameSlot, const Re
                    {{{sampler_.get(), target.sceneBytesView(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
                      {VK_NULL_HANDLE, target.colorBytesView(), VK_IMAGE_LAYOUT_GENERAL}}});
 
-    // Earlier reads of the result (readback, blit) finish before it is written again.
+    // Earlier reads of the result (readback, copy) finish before it is written again.
     const GpuImage& color = target.color();
     imageBarrier(cmd, {color.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
@@ -139,7 +139,7 @@ void PostAaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTar
                    {{{sampler_.get(), target.sceneBytesView(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
                      {sampler_.get(), target.scene().view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}}});
 
-    // Earlier reads of the result (readback, blit) finish before it is written again.
+    // Earlier reads of the result (readback, copy) finish before it is written again.
     const GpuImage& color = target.color();
     imageBarrier(cmd, {color.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
