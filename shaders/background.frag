@@ -6,20 +6,19 @@
 #include "pipeline_constants.glsl"
 #include "tonemap.glsl"
 
+// A pipeline of its own fills paraboloid hemispheres, so that the main
+// pass's background (lavapipe runs both sides of a branch) is one lookup.
+layout(constant_id = kSpecHemisphere) const int pipelineHemisphere = 0;
+
 layout(location = 0) in vec2 inNdc;
+layout(location = 1) in vec3 inDirection;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-    vec3 direction;
-    if (frame.paraboloidNear > 0.0) {
-        // A paraboloid hemisphere's pixel lies at map coordinates inNdc.
-        direction = transpose(mat3(frame.view)) * environmentMapDirection(kEnvironmentParaboloid, inNdc, 0);
-    } else {
-        // Two points on this pixel's ray (reverse-Z: depth 1 is the near plane).
-        vec4 nearPoint = frame.inverseViewProjection * vec4(inNdc, 1.0, 1.0);
-        vec4 midPoint = frame.inverseViewProjection * vec4(inNdc, 0.5, 1.0);
-        direction = normalize(midPoint.xyz / midPoint.w - nearPoint.xyz / nearPoint.w);
-    }
+    // A paraboloid hemisphere's pixel lies at map coordinates inNdc.
+    vec3 direction = pipelineHemisphere != 0
+                         ? transpose(mat3(frame.view)) * environmentMapDirection(kEnvironmentParaboloid, inNdc, 0)
+                         : inDirection;
     // The cube, whatever reflections read: a sphere map's singularity lies
     // straight ahead of the camera, where most of the background is.
     vec3 radiance = textureLod(environmentMap, direction, 0.0).rgb * draw.environmentScale;

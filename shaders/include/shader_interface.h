@@ -83,6 +83,7 @@ SHADER_CONSTANT(kSpecEnvironmentMap, 4);  // kEnvironment*: how environments are
 SHADER_CONSTANT(kSpecTextures, 5);        // bit kTex* set: the draw's material has that texture
 SHADER_CONSTANT(kSpecUnlit, 6);           // 1: the draw's material is KHR_materials_unlit
 SHADER_CONSTANT(kSpecReflectsProbe, 7);   // 1: the draw reflects a live probe (its owner, in the main pass)
+SHADER_CONSTANT(kSpecHemisphere, 8);      // background.frag, 1: it fills a paraboloid hemisphere
 
 // How an environment is stored (engine::EnvironmentMap): a cube map; a
 // sphere map (one layer, centred on the main camera's view axis); a dual
@@ -96,6 +97,7 @@ SHADER_CONSTANT(kEnvironmentParaboloid, 2);
 SHADER_CONSTANT(kLayerClearcoat, 1);         // KHR_materials_clearcoat
 SHADER_CONSTANT(kLayerTransmission, 2);      // KHR_materials_transmission (and _volume)
 SHADER_CONSTANT(kLayerSpecularTextures, 4);  // KHR_materials_specular's textures
+SHADER_CONSTANT(kLayerOcclusionInMetallicRoughness, 8);  // the occlusion is the metallic-roughness texel's R
 
 // A material's texture slots, in binding order from kMaterialTextureBinding.
 SHADER_CONSTANT(kTexBaseColor, 0);

@@ -46,16 +46,18 @@ Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool ba
 
     s.metallic = material.metallic;
     s.roughness = material.roughness;
+    s.occlusion = 1.0;
     if (hasTexture(kTexMetallicRoughness)) {
         vec4 mr = texture(metallicRoughnessTexture,
                           textureUv(kTexMetallicRoughness, material.metallicRoughnessTexCoord, uv0, uv1));
         s.roughness *= mr.g;
         s.metallic *= mr.b;
+        if (pipelineHas(kLayerOcclusionInMetallicRoughness))
+            s.occlusion = 1.0 + material.occlusionStrength * (mr.r - 1.0);
     }
     s.metallic = clamp(s.metallic, 0.0, 1.0);
     s.roughness = clamp(s.roughness, 0.03, 1.0);  // a perfect mirror's highlight has no area
 
-    s.occlusion = 1.0;
     if (hasTexture(kTexOcclusion)) {
         float ao = texture(occlusionTexture, textureUv(kTexOcclusion, material.occlusionTexCoord, uv0, uv1)).r;
         s.occlusion = 1.0 + material.occlusionStrength * (ao - 1.0);

@@ -8,6 +8,7 @@
 
 #include "analytic_scenes.h"
 #include "reflect/scene/camera.h"
+#include "reflect/upload/gpu_scene.h"
 #include "scene_builder.h"
 #include "test_support.h"
 #include "validation.h"
@@ -391,6 +392,51 @@ TEST(MaterialExtensions, DebugViewsShowTheExtensionsInputs) {
     expectBytes(bytes(engine::DebugView::Clearcoat), {64, 128, 0}, "clearcoat");
     expectBytes(bytes(engine::DebugView::ClearcoatNormal), {128, 128, 255}, "clearcoat-normal");
     expectBytes(bytes(engine::DebugView::Transmission), {191, 102, 0}, "transmission");
+    EXPECT_VALIDATION_SILENT();
+}
+
+// Separate occlusion and metallic-roughness images are packed into one
+// (packOcclusion) and read in one fetch: occlusion from R, roughness from
+// G, metallic from B, each where its own image put it. The images are two
+// texels of one value, then two of another, so that the texels sampled at
+// the pixels read (left and right quarters) are exact.
+TEST(MaterialExtensions, OcclusionPackedWithMetallicRoughnessReadsEachChannelFromItsOwnImage) {
+    const auto image = [](const char* name, glm::u8vec4 left, glm::u8vec4 right) {
+        engine::Image i{name, 4, 1, {}};
+        for (glm::u8vec4 texel : {left, left, right, right})
+            i.rgba8.insert(i.rgba8.end(), {texel.r, texel.g, texel.b, texel.a});
+        return i;
+    };
+    test::SceneBuilder b;
+    const int metallicRoughness = b.addTexture(image("mr", {250, 64, 192, 255}, {5, 160, 32, 255}));
+    const int occlusion = b.addTexture(image("ao", {51, 0, 0, 255}, {204, 255, 255, 255}));
+    engine::Material m = roughWhite();
+    m.metallicFactor = 1.0f;
+    m.roughnessFactor = 1.0f;
+    m.metallicRoughnessTexture.texture = metallicRoughness;
+    m.occlusionTexture.texture = occlusion;
+    m.occlusionStrength = 0.5f;
+    m.reflective = false;
+    b.addQuad({0, 0, 0}, 2.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(m));
+    b.addNoLight();
+    const engine::Scene scene = b.build();
+    {
+        const engine::GpuScene gpu(test::sharedContext(), scene);
+        EXPECT_TRUE(gpu.scene().materials[0].occlusionInMetallicRoughness);
+    }
+    const auto bytes = [&](engine::DebugView debugView, uint32_t x) {
+        test::RenderRequest request = exactRequest();
+        request.settings.debugView = debugView;
+        return test::pixelBytes(test::render(scene, frontView(), request), x, 16);
+    };
+    const auto expectBytes = [](glm::vec3 actual, glm::vec3 expected, const char* what) {
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(actual[c], expected[c], 1.0f) << what << " channel " << c;
+    };
+    // 1 + strength * (occlusion - 1): 0.6 and 0.9.
+    expectBytes(bytes(engine::DebugView::Occlusion, 4), glm::vec3(153), "occlusion, left");
+    expectBytes(bytes(engine::DebugView::Occlusion, 27), glm::vec3(229.5f), "occlusion, right");
+    expectBytes(bytes(engine::DebugView::MetallicRoughness, 4), {0, 64, 192}, "metallic-roughness, left");
+    expectBytes(bytes(engine::DebugView::MetallicRoughness, 27), {0, 160, 32}, "metallic-roughness, right");
     EXPECT_VALIDATION_SILENT();
 }
 

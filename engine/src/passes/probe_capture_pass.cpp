@@ -103,6 +103,7 @@ void recordHemispheres(const PassPipelines& pipelines, VkCommandBuffer cmd, cons
         pass.width = pass.height = images.size();
         pass.uniforms = uniforms;
         pass.mirrored = false;  // the map turns the view half round, it does not mirror it
+        pass.hemisphere = true;
         pass.probeReflections = false;
         recordScenePass(cmd, frame, pass, hemisphere.draws, scene);
     }

@@ -111,8 +111,9 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
     constants.environmentScale = frame.environment.scale;
     constants.probe = -1;
     vkCmdPushConstants(cmd, frame.layout, kPushStages, 0, sizeof(constants), &constants);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.background.get());
-    boundPipeline = pipelines.background.get();
+    const VkPipeline background = pass.hemisphere ? pipelines.hemisphereBackground.get() : pipelines.background.get();
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, background);
+    boundPipeline = background;
     vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
     vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
     vkCmdDraw(cmd, 3, 1, 0, 0);
@@ -137,8 +138,14 @@ PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFo
     background.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
     background.depthWrite = false;
     background.fragmentConstants = specializationConstants(variant, MaterialVariant{});
+    static_assert(gpu::kSpecHemisphere == gpu::kSpecReflectsProbe + 1);
+    background.fragmentConstants.push_back(0);
     PassPipelines pipelines;
     pipelines.background = createGraphicsPipeline(device, background);
+    if (variant.environmentMap == gpu::kEnvironmentParaboloid) {
+        background.fragmentConstants.back() = 1;
+        pipelines.hemisphereBackground = createGraphicsPipeline(device, background);
+    }
     return pipelines;
 }
 

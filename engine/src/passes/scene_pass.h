@@ -20,11 +20,13 @@ namespace engine {
 
 class LiveScene;
 
-// A pass's pipelines: the background's, and per material variant its mesh pipeline.
+// A pass's pipelines: the background's (and its hemispheres' for paraboloid maps), and
+// per material variant its mesh pipeline.
 struct PassPipelines {
     std::map<MaterialVariant, Pipeline> mesh;
     std::map<MaterialVariant, Pipeline> deformedMesh;  // where the variant deforms vertices: for deformed instances
     Pipeline background;
+    Pipeline hemisphereBackground;  // where the variant reads paraboloid maps: for their hemispheres
 };
 // With the background's pipeline and no material's.
 PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
@@ -54,6 +56,7 @@ struct ScenePass {
     uint32_t uniforms;      // the pass's PassUniforms
     bool mirrored;          // cube faces: the projection flips the winding
     bool probeReflections;  // owners reflect their probes (else everything the static environment)
+    bool hemisphere;        // a paraboloid map's hemisphere (FrameUniforms::paraboloidNear above 0)
 };
 
 // Begins dynamic rendering into `color` and the reversed depth buffer

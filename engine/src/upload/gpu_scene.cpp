@@ -6,6 +6,7 @@
 #include "base/heap.h"
 #include "reflect/base/error.h"
 #include "reflect/image/mip_chain.h"
+#include "reflect/scene/packed_occlusion.h"
 #include "reflect/vulkan/commands.h"
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
@@ -82,6 +83,7 @@ void stageLevel(StagingRing& staging, const uint8_t* texels, const MipLevel& lev
 
 GpuScene::GpuScene(const Context& context, Scene scene, const GpuSceneOptions& options)
     : scene_(std::move(scene)), deformation_(options.deformation) {
+    packOcclusion(scene_);
     // Which decoded images are needed, and in which colour space.
     auto want = [&](const TextureRef& ref, bool srgb) {
         if (!ref.present()) return;

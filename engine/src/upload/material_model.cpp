@@ -79,6 +79,10 @@ MaterialVariant materialVariant(const Material& m) {
     if (m.clearcoatFactor > 0.0f) v.layers |= gpu::kLayerClearcoat;
     if (m.transmissionFactor > 0.0f) v.layers |= gpu::kLayerTransmission;
     if (m.specularTexture.present() || m.specularColorTexture.present()) v.layers |= gpu::kLayerSpecularTextures;
+    if (m.occlusionInMetallicRoughness && m.metallicRoughnessTexture.present()) {
+        v.layers |= gpu::kLayerOcclusionInMetallicRoughness;
+        v.textures &= ~(1 << gpu::kTexOcclusion);  // read with the metallic-roughness texel
+    }
     v.unlit = m.unlit;
     return v;
 }

@@ -98,6 +98,10 @@ struct Material {
     float heightStrength = 2.0f;
     TextureRef occlusionTexture;            // linear: R
     float occlusionStrength = 1.0f;
+    // The occlusion is metallicRoughnessTexture's R (glTF's ORM packing),
+    // which occlusionTexture then names too: shaders read the two in one
+    // fetch (packOcclusion).
+    bool occlusionInMetallicRoughness = false;
     TextureRef emissiveTexture;             // sRGB
     glm::vec3 emissiveFactor{0.0f};
     float emissiveStrength = 1.0f;          // KHR_materials_emissive_strength
