@@ -12,20 +12,19 @@
 // two gathers read the whole neighbourhood); the blend itself is a bilinear fetch
 // through the sRGB view, so it mixes linear light, as partial coverage does,
 // and the result is encoded here once, for the UNORM view of the target.
-// Pixels that are not on an edge are written exactly as stored.
+//
+// The second of two draws: post_aa_edges.frag wrote every pixel exactly as
+// stored and marked the edge pixels in the depth buffer, and the depth test
+// lets only those through to this one. (lavapipe runs both sides of every
+// branch, so an early return would save non-edge pixels nothing; a 4x4
+// block of pixels the depth test rejects is never shaded.)
 #extension GL_GOOGLE_include_directive : require
-#include "shader_interface.h"
+#include "fxaa_neighbourhood.glsl"
 #include "srgb_encode.glsl"
 
-layout(set = kPostSet, binding = kPostEncodedBinding) uniform sampler2D sceneEncoded;
 layout(set = kPostSet, binding = kPostLinearBinding) uniform sampler2D sceneLinear;
 layout(location = 0) out vec4 outColor;
 
-// Local contrast that counts as an edge, relative to the brightest of the
-// five texels, and an absolute floor below which dark noise is left alone
-// (FXAA 3.11's "high quality" settings).
-const float kEdgeThreshold = 0.125;
-const float kEdgeThresholdMin = 0.0625;
 // How much of a sub-pixel feature's contrast is blended away (0 to 1).
 const float kSubpixelQuality = 0.75;
 // Steps along the edge in texels (FXAA 3.11's preset 12); the later, longer
@@ -33,9 +32,6 @@ const float kSubpixelQuality = 0.75;
 // two texels at once.
 const int kSearchSteps = 5;
 const float kStep[kSearchSteps] = float[](1.0, 1.5, 2.0, 4.0, 12.0);
-
-// Encoded green: most of perceived brightness, and what gathers read.
-float luma(vec3 encoded) { return encoded.g; }
 
 ivec2 lastTexel;
 float lumaAt(ivec2 p) { return luma(texelFetch(sceneEncoded, clamp(p, ivec2(0), lastTexel), 0).rgb); }
@@ -48,24 +44,14 @@ void main() {
     const ivec2 p = ivec2(gl_FragCoord.xy);
     const vec2 uv = gl_FragCoord.xy * texel;
 
-    const vec4 centre = texelFetch(sceneEncoded, p, 0);
-    // Two gathers read the 2x2 blocks that share the centre: toward the top
-    // left and toward the bottom right (x, y of each component: (0,1), (1,1),
-    // (1,0), (0,0) in its block).
-    const vec4 topLeft = textureGather(sceneEncoded, uv - 0.5 * texel, 1);
-    const vec4 bottomRight = textureGather(sceneEncoded, uv + 0.5 * texel, 1);
-    const float lumaM = luma(centre.rgb);
-    const float lumaN = topLeft.z;
-    const float lumaW = topLeft.x;
-    const float lumaE = bottomRight.z;
-    const float lumaS = bottomRight.x;
-    const float lumaMax = max(lumaM, max(max(lumaN, lumaS), max(lumaW, lumaE)));
-    const float lumaMin = min(lumaM, min(min(lumaN, lumaS), min(lumaW, lumaE)));
-    const float range = lumaMax - lumaMin;
-    if (range < max(kEdgeThresholdMin, lumaMax * kEdgeThreshold)) {
-        outColor = centre;
-        return;
-    }
+    // Only edge pixels get here: post_aa_edges.frag wrote the rest as they
+    // are, and marked these for the depth test.
+    const Neighbourhood n = neighbourhood(p, uv, texel);
+    const vec4 centre = n.centre;
+    const vec4 topLeft = n.topLeft;
+    const vec4 bottomRight = n.bottomRight;
+    const float lumaM = n.lumaM, lumaN = n.lumaN, lumaW = n.lumaW, lumaE = n.lumaE, lumaS = n.lumaS;
+    const float range = n.range;
 
     const float lumaNW = topLeft.w;
     const float lumaNE = lumaAt(p + ivec2(1, -1));

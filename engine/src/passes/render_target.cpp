@@ -88,6 +88,14 @@ RenderTarget::RenderTarget(const Context& context, uint32_t width, uint32_t heig
     depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     depth_ = GpuImage(context, depth);
+    if (filter == PostFilter::Fxaa) {
+        ImageDesc mask = depth;
+        mask.format = kEdgeMaskFormat;
+        mask.width = width;
+        mask.height = height;
+        mask.samples = VK_SAMPLE_COUNT_1_BIT;
+        edgeMask_ = GpuImage(context, mask);
+    }
 }
 
 VkSampleCountFlagBits supportedSampleCount(const Context& context, uint32_t wanted) {

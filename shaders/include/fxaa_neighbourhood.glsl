@@ -1,0 +1,50 @@
+// FXAA's first look at a pixel (post_aa_edges.frag, post_aa.frag): its
+// stored value and the luma of its four neighbours, and whether their
+// contrast makes it an edge pixel.
+#ifndef FXAA_NEIGHBOURHOOD_GLSL
+#define FXAA_NEIGHBOURHOOD_GLSL
+
+#include "shader_interface.h"
+
+layout(set = kPostSet, binding = kPostEncodedBinding) uniform sampler2D sceneEncoded;
+
+// Local contrast that counts as an edge, relative to the brightest of the
+// five texels, and an absolute floor below which dark noise is left alone
+// (FXAA 3.11's "high quality" settings).
+const float kEdgeThreshold = 0.125;
+const float kEdgeThresholdMin = 0.0625;
+
+// Encoded green: most of perceived brightness, and what gathers read.
+float luma(vec3 encoded) { return encoded.g; }
+
+struct Neighbourhood {
+    vec4 centre;  // as stored
+    // The 2x2 blocks that share the centre, toward the top left and toward
+    // the bottom right (x, y of each component: (0,1), (1,1), (1,0), (0,0)
+    // in its block).
+    vec4 topLeft;
+    vec4 bottomRight;
+    float lumaM, lumaN, lumaW, lumaE, lumaS;
+    float range;  // the five lumas' largest less their smallest
+    bool edge;
+};
+
+// Pixel p, at uv, in an image of texels `texel` across: two gathers read the whole neighbourhood.
+Neighbourhood neighbourhood(ivec2 p, vec2 uv, vec2 texel) {
+    Neighbourhood n;
+    n.centre = texelFetch(sceneEncoded, p, 0);
+    n.topLeft = textureGather(sceneEncoded, uv - 0.5 * texel, 1);
+    n.bottomRight = textureGather(sceneEncoded, uv + 0.5 * texel, 1);
+    n.lumaM = luma(n.centre.rgb);
+    n.lumaN = n.topLeft.z;
+    n.lumaW = n.topLeft.x;
+    n.lumaE = n.bottomRight.z;
+    n.lumaS = n.bottomRight.x;
+    const float lumaMax = max(n.lumaM, max(max(n.lumaN, n.lumaS), max(n.lumaW, n.lumaE)));
+    const float lumaMin = min(n.lumaM, min(min(n.lumaN, n.lumaS), min(n.lumaW, n.lumaE)));
+    n.range = lumaMax - lumaMin;
+    n.edge = n.range >= max(kEdgeThresholdMin, lumaMax * kEdgeThreshold);
+    return n;
+}
+
+#endif
