@@ -2,7 +2,10 @@
 #extension GL_GOOGLE_include_directive : require
 // One triangle covering the screen, with the view direction at its corners:
 // the direction through a pixel (not normalised) is an affine function of
-// its position on screen, so interpolation gives each pixel its own.
+// its position on screen wherever an unprojected point's w does not depend
+// on that position (perspective projections, off-axis ones too, and
+// orthographic ones: every View the engine makes), so interpolation gives
+// each pixel its own.
 #include "frame.glsl"
 
 layout(location = 0) out vec2 outNdc;

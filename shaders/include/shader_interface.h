@@ -80,7 +80,7 @@ SHADER_CONSTANT(kSpecDebugView, 1);  // kDebug*
 SHADER_CONSTANT(kSpecTonemap, 2);    // kTonemap*
 SHADER_CONSTANT(kSpecLayers, 3);     // kLayer* bits: the costlier features the draw's material uses
 SHADER_CONSTANT(kSpecEnvironmentMap, 4);  // kEnvironment*: how environments are stored and read
-SHADER_CONSTANT(kSpecTextures, 5);        // bit kTex* set: the draw's material has that texture
+SHADER_CONSTANT(kSpecTextures, 5);        // bit kTex* set: the draw's material samples that texture
 SHADER_CONSTANT(kSpecUnlit, 6);           // 1: the draw's material is KHR_materials_unlit
 SHADER_CONSTANT(kSpecReflectsProbe, 7);   // 1: the draw reflects a live probe (its owner, in the main pass)
 SHADER_CONSTANT(kSpecHemisphere, 8);      // background.frag, 1: it fills a paraboloid hemisphere
@@ -92,8 +92,8 @@ SHADER_CONSTANT(kEnvironmentCube, 0);
 SHADER_CONSTANT(kEnvironmentSphere, 1);
 SHADER_CONSTANT(kEnvironmentParaboloid, 2);
 
-// The costlier material features, compiled only into the pipelines of the
-// materials that have them (lavapipe runs both sides of a branch).
+// Material features compiled only into the pipelines of the materials that
+// have them (lavapipe runs both sides of a branch).
 SHADER_CONSTANT(kLayerClearcoat, 1);         // KHR_materials_clearcoat
 SHADER_CONSTANT(kLayerTransmission, 2);      // KHR_materials_transmission (and _volume)
 SHADER_CONSTANT(kLayerSpecularTextures, 4);  // KHR_materials_specular's textures

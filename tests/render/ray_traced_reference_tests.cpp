@@ -14,6 +14,7 @@
 #include "image_compare.h"
 #include "reflect/environment/environment_map.h"
 #include "reflect/raytrace/ray_tracer.h"
+#include "reflect/scene/packed_occlusion.h"
 #include "scene_builder.h"
 #include "test_support.h"
 #include "validation.h"
@@ -257,6 +258,36 @@ TEST(RayTracedReference, WhereOnlyTheEnvironmentIsReflectedItAgreesWithTheRaster
         EXPECT_LT(c.meanDifference, 1.0) << name << ": see " << dir;
     }
     EXPECT_VALIDATION_SILENT();
+}
+
+// The ray tracer reads a material's occlusion from wherever packOcclusion
+// put it: a scene traced packed is the scene traced as loaded.
+TEST(RayTracedReference, OcclusionPackedWithMetallicRoughnessTracesAsLoaded) {
+    const auto image = [](const char* name, uint8_t left, uint8_t right) {
+        engine::Image i{name, 4, 1, {}};
+        for (uint8_t v : {left, left, right, right}) i.rgba8.insert(i.rgba8.end(), {v, v, v, 255});
+        return i;
+    };
+    test::SceneBuilder b;
+    engine::Material m;
+    m.metallicFactor = 0.0f;
+    m.metallicRoughnessTexture.texture = b.addTexture(image("mr", 255, 128));
+    m.occlusionTexture.texture = b.addTexture(image("ao", 40, 255));
+    b.addQuad({0, 0, 0}, 2.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(m));
+    b.addNoLight();
+    const engine::Scene loaded = b.build();
+    engine::Scene packed = loaded;
+    engine::packOcclusion(packed);
+    ASSERT_TRUE(packed.materials[0].occlusionInMetallicRoughness);
+    engine::RenderSettings settings = darkSettings();
+    settings.sky.intensity = 1.0f;  // environment light, which occlusion darkens
+    const engine::Pixels expected =
+        engine::rayTrace(loaded, frontView(), settings, skyCube(settings), traceOptions(16, 1, 0));
+    const engine::Pixels actual =
+        engine::rayTrace(packed, frontView(), settings, skyCube(settings), traceOptions(16, 1, 0));
+    EXPECT_LT(test::pixelLinear(expected, 2, 8).g, 0.5f * test::pixelLinear(expected, 13, 8).g)
+        << "the occlusion shows";
+    EXPECT_TRUE(actual.rgba == expected.rgba);
 }
 
 }  // namespace

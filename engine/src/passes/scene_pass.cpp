@@ -138,12 +138,11 @@ PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFo
     background.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
     background.depthWrite = false;
     background.fragmentConstants = specializationConstants(variant, MaterialVariant{});
-    static_assert(gpu::kSpecHemisphere == gpu::kSpecReflectsProbe + 1);
-    background.fragmentConstants.push_back(0);
+    background.fragmentConstants.resize(gpu::kSpecHemisphere + 1);
     PassPipelines pipelines;
     pipelines.background = createGraphicsPipeline(device, background);
     if (variant.environmentMap == gpu::kEnvironmentParaboloid) {
-        background.fragmentConstants.back() = 1;
+        background.fragmentConstants[gpu::kSpecHemisphere] = 1;
         pipelines.hemisphereBackground = createGraphicsPipeline(device, background);
     }
     return pipelines;

@@ -13,6 +13,19 @@
 
 namespace engine {
 
+namespace {
+
+// Bit gpu::kTex* set: the material has that texture.
+int32_t presentTextures(const Material& m) {
+    int32_t present = 0;
+    const auto slots = slotTextures(m);
+    for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot)
+        if (slots[slot].ref->present()) present |= 1 << slot;
+    return present;
+}
+
+}  // namespace
+
 gpu::MaterialUniforms packMaterial(const Material& m) {
     gpu::MaterialUniforms u{};
     u.baseColorFactor = m.baseColorFactor;
@@ -49,7 +62,7 @@ gpu::MaterialUniforms packMaterial(const Material& m) {
     u.ior = m.ior;
     u.thicknessTexCoord = m.thicknessTexture.texCoord;
     u.attenuationPerUnit = glm::pow(m.attenuationColor, glm::vec3(1.0f / m.attenuationDistance));
-    u.textureMask = materialVariant(m).textures;
+    u.textureMask = presentTextures(m);
     u.baseColorTexCoord = m.baseColorTexture.texCoord;
     u.metallicRoughnessTexCoord = m.metallicRoughnessTexture.texCoord;
     u.normalTexCoord = m.normalTexture.texCoord;
@@ -73,9 +86,7 @@ MaterialVariant materialVariant(const Material& m) {
     v.alphaMode = m.alphaMode == AlphaMode::Blend  ? gpu::kAlphaBlend
                   : m.alphaMode == AlphaMode::Mask ? gpu::kAlphaMask
                                                    : gpu::kAlphaOpaque;
-    const auto slots = slotTextures(m);
-    for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot)
-        if (slots[slot].ref->present()) v.textures |= 1 << slot;
+    v.textures = presentTextures(m);
     if (m.clearcoatFactor > 0.0f) v.layers |= gpu::kLayerClearcoat;
     if (m.transmissionFactor > 0.0f) v.layers |= gpu::kLayerTransmission;
     if (m.specularTexture.present() || m.specularColorTexture.present()) v.layers |= gpu::kLayerSpecularTextures;

@@ -23,13 +23,14 @@ class Context;
 DescriptorSetLayout createMaterialSetLayout(VkDevice device);
 
 // What a draw's pipeline is specialised for beyond its pass's
-// ShadingVariant: its material's alpha mode, textures, layers and
-// unlitness (nothing the material lacks is compiled in), and whether the
+// ShadingVariant: its material's alpha mode, the textures it samples (an
+// occlusion read with metallic-roughness is not one), layers and unlitness
+// (nothing the material lacks is compiled in), and whether the
 // draw reflects a live probe (a probe owner's draw in the main pass), whose
 // box it then reads.
 struct MaterialVariant {
     int32_t alphaMode = gpu::kAlphaOpaque;  // gpu::kAlpha*
-    int32_t textures = 0;                   // bit gpu::kTex* set: that texture is present
+    int32_t textures = 0;                   // bit gpu::kTex* set: that texture is sampled
     int32_t layers = 0;                     // gpu::kLayer* bits
     bool unlit = false;
     bool reflectsProbe = false;

@@ -3,7 +3,9 @@
 // with full mip chains, samplers, and a descriptor set per material (as the
 // material model, upload/material_model.h, lays them out). It owns the Scene;
 // the decoded pixels of its images and its deformation inputs are released
-// once uploaded (their sizes stay).
+// once uploaded (their sizes stay), and its materials read occlusion packed
+// with metallic-roughness where they can (packOcclusion: new images and
+// textures, and the textures they name changed).
 //
 // Skinned and morphed mesh instances are posed from the skin influences and
 // morph deltas uploaded here, in one of two places (DeformationStage): by
