@@ -151,8 +151,8 @@ const PassPipelines& ProbeCapturePass::pipelines(const LiveScene& scene, Environ
     auto found = pipelines_.find(variant);
     if (found == pipelines_.end())
         found = pipelines_
-                    .emplace(variant,
-                             createPassPipelines(device_, layout_, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT, variant))
+                    .emplace(variant, createPassPipelines(device_, layout_, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT,
+                                                          variant, environmentMap == EnvironmentMap::Paraboloid))
                     .first;
     addMeshPipelines(found->second, device_, layout_, kProbeColorFormat, VK_SAMPLE_COUNT_1_BIT, variant,
                      scene.gpu().materialVariants());

@@ -124,7 +124,7 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
 }  // namespace
 
 PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
-                                  VkSampleCountFlagBits samples, const ShadingVariant& variant) {
+                                  VkSampleCountFlagBits samples, const ShadingVariant& variant, bool hemispheres) {
     ShaderModule vertexShader = createShaderModule(device, shaderCode(spirv_background_vert));
     ShaderModule fragmentShader = createShaderModule(device, shaderCode(spirv_background_frag));
     GraphicsPipelineDesc background;
@@ -141,7 +141,7 @@ PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFo
     background.fragmentConstants.resize(gpu::kSpecHemisphere + 1);
     PassPipelines pipelines;
     pipelines.background = createGraphicsPipeline(device, background);
-    if (variant.environmentMap == gpu::kEnvironmentParaboloid) {
+    if (hemispheres) {
         background.fragmentConstants[gpu::kSpecHemisphere] = 1;
         pipelines.hemisphereBackground = createGraphicsPipeline(device, background);
     }

@@ -26,11 +26,13 @@ struct PassPipelines {
     std::map<MaterialVariant, Pipeline> mesh;
     std::map<MaterialVariant, Pipeline> deformedMesh;  // where the variant deforms vertices: for deformed instances
     Pipeline background;
-    Pipeline hemisphereBackground;  // where the variant reads paraboloid maps: for their hemispheres
+    Pipeline hemisphereBackground;  // with `hemispheres`: for paraboloid maps' hemispheres
 };
-// With the background's pipeline and no material's.
+// With the background's pipeline (and with `hemispheres`, for probe captures
+// that may draw paraboloid hemispheres, theirs) and no material's.
 PassPipelines createPassPipelines(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
-                                  VkSampleCountFlagBits samples, const ShadingVariant& variant);
+                                  VkSampleCountFlagBits samples, const ShadingVariant& variant,
+                                  bool hemispheres = false);
 // Adds the mesh pipelines of those of `materials` that `pipelines` lacks.
 void addMeshPipelines(PassPipelines& pipelines, VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
                       VkSampleCountFlagBits samples, const ShadingVariant& variant,

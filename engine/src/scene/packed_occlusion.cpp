@@ -14,7 +14,7 @@ bool decoded(const Image& image) {
     return image.width > 0 && image.height > 0 && image.rgba8.size() == size_t(image.width) * image.height * 4;
 }
 
-// The occlusion image's R with the metallic-roughness image's G and B.
+// The occlusion image's R with the rest of the metallic-roughness image.
 Image packedImage(const Image& metallicRoughness, const Image& occlusion) {
     Image packed{metallicRoughness.name + " with the occlusion of " + occlusion.name, metallicRoughness.width,
                  metallicRoughness.height, metallicRoughness.rgba8};

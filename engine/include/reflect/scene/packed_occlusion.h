@@ -12,7 +12,7 @@ namespace engine {
 // alike (the same texture coordinate set, transform, sampler and image size)
 // gets occlusionInMetallicRoughness, both references naming one texture:
 // where they name different images, a new image holds the occlusion
-// image's R with the metallic-roughness image's G and B (made once for each
+// image's R with the rest of the metallic-roughness image (made once for each
 // pair, whichever materials share it). The images no material names any
 // more stay in Scene::images, for uploads to leave out.
 void packOcclusion(Scene& scene);
