@@ -234,10 +234,14 @@ int run(const RenderOptions& options) {
 // lavapipe takes from malloc). So: blocks up to 32 MiB come from the heap and
 // stay there once freed, for reuse by all threads; and the heap is grown once
 // up front with a huge-page hint, so that first touches fault per 2 MiB.
+// Two arenas rather than one: with one, the two threads that make pipelines
+// (whose shader compilers allocate constantly) queued on its lock, and a
+// futex costs much on virtual machines (the default scene's warm-up took
+// 820 ms against 650).
 void prepareHeapForLargeImages() {
     mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    mallopt(M_ARENA_MAX, 1);
+    mallopt(M_ARENA_MAX, 2);
     constexpr size_t kBlock = 16 << 20, kBlocks = 24;  // 384 MiB of address space, not of memory
     std::vector<void*> blocks;
     for (size_t i = 0; i < kBlocks; ++i) {

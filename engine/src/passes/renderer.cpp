@@ -104,11 +104,19 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
         probe = std::make_unique<EnvironmentProbe>(context_, 8, scene.probeMipFilter(), 1.0f, scene.probeEnvironmentMap(),
                                                    scene.probeParaboloidCapture());
     const ProbeCapturePass* probes = probe ? &probePass() : nullptr;
-    OneShotCommands commands(context_);
-    commands.run([&](VkCommandBuffer cmd) {
+    // Recording makes a pass's pipelines, on every core; lavapipe then
+    // compiles their shaders on its queue's thread as it first runs each
+    // draw. In two submissions, the probes' shaders compile while the main
+    // pass's pipelines are being made.
+    OneShotCommands probeCommands(context_), mainCommands(context_);
+    probeCommands.submit([&](VkCommandBuffer cmd) {
         if (DeformPass* deform = scene.deformPass()) deform->record(cmd, 0, scene.gpu());
         environment_->recordResample(cmd, resamplePass(), environmentFrame(settings.environmentMap, view.view));
         if (probes) probes->record(cmd, frame, scene, 0, *probe, view.eye, -1, policy, EnvironmentProbe::kAllFaces);
+    });
+    mainCommands.submit([&](VkCommandBuffer cmd) {
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
         mainPass_->record(cmd, frame, target, scene, probe != nullptr, policy);
         if (postAa) postAa->record(cmd, 0, target, target.drawnExtent(settings.resolutionScale));
         // Another slot's descriptor set: slot 0's is bound in this command buffer.
@@ -116,6 +124,8 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
         if (postAa && post.upscale && post.filter == PostFilter::Fxaa)
             postAa->record(cmd, 1, target, target.drawnExtent(0.5f));
     });
+    mainCommands.wait();
+    probeCommands.wait();
 }
 
 void Renderer::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, LiveScene& scene,

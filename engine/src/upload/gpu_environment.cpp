@@ -41,7 +41,8 @@ GpuEnvironment::GpuEnvironment(const Context& context, const CubeFaces& cube, Mi
             for (const glm::vec4& t : level) texels.push_back(glm::packHalf4x16(t));
         }
     }
-    Buffer staging(context, texels.size() * sizeof(uint64_t), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    Buffer staging(context, texels.size() * sizeof(uint64_t), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true,
+                   BufferLifetime::Transient);
     std::memcpy(staging.mapped(), texels.data(), texels.size() * sizeof(uint64_t));
     OneShotCommands commands(context);
     commands.run([&](VkCommandBuffer cmd) {

@@ -98,6 +98,9 @@ GpuScene::GpuScene(const Context& context, Scene scene, const GpuSceneOptions& o
     for (size_t i = 0; i < scene_.images.size(); ++i)
         if (std::none_of(imageKeys_.begin(), imageKeys_.end(), [&](const ImageKey& k) { return k.image == int(i); }))
             std::vector<uint8_t>().swap(scene_.images[i].rgba8);
+    // Their pages, and those of the images packOcclusion replaced, go back
+    // before the upload: held until its end, they added to its peak.
+    returnFreedMemory();
     placePosedVertices(context);
     uploadBuffersAndImages(context, options.stagingSlotBytes);
     createSamplers(context, options);

@@ -16,8 +16,10 @@ constexpr VkDeviceSize kPieceAlignment = 16;
 
 StagingRing::StagingRing(const Context& context, VkDeviceSize slotBytes)
     : slotBytes_(slotBytes),
-      slots_{Slot{Buffer(context, slotBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true), FencedCommands(context)},
-             Slot{Buffer(context, slotBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true), FencedCommands(context)}} {}
+      slots_{Slot{Buffer(context, slotBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true, BufferLifetime::Transient),
+                  FencedCommands(context)},
+             Slot{Buffer(context, slotBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true, BufferLifetime::Transient),
+                  FencedCommands(context)}} {}
 
 void StagingRing::begin(Slot& slot) {
     // Waits for the slot's last submission before its memory is written again.

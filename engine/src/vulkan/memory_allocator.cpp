@@ -57,10 +57,10 @@ VkDeviceMemory MemoryAllocator::allocateMemory(uint32_t type, VkDeviceSize size,
 }
 
 MemoryAllocation MemoryAllocator::allocate(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags properties,
-                                           ResourceTiling tiling) {
+                                           ResourceTiling tiling, bool ownMemory) {
     const uint32_t type = memoryType(requirements.memoryTypeBits, properties);
     std::lock_guard lock(mutex_);
-    if (requirements.size > kDedicatedAbove) return allocateDedicated(type, requirements.size);
+    if (ownMemory || requirements.size > kDedicatedAbove) return allocateDedicated(type, requirements.size);
 
     const uint32_t poolIndex = type * 2 + (tiling == ResourceTiling::Optimal ? 1 : 0);
     MemoryBlock* home = nullptr;

@@ -8,7 +8,8 @@
 
 namespace engine {
 
-Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible)
+Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
+               BufferLifetime lifetime)
     : device_(context.device()), allocator_(&context.memoryAllocator()), size_(size) {
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size;
@@ -22,7 +23,8 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
         ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
         : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
     try {
-        memory_ = allocator_->allocate(requirements, properties, ResourceTiling::Linear);
+        memory_ = allocator_->allocate(requirements, properties, ResourceTiling::Linear,
+                                       lifetime == BufferLifetime::Transient);
         VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_.memory, memory_.offset));
         if (hostVisible) mapped_ = memory_.mapped;
     } catch (...) {

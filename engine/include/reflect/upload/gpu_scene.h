@@ -38,7 +38,9 @@ struct GpuSceneOptions {
     DeformationStage deformation = DeformationStage::ComputePass;
     // Uploads go through two staging buffers of this size (at least one row
     // of the widest texture) that take turns, whatever the scene's size.
-    VkDeviceSize stagingSlotBytes = VkDeviceSize(8) << 20;
+    // On lavapipe staging memory is resident memory; two slots of 2 MiB
+    // upload as fast as two of 8 MiB.
+    VkDeviceSize stagingSlotBytes = VkDeviceSize(2) << 20;
 };
 
 class GpuScene {

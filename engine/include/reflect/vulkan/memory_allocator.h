@@ -65,9 +65,10 @@ public:
 
     // Memory of the first type that `requirements` allows and that has all
     // of `properties`. Throws Error when there is none, or the driver's when
-    // the device is out of memory.
+    // the device is out of memory. `ownMemory` gives even a small resource
+    // memory of its own, which goes back when it does (a short-lived one).
     MemoryAllocation allocate(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags properties,
-                              ResourceTiling tiling);
+                              ResourceTiling tiling, bool ownMemory = false);
     // Gives back what allocate() returned; the resource bound to it must
     // already be destroyed. An emptied block is kept as its pool's one spare
     // or released.

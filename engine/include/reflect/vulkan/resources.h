@@ -54,11 +54,16 @@ using Semaphore = DeviceObject<VkSemaphore, vkDestroySemaphore>;
 using ImageView = DeviceObject<VkImageView, vkDestroyImageView>;
 using QueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
 
+// A transient buffer (staging) has memory of its own, which goes back as
+// soon as it does; a lasting one may share a block with others.
+enum class BufferLifetime { Lasting, Transient };
+
 class Buffer {
 public:
     Buffer() = default;
     // hostVisible: mapped for the buffer's lifetime (host-coherent memory).
-    Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible);
+    Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
+           BufferLifetime lifetime = BufferLifetime::Lasting);
     ~Buffer();
     Buffer(Buffer&& other) noexcept { *this = std::move(other); }
     Buffer& operator=(Buffer&& other) noexcept;
