@@ -30,7 +30,13 @@ using test::quoted;
 
 constexpr double kGrowthBoundMiB = 2.0;
 constexpr uint32_t kScriptInterval = 8;  // frames between the viewer's --script-* steps
-const std::string kCommon = " --width 160 --height 120 --probe-size 16 --validate --report-memory";
+// At full resolution throughout (--target-fps 0): with dynamic resolution,
+// the scale and the probe faces of each frame follow the machine's load,
+// and on a loaded machine the validation layer's own memory grows with
+// them (from frame 600 to 2400: +5.2 MiB with validation, +0.14 without).
+// ViewerRun.MemoryDoesNotGrowOverHundredsOfFrames holds the viewer's own
+// memory with dynamic resolution on.
+const std::string kCommon = " --width 160 --height 120 --probe-size 16 --target-fps 0 --validate --report-memory";
 
 bool longForm() { return test::envOr("REFLECT_SOAK", "") == "long"; }
 
@@ -56,16 +62,10 @@ double checkedGrowthMiB(const test::ToolResult& result, const std::string& what)
 
 }  // namespace
 
-// At full resolution throughout (--target-fps 0): with dynamic resolution,
-// the scale and the probe faces of each frame follow the machine's load,
-// and on a loaded machine the validation layer's own memory grows with
-// them (from frame 600 to 2400: +5.2 MiB with validation, +0.14 without).
-// ViewerRun.MemoryDoesNotGrowOverHundredsOfFrames holds the viewer's own
-// memory with dynamic resolution on.
 TEST(ViewerSoak, FramesWithLiveProbesAndAnimation) {
     REQUIRE_XVFB();
     const uint32_t frames = longForm() ? 10000 : 1200;
-    const test::ToolResult result = test::runViewer("--frames " + std::to_string(frames) + " --target-fps 0" + kCommon);
+    const test::ToolResult result = test::runViewer("--frames " + std::to_string(frames) + kCommon);
     checkedGrowthMiB(result, std::to_string(frames) + " frames");
     EXPECT_TRUE(result.err.empty()) << result.err;
 }
