@@ -194,4 +194,24 @@ TEST(MemoryAllocator, ResourcesTooLargeToShareABlockGetTheirOwnMemory) {
     EXPECT_EQ(context->validationMessageCount(), 0u);
 }
 
+// A staging buffer's memory goes back with it, however small: in a shared
+// block it would keep the block, and on lavapipe its touched pages.
+TEST(MemoryAllocator, TransientBuffersGetTheirOwnMemoryEvenWhenSmall) {
+    const std::unique_ptr<engine::Context> context = test::makeValidatedContext();
+    engine::MemoryAllocator& allocator = context->memoryAllocator();
+    const uint32_t blocksBefore = allocator.use().blocks;
+    {
+        const engine::Buffer staging(*context, 4096, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true,
+                                     engine::BufferLifetime::Transient);
+        EXPECT_EQ(allocator.use().dedicated, 1u);
+        EXPECT_EQ(allocator.use().blocks, blocksBefore);
+        EXPECT_EQ(staging.memory().block, nullptr);
+        ASSERT_NE(staging.mapped(), nullptr);
+        static_cast<uint8_t*>(staging.mapped())[4095] = 1;
+    }
+    EXPECT_EQ(allocator.use().dedicated, 0u);
+    EXPECT_EQ(allocator.use().blocks, blocksBefore);
+    EXPECT_EQ(context->validationMessageCount(), 0u);
+}
+
 }  // namespace

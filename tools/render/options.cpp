@@ -163,7 +163,7 @@ the project's default scene; with several, each in turn, on one device.
                          offers up to N (lavapipe: 1 or 4). Default msaa4: of
                          the modes under 3x the single-sampled pass's cost, it
                          comes closest to a 4x4-supersampled image (ssaa2 is
-                         closer, at 4-6x the cost; fxaa, the viewer's, adds
+                         closer, at 4.6-6.4x the cost; fxaa, the viewer's, adds
                          13-22% but softens texture detail)
 )") +
                                     R"(

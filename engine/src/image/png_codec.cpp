@@ -113,11 +113,11 @@ void encodePng(std::FILE* file, const Pixels& pixels, bool keepAlpha) {
     if (setjmp(png_jmpbuf(png))) throw ImageCodecError(error.text);
 
     png_init_io(png, file);
-    // The fastest settings, which also make the smallest files of a render
-    // among the quick ones (1280x720: 30-35 ms and 906 KB, against 50-60 ms
-    // and 942 KB with libpng's choice of filter per row and zlib's default
-    // strategy): each byte less its left neighbour, then run lengths.
-    png_set_compression_level(png, 1);
+    // Each byte less the same byte of the pixel to its left, then zlib's run
+    // lengths (whatever the level above 0): the fastest encoding measured,
+    // and for a render a smaller file than zlib's fastest level with
+    // libpng's choice of filter per row (1280x720: 30-35 ms and 906 KB,
+    // against 50-60 ms and 942 KB).
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
     png_set_compression_strategy(png, Z_RLE);
     png_set_IHDR(png, info, pixels.width, pixels.height, 8, keepAlpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,

@@ -16,9 +16,8 @@ namespace engine {
 // Throws ImageCodecError, or what `destination` throws.
 void decodePng(std::span<const uint8_t> bytes, uint32_t maxDimension, const RgbaDestination& destination);
 
-// 8-bit RGB, or RGBA where keepAlpha, marked sRGB, at zlib's fastest level
-// (a 1280x720 render encodes in two thirds of the time of level 3, for a file
-// 8% larger). Throws ImageCodecError.
+// 8-bit RGB, or RGBA where keepAlpha, marked sRGB, in the fastest way
+// measured (png_codec.cpp). Throws ImageCodecError.
 void encodePng(std::FILE* file, const Pixels& pixels, bool keepAlpha);
 
 }  // namespace engine

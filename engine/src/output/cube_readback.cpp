@@ -13,7 +13,8 @@ namespace engine {
 CubeFaces readCubeFaces(const Context& context, const GpuImage& cube, uint32_t level) {
     const uint32_t size = std::max(1u, cube.desc().width >> level);
     const size_t texelsPerFace = size_t(size) * size;
-    Buffer buffer(context, 6 * texelsPerFace * sizeof(uint64_t), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    Buffer buffer(context, 6 * texelsPerFace * sizeof(uint64_t), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true,
+                  BufferLifetime::Transient);
     OneShotCommands commands(context);
     commands.run([&](VkCommandBuffer cmd) {
         imageBarrier(cmd, {cube.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,

@@ -108,15 +108,16 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
     // compiles their shaders on its queue's thread as it first runs each
     // draw. In two submissions, the probes' shaders compile while the main
     // pass's pipelines are being made.
-    OneShotCommands probeCommands(context_), mainCommands(context_);
+    OneShotCommands probeCommands(context_);
+    OneShotCommands mainCommands(context_);
     probeCommands.submit([&](VkCommandBuffer cmd) {
         if (DeformPass* deform = scene.deformPass()) deform->record(cmd, 0, scene.gpu());
         environment_->recordResample(cmd, resamplePass(), environmentFrame(settings.environmentMap, view.view));
         if (probes) probes->record(cmd, frame, scene, 0, *probe, view.eye, -1, policy, EnvironmentProbe::kAllFaces);
     });
+    // The passes' own barriers order the two, as in one command buffer: on
+    // one queue a barrier reaches the submissions after its own.
     mainCommands.submit([&](VkCommandBuffer cmd) {
-        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
         mainPass_->record(cmd, frame, target, scene, probe != nullptr, policy);
         if (postAa) postAa->record(cmd, 0, target, target.drawnExtent(settings.resolutionScale));
         // Another slot's descriptor set: slot 0's is bound in this command buffer.

@@ -98,8 +98,9 @@ GpuScene::GpuScene(const Context& context, Scene scene, const GpuSceneOptions& o
     for (size_t i = 0; i < scene_.images.size(); ++i)
         if (std::none_of(imageKeys_.begin(), imageKeys_.end(), [&](const ImageKey& k) { return k.image == int(i); }))
             std::vector<uint8_t>().swap(scene_.images[i].rgba8);
-    // Their pages, and those of the images packOcclusion replaced, go back
-    // before the upload: held until its end, they added to its peak.
+    // Their pages (also those of the images packOcclusion replaced) go back
+    // before the upload: the upload's allocations, of other sizes, reused
+    // only part of them, and DamagedHelmet's peak was 280 MiB against 262.
     returnFreedMemory();
     placePosedVertices(context);
     uploadBuffersAndImages(context, options.stagingSlotBytes);

@@ -49,7 +49,7 @@ VkDeviceMemory MemoryAllocator::allocateMemory(uint32_t type, VkDeviceSize size,
         }
         // Where device memory is host memory (lavapipe, integrated GPUs),
         // huge pages are asked for before anything touches them, so that
-        // uploads fault 512 times less often. Every allocation made here is
+        // uploads fault 512 times less often. Most allocations made here are
         // large enough for that: a block, or a resource above kDedicatedAbove.
         adviseHugePages(*mapped, size);
     }
@@ -111,8 +111,8 @@ void MemoryAllocator::free(const MemoryAllocation& allocation) {
     block->ranges.free(allocation.offset, allocation.size);
     usedBytes_ -= allocation.size;
     if (!block->ranges.empty()) return;
-    // One empty block stays, so that a resource made and destroyed again and
-    // again (a staging buffer, a readback) does not allocate every time.
+    // One empty block stays, so that a small resource made and destroyed
+    // again and again does not allocate every time.
     std::vector<std::unique_ptr<MemoryBlock>>& blocks = pools_[block->pool].blocks;
     const bool anotherSpare = std::any_of(blocks.begin(), blocks.end(), [&](const std::unique_ptr<MemoryBlock>& b) {
         return b.get() != block && b->ranges.empty();

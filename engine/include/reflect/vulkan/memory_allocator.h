@@ -5,7 +5,7 @@
 // trip into the driver. Blocks belong to one memory type and hold either
 // buffers or optimal-tiling images, never both, so that
 // bufferImageGranularity needs no thought; a large resource gets memory of
-// its own (kDedicatedAbove). Host-visible memory is mapped once, when it is
+// its own (kDedicatedAbove), and so does a short-lived one (ownMemory). Host-visible memory is mapped once, when it is
 // made. Allocating and freeing are thread-safe; submitting to the context's
 // one queue is not, so uploads from two threads at once need a lock of
 // their own.
@@ -66,7 +66,7 @@ public:
     // Memory of the first type that `requirements` allows and that has all
     // of `properties`. Throws Error when there is none, or the driver's when
     // the device is out of memory. `ownMemory` gives even a small resource
-    // memory of its own, which goes back when it does (a short-lived one).
+    // memory of its own, freed with it (for a short-lived one).
     MemoryAllocation allocate(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags properties,
                               ResourceTiling tiling, bool ownMemory = false);
     // Gives back what allocate() returned; the resource bound to it must

@@ -54,8 +54,8 @@ using Semaphore = DeviceObject<VkSemaphore, vkDestroySemaphore>;
 using ImageView = DeviceObject<VkImageView, vkDestroyImageView>;
 using QueryPool = DeviceObject<VkQueryPool, vkDestroyQueryPool>;
 
-// A transient buffer (staging) has memory of its own, which goes back as
-// soon as it does; a lasting one may share a block with others.
+// A transient buffer (staging, a one-off readback) has memory of its own,
+// freed with it; a lasting one may share a block with others.
 enum class BufferLifetime { Lasting, Transient };
 
 class Buffer {
