@@ -234,12 +234,12 @@ int run(const RenderOptions& options) {
 // lavapipe takes from malloc). So: blocks up to 32 MiB come from the heap and
 // stay there once freed, for reuse by all threads; and the heap is grown once
 // up front with a huge-page hint, so that first touches fault per 2 MiB.
-// Two arenas rather than glibc's eight per core, which would keep more freed
-// memory apart, but not one: with one, the threads that make pipelines and
-// lavapipe's queue thread (its shader compilers allocate constantly) queued
-// on its lock, and a futex costs much on virtual machines (the default
-// scene's warm-up took 820 ms against 650). Only the main arena gets the
-// head start below; threads that draw the other fault fresh 4 KiB pages.
+// Two arenas: with one, the threads that make pipelines and lavapipe's queue
+// thread (their shader compilers allocate constantly) queued on its lock,
+// and a futex costs much on virtual machines (the default scene's warm-up
+// took 820 ms against 650); glibc's default, eight per core, would keep more
+// freed memory apart. Only the main arena gets the head start below: the
+// threads that draw the other fault fresh 4 KiB pages.
 void prepareHeapForLargeImages() {
     mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
     mallopt(M_TRIM_THRESHOLD, 1 << 30);

@@ -5,10 +5,10 @@
 // trip into the driver. Blocks belong to one memory type and hold either
 // buffers or optimal-tiling images, never both, so that
 // bufferImageGranularity needs no thought; a large resource gets memory of
-// its own (kDedicatedAbove), and so does a short-lived one (ownMemory). Host-visible memory is mapped once, when it is
-// made. Allocating and freeing are thread-safe; submitting to the context's
-// one queue is not, so uploads from two threads at once need a lock of
-// their own.
+// its own (kDedicatedAbove), and so does a short-lived one (ownMemory).
+// Host-visible memory is mapped once, when it is made. Allocating and
+// freeing are thread-safe; submitting to the context's one queue is not, so
+// uploads from two threads at once need a lock of their own.
 
 #include <array>
 #include <cstdint>
