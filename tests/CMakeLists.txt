@@ -61,6 +61,9 @@ foreach(suite render cli)
   reflect_compile_options(${suite}_tests)
   gtest_discover_tests(${suite}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+# The render tests also test the engine's internals (upload/shared_variants.h).
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+target_link_libraries(render_tests PRIVATE shaders)
 add_dependencies(cli_tests draco_grid_encoder reflect-render reflect-compare make_default_scene make_walker_scene make_reflection_scenes reflect-normalmap reflect-benchmark reflect-frame-benchmark)
 # Only the CLI tests write float images (EXR and HDR panoramas). They test
 # the tools' sequence options directly too, and decode --video's files with

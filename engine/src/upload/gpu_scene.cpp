@@ -1,6 +1,8 @@
 #include "reflect/upload/gpu_scene.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cstring>
 
 #include "base/heap.h"
@@ -15,6 +17,16 @@
 
 namespace engine {
 namespace {
+
+// The stand-ins for absent textures, after the scene's images in images_.
+constexpr size_t kWhiteLinear = 0, kWhiteSrgb = 1, kFlatNormal = 2;
+
+// A stand-in for absent textures: 2x2 of one texel, so two levels.
+engine::Image standInImage(const char* name, std::array<uint8_t, 4> texel) {
+    engine::Image image{name, 2, 2, {}};
+    for (int i = 0; i < 4; ++i) image.rgba8.insert(image.rgba8.end(), texel.begin(), texel.end());
+    return image;
+}
 
 VkFilter toVk(Filter f) { return f == Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
 
@@ -179,17 +191,19 @@ void GpuScene::uploadBuffersAndImages(const Context& context, VkDeviceSize stagi
     }
 
     // The images to upload: each scene image in each colour space it is used
-    // in, then white, which stands in for absent textures, in both.
-    // lavapipe compiles a fragment shader for each combination of texture
-    // formats, mip-chain or not and power-of-two sizes or not that a draw
-    // binds: white is what a typical texture is in all three (2x2, two
-    // levels, the slot's format), so that materials without some texture
-    // share their shaders with those that have it.
-    static const engine::Image white{"white", 2, 2, std::vector<uint8_t>(2 * 2 * 4, 255)};
+    // in, then the stand-ins for absent textures, shaped as a typical texture
+    // is, so that lavapipe compiles no shader again for them
+    // (upload/shared_variants.h): white, linear and sRGB, and a flat normal.
+    // That is stored as 127, 127, 255, which the normal-texel debug view
+    // shows for a material without a normal map; with the normal scale of 0
+    // its material then gets, it is exactly flat.
+    static const engine::Image white = standInImage("white", {255, 255, 255, 255});
+    static const engine::Image flatNormal = standInImage("flat normal", {127, 127, 255, 255});
     std::vector<const engine::Image*> sources;
     for (const ImageKey& key : imageKeys_) sources.push_back(&scene_.images[key.image]);
     sources.push_back(&white);
     sources.push_back(&white);
+    sources.push_back(&flatNormal);
     std::vector<std::vector<MipLevel>> layouts;
     size_t largestTail = 0;
     uint32_t widest = 1;
@@ -221,7 +235,7 @@ void GpuScene::uploadBuffersAndImages(const Context& context, VkDeviceSize stagi
     std::vector<uint8_t> tail(largestTail);
     for (size_t i = 0; i < sources.size(); ++i) {
         const std::vector<MipLevel>& levels = layouts[i];
-        const bool srgb = i < imageKeys_.size() ? imageKeys_[i].srgb : i == imageKeys_.size() + 1;
+        const bool srgb = i < imageKeys_.size() ? imageKeys_[i].srgb : i == imageKeys_.size() + kWhiteSrgb;
         ImageDesc desc;
         desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
         desc.width = levels[0].width;
@@ -258,23 +272,40 @@ void GpuScene::uploadBuffersAndImages(const Context& context, VkDeviceSize stagi
 }
 
 void GpuScene::createSamplers(const Context& context, const GpuSceneOptions& options) {
-    for (const engine::Sampler& s : scene_.samplers) samplers_.push_back(samplerFor(context, s, options.maxAnisotropy));
-    samplers_.push_back(samplerFor(context, engine::Sampler{}, options.maxAnisotropy));
+    // One sampler for each distinct one, so that materials whose samplers
+    // only look different can share pipelines.
+    std::vector<engine::Sampler> distinct;
+    auto indexOf = [&](const engine::Sampler& s) {
+        const auto found = std::find(distinct.begin(), distinct.end(), s);
+        if (found != distinct.end()) return size_t(found - distinct.begin());
+        distinct.push_back(s);
+        samplers_.push_back(samplerFor(context, s, options.maxAnisotropy));
+        return distinct.size() - 1;
+    };
+    for (const engine::Sampler& s : scene_.samplers) samplerOf_.push_back(indexOf(s));
+    samplerOf_.push_back(indexOf(engine::Sampler{}));
 }
 
 void GpuScene::createMaterials(const Context& context) {
     std::vector<const Material*> materials;
     for (const Material& m : scene_.materials) materials.push_back(&m);
     materials.push_back(&scene_.defaultMaterial);
+    const size_t defaultSampler = samplerOf_.back();
     auto imageOf = [&](const TextureRef& ref, bool srgb) {
         const Texture& texture = scene_.textures[ref.texture];
-        return SlotImage{images_[gpuImageFor(texture.image, srgb)].view(),
-                         samplers_[texture.sampler >= 0 ? size_t(texture.sampler) : samplers_.size() - 1].get()};
+        const engine::Image& image = scene_.images[texture.image];
+        TextureKey key;
+        key.sampler = samplers_[texture.sampler >= 0 ? samplerOf_[size_t(texture.sampler)] : defaultSampler].get();
+        key.powerOfTwoWidth = std::has_single_bit(image.width);
+        key.powerOfTwoHeight = std::has_single_bit(image.height);
+        key.mipmapped = image.width > 1 || image.height > 1;
+        return SlotImage{images_[gpuImageFor(texture.image, srgb)].view(), key};
     };
-    auto white = [&](bool srgb) {
-        return SlotImage{images_[imageKeys_.size() + (srgb ? 1 : 0)].view(), samplers_.back().get()};
-    };
-    materialSets_ = std::make_unique<MaterialSets>(context, materials, imageOf, white);
+    const size_t standIns = imageKeys_.size();
+    materialSets_ = std::make_unique<MaterialSets>(
+        context, materials, imageOf,
+        StandIns{images_[standIns + kWhiteLinear].view(), images_[standIns + kWhiteSrgb].view(),
+                 images_[standIns + kFlatNormal].view(), samplers_[defaultSampler].get()});
 }
 
 size_t GpuScene::materialSlot(int material) const {

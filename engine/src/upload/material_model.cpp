@@ -6,6 +6,7 @@
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
 #include "reflect/vulkan/pipeline.h"
+#include "upload/shared_variants.h"
 
 #include "spirv/mesh_frag.h"
 #include "spirv/mesh_deformed_vert.h"
@@ -152,16 +153,32 @@ std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& m) {
 }
 
 MaterialSets::MaterialSets(const Context& context, std::span<const Material* const> materials, const ImageOf& imageOf,
-                           const std::function<SlotImage(bool srgb)>& fallback)
+                           const StandIns& standIns)
     : layout_(createMaterialSetLayout(context.device())) {
     VkDevice device = context.device();
+    std::vector<std::array<SlotTexture, gpu::kTextureSlots>> slots;
+    std::vector<MaterialTextures> textures;
+    for (const Material* m : materials) {
+        slots.push_back(slotTextures(*m));
+        MaterialTextures t{materialVariant(*m), {}};
+        for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot)
+            if (t.variant.textures & (1 << slot))
+                t.sampled[slot] = imageOf(*slots.back()[slot].ref, slots.back()[slot].srgb).key;
+        textures.push_back(t);
+    }
+    const std::vector<SharedVariant> shared = shareVariants(textures);
+
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
     const VkDeviceSize stride = (sizeof(gpu::MaterialUniforms) + alignment - 1) / alignment * alignment;
     uniforms_ = Buffer(context, stride * materials.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     for (size_t i = 0; i < materials.size(); ++i) {
         gpu::MaterialUniforms u = packMaterial(*materials[i]);
+        // A flat normal's texel is (0.5, 0.5, 1) only to within a byte's step:
+        // unscaled, it is flat exactly.
+        if (shared[i].standsIn(gpu::kTexNormal)) u.normalScale = 0.0f;
+        if (shared[i].standsIn(gpu::kTexClearcoatNormal)) u.clearcoatNormalScale = 0.0f;
         std::memcpy(static_cast<uint8_t*>(uniforms_.mapped()) + i * stride, &u, sizeof(u));
-        variantOf_.push_back(materialVariant(*materials[i]));
+        variantOf_.push_back(shared[i].variant);
     }
     variants_ = variantOf_;
     std::sort(variants_.begin(), variants_.end());
@@ -177,12 +194,20 @@ MaterialSets::MaterialSets(const Context& context, std::span<const Material* con
 
     for (uint32_t i = 0; i < count; ++i) {
         VkDescriptorBufferInfo bufferInfo{uniforms_.handle(), i * stride, sizeof(gpu::MaterialUniforms)};
-        const auto slots = slotTextures(*materials[i]);
         std::array<VkDescriptorImageInfo, gpu::kTextureSlots> imageInfos;
         for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
-            const SlotImage image = slots[slot].ref->present() ? imageOf(*slots[slot].ref, slots[slot].srgb)
-                                                                 : fallback(slots[slot].srgb);
-            imageInfos[slot] = {image.sampler, image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            const SlotTexture& texture = slots[i][slot];
+            if (texture.ref->present()) {
+                const SlotImage image = imageOf(*texture.ref, texture.srgb);
+                imageInfos[slot] = {image.key.sampler, image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                continue;
+            }
+            const bool normal = slot == uint32_t(gpu::kTexNormal) || slot == uint32_t(gpu::kTexClearcoatNormal);
+            const VkImageView view = normal         ? standIns.flatNormal
+                                     : texture.srgb ? standIns.whiteSrgb
+                                                    : standIns.whiteLinear;
+            const VkSampler sampler = shared[i].standsIn(slot) ? shared[i].standInSamplers[slot] : standIns.sampler;
+            imageInfos[slot] = {sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         }
         std::array<VkWriteDescriptorSet, 2> writes{};
         writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};

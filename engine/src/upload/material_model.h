@@ -70,19 +70,42 @@ struct SlotTexture {
 };
 std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& material);
 
+// What lavapipe's shader key holds of a bound texture besides its format
+// (upload/shared_variants.h).
+struct TextureKey {
+    VkSampler sampler = VK_NULL_HANDLE;
+    bool powerOfTwoWidth = true;
+    bool powerOfTwoHeight = true;
+    bool mipmapped = true;
+    bool operator==(const TextureKey&) const = default;
+    // The stand-ins' shape: 2x2 with two levels.
+    bool likeStandIn() const { return powerOfTwoWidth && powerOfTwoHeight && mipmapped; }
+};
+
 // What a present texture slot samples.
 struct SlotImage {
     VkImageView view;
+    TextureKey key;
+};
+
+// What an absent texture's slot is bound to: white in the slot's colour
+// space, or for a normal map a flat normal (2x2, two levels), with the
+// sampler of the other textures its pipeline samples there, or `sampler`.
+struct StandIns {
+    VkImageView whiteLinear;
+    VkImageView whiteSrgb;
+    VkImageView flatNormal;
     VkSampler sampler;
 };
 
-// One descriptor set per material: its uniforms and its five textures, the
-// absent ones bound to white: `fallback(srgb)` in the slot's colour space.
+// One descriptor set per material: its uniforms and its textures, the
+// absent ones bound to stand-ins. Materials share pipelines where lavapipe
+// then compiles no more shaders (upload/shared_variants.h).
 class MaterialSets {
 public:
     using ImageOf = std::function<SlotImage(const TextureRef& texture, bool srgb)>;
     MaterialSets(const Context& context, std::span<const Material* const> materials, const ImageOf& imageOf,
-                 const std::function<SlotImage(bool srgb)>& fallback);
+                 const StandIns& standIns);
 
     VkDescriptorSet set(size_t material) const { return sets_[material]; }
     const MaterialVariant& variant(size_t material) const { return variantOf_[material]; }

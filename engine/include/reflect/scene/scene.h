@@ -56,6 +56,7 @@ struct Sampler {
     MipmapMode mipmapMode = MipmapMode::Linear;
     Wrap wrapS = Wrap::Repeat;
     Wrap wrapT = Wrap::Repeat;
+    bool operator==(const Sampler&) const = default;
 };
 
 // Decoded pixels, always 8-bit RGBA, rows top to bottom, tightly packed.

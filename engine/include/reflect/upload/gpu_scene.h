@@ -108,8 +108,9 @@ private:
     std::vector<DeformedPrimitive> deformed_;
     std::vector<int> firstDeformed_;  // per instance: its first primitive's index in deformed_, or -1
     std::vector<ImageKey> imageKeys_;   // what each of images_ holds
-    std::vector<GpuImage> images_;          // then white, for absent textures: linear, then sRGB
-    std::vector<GpuSampler> samplers_;      // scene samplers, then the glTF default sampler
+    std::vector<GpuImage> images_;      // then the absent textures' stand-ins: white linear, white sRGB, a flat normal
+    std::vector<GpuSampler> samplers_;  // each distinct sampler once
+    std::vector<size_t> samplerOf_;     // into samplers_: each scene sampler's, then the glTF default's
     std::unique_ptr<MaterialSets> materialSets_;  // scene materials, then the default material
     VkDeviceSize stagingBytes_ = 0;
 };

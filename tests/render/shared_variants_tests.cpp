@@ -1,0 +1,145 @@
+// Materials sharing mesh pipelines (upload/shared_variants.h): which share,
+// and that a material looks the same whether or not it shares a pipeline
+// that samples textures it lacks.
+
+#include <cstdint>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "reflect/upload/gpu_scene.h"
+#include "scene_builder.h"
+#include "test_support.h"
+#include "upload/shared_variants.h"
+#include "validation.h"
+
+namespace {
+
+using engine::MaterialTextures;
+using engine::TextureKey;
+namespace gpu = engine::gpu;
+
+constexpr int32_t bit(int slot) { return 1 << slot; }
+
+VkSampler fakeSampler(uintptr_t n) { return reinterpret_cast<VkSampler>(n); }
+
+MaterialTextures withTextures(std::initializer_list<std::pair<int, TextureKey>> textures,
+                              int32_t alphaMode = gpu::kAlphaOpaque) {
+    MaterialTextures m;
+    m.variant.alphaMode = alphaMode;
+    for (const auto& [slot, key] : textures) {
+        m.variant.textures |= bit(slot);
+        m.sampled[size_t(slot)] = key;
+    }
+    return m;
+}
+
+TEST(SharedVariants, MaterialsShareWhereTheirTexturesAgreeInSamplerAndShape) {
+    const TextureKey repeat{fakeSampler(1)};
+    const TextureKey clamp{fakeSampler(2)};
+    TextureKey oddSized = repeat;
+    oddSized.powerOfTwoWidth = false;
+    const std::vector<MaterialTextures> materials = {
+        withTextures({{gpu::kTexBaseColor, repeat}}),                   // 0
+        withTextures({{gpu::kTexNormal, repeat}}),                      // 1: with 0
+        withTextures({}),                                               // 2: with 0
+        withTextures({{gpu::kTexNormal, clamp}}),                       // 3: its normal map's sampler differs
+        withTextures({{gpu::kTexBaseColor, oddSized}}),                 // 4: 0 would need an odd-sized stand-in
+        withTextures({{gpu::kTexBaseColor, repeat}}, gpu::kAlphaMask),  // 5: another alpha mode
+        withTextures({{gpu::kTexEmissive, clamp}}),                     // 6: with 0, its stand-ins repeat
+    };
+    const std::vector<engine::SharedVariant> shared = engine::shareVariants(materials);
+    ASSERT_EQ(shared.size(), materials.size());
+
+    const int32_t first = bit(gpu::kTexBaseColor) | bit(gpu::kTexNormal) | bit(gpu::kTexEmissive);
+    for (size_t i : {0u, 1u, 2u, 6u}) EXPECT_EQ(shared[i].variant.textures, first) << "material " << i;
+    EXPECT_EQ(shared[0].variant, shared[2].variant);
+    EXPECT_EQ(shared[3].variant.textures, bit(gpu::kTexNormal));
+    EXPECT_EQ(shared[4].variant.textures, bit(gpu::kTexBaseColor));
+    EXPECT_EQ(shared[5].variant.textures, bit(gpu::kTexBaseColor));
+    EXPECT_EQ(shared[5].variant.alphaMode, gpu::kAlphaMask);
+
+    // Stand-ins take the sampler their pipeline's other materials use there.
+    EXPECT_FALSE(shared[0].standsIn(gpu::kTexBaseColor));
+    EXPECT_EQ(shared[0].standInSamplers[gpu::kTexNormal], repeat.sampler);
+    EXPECT_EQ(shared[0].standInSamplers[gpu::kTexEmissive], clamp.sampler);
+    EXPECT_EQ(shared[1].standInSamplers[gpu::kTexBaseColor], repeat.sampler);
+    EXPECT_EQ(shared[2].standInSamplers[gpu::kTexNormal], repeat.sampler);
+    EXPECT_EQ(shared[6].standInSamplers[gpu::kTexBaseColor], repeat.sampler);
+    EXPECT_FALSE(shared[3].standsIn(gpu::kTexBaseColor));
+    for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) EXPECT_FALSE(shared[4].standsIn(slot)) << slot;
+}
+
+engine::Image solid(uint8_t r, uint8_t g, uint8_t b) {
+    engine::Image image{"solid", 4, 4, {}};
+    for (int i = 0; i < 16; ++i) image.rgba8.insert(image.rgba8.end(), {r, g, b, 255});
+    return image;
+}
+
+// Two lit quads, plain and clear-coated, without textures; with `sharers`
+// also two quads out of view whose materials have the textures they lack.
+engine::Scene plainQuads(bool sharers) {
+    test::SceneBuilder b;
+    engine::Material plain;
+    plain.baseColorFactor = {0.8f, 0.3f, 0.2f, 1.0f};
+    plain.metallicFactor = 0.3f;
+    plain.roughnessFactor = 0.45f;
+    plain.emissiveFactor = {0.05f, 0.1f, 0.0f};
+    engine::Material coated = plain;
+    coated.clearcoatFactor = 0.8f;
+    coated.clearcoatRoughnessFactor = 0.2f;
+    b.addQuad({-0.5f, 0, 0}, 0.9f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(plain));
+    b.addQuad({0.5f, 0, 0}, 0.9f, glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f)), {1, 0, -0.3f}, b.addMaterial(coated));
+    if (sharers) {
+        engine::Material textured = plain;
+        textured.baseColorTexture.texture = b.addTexture(solid(200, 180, 160));
+        textured.metallicRoughnessTexture.texture = b.addTexture(solid(0, 200, 100));
+        textured.normalTexture.texture = b.addTexture(solid(160, 128, 230));
+        textured.emissiveTexture.texture = b.addTexture(solid(90, 90, 90));
+        engine::Material occluded = plain;
+        occluded.occlusionTexture.texture = b.addTexture(solid(100, 0, 0));
+        engine::Material coatedNormal = coated;
+        coatedNormal.clearcoatNormalTexture.texture = b.addTexture(solid(100, 150, 240));
+        for (const engine::Material& m : {textured, occluded, coatedNormal})
+            b.addQuad({0, 0, 50}, 1.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(m));  // behind the camera
+    }
+    b.addDirectionalLight(glm::normalize(glm::vec3(-0.5f, -0.3f, -1.0f)), 2.0f);
+    return b.build();
+}
+
+TEST(SharedVariants, AMaterialLooksTheSameWhetherItSharesAPipelineOrNot) {
+    const engine::Scene alone = plainQuads(false);
+    const engine::Scene sharing = plainQuads(true);
+    {
+        // The shared pipelines sample what the plain materials lack.
+        const engine::GpuScene gpu(test::sharedContext(), sharing);
+        const int32_t five = bit(gpu::kTexBaseColor) | bit(gpu::kTexMetallicRoughness) | bit(gpu::kTexNormal) |
+                             bit(gpu::kTexOcclusion) | bit(gpu::kTexEmissive);
+        EXPECT_EQ(gpu.materialVariant(0).textures, five);
+        EXPECT_EQ(gpu.materialVariant(0), gpu.materialVariant(2));
+        EXPECT_EQ(gpu.materialVariant(0), gpu.materialVariant(3));
+        EXPECT_EQ(gpu.materialVariant(1).textures, bit(gpu::kTexClearcoatNormal));
+        EXPECT_EQ(gpu.materialVariant(1), gpu.materialVariant(4));
+        EXPECT_EQ(gpu.materialVariants().size(), 2u);
+    }
+    const engine::View view =
+        engine::viewLookAt({0, 0.3f, 2.2f}, {0, 0, 0}, {0, 1, 0}, glm::radians(45.0f), 2.0f, 0.1f, 20.0f);
+    for (engine::DebugView debugView : {engine::DebugView::None, engine::DebugView::NormalTexel}) {
+        test::RenderRequest request;
+        request.width = 128;
+        request.height = 64;
+        request.settings.debugView = debugView;
+        const engine::Pixels expected = test::render(alone, view, request);
+        const engine::Pixels actual = test::render(sharing, view, request);
+        ASSERT_EQ(actual.rgba.size(), expected.rgba.size());
+        size_t differing = 0, lit = 0;
+        for (size_t i = 0; i < actual.rgba.size(); ++i) differing += actual.rgba[i] != expected.rgba[i];
+        for (size_t i = 0; i < expected.rgba.size(); i += 4) lit += expected.rgba[i] > 40;
+        EXPECT_EQ(differing, 0u) << "debug view " << int(debugView);
+        EXPECT_GT(lit, expected.rgba.size() / 4 / 4) << "the quads cover too little to tell";
+    }
+    EXPECT_VALIDATION_SILENT();
+}
+
+}  // namespace
