@@ -25,9 +25,10 @@ DescriptorSetLayout createMaterialSetLayout(VkDevice device);
 // What a draw's pipeline is specialised for beyond its pass's
 // ShadingVariant: its material's alpha mode, the textures it samples (an
 // occlusion read with metallic-roughness is not one), layers and unlitness
-// (nothing the material lacks is compiled in), and whether the
-// draw reflects a live probe (a probe owner's draw in the main pass), whose
-// box it then reads.
+// (no layer the material lacks is compiled in, and no texture that neither
+// it nor the materials sharing its pipeline have: upload/shared_variants.h),
+// and whether the draw reflects a live probe (a probe owner's draw in the
+// main pass), whose box it then reads.
 struct MaterialVariant {
     int32_t alphaMode = gpu::kAlphaOpaque;  // gpu::kAlpha*
     int32_t textures = 0;                   // bit gpu::kTex* set: that texture is sampled
@@ -36,7 +37,7 @@ struct MaterialVariant {
     bool reflectsProbe = false;
     auto operator<=>(const MaterialVariant&) const = default;
 };
-// With reflectsProbe false.
+// The material's own variant, with reflectsProbe false (MaterialSets shares it).
 MaterialVariant materialVariant(const Material& material);
 
 // What a pass's pipelines are specialised for (shaders/include/pipeline_constants.glsl).
