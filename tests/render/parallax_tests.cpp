@@ -223,6 +223,20 @@ TEST(MirrorSphereRoom, TheProbeProjectedOntoItsFittedBoxShowsTheAnalyticReflecti
     EXPECT_VALIDATION_SILENT();
 }
 
+TEST(MirrorSphereRoom, DrawnWithoutProbeOwnersPipelinesItIsTheSame) {
+    // As a still draws it: the walls through pipelines that read the probe's
+    // box too, and skip it for draws that reflect no probe.
+    const test::RenderRequest own = probeRequest(engine::ProbeParallax::Box);
+    test::RenderRequest shared = own;
+    shared.settings.probeOwnerPipelines = false;
+    const engine::Pixels expected = test::render(mirrorSphereRoom(), roomView(), own);
+    const engine::Pixels actual = test::render(mirrorSphereRoom(), roomView(), shared);
+    EXPECT_EQ(actual.rgba, expected.rgba);
+    const Agreement a = measure(actual, roomView());
+    EXPECT_GE(a.share(), 0.98) << a;
+    EXPECT_VALIDATION_SILENT();
+}
+
 TEST(MirrorSphereRoom, WithoutABoxTheProbeShowsTheRoomFromItsCentre) {
     const engine::Pixels image =
         test::render(mirrorSphereRoom(), roomView(), probeRequest(engine::ProbeParallax::None));

@@ -111,6 +111,8 @@ RenderOptions parseOptions(int argc, char** argv) {
             throw cli::UsageError("--video needs an even --width and --height (its colour is sampled in 2x2 blocks)");
     }
     if (o.frames.empty()) {
+        // A still draws each probe owner once.
+        o.scene.settings.probeOwnerPipelines = false;
         if (!sequenceOption.empty()) throw cli::UsageError(sequenceOption + " is an option of --frames");
         if (cli::namesPlaceholder(o.output, "frame")) throw cli::UsageError("--output's {frame} needs --frames");
     } else {

@@ -33,9 +33,15 @@ void beginAttachments(VkCommandBuffer cmd, const RenderTarget& target, const Gpu
 }
 
 // The scene's material variants, and with reflections on its probe owners'
-// as they reflect their probes.
-std::vector<MaterialVariant> mainPassVariants(const LiveScene& live, bool reflections) {
+// as they reflect their probes (or all of them, without probe owners'
+// pipelines: RenderSettings::probeOwnerPipelines).
+std::vector<MaterialVariant> mainPassVariants(const LiveScene& live, const RenderSettings& settings) {
     std::vector<MaterialVariant> variants = live.gpu().materialVariants();
+    const bool reflections = settings.reflections && live.probeCount() > 0;
+    if (reflections && !settings.probeOwnerPipelines) {
+        for (MaterialVariant& v : variants) v.reflectsProbe = true;
+        return variants;
+    }
     const Scene& scene = live.scene();
     for (uint32_t probe = 0; reflections && probe < live.probeCount(); ++probe) {
         const MeshInstance& owner = scene.meshInstances[live.probeOwner(probe)];
@@ -62,7 +68,7 @@ const PassPipelines& MainPass::pipelines(const RenderSettings& settings, const L
     if (found == pipelines_.end())
         found = pipelines_.emplace(variant, createPassPipelines(device_, layout_, colorFormat_, samples_, variant)).first;
     addMeshPipelines(found->second, device_, layout_, colorFormat_, samples_, variant,
-                     mainPassVariants(scene, settings.reflections));
+                     mainPassVariants(scene, settings));
     return found->second;
 }
 

@@ -46,6 +46,9 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
                                 nullptr);
     }
 
+    // Without probe owners' pipelines of their own, every draw's reads the probe's box.
+    const bool probeReflectionsEverywhere =
+        pass.probeReflections && live.probeCount() > 0 && !frame.settings->probeOwnerPipelines;
     int boundMaterial = -2;
     VkPipeline boundPipeline = VK_NULL_HANDLE;
     const PassPipelines& pipelines = *pass.pipelines;
@@ -60,7 +63,7 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
             // radiance; everything else the static environment.
             const int probe = pass.probeReflections ? live.probeOf(item.instance) : -1;
             MaterialVariant key = gpuScene.materialVariant(materialIndex);
-            key.reflectsProbe = probe >= 0;
+            key.reflectsProbe = probe >= 0 || probeReflectionsEverywhere;
             const auto& byMaterial = deformedIndex >= 0 ? pipelines.deformedMesh : pipelines.mesh;
             const VkPipeline pipeline = byMaterial.at(key).get();
             if (pipeline != boundPipeline) {

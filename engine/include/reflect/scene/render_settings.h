@@ -96,6 +96,12 @@ struct RenderSettings {
     DebugView debugView = DebugView::None;
     bool normalMaps = true;
     bool reflections = true;  // live probes; off: every surface reflects the static environment
+    // Whether the main pass draws probe owners through pipelines of their
+    // own, the only ones that read a probe's box (the other draws are some
+    // 5% cheaper on lavapipe), or through their materials' pipelines, which
+    // then all read it (one pipeline fewer to compile, 150-250 ms on a fresh
+    // machine: the better choice for a single frame).
+    bool probeOwnerPipelines = true;
     bool environment = true;  // off: a black background and no environment light
     SkyGradient sky;
     MipFilter environmentFilter = MipFilter::Ggx;
