@@ -113,7 +113,9 @@ TEST(SharedVariants, AMaterialLooksTheSameWhetherItSharesAPipelineOrNot) {
     const engine::Scene sharing = plainQuads(true);
     {
         // The shared pipelines sample what the plain materials lack.
-        const engine::GpuScene gpu(test::sharedContext(), sharing);
+        engine::GpuSceneOptions options;
+        options.sharedPipelines = true;
+        const engine::GpuScene gpu(test::sharedContext(), sharing, options);
         const int32_t five = bit(gpu::kTexBaseColor) | bit(gpu::kTexMetallicRoughness) | bit(gpu::kTexNormal) |
                              bit(gpu::kTexOcclusion) | bit(gpu::kTexEmissive);
         EXPECT_EQ(gpu.materialVariant(0).textures, five);
@@ -122,11 +124,16 @@ TEST(SharedVariants, AMaterialLooksTheSameWhetherItSharesAPipelineOrNot) {
         EXPECT_EQ(gpu.materialVariant(1).textures, bit(gpu::kTexClearcoatNormal));
         EXPECT_EQ(gpu.materialVariant(1), gpu.materialVariant(4));
         EXPECT_EQ(gpu.materialVariants().size(), 2u);
+        // Unasked, each material keeps a pipeline of its own.
+        const engine::GpuScene own(test::sharedContext(), sharing);
+        EXPECT_EQ(own.materialVariant(0).textures, 0);
+        EXPECT_EQ(own.materialVariants().size(), 5u);
     }
     const engine::View view =
         engine::viewLookAt({0, 0.3f, 2.2f}, {0, 0, 0}, {0, 1, 0}, glm::radians(45.0f), 2.0f, 0.1f, 20.0f);
     for (engine::DebugView debugView : {engine::DebugView::None, engine::DebugView::NormalTexel}) {
         test::RenderRequest request;
+        request.upload.sharedPipelines = true;
         request.width = 128;
         request.height = 64;
         request.settings.debugView = debugView;

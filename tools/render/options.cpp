@@ -111,7 +111,9 @@ RenderOptions parseOptions(int argc, char** argv) {
             throw cli::UsageError("--video needs an even --width and --height (its colour is sampled in 2x2 blocks)");
     }
     if (o.frames.empty()) {
-        // A still draws each probe owner once.
+        // A still draws each material and probe owner once: compiling fewer
+        // pipelines outweighs their slower draws.
+        o.scene.upload.sharedPipelines = true;
         o.scene.settings.probeOwnerPipelines = false;
         if (!sequenceOption.empty()) throw cli::UsageError(sequenceOption + " is an option of --frames");
         if (cli::namesPlaceholder(o.output, "frame")) throw cli::UsageError("--output's {frame} needs --frames");

@@ -117,7 +117,7 @@ GpuScene::GpuScene(const Context& context, Scene scene, const GpuSceneOptions& o
     placePosedVertices(context);
     uploadBuffersAndImages(context, options.stagingSlotBytes);
     createSamplers(context, options);
-    createMaterials(context);
+    createMaterials(context, options.sharedPipelines);
 }
 
 GpuScene::~GpuScene() = default;
@@ -286,7 +286,7 @@ void GpuScene::createSamplers(const Context& context, const GpuSceneOptions& opt
     samplerOf_.push_back(indexOf(engine::Sampler{}));
 }
 
-void GpuScene::createMaterials(const Context& context) {
+void GpuScene::createMaterials(const Context& context, bool sharedPipelines) {
     std::vector<const Material*> materials;
     for (const Material& m : scene_.materials) materials.push_back(&m);
     materials.push_back(&scene_.defaultMaterial);
@@ -303,7 +303,7 @@ void GpuScene::createMaterials(const Context& context) {
     };
     const size_t standIns = imageKeys_.size();
     materialSets_ = std::make_unique<MaterialSets>(
-        context, materials, imageOf,
+        context, materials, imageOf, sharedPipelines,
         StandIns{images_[standIns + kWhiteLinear].view(), images_[standIns + kWhiteSrgb].view(),
                  images_[standIns + kFlatNormal].view(), samplers_[defaultSampler].get()});
 }

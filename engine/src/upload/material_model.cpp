@@ -153,7 +153,7 @@ std::array<SlotTexture, gpu::kTextureSlots> slotTextures(const Material& m) {
 }
 
 MaterialSets::MaterialSets(const Context& context, std::span<const Material* const> materials, const ImageOf& imageOf,
-                           const StandIns& standIns)
+                           bool share, const StandIns& standIns)
     : layout_(createMaterialSetLayout(context.device())) {
     VkDevice device = context.device();
     std::vector<std::array<SlotTexture, gpu::kTextureSlots>> slots;
@@ -166,7 +166,11 @@ MaterialSets::MaterialSets(const Context& context, std::span<const Material* con
                 t.sampled[slot] = imageOf(*slots.back()[slot].ref, slots.back()[slot].srgb).key;
         textures.push_back(t);
     }
-    const std::vector<SharedVariant> shared = shareVariants(textures);
+    std::vector<SharedVariant> shared;
+    if (share)
+        shared = shareVariants(textures);
+    else
+        for (const MaterialTextures& t : textures) shared.push_back({t.variant, {}});
 
     const VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
     const VkDeviceSize stride = (sizeof(gpu::MaterialUniforms) + alignment - 1) / alignment * alignment;

@@ -100,13 +100,13 @@ struct StandIns {
 };
 
 // One descriptor set per material: its uniforms and its textures, the
-// absent ones bound to stand-ins. Materials share pipelines where lavapipe
-// then compiles no more shaders (upload/shared_variants.h).
+// absent ones bound to stand-ins. With `share`, materials share pipelines
+// where lavapipe then compiles no more shaders (upload/shared_variants.h).
 class MaterialSets {
 public:
     using ImageOf = std::function<SlotImage(const TextureRef& texture, bool srgb)>;
     MaterialSets(const Context& context, std::span<const Material* const> materials, const ImageOf& imageOf,
-                 const StandIns& standIns);
+                 bool share, const StandIns& standIns);
 
     VkDescriptorSet set(size_t material) const { return sets_[material]; }
     const MaterialVariant& variant(size_t material) const { return variantOf_[material]; }

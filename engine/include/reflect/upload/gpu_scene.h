@@ -41,6 +41,12 @@ struct GpuSceneOptions {
     // On lavapipe staging memory is resident memory; two slots of 2 MiB
     // upload as fast as two of 8 MiB.
     VkDeviceSize stagingSlotBytes = VkDeviceSize(2) << 20;
+    // Materials share mesh pipelines where lavapipe then compiles no more
+    // shaders, sampling stand-ins for the textures they lack
+    // (upload/shared_variants.h): fewer pipelines to compile (150-250 ms each
+    // on a fresh machine), and a main pass some 7% slower in the default
+    // scene. The better choice for a single frame.
+    bool sharedPipelines = false;
 };
 
 class GpuScene {
@@ -94,7 +100,7 @@ private:
     void placePosedVertices(const Context& context);
     void uploadBuffersAndImages(const Context& context, VkDeviceSize stagingSlotBytes);
     void createSamplers(const Context& context, const GpuSceneOptions& options);
-    void createMaterials(const Context& context);
+    void createMaterials(const Context& context, bool sharedPipelines);
     int gpuImageFor(int image, bool srgb) const;
     size_t materialSlot(int material) const;  // in materialSets_
 
