@@ -4,7 +4,8 @@
 // and whether the draw reflects a probe are fixed per pipeline, so the
 // compiler removes what a pipeline never runs. (lavapipe runs both sides of
 // every branch, so a texture a material lacks would otherwise still be
-// sampled in each of its fragments.)
+// sampled in each of its fragments. Shared pipelines sample stand-ins for
+// them on purpose: engine/src/upload/shared_variants.h.)
 #ifndef PIPELINE_CONSTANTS_GLSL
 #define PIPELINE_CONSTANTS_GLSL
 

@@ -1,6 +1,6 @@
 // The renderer's material set as the reference reads it: the factors, and
-// three of its textures. A texture the material lacks is bound to a white
-// texel; the reference fetches it all the same (a naive renderer samples
+// three of its textures. A texture the material lacks is bound to a
+// stand-in (white, or a flat normal); the reference fetches it all the same (a naive renderer samples
 // what is bound) and then uses the factor alone.
 #ifndef REFERENCE_MATERIAL_GLSL
 #define REFERENCE_MATERIAL_GLSL

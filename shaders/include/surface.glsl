@@ -14,7 +14,7 @@ struct Surface {
     float roughness;
     float occlusion;
     vec3 emissive;
-    vec3 normalTexel;     // the normal map's texel as stored (0..1), or flat
+    vec3 normalTexel;     // the normal map's texel as stored (0..1), or a flat one
     vec3 tangentNormal;   // the shading normal in the tangent frame
     mat3 worldFrame;      // tangent, bitangent, geometric normal in world space, turned to the viewer's side
     vec3 normal;          // the shading normal in world space
@@ -69,7 +69,8 @@ Surface evaluateSurface(vec2 uv0, vec2 uv1, vec4 color, mat3 worldFrame, bool ba
 
     // glTF normal maps: +X toward +u, +Y toward the image's top (the
     // bitangent), scaled in X and Y by normalTexture.scale.
-    s.normalTexel = vec3(0.5, 0.5, 1.0);
+    // No normal map reads as the flat stand-in's texel (GpuScene) reads.
+    s.normalTexel = vec3(127.0, 127.0, 255.0) / 255.0;
     vec3 n = vec3(0.0, 0.0, 1.0);
     if (frame.normalMaps != 0 && hasTexture(kTexNormal)) {
         s.normalTexel = texture(normalTexture, textureUv(kTexNormal, material.normalTexCoord, uv0, uv1)).xyz;

@@ -40,25 +40,30 @@ TEST(SharedVariants, MaterialsShareWhereTheirTexturesAgreeInSamplerAndShape) {
     const TextureKey clamp{fakeSampler(2)};
     TextureKey oddSized = repeat;
     oddSized.powerOfTwoWidth = false;
-    const std::vector<MaterialTextures> materials = {
+    std::vector<MaterialTextures> materials = {
         withTextures({{gpu::kTexBaseColor, repeat}}),                   // 0
         withTextures({{gpu::kTexNormal, repeat}}),                      // 1: with 0
         withTextures({}),                                               // 2: with 0
-        withTextures({{gpu::kTexNormal, clamp}}),                       // 3: its normal map's sampler differs
-        withTextures({{gpu::kTexBaseColor, oddSized}}),                 // 4: 0 would need an odd-sized stand-in
-        withTextures({{gpu::kTexBaseColor, repeat}}, gpu::kAlphaMask),  // 5: another alpha mode
-        withTextures({{gpu::kTexEmissive, clamp}}),                     // 6: with 0, its stand-ins repeat
+        withTextures({{gpu::kTexBaseColor, repeat}}),                   // 3: with 0 (and see below)
+        withTextures({{gpu::kTexNormal, clamp}}),                       // 4: its normal map's sampler differs
+        withTextures({{gpu::kTexBaseColor, oddSized}}),                 // 5: 0 would need an odd-sized stand-in
+        withTextures({{gpu::kTexBaseColor, repeat}}, gpu::kAlphaMask),  // 6: another alpha mode
+        withTextures({{gpu::kTexEmissive, clamp}}),                     // 7: with 0, its stand-ins clamp
+        withTextures({{gpu::kTexOcclusion, repeat}}),                   // 8: with 4, as...
     };
+    // ...3 binds an occlusion it does not sample (packed into metallic-roughness).
+    materials[3].unsampled = bit(gpu::kTexOcclusion);
     const std::vector<engine::SharedVariant> shared = engine::shareVariants(materials);
     ASSERT_EQ(shared.size(), materials.size());
 
     const int32_t first = bit(gpu::kTexBaseColor) | bit(gpu::kTexNormal) | bit(gpu::kTexEmissive);
-    for (size_t i : {0u, 1u, 2u, 6u}) EXPECT_EQ(shared[i].variant.textures, first) << "material " << i;
-    EXPECT_EQ(shared[0].variant, shared[2].variant);
-    EXPECT_EQ(shared[3].variant.textures, bit(gpu::kTexNormal));
-    EXPECT_EQ(shared[4].variant.textures, bit(gpu::kTexBaseColor));
+    for (size_t i : {0u, 1u, 2u, 3u, 7u}) EXPECT_EQ(shared[i].variant, shared[0].variant) << "material " << i;
+    EXPECT_EQ(shared[0].variant.textures, first);
+    EXPECT_EQ(shared[4].variant.textures, bit(gpu::kTexNormal) | bit(gpu::kTexOcclusion));
+    EXPECT_EQ(shared[8].variant, shared[4].variant);
     EXPECT_EQ(shared[5].variant.textures, bit(gpu::kTexBaseColor));
-    EXPECT_EQ(shared[5].variant.alphaMode, gpu::kAlphaMask);
+    EXPECT_EQ(shared[6].variant.textures, bit(gpu::kTexBaseColor));
+    EXPECT_EQ(shared[6].variant.alphaMode, gpu::kAlphaMask);
 
     // Stand-ins take the sampler their pipeline's other materials use there.
     EXPECT_FALSE(shared[0].standsIn(gpu::kTexBaseColor));
@@ -66,9 +71,11 @@ TEST(SharedVariants, MaterialsShareWhereTheirTexturesAgreeInSamplerAndShape) {
     EXPECT_EQ(shared[0].standInSamplers[gpu::kTexEmissive], clamp.sampler);
     EXPECT_EQ(shared[1].standInSamplers[gpu::kTexBaseColor], repeat.sampler);
     EXPECT_EQ(shared[2].standInSamplers[gpu::kTexNormal], repeat.sampler);
-    EXPECT_EQ(shared[6].standInSamplers[gpu::kTexBaseColor], repeat.sampler);
-    EXPECT_FALSE(shared[3].standsIn(gpu::kTexBaseColor));
-    for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) EXPECT_FALSE(shared[4].standsIn(slot)) << slot;
+    EXPECT_FALSE(shared[3].standsIn(gpu::kTexOcclusion));
+    EXPECT_EQ(shared[7].standInSamplers[gpu::kTexBaseColor], repeat.sampler);
+    EXPECT_EQ(shared[4].standInSamplers[gpu::kTexOcclusion], repeat.sampler);
+    EXPECT_EQ(shared[8].standInSamplers[gpu::kTexNormal], clamp.sampler);
+    for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) EXPECT_FALSE(shared[5].standsIn(slot)) << slot;
 }
 
 engine::Image solid(uint8_t r, uint8_t g, uint8_t b) {
@@ -77,8 +84,9 @@ engine::Image solid(uint8_t r, uint8_t g, uint8_t b) {
     return image;
 }
 
-// Two lit quads, plain and clear-coated, without textures; with `sharers`
-// also two quads out of view whose materials have the textures they lack.
+// Four lit quads without textures: plain, clear-coated, glass with a
+// body, and with a specular texture; with `sharers` also quads out of view
+// whose materials have the textures those lack.
 engine::Scene plainQuads(bool sharers) {
     test::SceneBuilder b;
     engine::Material plain;
@@ -89,8 +97,20 @@ engine::Scene plainQuads(bool sharers) {
     engine::Material coated = plain;
     coated.clearcoatFactor = 0.8f;
     coated.clearcoatRoughnessFactor = 0.2f;
-    b.addQuad({-0.5f, 0, 0}, 0.9f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(plain));
-    b.addQuad({0.5f, 0, 0}, 0.9f, glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f)), {1, 0, -0.3f}, b.addMaterial(coated));
+    engine::Material glass = plain;
+    glass.transmissionFactor = 0.6f;
+    glass.thicknessFactor = 0.3f;
+    glass.attenuationDistance = 0.5f;
+    glass.attenuationColor = {0.9f, 0.5f, 0.3f};
+    engine::Material specular = plain;
+    specular.specularFactor = 0.7f;
+    specular.specularColorFactor = {0.6f, 0.9f, 0.8f};
+    specular.specularTexture.texture = b.addTexture(engine::Image{"specular", 4, 4, std::vector<uint8_t>(64, 170)});
+    const glm::vec3 tilted = glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f));
+    b.addQuad({-0.75f, 0, 0}, 0.45f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(plain));
+    b.addQuad({-0.25f, 0, 0}, 0.45f, tilted, {1, 0, -0.3f}, b.addMaterial(coated));
+    b.addQuad({0.25f, 0, 0}, 0.45f, tilted, {1, 0, -0.3f}, b.addMaterial(glass));
+    b.addQuad({0.75f, 0, 0}, 0.45f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(specular));
     if (sharers) {
         engine::Material textured = plain;
         textured.baseColorTexture.texture = b.addTexture(solid(200, 180, 160));
@@ -100,8 +120,16 @@ engine::Scene plainQuads(bool sharers) {
         engine::Material occluded = plain;
         occluded.occlusionTexture.texture = b.addTexture(solid(100, 0, 0));
         engine::Material coatedNormal = coated;
+        coatedNormal.clearcoatTexture.texture = b.addTexture(solid(150, 0, 0));
+        coatedNormal.clearcoatRoughnessTexture.texture = b.addTexture(solid(0, 120, 0));
         coatedNormal.clearcoatNormalTexture.texture = b.addTexture(solid(100, 150, 240));
-        for (const engine::Material& m : {textured, occluded, coatedNormal})
+        engine::Material texturedGlass = glass;
+        texturedGlass.transmissionTexture.texture = b.addTexture(solid(120, 0, 0));
+        texturedGlass.thicknessTexture.texture = b.addTexture(solid(0, 90, 0));
+        engine::Material specularColour = specular;
+        specularColour.specularTexture = {};
+        specularColour.specularColorTexture.texture = b.addTexture(solid(200, 100, 50));
+        for (const engine::Material& m : {textured, occluded, coatedNormal, texturedGlass, specularColour})
             b.addQuad({0, 0, 50}, 1.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(m));  // behind the camera
     }
     b.addDirectionalLight(glm::normalize(glm::vec3(-0.5f, -0.3f, -1.0f)), 2.0f);
@@ -119,25 +147,33 @@ TEST(SharedVariants, AMaterialLooksTheSameWhetherItSharesAPipelineOrNot) {
         const int32_t five = bit(gpu::kTexBaseColor) | bit(gpu::kTexMetallicRoughness) | bit(gpu::kTexNormal) |
                              bit(gpu::kTexOcclusion) | bit(gpu::kTexEmissive);
         EXPECT_EQ(gpu.materialVariant(0).textures, five);
-        EXPECT_EQ(gpu.materialVariant(0), gpu.materialVariant(2));
-        EXPECT_EQ(gpu.materialVariant(0), gpu.materialVariant(3));
-        EXPECT_EQ(gpu.materialVariant(1).textures, bit(gpu::kTexClearcoatNormal));
-        EXPECT_EQ(gpu.materialVariant(1), gpu.materialVariant(4));
-        EXPECT_EQ(gpu.materialVariants().size(), 2u);
+        EXPECT_EQ(gpu.materialVariant(0), gpu.materialVariant(4));
+        EXPECT_EQ(gpu.materialVariant(0), gpu.materialVariant(5));
+        EXPECT_EQ(gpu.materialVariant(1).textures,
+                  bit(gpu::kTexClearcoat) | bit(gpu::kTexClearcoatRoughness) | bit(gpu::kTexClearcoatNormal));
+        EXPECT_EQ(gpu.materialVariant(1), gpu.materialVariant(6));
+        EXPECT_EQ(gpu.materialVariant(2).textures, bit(gpu::kTexTransmission) | bit(gpu::kTexThickness));
+        EXPECT_EQ(gpu.materialVariant(2), gpu.materialVariant(7));
+        EXPECT_EQ(gpu.materialVariant(3).textures, bit(gpu::kTexSpecular) | bit(gpu::kTexSpecularColor));
+        EXPECT_EQ(gpu.materialVariant(3), gpu.materialVariant(8));
+        EXPECT_EQ(gpu.materialVariants().size(), 4u);
         // Unasked, each material keeps a pipeline of its own.
         const engine::GpuScene own(test::sharedContext(), sharing);
         EXPECT_EQ(own.materialVariant(0).textures, 0);
-        EXPECT_EQ(own.materialVariants().size(), 5u);
+        EXPECT_EQ(own.materialVariants().size(), 9u);
     }
     const engine::View view =
         engine::viewLookAt({0, 0.3f, 2.2f}, {0, 0, 0}, {0, 1, 0}, glm::radians(45.0f), 2.0f, 0.1f, 20.0f);
-    for (engine::DebugView debugView : {engine::DebugView::None, engine::DebugView::NormalTexel}) {
+    using engine::DebugView;
+    for (DebugView debugView : {DebugView::None, DebugView::NormalTexel, DebugView::Normal,
+                                DebugView::MetallicRoughness, DebugView::Occlusion, DebugView::Emissive,
+                                DebugView::Clearcoat, DebugView::ClearcoatNormal, DebugView::Transmission}) {
         test::RenderRequest request;
-        request.upload.sharedPipelines = true;
         request.width = 128;
         request.height = 64;
         request.settings.debugView = debugView;
         const engine::Pixels expected = test::render(alone, view, request);
+        request.upload.sharedPipelines = true;
         const engine::Pixels actual = test::render(sharing, view, request);
         ASSERT_EQ(actual.rgba.size(), expected.rgba.size());
         size_t differing = 0, lit = 0;

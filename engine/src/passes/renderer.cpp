@@ -95,7 +95,9 @@ void Renderer::warmUp(LiveScene& scene, const RenderSettings& settings, const Po
     DrawPolicy policy;
     policy.cull = false;
     policy.onePerMaterial = true;
-    // Probe owners reflect their probes through pipelines of their own.
+    // Probe owners reflect their probes: through pipelines of their own, or
+    // through their materials' bound to the probe's images, which lavapipe
+    // compiles for again where those differ in shape from the static cube's.
     if (settings.reflections)
         for (uint32_t p = 0; p < scene.probeCount(); ++p) policy.keptApart.push_back(scene.probeOwner(p));
     // A tiny probe goes through the probe pipelines, the mip blits and the prefilter.

@@ -194,9 +194,9 @@ void GpuScene::uploadBuffersAndImages(const Context& context, VkDeviceSize stagi
     // in, then the stand-ins for absent textures, shaped as a typical texture
     // is, so that lavapipe compiles no shader again for them
     // (upload/shared_variants.h): white, linear and sRGB, and a flat normal.
-    // That is stored as 127, 127, 255, which the normal-texel debug view
-    // shows for a material without a normal map; with the normal scale of 0
-    // its material then gets, it is exactly flat.
+    // That is stored as 127, 127, 255, the texel the shaders read for a
+    // material without a normal map; with the normal scale of 0 its material
+    // then gets, it is exactly flat.
     static const engine::Image white = standInImage("white", {255, 255, 255, 255});
     static const engine::Image flatNormal = standInImage("flat normal", {127, 127, 255, 255});
     std::vector<const engine::Image*> sources;

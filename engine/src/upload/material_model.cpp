@@ -95,6 +95,10 @@ MaterialVariant materialVariant(const Material& m) {
         v.layers |= gpu::kLayerOcclusionInMetallicRoughness;
         v.textures &= ~(1 << gpu::kTexOcclusion);  // read with the metallic-roughness texel
     }
+    // Textures of a layer the material lacks are never read.
+    if (!(v.layers & gpu::kLayerClearcoat))
+        v.textures &= ~(1 << gpu::kTexClearcoat | 1 << gpu::kTexClearcoatRoughness | 1 << gpu::kTexClearcoatNormal);
+    if (!(v.layers & gpu::kLayerTransmission)) v.textures &= ~(1 << gpu::kTexTransmission | 1 << gpu::kTexThickness);
     v.unlit = m.unlit;
     return v;
 }
@@ -161,9 +165,13 @@ MaterialSets::MaterialSets(const Context& context, std::span<const Material* con
     for (const Material* m : materials) {
         slots.push_back(slotTextures(*m));
         MaterialTextures t{materialVariant(*m), {}};
-        for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot)
+        for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
+            const SlotTexture& texture = slots.back()[slot];
             if (t.variant.textures & (1 << slot))
-                t.sampled[slot] = imageOf(*slots.back()[slot].ref, slots.back()[slot].srgb).key;
+                t.sampled[slot] = imageOf(*texture.ref, texture.srgb).key;
+            else if (texture.ref->present())
+                t.unsampled |= 1 << slot;
+        }
         textures.push_back(t);
     }
     std::vector<SharedVariant> shared;

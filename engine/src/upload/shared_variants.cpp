@@ -6,6 +6,7 @@ namespace {
 struct Group {
     MaterialVariant variant;  // textures: filled in at the end, from `keys`
     std::array<std::optional<TextureKey>, gpu::kTextureSlots> keys;
+    int32_t unsampled = 0;  // the members' MaterialTextures::unsampled
 };
 
 bool sameApartFromTextures(MaterialVariant a, MaterialVariant b) {
@@ -18,6 +19,8 @@ bool sameApartFromTextures(MaterialVariant a, MaterialVariant b) {
 bool agrees(const Group& group, const MaterialTextures& m) {
     if (!sameApartFromTextures(group.variant, m.variant)) return false;
     for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot) {
+        const bool unsampledHere = (m.unsampled | group.unsampled) & (1 << slot);
+        if (unsampledHere && (m.sampled[slot] || group.keys[slot])) return false;
         const std::optional<TextureKey>& mine = m.sampled[slot];
         const std::optional<TextureKey>& theirs = group.keys[slot];
         if (mine && theirs && *mine != *theirs) return false;
@@ -35,7 +38,8 @@ std::vector<SharedVariant> shareVariants(std::span<const MaterialTextures> mater
     for (const MaterialTextures& m : materials) {
         size_t g = 0;
         while (g < groups.size() && !agrees(groups[g], m)) ++g;
-        if (g == groups.size()) groups.push_back({m.variant, {}});
+        if (g == groups.size()) groups.push_back({m.variant, {}, 0});
+        groups[g].unsampled |= m.unsampled;
         for (uint32_t slot = 0; slot < gpu::kTextureSlots; ++slot)
             if (m.sampled[slot]) groups[g].keys[slot] = m.sampled[slot];
         groupOf.push_back(g);

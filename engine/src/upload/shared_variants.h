@@ -26,6 +26,10 @@ struct MaterialTextures {
     MaterialVariant variant;  // the material's own (materialVariant)
     // The key of each texture the variant samples; empty for the others.
     std::array<std::optional<TextureKey>, gpu::kTextureSlots> sampled;
+    // Bit gpu::kTex* set: a texture the material has but does not sample
+    // (an occlusion packed into metallic-roughness), which is bound as it
+    // is and so cannot be replaced by a stand-in.
+    int32_t unsampled = 0;
 };
 
 struct SharedVariant {

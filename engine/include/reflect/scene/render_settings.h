@@ -99,8 +99,10 @@ struct RenderSettings {
     // Whether the main pass draws probe owners through pipelines of their
     // own, the only ones that read a probe's box (the other draws are some
     // 5% cheaper on lavapipe), or through their materials' pipelines, which
-    // then all read it (one pipeline fewer to compile, 150-250 ms on a fresh
-    // machine: the better choice for a single frame).
+    // then all read it: one pipeline fewer to compile (150-250 ms on a fresh
+    // machine) where the probes' cubes are alike in shape to the static
+    // environment's (sides powers of two), the better choice for a single
+    // frame.
     bool probeOwnerPipelines = true;
     bool environment = true;  // off: a black background and no environment light
     SkyGradient sky;
