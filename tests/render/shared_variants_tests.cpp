@@ -3,6 +3,8 @@
 // that samples textures it lacks.
 
 #include <cstdint>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -163,7 +165,14 @@ TEST(SharedVariants, AMaterialLooksTheSameWhetherItSharesAPipelineOrNot) {
         EXPECT_EQ(own.materialVariants().size(), 9u);
     }
     const engine::View view =
-        engine::viewLookAt({0, 0.3f, 2.2f}, {0, 0, 0}, {0, 1, 0}, glm::radians(45.0f), 2.0f, 0.1f, 20.0f);
+        engine::viewLookAt({0, 0, 1.25f}, {0, 0, 0}, {0, 1, 0}, glm::radians(45.0f), 2.0f, 0.1f, 20.0f);
+    // The quads' centres, in a 128x64 image, each unlike the background.
+    {
+        const engine::Pixels shaded = test::render(alone, view, test::RenderRequest{128, 64});
+        const glm::vec3 background = test::pixelBytes(shaded, 64, 2);
+        for (uint32_t x : {18u, 49u, 79u, 110u})
+            EXPECT_GT(glm::length(test::pixelBytes(shaded, x, 32) - background), 30.0f) << "quad at x " << x;
+    }
     using engine::DebugView;
     for (DebugView debugView : {DebugView::None, DebugView::NormalTexel, DebugView::Normal,
                                 DebugView::MetallicRoughness, DebugView::Occlusion, DebugView::Emissive,
@@ -176,11 +185,15 @@ TEST(SharedVariants, AMaterialLooksTheSameWhetherItSharesAPipelineOrNot) {
         request.upload.sharedPipelines = true;
         const engine::Pixels actual = test::render(sharing, view, request);
         ASSERT_EQ(actual.rgba.size(), expected.rgba.size());
-        size_t differing = 0, lit = 0;
+        size_t differing = 0;
         for (size_t i = 0; i < actual.rgba.size(); ++i) differing += actual.rgba[i] != expected.rgba[i];
-        for (size_t i = 0; i < expected.rgba.size(); i += 4) lit += expected.rgba[i] > 40;
         EXPECT_EQ(differing, 0u) << "debug view " << int(debugView);
-        EXPECT_GT(lit, expected.rgba.size() / 4 / 4) << "the quads cover too little to tell";
+        if (differing > 0) {
+            const std::filesystem::path out =
+                test::outputDir("shared_variants_debug_view_" + std::to_string(int(debugView)));
+            engine::writeImage(out / "alone.png", expected);
+            engine::writeImage(out / "sharing.png", actual);
+        }
     }
     EXPECT_VALIDATION_SILENT();
 }

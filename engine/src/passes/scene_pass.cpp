@@ -46,7 +46,7 @@ void recordDraws(VkCommandBuffer cmd, const FrameInputs& frame, const ScenePass&
                                 nullptr);
     }
 
-    // Without probe owners' pipelines of their own, every draw's reads the probe's box.
+    // Without probe owners' pipelines of their own, every draw's pipeline reads the probe's box.
     const bool probeReflectionsEverywhere =
         pass.probeReflections && live.probeCount() > 0 && !frame.settings->probeOwnerPipelines;
     int boundMaterial = -2;

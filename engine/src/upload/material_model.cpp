@@ -185,8 +185,8 @@ MaterialSets::MaterialSets(const Context& context, std::span<const Material* con
     uniforms_ = Buffer(context, stride * materials.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     for (size_t i = 0; i < materials.size(); ++i) {
         gpu::MaterialUniforms u = packMaterial(*materials[i]);
-        // A flat normal's texel is (0.5, 0.5, 1) only to within a byte's step:
-        // unscaled, it is flat exactly.
+        // The flat stand-in's texel is flat only to within a byte's step; at
+        // normal scale 0 it is flat exactly.
         if (shared[i].standsIn(gpu::kTexNormal)) u.normalScale = 0.0f;
         if (shared[i].standsIn(gpu::kTexClearcoatNormal)) u.clearcoatNormalScale = 0.0f;
         std::memcpy(static_cast<uint8_t*>(uniforms_.mapped()) + i * stride, &u, sizeof(u));
