@@ -1,6 +1,6 @@
-// FXAA's first look at a pixel (post_aa_edges.frag, post_aa.frag): its
-// stored value and the luma of its four neighbours, and whether their
-// contrast makes it an edge pixel.
+// FXAA's first look at a pixel: whether the luma contrast of it and its four
+// neighbours makes it an edge pixel (fxaa_edges.comp), and the values the
+// filter starts from (fxaa_filter.comp).
 #ifndef FXAA_NEIGHBOURHOOD_GLSL
 #define FXAA_NEIGHBOURHOOD_GLSL
 
@@ -17,6 +17,16 @@ const float kEdgeThresholdMin = 0.0625;
 // Encoded green: most of perceived brightness, and what gathers read.
 float luma(vec3 encoded) { return encoded.g; }
 
+// The centre's luma m and its neighbours' (north, west, east, south): their
+// largest less their smallest, and whether that makes the centre an edge.
+float lumaRange(float m, float n, float w, float e, float s, out bool edge) {
+    const float lumaMax = max(m, max(max(n, s), max(w, e)));
+    const float lumaMin = min(m, min(min(n, s), min(w, e)));
+    const float range = lumaMax - lumaMin;
+    edge = range >= max(kEdgeThresholdMin, lumaMax * kEdgeThreshold);
+    return range;
+}
+
 struct Neighbourhood {
     vec4 centre;  // as stored
     // The 2x2 blocks that share the centre, toward the top left and toward
@@ -25,8 +35,7 @@ struct Neighbourhood {
     vec4 topLeft;
     vec4 bottomRight;
     float lumaM, lumaN, lumaW, lumaE, lumaS;
-    float range;  // the five lumas' largest less their smallest
-    bool edge;
+    float range;
 };
 
 // Pixel p, at uv, in an image of texels `texel` across: two gathers read the whole neighbourhood.
@@ -40,10 +49,8 @@ Neighbourhood neighbourhood(ivec2 p, vec2 uv, vec2 texel) {
     n.lumaW = n.topLeft.x;
     n.lumaE = n.bottomRight.z;
     n.lumaS = n.bottomRight.x;
-    const float lumaMax = max(n.lumaM, max(max(n.lumaN, n.lumaS), max(n.lumaW, n.lumaE)));
-    const float lumaMin = min(n.lumaM, min(min(n.lumaN, n.lumaS), min(n.lumaW, n.lumaE)));
-    n.range = lumaMax - lumaMin;
-    n.edge = n.range >= max(kEdgeThresholdMin, lumaMax * kEdgeThreshold);
+    bool edge;
+    n.range = lumaRange(n.lumaM, n.lumaN, n.lumaW, n.lumaE, n.lumaS, edge);
     return n;
 }
 

@@ -227,11 +227,22 @@ struct DrawConstants {
     int probe;  // the probe whose capture is bound, into FrameUniforms::probeBoxes; -1: the static environment
 };
 
-// The post pass (post_aa.frag, downsample.frag): the main pass's image,
-// bound twice, and what the pass is asked to do.
+// The post pass (FXAA's fxaa_edges.comp and fxaa_filter.comp,
+// downsample.frag): the main pass's image, bound twice, and what the pass is
+// asked to do; FXAA's passes also bind the colour image and its edge list.
 SHADER_CONSTANT(kPostSet, 0);
 SHADER_CONSTANT(kPostEncodedBinding, 0);  // as stored: sRGB-encoded values (a UNORM view)
 SHADER_CONSTANT(kPostLinearBinding, 1);   // decoded to linear light by the sampler (the sRGB view)
+SHADER_CONSTANT(kPostOutputBinding, 2);   // FXAA: the colour image's UNORM view, stored into
+SHADER_CONSTANT(kPostEdgesBinding, 3);    // FXAA: the edge list, a storage buffer
+
+// FXAA's edge list: a dispatch of the filter (groupsX, 1, 1), the number of
+// edge pixels, then each one's x | y << 16. fxaa_edges.comp reads the pixels
+// of a block kFxaaBlockSide square per invocation, and each of the filter's
+// workgroups filters kFxaaFilterGroupSize edge pixels.
+SHADER_CONSTANT(kFxaaBlockSide, 4);
+SHADER_CONSTANT(kFxaaFilterGroupSize, 64);
+SHADER_CONSTANT(kFxaaEdgeListHeaderWords, 4);
 
 struct PostConstants {
     int supersampling;  // downsample.frag: scene texels along each side of an output pixel

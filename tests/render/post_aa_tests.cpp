@@ -70,9 +70,9 @@ float pixelsFromEdge(const Edge& edge, uint32_t x, uint32_t y) {
     return std::abs(glm::dot(worldAt(x + 0.5f, y + 0.5f), edge.normal)) * kSize / 2.0f;
 }
 
-test::RenderRequest request(engine::PostFilter post, uint32_t supersampling = 1) {
+test::RenderRequest request(engine::PostFilter post, uint32_t supersampling = 1, uint32_t size = kSize) {
     test::RenderRequest r;
-    r.width = r.height = kSize;
+    r.width = r.height = size;
     r.settings.tonemap = engine::Tonemap::None;  // the emission as it is
     r.settings.sky.intensity = 0.0f;             // on black
     r.post = post;
@@ -166,6 +166,34 @@ TEST(PostAa, FxaaLeavesFlatRegionsExactlyAsTheyWere) {
         EXPECT_GT(flat, int(kSize * kSize) / 2);
         // The grey side reads as the emission (byte 188), not encoded twice (224).
         EXPECT_NEAR(test::pixelLinear(fxaa, kSize - 1, kSize / 2).g, kEmission, 0.005f);
+    }
+    EXPECT_VALIDATION_SILENT();
+}
+
+TEST(PostAa, FxaaReachesEdgesInEveryRowAndColumnOfAnOddSizedImage) {
+    // FXAA finds edge pixels block by block: the blocks along the right and
+    // bottom borders of an image whose sides are not multiples of the block
+    // are partly outside it. A nearly vertical edge crosses every row, a
+    // nearly horizontal one every column, and FXAA softens each of them all
+    // along its length.
+    constexpr uint32_t kOddSize = 61;
+    for (float degrees : kAngles) {
+        const engine::Scene scene = halfPlaneScene(degrees);
+        const engine::Pixels none =
+            test::render(scene, frontOrthographic(), request(engine::PostFilter::None, 1, kOddSize));
+        const engine::Pixels fxaa =
+            test::render(scene, frontOrthographic(), request(engine::PostFilter::Fxaa, 1, kOddSize));
+        ASSERT_EQ(fxaa.width, kOddSize);
+        ASSERT_EQ(fxaa.height, kOddSize);
+        const bool vertical = degrees < 45.0f;
+        for (uint32_t line = 0; line < kOddSize; ++line) {
+            int softened = 0;
+            for (uint32_t along = 0; along < kOddSize; ++along) {
+                const uint32_t x = vertical ? along : line, y = vertical ? line : along;
+                if (fxaa.at(x, y)[1] != none.at(x, y)[1]) ++softened;
+            }
+            EXPECT_GT(softened, 0) << degrees << " degrees, " << (vertical ? "row " : "column ") << line;
+        }
     }
     EXPECT_VALIDATION_SILENT();
 }

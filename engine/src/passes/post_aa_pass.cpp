@@ -1,7 +1,6 @@
 #include "passes/post_aa_pass.h"
 
 #include <array>
-#include <optional>
 
 #include "reflect/base/error.h"
 #include "reflect/passes/render_target.h"
@@ -12,8 +11,6 @@
 #include "upload/shader_types.h"
 
 #include "spirv/downsample_frag.h"
-#include "spirv/post_aa_edges_frag.h"
-#include "spirv/post_aa_frag.h"
 #include "spirv/post_aa_vert.h"
 #include "spirv/upscale_comp.h"
 
@@ -63,28 +60,24 @@ GpuSampler createPostSampler(VkDevice device) {
     return createSampler(device, info);
 }
 
-// FXAA's draws test the edge mask (depthCompare), or write it (ALWAYS).
-Pipeline createPostPipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule vertex, ShaderCode fragmentCode,
-                            std::optional<VkCompareOp> edgeMask = std::nullopt) {
-    ShaderModule fragment = createShaderModule(device, fragmentCode);
+Pipeline createDownsamplePipeline(VkDevice device, VkPipelineLayout layout) {
+    ShaderModule vertex = createShaderModule(device, shaderCode(spirv_post_aa_vert));
+    ShaderModule fragment = createShaderModule(device, shaderCode(spirv_downsample_frag));
     GraphicsPipelineDesc desc;
     desc.layout = layout;
-    desc.vertexShader = vertex;
+    desc.vertexShader = vertex.get();
     desc.fragmentShader = fragment.get();
-    desc.colorFormat = kColorBytesFormat;  // the shaders write encoded values
-    desc.depthTest = edgeMask.has_value();
-    desc.depthWrite = edgeMask == VK_COMPARE_OP_ALWAYS;
-    if (edgeMask) {
-        desc.depthFormat = kEdgeMaskFormat;
-        desc.depthCompare = *edgeMask;
-    }
+    desc.colorFormat = kColorBytesFormat;  // the shader writes encoded values
     return createGraphicsPipeline(device, desc);
 }
 
 }  // namespace
 
 PostAaPass::PostAaPass(const Context& context, uint32_t framesInFlight)
-    : device_(context.device()), setLayout_(createPostSetLayout(device_)), sampler_(createPostSampler(device_)) {
+    : device_(context.device()),
+      setLayout_(createPostSetLayout(device_)),
+      sampler_(createPostSampler(device_)),
+      fxaa_(context, framesInFlight) {
     const VkDescriptorSetLayout setLayout = setLayout_.get();
     const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::PostConstants)};
     layout_ = createPipelineLayout(device_, {&setLayout, 1}, {&push, 1});
@@ -93,12 +86,7 @@ PostAaPass::PostAaPass(const Context& context, uint32_t framesInFlight)
     const std::vector<VkDescriptorSetLayout> layouts(framesInFlight, setLayout);
     sets_ = allocateDescriptorSets(device_, pool_.get(), layouts);
 
-    ShaderModule vertex = createShaderModule(device_, shaderCode(spirv_post_aa_vert));
-    fxaaEdges_ = createPostPipeline(device_, layout_.get(), vertex.get(), shaderCode(spirv_post_aa_edges_frag),
-                                    VK_COMPARE_OP_ALWAYS);
-    fxaa_ =
-        createPostPipeline(device_, layout_.get(), vertex.get(), shaderCode(spirv_post_aa_frag), VK_COMPARE_OP_EQUAL);
-    downsample_ = createPostPipeline(device_, layout_.get(), vertex.get(), shaderCode(spirv_downsample_frag));
+    downsample_ = createDownsamplePipeline(device_, layout_.get());
 
     upscaleSetLayout_ = createUpscaleSetLayout(device_);
     const VkDescriptorSetLayout upscaleSetLayout = upscaleSetLayout_.get();
@@ -144,6 +132,7 @@ void PostAaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTar
     if (target.postFilter() == PostFilter::None) throw Error("the post pass needs a target with a post filter");
     if (drawn.width != target.sceneWidth() || drawn.height != target.sceneHeight())
         return recordUpscale(cmd, frameSlot, target, drawn);
+    if (target.postFilter() == PostFilter::Fxaa) return fxaa_.record(cmd, frameSlot, target, sampler_.get());
     const VkDescriptorSet set = sets_.at(frameSlot);
     writeTwoImages(device_, set, {gpu::kPostEncodedBinding, gpu::kPostLinearBinding},
                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER},
@@ -156,34 +145,16 @@ void PostAaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTar
                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
                        VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
 
-    const bool fxaa = target.postFilter() == PostFilter::Fxaa;
     VkRenderingAttachmentInfo attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     attachment.imageView = target.colorBytesView();
     attachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    attachment.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the (first) triangle covers every pixel
+    attachment.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the triangle covers every pixel
     attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingAttachmentInfo mask{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    mask.imageView = target.edgeMask().view();
-    mask.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    mask.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // the first draw writes every pixel
-    mask.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    if (fxaa)
-        // The last frame's second draw has tested the mask before it is written again.
-        imageBarrier(cmd,
-                     {target.edgeMask().handle(),
-                      VK_IMAGE_LAYOUT_UNDEFINED,
-                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
-                      {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1}});
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
     rendering.renderArea = {{0, 0}, {target.width(), target.height()}};
     rendering.layerCount = 1;
     rendering.colorAttachmentCount = 1;
     rendering.pColorAttachments = &attachment;
-    rendering.pDepthAttachment = fxaa ? &mask : nullptr;
     vkCmdBeginRendering(cmd, &rendering);
     const VkViewport viewport{0.0f, 0.0f, float(target.width()), float(target.height()), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, {target.width(), target.height()}};
@@ -191,16 +162,11 @@ void PostAaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTar
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
     vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, fxaa ? fxaaEdges_.get() : downsample_.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, downsample_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), gpu::kPostSet, 1, &set, 0, nullptr);
     const gpu::PostConstants constants{int32_t(target.supersampling()), int32_t(drawn.width), int32_t(drawn.height)};
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(constants), &constants);
     vkCmdDraw(cmd, 3, 1, 0, 0);
-    if (fxaa) {
-        // Only the edge pixels (the mask's 0, the triangle's depth) pass.
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, fxaa_.get());
-        vkCmdDraw(cmd, 3, 1, 0, 0);
-    }
     vkCmdEndRendering(cmd);
 
     imageBarrier(cmd, {color.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,

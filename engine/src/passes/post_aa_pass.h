@@ -1,17 +1,16 @@
 #pragma once
 // The post pass: the main pass's scene image into the target's colour image,
-// by FXAA (two full-screen triangles: post_aa_edges.frag copies every pixel
-// and marks the edge pixels in the target's edge mask, post_aa.frag filters
-// those) or by supersampling's box filter (downsample.frag, one), as the
-// target's PostFilter says; or, where
-// the main pass drew only a corner of an FXAA target's scene image (dynamic
-// resolution), by an upscale (upscale.comp, a compute pass).
+// by FXAA (FxaaPass, compute passes) or by supersampling's box filter
+// (downsample.frag, a full-screen triangle), as the target's PostFilter says;
+// or, where the main pass drew only a corner of an FXAA target's scene image
+// (dynamic resolution), by an upscale (upscale.comp, a compute pass).
 
 #include <cstdint>
 #include <vector>
 
 #include <vulkan/vulkan.h>
 
+#include "passes/fxaa_pass.h"
 #include "reflect/vulkan/resources.h"
 
 namespace engine {
@@ -39,9 +38,8 @@ private:
     GpuSampler sampler_;
     DescriptorPool pool_;
     std::vector<VkDescriptorSet> sets_;  // one per frame slot
-    Pipeline fxaaEdges_;                 // FXAA's first draw: every pixel as it is, and the edge mask
-    Pipeline fxaa_;                      // its second: the edge pixels, filtered
     Pipeline downsample_;
+    FxaaPass fxaa_;
     // The upscale's own.
     DescriptorSetLayout upscaleSetLayout_;
     PipelineLayout upscaleLayout_;

@@ -7,6 +7,7 @@
 #include "reflect/base/error.h"
 #include "reflect/vulkan/context.h"
 #include "reflect/vulkan/object_creation.h"
+#include "upload/shader_types.h"
 
 namespace engine {
 namespace {
@@ -46,17 +47,19 @@ RenderTarget::RenderTarget(const Context& context, uint32_t width, uint32_t heig
                     supported);
 
     // The post pass reads the scene image's bytes and writes encoded values
-    // into the colour image's: both take a second, unconverting view. An
-    // FXAA target's upscale (a compute pass) stores into that view.
+    // into the colour image's: both take a second, unconverting view. FXAA
+    // copies the scene image into the colour image and stores its edge
+    // pixels into that view, as its upscale (a compute pass) stores every pixel.
     const bool post = filter != PostFilter::None;
+    const bool fxaa = filter == PostFilter::Fxaa;
     ImageDesc color;
     color.format = kColorFormat;
     color.width = width;
     color.height = height;
     color.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     color.mutableFormat = post;
-    if (filter == PostFilter::Fxaa) {
-        color.usage |= VK_IMAGE_USAGE_STORAGE_BIT;
+    if (fxaa) {
+        color.usage |= VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
         color.extendedUsage = true;
     }
     color_ = GpuImage(context, color);
@@ -66,6 +69,7 @@ RenderTarget::RenderTarget(const Context& context, uint32_t width, uint32_t heig
     scene.width = sceneWidth();
     scene.height = sceneHeight();
     scene.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    if (fxaa) scene.usage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     if (post) {
         scene_ = GpuImage(context, scene);
         sceneBytes_ = bytesView(context, scene_);
@@ -88,13 +92,17 @@ RenderTarget::RenderTarget(const Context& context, uint32_t width, uint32_t heig
     depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     depth_ = GpuImage(context, depth);
-    if (filter == PostFilter::Fxaa) {
-        ImageDesc mask = depth;
-        mask.format = kEdgeMaskFormat;
-        mask.width = width;
-        mask.height = height;
-        mask.samples = VK_SAMPLE_COUNT_1_BIT;
-        edgeMask_ = GpuImage(context, mask);
+    if (fxaa) {
+        // Room for every pixel: an image of noise is all edges. Pixels are
+        // listed as 16-bit coordinates.
+        if (width > 0xffff || height > 0xffff)
+            throw Error("FXAA's output size " + std::to_string(width) + "x" + std::to_string(height) +
+                        " is over 65535 on a side");
+        const VkDeviceSize words = VkDeviceSize(gpu::kFxaaEdgeListHeaderWords) + VkDeviceSize(width) * height;
+        edgeList_ = Buffer(context, words * sizeof(uint32_t),
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
+                               VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           false);
     }
 }
 

@@ -20,7 +20,6 @@ constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
 // encoded values and writes values it has encoded itself.
 constexpr VkFormat kColorBytesFormat = VK_FORMAT_R8G8B8A8_UNORM;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
-constexpr VkFormat kEdgeMaskFormat = VK_FORMAT_D16_UNORM;  // holds 0 and 1 exactly
 
 // What happens between the main pass and the colour image.
 enum class PostFilter {
@@ -55,9 +54,9 @@ public:
     const GpuImage& scene() const { return scene_; }
     VkImageView sceneBytesView() const { return sceneBytes_.get(); }
     VkImageView colorBytesView() const { return colorBytes_.get(); }
-    // With FXAA (else empty): which pixels are on an edge, as depth
-    // (kEdgeMaskFormat, the colour image's size), for its second draw.
-    const GpuImage& edgeMask() const { return edgeMask_; }
+    // With FXAA (else empty): the edge pixels its first pass finds, for its
+    // second (gpu::kPostEdgesBinding says the layout).
+    const Buffer& edgeList() const { return edgeList_; }
 
 private:
     uint32_t width_, height_;
@@ -68,7 +67,7 @@ private:
     GpuImage scene_;
     GpuImage msaaColor_;
     GpuImage depth_;
-    GpuImage edgeMask_;
+    Buffer edgeList_;
     ImageView sceneBytes_;
     ImageView colorBytes_;
 };

@@ -13,17 +13,23 @@
 // through the sRGB view, so it mixes linear light, as partial coverage does,
 // and the result is encoded here once, for the UNORM view of the target.
 //
-// The second of two draws: post_aa_edges.frag wrote every pixel exactly as
-// stored and marked the edge pixels in the depth buffer, and the depth test
-// lets only those through to this one. (lavapipe runs both sides of every
-// branch, so an early return would save non-edge pixels nothing; a 4x4
-// block of pixels the depth test rejects is never shaded.)
+// The second of two passes: fxaa_edges.comp listed the edge pixels, and one
+// invocation here filters each of them into the colour image, which holds
+// the scene image's copy. (lavapipe runs both sides of every branch, eight
+// invocations to a vector: a pass over every pixel that skipped the others
+// would still pay for them.)
 #extension GL_GOOGLE_include_directive : require
 #include "fxaa_neighbourhood.glsl"
 #include "srgb_encode.glsl"
 
+layout(local_size_x = kFxaaFilterGroupSize) in;
 layout(set = kPostSet, binding = kPostLinearBinding) uniform sampler2D sceneLinear;
-layout(location = 0) out vec4 outColor;
+layout(set = kPostSet, binding = kPostOutputBinding, rgba8) uniform writeonly image2D outputEncoded;
+layout(set = kPostSet, binding = kPostEdgesBinding, std430) readonly buffer EdgeList {
+    uint groupsX, groupsY, groupsZ;
+    uint count;
+    uint pixels[];
+};
 
 // How much of a sub-pixel feature's contrast is blended away (0 to 1).
 const float kSubpixelQuality = 0.75;
@@ -38,14 +44,14 @@ float lumaAt(ivec2 p) { return luma(texelFetch(sceneEncoded, clamp(p, ivec2(0), 
 float lumaBetween(vec2 uv) { return luma(textureLod(sceneEncoded, uv, 0.0).rgb); }
 
 void main() {
+    if (gl_GlobalInvocationID.x >= count) return;
+    const uint packed = pixels[gl_GlobalInvocationID.x];
+    const ivec2 p = ivec2(packed & 0xffffu, packed >> 16);
     const ivec2 size = textureSize(sceneEncoded, 0);
     lastTexel = size - 1;
     const vec2 texel = 1.0 / vec2(size);
-    const ivec2 p = ivec2(gl_FragCoord.xy);
-    const vec2 uv = gl_FragCoord.xy * texel;
+    const vec2 uv = (vec2(p) + 0.5) * texel;  // the pixel's centre
 
-    // Only edge pixels get here: post_aa_edges.frag wrote the rest as they
-    // are, and marked these for the depth test.
     const Neighbourhood n = neighbourhood(p, uv, texel);
     const vec4 centre = n.centre;
     const vec4 topLeft = n.topLeft;
@@ -120,10 +126,7 @@ void main() {
     const float edgeBlend = stepsHere ? 0.5 - min(distanceNegative, distancePositive) / edgeLength : 0.0;
 
     const float blend = max(edgeBlend, subpixelBlend);
-    if (blend <= 0.0) {
-        outColor = centre;
-        return;
-    }
+    if (blend <= 0.0) return;  // the copy is the answer
     const vec4 mixed = textureLod(sceneLinear, uv + blend * acrossStep, 0.0);
-    outColor = vec4(srgbEncode(mixed.rgb), centre.a);
+    imageStore(outputEncoded, p, vec4(srgbEncode(mixed.rgb), centre.a));
 }
