@@ -7,17 +7,13 @@
 // One invocation per 4 x 4 block of pixels: nine gathers read the green of
 // the 6 x 6 texels around it (the borders clamped, as the filter's reads
 // are), where one invocation per pixel would read nine texels for each. The
-// edge test is fxaa_neighbourhood.glsl's, on the same values, so the two
-// passes agree exactly on which pixels are edges.
+// edge test is fxaa_neighbourhood.glsl's, on values its gathers read too, so
+// the two passes agree exactly on which pixels are edges.
 #extension GL_GOOGLE_include_directive : require
+#include "fxaa_edge_list.glsl"
 #include "fxaa_neighbourhood.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = kPostSet, binding = kPostEdgesBinding, std430) buffer EdgeList {
-    uint groupsX, groupsY, groupsZ;
-    uint count;
-    uint pixels[];
-};
 
 const int kAround = kFxaaBlockSide + 2;  // the block and a texel on each side
 
@@ -51,8 +47,10 @@ void main() {
     if (edges == 0u) return;
 
     const uint found = bitCount(edges);
-    uint next = atomicAdd(count, found);
-    atomicMax(groupsX, (next + found + kFxaaFilterGroupSize - 1) / kFxaaFilterGroupSize);
+    uint next = atomicAdd(header.count, found);
+    const uint groups = (next + found + kFxaaFilterGroupSize - 1) / kFxaaFilterGroupSize;
+    atomicMax(header.groupsX, min(groups, uint(kFxaaFilterMaxGroups)));
+    if (groups > kFxaaFilterMaxGroups) atomicMax(header.groupsY, (groups - 1) / kFxaaFilterMaxGroups + 1);
     // Only as many rounds as the invocation of the eight with the most edge pixels has.
     while (edges != 0u) {
         const int bit = findLSB(edges);

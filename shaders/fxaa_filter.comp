@@ -19,17 +19,13 @@
 // invocations to a vector: a pass over every pixel that skipped the others
 // would still pay for them.)
 #extension GL_GOOGLE_include_directive : require
+#include "fxaa_edge_list.glsl"
 #include "fxaa_neighbourhood.glsl"
 #include "srgb_encode.glsl"
 
 layout(local_size_x = kFxaaFilterGroupSize) in;
 layout(set = kPostSet, binding = kPostLinearBinding) uniform sampler2D sceneLinear;
 layout(set = kPostSet, binding = kPostOutputBinding, rgba8) uniform writeonly image2D outputEncoded;
-layout(set = kPostSet, binding = kPostEdgesBinding, std430) readonly buffer EdgeList {
-    uint groupsX, groupsY, groupsZ;
-    uint count;
-    uint pixels[];
-};
 
 // How much of a sub-pixel feature's contrast is blended away (0 to 1).
 const float kSubpixelQuality = 0.75;
@@ -43,10 +39,7 @@ ivec2 lastTexel;
 float lumaAt(ivec2 p) { return luma(texelFetch(sceneEncoded, clamp(p, ivec2(0), lastTexel), 0).rgb); }
 float lumaBetween(vec2 uv) { return luma(textureLod(sceneEncoded, uv, 0.0).rgb); }
 
-void main() {
-    if (gl_GlobalInvocationID.x >= count) return;
-    const uint packed = pixels[gl_GlobalInvocationID.x];
-    const ivec2 p = ivec2(packed & 0xffffu, packed >> 16);
+void filterPixel(ivec2 p) {
     const ivec2 size = textureSize(sceneEncoded, 0);
     lastTexel = size - 1;
     const vec2 texel = 1.0 / vec2(size);
@@ -129,4 +122,13 @@ void main() {
     if (blend <= 0.0) return;  // the copy is the answer
     const vec4 mixed = textureLod(sceneLinear, uv + blend * acrossStep, 0.0);
     imageStore(outputEncoded, p, vec4(srgbEncode(mixed.rgb), centre.a));
+}
+
+void main() {
+    // Rows of workgroups, kFxaaFilterMaxGroups to a row.
+    const uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
+    const uint i = group * kFxaaFilterGroupSize + gl_LocalInvocationID.x;
+    if (i >= header.count) return;
+    const uint packed = pixels[i];
+    filterPixel(ivec2(packed & 0xffffu, packed >> 16));
 }

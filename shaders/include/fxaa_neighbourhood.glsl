@@ -35,7 +35,7 @@ struct Neighbourhood {
     vec4 topLeft;
     vec4 bottomRight;
     float lumaM, lumaN, lumaW, lumaE, lumaS;
-    float range;
+    float range;  // the five lumas' largest less their smallest
 };
 
 // Pixel p, at uv, in an image of texels `texel` across: two gathers read the whole neighbourhood.
@@ -44,7 +44,7 @@ Neighbourhood neighbourhood(ivec2 p, vec2 uv, vec2 texel) {
     n.centre = texelFetch(sceneEncoded, p, 0);
     n.topLeft = textureGather(sceneEncoded, uv - 0.5 * texel, 1);
     n.bottomRight = textureGather(sceneEncoded, uv + 0.5 * texel, 1);
-    n.lumaM = luma(n.centre.rgb);
+    n.lumaM = n.topLeft.y;  // the centre, as fxaa_edges.comp's gathers read it
     n.lumaN = n.topLeft.z;
     n.lumaW = n.topLeft.x;
     n.lumaE = n.bottomRight.z;

@@ -16,6 +16,7 @@ namespace engine::gpu {
 using vec3 = glm::vec3;
 using vec4 = glm::vec4;
 using mat4 = glm::mat4;
+using uint = uint32_t;
 #define SHADER_CONSTANT(name, value) constexpr int32_t name = value
 #else
 #define SHADER_CONSTANT(name, value) const int name = value
@@ -236,13 +237,19 @@ SHADER_CONSTANT(kPostLinearBinding, 1);   // decoded to linear light by the samp
 SHADER_CONSTANT(kPostOutputBinding, 2);   // FXAA: the colour image's UNORM view, stored into
 SHADER_CONSTANT(kPostEdgesBinding, 3);    // FXAA: the edge list, a storage buffer
 
-// FXAA's edge list: a dispatch of the filter (groupsX, 1, 1), the number of
-// edge pixels, then each one's x | y << 16. fxaa_edges.comp reads the pixels
-// of a block kFxaaBlockSide square per invocation, and each of the filter's
-// workgroups filters kFxaaFilterGroupSize edge pixels.
+// FXAA's edge list (fxaa_edge_list.glsl): this header, then each edge
+// pixel's x | y << 16. fxaa_edges.comp reads the pixels of a block
+// kFxaaBlockSide square per invocation; each of the filter's workgroups
+// filters kFxaaFilterGroupSize edge pixels, in rows of kFxaaFilterMaxGroups
+// workgroups (Vulkan's least maxComputeWorkGroupCount) or fewer.
 SHADER_CONSTANT(kFxaaBlockSide, 4);
 SHADER_CONSTANT(kFxaaFilterGroupSize, 64);
-SHADER_CONSTANT(kFxaaEdgeListHeaderWords, 4);
+SHADER_CONSTANT(kFxaaFilterMaxGroups, 65535);
+
+struct FxaaEdgeListHeader {
+    uint groupsX, groupsY, groupsZ;  // the filter's dispatch, a VkDispatchIndirectCommand
+    uint count;                      // of edge pixels
+};
 
 struct PostConstants {
     int supersampling;  // downsample.frag: scene texels along each side of an output pixel

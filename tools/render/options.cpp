@@ -168,7 +168,7 @@ the project's default scene; with several, each in turn, on one device.
                          the modes under 3x the single-sampled pass's cost, it
                          comes closest to a 4x4-supersampled image (ssaa2 is
                          closer, at 4.6-6.4x the cost; fxaa, the viewer's, adds
-                         13-22% but softens texture detail)
+                         14-25% to a still but softens texture detail)
 )") +
                                     R"(
 Sequences and batches, in one process (device and pipelines set up once,

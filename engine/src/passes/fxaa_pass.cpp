@@ -1,6 +1,7 @@
 #include "passes/fxaa_pass.h"
 
 #include <array>
+#include <cstddef>
 
 #include "reflect/passes/render_target.h"
 #include "reflect/vulkan/commands.h"
@@ -23,6 +24,9 @@ constexpr std::array<VkDescriptorType, 4> kBindingTypes = {
 };
 static_assert(gpu::kPostEncodedBinding == 0 && gpu::kPostLinearBinding == 1 && gpu::kPostOutputBinding == 2 &&
               gpu::kPostEdgesBinding == 3);
+// The list's header is the filter's indirect dispatch.
+static_assert(offsetof(gpu::FxaaEdgeListHeader, groupsX) == offsetof(VkDispatchIndirectCommand, x) &&
+              offsetof(gpu::FxaaEdgeListHeader, groupsZ) == offsetof(VkDispatchIndirectCommand, z));
 
 DescriptorSetLayout createSetLayout(VkDevice device) {
     std::array<VkDescriptorSetLayoutBinding, kBindingTypes.size()> bindings{};
@@ -85,8 +89,8 @@ void FxaaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarge
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                   VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    const std::array<uint32_t, gpu::kFxaaEdgeListHeaderWords> empty = {0, 1, 1, 0};
-    vkCmdUpdateBuffer(cmd, target.edgeList().handle(), 0, sizeof(empty), empty.data());
+    const gpu::FxaaEdgeListHeader empty{0, 1, 1, 0};
+    vkCmdUpdateBuffer(cmd, target.edgeList().handle(), 0, sizeof(empty), &empty);
 
     // The colour image starts as the scene image. Earlier reads of it
     // (readback, copy) finish before it is written again.

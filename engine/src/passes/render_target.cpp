@@ -93,16 +93,19 @@ RenderTarget::RenderTarget(const Context& context, uint32_t width, uint32_t heig
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     depth_ = GpuImage(context, depth);
     if (fxaa) {
-        // Room for every pixel: an image of noise is all edges. Pixels are
-        // listed as 16-bit coordinates.
-        if (width > 0xffff || height > 0xffff)
-            throw Error("FXAA's output size " + std::to_string(width) + "x" + std::to_string(height) +
-                        " is over 65535 on a side");
-        const VkDeviceSize words = VkDeviceSize(gpu::kFxaaEdgeListHeaderWords) + VkDeviceSize(width) * height;
-        edgeList_ = Buffer(context, words * sizeof(uint32_t),
-                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
-                               VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                           false);
+        // Room for every pixel (an image of noise is all edges), each listed
+        // as 16-bit coordinates, and bound whole as one storage buffer.
+        const std::string size = std::to_string(width) + "x" + std::to_string(height);
+        if (width > 0xffff || height > 0xffff) throw Error("FXAA's output size " + size + " is over 65535 on a side");
+        const VkDeviceSize bytes = sizeof(gpu::FxaaEdgeListHeader) + VkDeviceSize(width) * height * sizeof(uint32_t);
+        if (bytes > limits.maxStorageBufferRange)
+            throw Error("FXAA's edge list for " + size + " pixels needs " + std::to_string(bytes) +
+                        " bytes, more than the device's largest storage buffer (" +
+                        std::to_string(limits.maxStorageBufferRange) + ")");
+        edgeList_ = Buffer(
+            context, bytes,
+            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+            false);
     }
 }
 

@@ -75,6 +75,7 @@ static_assert(offsetof(DrawConstants, normalColumn0) == 64 && offsetof(DrawConst
               sizeof(DrawConstants) == 112);
 
 static_assert(sizeof(PostConstants) == 12);
+static_assert(sizeof(FxaaEdgeListHeader) == 16 && offsetof(FxaaEdgeListHeader, count) == 12);
 static_assert(offsetof(ProbeFilterConstants, edges) == 32 && sizeof(ProbeFilterConstants) == 128);
 static_assert(offsetof(PostConstants, drawnWidth) == 4 && offsetof(PostConstants, drawnHeight) == 8);
 

@@ -55,7 +55,7 @@ public:
     VkImageView sceneBytesView() const { return sceneBytes_.get(); }
     VkImageView colorBytesView() const { return colorBytes_.get(); }
     // With FXAA (else empty): the edge pixels its first pass finds, for its
-    // second (gpu::kPostEdgesBinding says the layout).
+    // second (laid out as shader_interface.h's FxaaEdgeListHeader says).
     const Buffer& edgeList() const { return edgeList_; }
 
 private:
