@@ -198,6 +198,43 @@ TEST(PostAa, FxaaReachesEdgesInEveryRowAndColumnOfAnOddSizedImage) {
     EXPECT_VALIDATION_SILENT();
 }
 
+TEST(PostAa, FxaaFiltersEveryPixelOfAnImageThatIsAllEdges) {
+    // A one-pixel checkerboard: every pixel differs from its four neighbours
+    // by the whole range, so every pixel is an edge, and stands out from its
+    // neighbourhood (a low-pass 2/3 away), so FXAA blends each of them by
+    // 0.41 of a pixel. More than 65535 workgroups of the filter's 64 pixels:
+    // the list is filtered in rows of workgroups.
+    constexpr uint32_t kWidth = 2048, kHeight = 2049;
+    static_assert(uint64_t(kWidth) * kHeight > 65535u * 64u);
+    engine::Image board{"checkerboard", kWidth, kHeight, std::vector<uint8_t>(size_t(kWidth) * kHeight * 4, 255)};
+    for (uint32_t y = 0; y < kHeight; ++y)
+        for (uint32_t x = 0; x < kWidth; ++x)
+            if ((x + y) % 2) std::fill_n(&board.rgba8[(size_t(y) * kWidth + x) * 4], 3, uint8_t(0));
+    test::SceneBuilder b;
+    engine::Material m = test::emissiveMaterial(glm::vec3(1.0f));
+    m.emissiveTexture.texture = b.addTexture(board);
+    // The frame's square [-1, 1]^2, texel centres on pixel centres.
+    b.addQuad({0, 0, 0}, 2.0f, {0, 0, 1}, {1, 0, 0}, b.addMaterial(m));
+    b.addNoLight();
+    test::RenderRequest r = request(engine::PostFilter::None);
+    r.width = kWidth;
+    r.height = kHeight;
+    const engine::Pixels none = test::render(b.build(), frontOrthographic(), r);
+    r.post = engine::PostFilter::Fxaa;
+    const engine::Pixels fxaa = test::render(b.build(), frontOrthographic(), r);
+    ASSERT_EQ(fxaa.width, kWidth);
+    ASSERT_EQ(fxaa.height, kHeight);
+    size_t unfiltered = 0;
+    for (uint32_t y = 0; y < kHeight; ++y)
+        for (uint32_t x = 0; x < kWidth; ++x) {
+            const uint8_t expected = (x + y) % 2 ? 0 : 255;
+            ASSERT_EQ(none.at(x, y)[1], expected) << "pixel " << x << "," << y;
+            if (fxaa.at(x, y)[1] == expected) ++unfiltered;
+        }
+    EXPECT_EQ(unfiltered, 0u);
+    EXPECT_VALIDATION_SILENT();
+}
+
 TEST(PostAa, SupersamplingAveragesEachPixelsSamplesInLinearLight) {
     // n x n samples on a grid: a pixel's value is the covered fraction of
     // its samples, which differs from its exact coverage by at most 1/(2n)
