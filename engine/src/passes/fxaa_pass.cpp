@@ -85,7 +85,7 @@ void FxaaPass::record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarge
     vkUpdateDescriptorSets(device_, uint32_t(writes.size()), writes.data(), 0, nullptr);
 
     // The list starts empty, once the last frame's filter has read it; the
-    // filter's dispatch is (groups, 1, 1), groups raised as edges are found.
+    // filter's dispatch starts at (0, 1, 1) and grows as edges are found.
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                   VK_ACCESS_2_TRANSFER_WRITE_BIT);
