@@ -102,10 +102,13 @@ RenderTarget::RenderTarget(const Context& context, uint32_t width, uint32_t heig
             throw Error("FXAA's edge list for " + size + " pixels needs " + std::to_string(bytes) +
                         " bytes, more than the device's largest storage buffer (" +
                         std::to_string(limits.maxStorageBufferRange) + ")");
+        // Memory of its own: a frame writes only the list's start, so in a
+        // shared block each target that a resize makes would touch new pages
+        // there, where freed memory of its own returns to the heap for the next.
         edgeList_ = Buffer(
             context, bytes,
             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-            false);
+            false, BufferLifetime::Transient);
     }
 }
 
