@@ -27,8 +27,8 @@ public:
     // The scene image must be in SHADER_READ_ONLY_OPTIMAL and is left so; the
     // colour image is left in TRANSFER_SRC_OPTIMAL. `sampler`: bilinear,
     // clamped to the edge (both passes read the border texels so), one
-    // level. Rewrites frameSlot's descriptor set:
-    // only once the slot's last frame has completed.
+    // level. Rewrites frameSlot's descriptor set: only once the slot's last
+    // frame has completed.
     void record(VkCommandBuffer cmd, uint32_t frameSlot, const RenderTarget& target, VkSampler sampler) const;
 
 private:
