@@ -1,7 +1,7 @@
 // The renderer's material set as the reference reads it: the factors, and
 // three of its textures. A texture the material lacks is bound to a
-// stand-in (white, or a flat normal); the reference fetches it all the same (a naive renderer samples
-// what is bound) and then uses the factor alone.
+// stand-in (white, or a flat normal); the reference fetches it all the same
+// (a naive renderer samples what is bound) and then uses the factor alone.
 #ifndef REFERENCE_MATERIAL_GLSL
 #define REFERENCE_MATERIAL_GLSL
 
